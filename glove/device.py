@@ -32,6 +32,8 @@ LAYOUT_NAMES = ("full", "reduced", "custom")
 """Layout names a glove may report: the two of ``resources/layouts.json`` and ``custom`` (any other placement,
 described by its ``sensor_segments``)."""
 MAX_SERIAL_CHARS = 64  # the wire protocol's MAX_TEXT
+GLOVE_HANDS = ("left", "right", "unknown")
+"""The hand a glove may say it is for; ``unknown`` when it cannot say."""
 
 
 @dataclass(frozen=True)
@@ -51,6 +53,9 @@ class GloveInfo:
     gyr_full_scale_dps: float = 2000.0
     acc_full_scale_g: float = 8.0
     mag_lsb_uT: float = 0.15
+    hand: str = "unknown"
+    """The hand the glove is made for: ``left``, ``right``, or ``unknown`` when the glove does not say (a
+    hello of wire-protocol version 1, a recording made before the side was recorded)."""
 
     def __post_init__(self) -> None:
         # A hello with a valid CRC can still carry garbage text (a firmware bug, a foreign device on the port):
@@ -72,6 +77,8 @@ class GloveInfo:
             raise ValueError(f"accelerometer full scale {self.acc_full_scale_g} g not one of {ACC_FULL_SCALES_G}")
         if self.mag_lsb_uT not in MAG_LSB_UT:
             raise ValueError(f"magnetometer resolution {self.mag_lsb_uT} uT/LSB not one of {MAG_LSB_UT}")
+        if self.hand not in GLOVE_HANDS:
+            raise ValueError(f"hand {self.hand!r:.40} is not one of {', '.join(GLOVE_HANDS)}")
 
     @property
     def n_imus(self) -> int:

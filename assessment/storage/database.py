@@ -28,7 +28,7 @@ from assessment.storage import blobs
 from assessment.storage.active import active_sessions
 from assessment.storage.errors import DamagedDatabaseError, SchemaError, StorageError
 from assessment.storage.paths import ensure_private_file, resolve_db_path
-from assessment.storage.schema import LATEST_VERSION, OUTCOMES, migrate, user_version
+from assessment.storage.schema import HAND_ROLES, HANDS, LATEST_VERSION, OUTCOMES, migrate, user_version
 from glove.device import GloveInfo
 from glove.joints import JOINT_NAMES
 from glove.recording import Recording
@@ -78,6 +78,10 @@ class SessionInfo:
     lost_frames: int
     magnetic_disturbance_s: float
     reconnections: int
+    hand: str = "unknown"
+    """The hand that wore the glove: ``left``, ``right`` or ``unknown``."""
+    hand_role: str = "unknown"
+    """That hand relative to the stroke: ``affected``, ``unaffected`` or ``unknown``."""
 
 
 def _pid_alive(pid: int | None) -> bool:
@@ -339,15 +343,24 @@ class Database:
     # --- sessions ------------------------------------------------------------------------------------
 
     def start_session(self, patient_id: int, glove: GloveInfo, protocol: str, *, joint_names=JOINT_NAMES,
-                      source: str = "", glove_id: int | None = None, calibration_id: int | None = None) -> int:
-        """A new session in status ``recording``, owned by this process."""
+                      source: str = "", glove_id: int | None = None, calibration_id: int | None = None,
+                      hand: str = "unknown", hand_role: str = "unknown") -> int:
+        """A new session in status ``recording``, owned by this process.
+
+        ``hand`` is the hand that wears the glove (``left``, ``right``, ``unknown``), ``hand_role`` that hand
+        relative to the stroke (``affected``, ``unaffected``, ``unknown``).
+        """
+        if hand not in HANDS:
+            raise ValueError(f"unknown hand {hand!r}; known: {', '.join(HANDS)}")
+        if hand_role not in HAND_ROLES:
+            raise ValueError(f"unknown hand role {hand_role!r}; known: {', '.join(HAND_ROLES)}")
         with self.transaction() as c:
             return int(c.execute(
                 "INSERT INTO sessions (patient_id, glove_id, calibration_id, protocol, layout, rate_hz, glove_json, "
-                "joint_names_json, source, started_utc, status, recorder_pid) "
-                "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 'recording', ?)",
+                "joint_names_json, source, started_utc, status, recorder_pid, hand, hand_role) "
+                "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 'recording', ?, ?, ?)",
                 (patient_id, glove_id, calibration_id, protocol, glove.layout, glove.rate_hz, glove.to_json(),
-                 json.dumps(list(joint_names)), source, utc_now(), os.getpid())).lastrowid)
+                 json.dumps(list(joint_names)), source, utc_now(), os.getpid(), hand, hand_role)).lastrowid)
 
     def set_status(self, session_id: int, status: str, message: str = "") -> None:
         if status not in STATUSES:
@@ -374,11 +387,12 @@ class Database:
         rows = self.conn.execute(
             "SELECT id, patient_id, glove_id, calibration_id, protocol, layout, rate_hz, glove_json, joint_names_json, "
             "source, started_utc, ended_utc, status, status_message, lost_frames, magnetic_disturbance_s, "
-            f"reconnections FROM sessions s {where} ORDER BY started_utc, id", args).fetchall()
+            f"reconnections, hand, hand_role FROM sessions s {where} ORDER BY started_utc, id", args).fetchall()
         return [SessionInfo(id=r[0], patient_id=r[1], glove_id=r[2], calibration_id=r[3], protocol=r[4], layout=r[5],
                             rate_hz=r[6], glove=GloveInfo.from_json(r[7]), joint_names=tuple(json.loads(r[8])),
                             source=r[9], started_utc=r[10], ended_utc=r[11], status=r[12], status_message=r[13],
-                            lost_frames=r[14], magnetic_disturbance_s=r[15], reconnections=r[16]) for r in rows]
+                            lost_frames=r[14], magnetic_disturbance_s=r[15], reconnections=r[16], hand=r[17],
+                            hand_role=r[18]) for r in rows]
 
     # --- results -------------------------------------------------------------------------------------
 

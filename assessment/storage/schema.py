@@ -22,6 +22,11 @@ upgraded one step at a time from whatever version it has; a database newer than 
   ``metrics.estimated`` (1 when the uncertainty exceeds the documented threshold: an estimate, not a
   measurement; NULL when unknown). Repetitions stored before v5 get the outcome their ``success`` flag
   says (they could not tell "no movement" from "not successful") and a NULL reason.
+- **v6**: which hand a session measured. ``sessions.hand`` (``left``, ``right`` or ``unknown``: the hand that
+  wore the glove) and ``sessions.hand_role`` (``affected``, ``unaffected`` or ``unknown``: that hand relative
+  to the stroke; sessions of the unaffected hand are the patient's own norm). Sessions stored before v6 were
+  measured with the right-hand model, the only one there was, so they get ``right``; their role follows the
+  patient's ``affected_hand`` (``unknown`` when that is unknown). Indexed for a patient's trend per hand.
 
 Raw frames: one row per batch of frames (at most 250 ms: 25 frames at 100 Hz), the arrays as little-endian
 bytes. At 100 Hz with 12 IMUs a frame is 8 + 2 + 12 × (3 × 3 × 2 + 1) = 238 bytes, 23.8 kB/s, 86 MB an
@@ -159,8 +164,22 @@ V5 = (
     "ALTER TABLE metrics ADD COLUMN estimated INTEGER CHECK (estimated IS NULL OR estimated IN (0, 1))",
 )
 
+HANDS = ("left", "right", "unknown")
+HAND_ROLES = ("affected", "unaffected", "unknown")
+
+V6 = (
+    f"ALTER TABLE sessions ADD COLUMN hand TEXT NOT NULL DEFAULT 'unknown' CHECK (hand IN {HANDS!r})",
+    "ALTER TABLE sessions ADD COLUMN hand_role TEXT NOT NULL DEFAULT 'unknown' "
+    f"CHECK (hand_role IN {HAND_ROLES!r})",
+    # Before v6 the whole chain was a right hand, so every stored session measured a right hand.
+    "UPDATE sessions SET hand = 'right', hand_role = CASE "
+    "(SELECT affected_hand FROM patients p WHERE p.id = sessions.patient_id) "
+    "WHEN 'right' THEN 'affected' WHEN 'left' THEN 'unaffected' ELSE 'unknown' END",
+    "CREATE INDEX sessions_by_patient_hand ON sessions (patient_id, hand, started_utc)",
+)
+
 # MIGRATIONS[n] takes a database from version n - 1 to n.
-MIGRATIONS: dict[int, tuple[str, ...]] = {1: V1, 2: V2, 3: V3, 4: V4, 5: V5}
+MIGRATIONS: dict[int, tuple[str, ...]] = {1: V1, 2: V2, 3: V3, 4: V4, 5: V5, 6: V6}
 LATEST_VERSION = max(MIGRATIONS)
 
 

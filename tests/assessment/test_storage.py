@@ -191,7 +191,7 @@ def test_v5_keeps_v4_results_and_stores_uncertainty_and_outcomes(tmp_path):
     finally:
         conn.close()
     with Database.open(path) as db:
-        assert db.schema_version == LATEST_VERSION == 5 and db.integrity_check() == []
+        assert db.schema_version == LATEST_VERSION and db.integrity_check() == []
         assert db.angles(1)[1].shape == (5, len(JOINT_NAMES)) and db.angles_sd(1) is None
         old = db.repetitions(1)
         assert [(r["outcome"], r["failure_reason"]) for r in old] == [("success", ""), ("not_successful", None)]
@@ -506,3 +506,28 @@ def test_export_and_backup(tmp_path):
     with Database.open(copy) as db:
         assert db.integrity_check() == [] and db.frame_count(sid) == 120
         assert len(db.metrics(sid)) == 4  # reaction time, peak speed, SPARC, TAM
+
+
+@pytest.mark.parametrize("affected, role", [("right", "affected"), ("left", "unaffected"), ("unknown", "unknown")])
+def test_v6_marks_old_sessions_as_right_hand_with_the_role_the_patient_says(tmp_path, affected, role):
+    """Before v6 only a right hand could be measured; the role follows the patient's affected hand."""
+    path = tmp_path / "db.sqlite3"
+    populate_v1(path)
+    conn = sqlite3.connect(path, isolation_level=None)
+    try:
+        migrate(conn, 5)
+        conn.execute("UPDATE patients SET affected_hand = ?", (affected,))
+    finally:
+        conn.close()
+    with Database.open(path) as db:
+        old = db.session(1)
+        assert (old.hand, old.hand_role) == ("right", role)
+        pid = db.patient_id_or_add("Left Patient")
+        sid = db.start_session(pid, old.glove, "fist_clench", hand="left", hand_role="affected")
+        assert (db.session(sid).hand, db.session(sid).hand_role) == ("left", "affected")
+        with pytest.raises(ValueError, match="unknown hand"):
+            db.start_session(pid, old.glove, "fist_clench", hand="both")
+        with pytest.raises(ValueError, match="unknown hand role"):
+            db.start_session(pid, old.glove, "fist_clench", hand_role="other")
+        with pytest.raises(sqlite3.IntegrityError):
+            db.conn.execute("UPDATE sessions SET hand = 'middle' WHERE id = ?", (sid,))
