@@ -13,13 +13,16 @@ interface (:class:`glove.sources.base.Source`), plus two calls the session makes
 - :meth:`CuedSimulatedGlove.notify` (the runner's events): a "go" cue makes the patient plan the
   repetition (:class:`CuedPatient`); the protocol's end ends the stream.
 
-Each new cue re-simulates the whole session's glove at a fixed length (the protocol's longest duration)
-with every cue given so far. The glove's random streams (noise, bias walk, arm sway, frame losses) are
-drawn for the same number of samples each time, and the joint trajectory changes only after the new cue's
-movement onset, so the frames already sent are reproduced exactly and the new ones continue them: the
-stream equals one simulation of the final cue list (a test holds it to that). The price is one simulation
-of the whole session per repetition: about 1 s per simulated minute on one core, so a 10-repetition
-session (about two minutes) costs some 20 s of computing in all, well inside its real-time duration.
+The glove's randomness (errors, noise, bias walk, arm sway, frame losses) is drawn once, for the protocol's
+longest duration (:class:`~glove.simulator.simulate.GloveSimulation`), and frames are computed a block at a
+time just before they are due, from the patient's plan as it is then. A "go" cue changes the plan only
+after the frames already sent (the hand answers a reaction time later), so it just drops the blocks
+computed ahead; the frames sent are still those of one simulation of the final cue list (a test holds it
+to that, up to a one-count rounding flip where the spline of a block differs from the whole session's by
+~1e-14). The work per frame is the same whatever the session's length, and no cue stops the stream: the
+longest pause a cue causes is one block's computation (about 10 ms), not a re-simulation of the whole
+session (0.3 s for five repetitions, 1.5 s for twenty), during which frames were held back from the
+session and lost if it was killed.
 
 :func:`open_protocol_source` is what a session (headless now, the GUI later) calls: a ``sim://`` URL while
 a protocol runs gives this source, anything else :func:`glove.sources.open_source`. Query keys of ``sim://``
@@ -47,12 +50,14 @@ import numpy as np
 
 from assessment.protocols import Cue, Event, ProtocolFinished, ProtocolRunner
 from assessment.protocols.definitions import Protocol
+from glove import quaternion as quat
+from glove.joints import JOINT_NAMES
 from glove.motion import GESTURES, SimulatedPatient
 from glove.protocol import DataFrame
-from glove.recording import Recording
+from glove.recording import GroundTruth, Recording
 from glove.simulator import SimulationConfig, simulate
 from glove.simulator.scenario import CueOptions, GloveOptions, check_options, parse_sim_options, simulation_config
-from glove.simulator.simulate import simulated_serial
+from glove.simulator.simulate import GloveSimulation, simulated_serial
 from glove.sources.base import LinkState, Source, SourceError
 from glove.sources.recorded import RecordingSource, count_frame, parse_speed, recording_frame
 
@@ -61,8 +66,14 @@ INCOMPLETE_FRACTION = (0.3, 0.6)
 # How long the patient takes to react to the "release" cue, s (healthy; slowed like the reaction to "go").
 RELEASE_REACTION_S = 0.3
 TAIL_S = 0.5  # frames sent after the protocol's end, s
+# The cue-following glove computes frames this many at a time, each block with this many samples of the
+# trajectory on either side: the spline's influence falls by ~0.27 per sample, so 24 make a block's spline
+# equal to the whole session's to ~1e-14 of the motion.
+BLOCK_FRAMES = 50
+SPLINE_MARGIN_FRAMES = 24
 # Scenario options a protocol decides for a cued patient (what is asked, how often): checked, then ignored.
 _IGNORED_KEYS = ("motion", "reps", "repetition")
+_LABEL_DTYPE = "<U32"  # gesture and phase names in the ground truth
 
 
 @dataclass(frozen=True)
@@ -236,8 +247,10 @@ def _simulate(patient: CuedPatient, settings: PatientSettings, t_s: np.ndarray) 
 class CuedSimulatedGlove(RecordingSource):
     """A simulated glove on a :class:`CuedPatient`, as a source (see the module docstring).
 
-    A :class:`~glove.sources.recorded.RecordingSource` whose recording is re-simulated at each cue: frames
-    are paced, counted and closed exactly as a replayed recording's; only which frame may go next differs.
+    A :class:`~glove.sources.recorded.RecordingSource` whose frames are computed a block at a time just
+    before they are due, from the patient's plan at that moment: frames are paced, counted and closed exactly
+    as a replayed recording's; only which frame may go next, and when it is computed, differ. Frames not yet
+    sent are not in :attr:`recording` yet (zeros).
 
     Parameters
     ----------
@@ -254,9 +267,16 @@ class CuedSimulatedGlove(RecordingSource):
         self._t_full = np.arange(n) / settings.rate_hz
         self._lock = threading.RLock()
         self._runner: ProtocolRunner | None = None
-        super().__init__(_simulate(self.patient, settings, self._t_full), url, settings.speed)
+        rest_joints, rest_wrist, *_ = self.patient.motion(self._t_full[:1])
+        self._sim = GloveSimulation(n, settings.simulation_config(self.patient.reference_s), rest_joints[0],
+                                    rest_wrist[0], with_wrist=True)
+        self._row = np.cumsum(self._sim.keep) - 1  # each frame's row in the recording; -1: lost on the way
+        self._row[~self._sim.keep] = -1
+        self._computed = 0  # frames 0 .. _computed - 1 hold the current plan
+        super().__init__(_empty_recording(self._sim, "sim (cued patient)"), url, settings.speed)
         self._end_us = int(self.recording.device_timestamp_us[-1])
-        self.simulations = 1
+        self.simulations = 1  # plans the frames were computed for: the first, then one per "go" cue
+        self.frames_computed = 0  # work done: each frame once, plus what a new plan discarded
 
     # --- the session's side --------------------------------------------------------------------------
 
@@ -274,11 +294,41 @@ class CuedSimulatedGlove(RecordingSource):
                 elif isinstance(e, ProtocolFinished):
                     self._end_us = min(self._end_us, int(round((e.t_s + TAIL_S) * 1e6)))
             if changed:
-                self._resimulate()
+                # Frames computed ahead of the stream followed the old plan; the ones sent stay as they were.
+                self._computed = min(self._computed, int(self._frame_of_row(self._index)))
                 self.simulations += 1
 
-    def _resimulate(self) -> None:
-        self.recording = _simulate(self.patient, self.settings, self._t_full)
+    def _frame_of_row(self, row: int) -> int:
+        """The session frame number of recording row ``row`` (the frame count for ``row`` past the end)."""
+        if row >= self.recording.n_frames:
+            return self._sim.n_frames
+        return int(round(self.recording.device_timestamp_us[row] * self.settings.rate_hz / 1e6))
+
+    def _compute_through(self, row: int) -> None:
+        """Make sure recording row ``row`` holds the current plan's frame, computing blocks up to it."""
+        target = self._frame_of_row(row)
+        n = self._sim.n_frames
+        while self._computed <= target:
+            first = self._computed
+            stop = min(n, first + BLOCK_FRAMES)
+            lo, hi = max(0, first - SPLINE_MARGIN_FRAMES), min(n, stop + SPLINE_MARGIN_FRAMES)
+            joints, wrist, gesture, phase, rep = self.patient.motion(self._t_full[lo:hi])
+            block = self._sim.frames(first, stop, lo, joints, wrist)
+            inner = slice(first - lo, stop - lo)
+            rows = self._row[first:stop]
+            kept = rows >= 0
+            rows = rows[kept]
+            rec, truth = self.recording, self.recording.truth
+            for dst, src in ((rec.raw_gyr, block.raw_gyr), (rec.raw_acc, block.raw_acc), (rec.raw_mag, block.raw_mag),
+                             (rec.imu_status, block.imu_status), (truth.angles_rad, joints[inner]),
+                             (truth.sensor_quat_wxyz, quat.from_matrix(block.sensor_rotation)),
+                             (truth.palm_quat_wxyz, quat.from_matrix(block.palm_rotation)),
+                             (truth.gyr_rad_s, block.true_gyr_rad_s), (truth.acc_m_s2, block.true_acc_m_s2),
+                             (truth.mag_uT, block.true_mag_uT), (truth.gesture_labels, gesture[inner]),
+                             (truth.phase_labels, phase[inner]), (truth.rep_index, rep[inner])):
+                dst[rows] = np.asarray(src)[kept]
+            self._computed = stop
+            self.frames_computed += stop - first
 
     def _may_send(self) -> bool:
         runner = self._runner
@@ -314,14 +364,35 @@ class CuedSimulatedGlove(RecordingSource):
             if not self._may_send():
                 return None  # waiting for the runner to see the frames already sent
             ts = self.recording.device_timestamp_us
-        # Paced outside the lock, so the runner's events (notify) reach the patient while a frame waits; a
-        # re-simulation keeps every device time, so the frame's due time does not move.
+        # Paced outside the lock, so the runner's events (notify) reach the patient while a frame waits; a new
+        # plan keeps every device time, so the frame's due time does not move.
         if not self._wait_until_due(ts, i, timeout_s):
             return None
         with self._lock:
+            self._compute_through(i)
             self._index = i + 1
             frame = recording_frame(self.recording, i)
         return count_frame(frame, self._sequence, self._counters)
+
+
+def _empty_recording(sim: GloveSimulation, source: str) -> Recording:
+    """A recording of ``sim``'s frames with their device times and zeros for everything still to compute."""
+    keep = sim.keep
+    frame_no = np.arange(sim.n_frames)[keep]
+    m, s = int(keep.sum()), len(sim.segments)
+    truth = GroundTruth(
+        joint_names=JOINT_NAMES, angles_rad=np.zeros((m, len(JOINT_NAMES))), sensor_quat_wxyz=np.zeros((m, s, 4)),
+        palm_quat_wxyz=np.zeros((m, 4)), gyr_rad_s=np.zeros((m, s, 3)), acc_m_s2=np.zeros((m, s, 3)),
+        mag_uT=np.zeros((m, s, 3)), gesture_labels=np.full(m, "", dtype=_LABEL_DTYPE),
+        phase_labels=np.full(m, "", dtype=_LABEL_DTYPE), rep_index=np.full(m, -1, dtype=np.int64),
+        details=sim.details())
+    return Recording(
+        glove=sim.glove,
+        device_timestamp_us=np.rint(frame_no * 1e6 / sim.config.rate_hz).astype(np.int64),
+        seq=(frame_no % 65536).astype(np.uint16),
+        raw_gyr=np.zeros((m, s, 3), np.int16), raw_acc=np.zeros((m, s, 3), np.int16),
+        raw_mag=np.zeros((m, s, 3), np.int16), imu_status=np.zeros((m, s), np.uint8),
+        truth=truth, source=source)
 
 
 def open_protocol_source(url: str, protocol: Protocol | None) -> Source:

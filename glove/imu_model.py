@@ -111,6 +111,48 @@ def draw_errors(model: Mpu9250ErrorModel, rng: np.random.Generator) -> ImuErrors
     )
 
 
+@dataclass(frozen=True)
+class ImuNoise:
+    """One IMU's random errors at each of N samples, drawn once: (N, 3) arrays in SI units.
+
+    ``gyr_bias_rad_s`` is the gyroscope bias at each sample (the drawn bias plus its random walk); the others
+    are the white noise added to each reading. Drawing them once lets a stretch of frames be re-computed
+    for a changed motion with the noise it had (:class:`~glove.simulator.simulate.GloveSimulation`).
+    """
+
+    gyr_bias_rad_s: np.ndarray
+    gyr_rad_s: np.ndarray
+    acc_m_s2: np.ndarray
+    mag_uT: np.ndarray
+
+    def window(self, rows: slice) -> "ImuNoise":
+        """The noise of samples ``rows``."""
+        return ImuNoise(self.gyr_bias_rad_s[rows], self.gyr_rad_s[rows], self.acc_m_s2[rows], self.mag_uT[rows])
+
+
+def draw_noise(errors: ImuErrors, model: Mpu9250ErrorModel, rate_hz: float, n: int,
+               rng: np.random.Generator) -> ImuNoise:
+    """One IMU's noise for ``n`` samples at ``rate_hz``; the gyroscope bias starts at ``errors.gyr_bias_rad_s``
+    and random-walks from there."""
+    gyr_std, acc_std, mag_std = model.noise_std(rate_hz)
+    walk_step = np.radians(model.gyr_bias_random_walk_dps_rts) / np.sqrt(rate_hz)
+    # The order of the draws is the order corrupt() has always used: the same seed gives the same counts.
+    bias = errors.gyr_bias_rad_s + np.cumsum(rng.normal(0.0, 1.0, (n, 3)) * walk_step, axis=0)
+    gyr = rng.normal(0.0, 1.0, (n, 3)) * gyr_std
+    acc = rng.normal(0.0, 1.0, (n, 3)) * acc_std
+    mag = rng.normal(0.0, 1.0, (n, 3)) * mag_std
+    return ImuNoise(bias, gyr, acc, mag)
+
+
+def apply_errors(true_gyr_rad_s: np.ndarray, true_acc_m_s2: np.ndarray, true_mag_uT: np.ndarray,
+                 errors: ImuErrors, noise: ImuNoise) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """One IMU's true readings (N, 3) in the sensor frame with its errors and the noise of those N samples."""
+    gyr = true_gyr_rad_s @ errors.gyr_matrix.T + noise.gyr_bias_rad_s + noise.gyr_rad_s
+    acc = true_acc_m_s2 @ errors.acc_matrix.T + errors.acc_bias_m_s2 + noise.acc_m_s2
+    mag = true_mag_uT @ errors.mag_soft_iron.T + errors.mag_hard_iron_uT + noise.mag_uT
+    return gyr, acc, mag
+
+
 def corrupt(
     true_gyr_rad_s: np.ndarray,
     true_acc_m_s2: np.ndarray,
@@ -124,14 +166,8 @@ def corrupt(
 
     The gyroscope bias starts at ``errors.gyr_bias_rad_s`` and random-walks from there.
     """
-    n = true_gyr_rad_s.shape[0]
-    gyr_std, acc_std, mag_std = model.noise_std(rate_hz)
-    walk_step = np.radians(model.gyr_bias_random_walk_dps_rts) / np.sqrt(rate_hz)
-    bias = errors.gyr_bias_rad_s + np.cumsum(rng.normal(0.0, 1.0, (n, 3)) * walk_step, axis=0)
-    gyr = true_gyr_rad_s @ errors.gyr_matrix.T + bias + rng.normal(0.0, 1.0, (n, 3)) * gyr_std
-    acc = true_acc_m_s2 @ errors.acc_matrix.T + errors.acc_bias_m_s2 + rng.normal(0.0, 1.0, (n, 3)) * acc_std
-    mag = true_mag_uT @ errors.mag_soft_iron.T + errors.mag_hard_iron_uT + rng.normal(0.0, 1.0, (n, 3)) * mag_std
-    return gyr, acc, mag
+    noise = draw_noise(errors, model, rate_hz, true_gyr_rad_s.shape[0], rng)
+    return apply_errors(true_gyr_rad_s, true_acc_m_s2, true_mag_uT, errors, noise)
 
 
 def quantise(values: np.ndarray, lsb_per_unit: float) -> tuple[np.ndarray, np.ndarray]:

@@ -3,4 +3,5 @@
 BENCHMARKS: dict[str, tuple[str, str]] = {
     "gestures": ("assessment.benchmarks.gestures", "gesture recognition accuracy and confusion, both layouts"),
     "metrics": ("assessment.benchmarks.metrics", "onset, TAM and movement-end errors of the metrics under noise"),
+    "kill": ("assessment.benchmarks.kill_probe", "seconds of a guided session lost to kill -9, integrity after it"),
 }

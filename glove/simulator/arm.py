@@ -7,6 +7,7 @@ reference pose is held the arm is nearly still (physiological micro-motion only)
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 
 import numpy as np
@@ -71,6 +72,15 @@ class ArmMotion:
         self._wrist = None
         if wrist_rad is not None:
             self._wrist = CubicSpline(np.asarray(wrist_t_s, float), np.asarray(wrist_rad, float), axis=0)
+
+    def with_wrist(self, wrist_t_s, wrist_rad) -> "ArmMotion":
+        """The same arm (heading, sway, path) moving the wrist along ``wrist_rad`` (M, 2) at ``wrist_t_s`` (M,),
+        or with the wrist at rest when ``wrist_rad`` is None."""
+        other = copy.copy(self)
+        other._wrist = None
+        if wrist_rad is not None:
+            other._wrist = CubicSpline(np.asarray(wrist_t_s, float), np.asarray(wrist_rad, float), axis=0)
+        return other
 
     def _envelope(self, t: np.ndarray) -> np.ndarray:
         s = self.settings

@@ -28,7 +28,7 @@ from scipy.interpolate import CubicSpline
 from glove import quaternion as quat
 from glove.device import STATUS_ACC_SATURATED, STATUS_GYR_SATURATED, STATUS_MAG_OVERFLOW, STATUS_MISSING, GloveInfo
 from glove.hand import Hand, hand_from_size
-from glove.imu_model import ImuErrors, Mpu9250ErrorModel, corrupt, draw_errors, quantise
+from glove.imu_model import ImuErrors, Mpu9250ErrorModel, apply_errors, draw_errors, draw_noise, quantise
 from glove.joints import JOINT_NAMES, N_JOINTS, SEGMENT_INDEX
 from glove.kinematics import forward, sensor_offset_m
 from glove.layouts import layout_segments
@@ -199,6 +199,201 @@ def _labels(labels, n: int) -> np.ndarray:
     return arr
 
 
+@dataclass(frozen=True)
+class FrameBlock:
+    """Frames ``first .. first + m - 1`` of a simulation: raw counts and status, which are kept, and the truth.
+
+    Raw arrays are ``(m, S, 3)`` int16 and ``(m, S)`` uint8; ``keep`` is ``(m,)`` (False: the frame is lost on
+    the way); the true readings are ``(m, S, 3)`` in SI units, rotations earth <- sensor ``(m, S, 3, 3)`` and
+    earth <- palm ``(m, 3, 3)``.
+    """
+
+    first: int
+    raw_gyr: np.ndarray
+    raw_acc: np.ndarray
+    raw_mag: np.ndarray
+    imu_status: np.ndarray
+    keep: np.ndarray
+    true_gyr_rad_s: np.ndarray
+    true_acc_m_s2: np.ndarray
+    true_mag_uT: np.ndarray
+    sensor_rotation: np.ndarray
+    palm_rotation: np.ndarray
+
+
+class GloveSimulation:
+    """One simulated session's randomness, drawn once, and the frames it gives for a joint trajectory.
+
+    Everything random is drawn when it is made, for frames ``0 .. n_frames - 1`` at ``config.rate_hz``: each
+    IMU's errors, the arm's heading and sway, the magnetic episodes and local sources, every frame's sensor
+    noise, the IMU misses and the frames lost. :meth:`frames` then computes any stretch of frames for a
+    trajectory given around it. A frame depends on the trajectory only near its own time (through the
+    interpolating spline, whose influence falls by about 0.27 per sample), so when the motion changes (a
+    simulated patient answering a cue) only the frames the change reaches need computing again, with the
+    noise they had: the cost of a change is the length of the change, not of the session.
+
+    Parameters
+    ----------
+    n_frames : frames of the session (at least 4).
+    config : the glove, the hand and the environment.
+    rest_angles_rad, rest_wrist_rad : (20,) and (2,) or None: the posture at t = 0, where the local sources
+        are placed (beside the palm's IMU at rest).
+    with_wrist : whether trajectories come with wrist angles (otherwise the wrist stays at rest).
+    palm_path : optional deliberate rotation of the forearm over time (see :class:`ArmMotion`).
+    """
+
+    def __init__(self, n_frames: int, config: SimulationConfig, rest_angles_rad, rest_wrist_rad=None,
+                 with_wrist: bool = False, palm_path=None) -> None:
+        if n_frames < 4:
+            raise ValueError("a simulation needs at least 4 frames")
+        self.config = config
+        self.n_frames = int(n_frames)
+        self.t_s = np.arange(self.n_frames) / config.rate_hz
+        self.with_wrist = bool(with_wrist)
+        self.segments = config.segments()
+        self.hand = config.hand()
+        t = self.t_s
+        rng = _streams(config.seed, config.glove_seed)
+        self.errors = [draw_errors(config.errors, rng["errors"]) for _ in self.segments]
+        self._mounting = np.array([e.mounting_quat_wxyz for e in self.errors])
+        self.arm = ArmMotion(
+            rng["arm"],
+            config.still_until_s,
+            settings=config.arm,
+            heading_rad=None if config.heading_deg is None else np.radians(config.heading_deg),
+            palm_path=palm_path,
+        )
+        self.disturbances = list(config.magnetic_disturbances)
+        if config.random_magnetic_disturbance:
+            self.disturbances.append(random_disturbance(rng["disturbance"], config.still_until_s + 2.0, t[-1] - 1.0))
+        self.earth_field_uT = earth_field_enu(config.field_total_uT, config.inclination_deg)
+        # The sources are placed relative to the hand at rest: the posture at t = 0, held still.
+        t_rest = t[:4]
+        rest_wrist = None if rest_wrist_rad is None else np.tile(np.asarray(rest_wrist_rad, float), (4, 1))
+        rest = self._kinematics(t_rest, np.tile(np.asarray(rest_angles_rad, float), (4, 1)), rest_wrist)
+        self.local_field = _local_field(config, rest, self.arm, t, self.segments, rng["table"])
+        # Drawn IMU by IMU in the order simulate() always drew them: the same seed gives the same counts.
+        self._noise = [draw_noise(e, config.errors, config.rate_hz, self.n_frames, rng["noise"]) for e in self.errors]
+        s_count = len(self.segments)
+        self._missed = None
+        if config.imu_miss_rate > 0:
+            self._missed = rng["misses"].random((self.n_frames, s_count)) < config.imu_miss_rate
+        self.keep = np.ones(self.n_frames, dtype=bool)
+        if config.frame_drop_rate > 0:
+            self.keep = (rng["drops"].random(self.n_frames) >= config.frame_drop_rate) | (t < config.still_until_s)
+        self.glove = GloveInfo(
+            serial_number=config.serial_number,
+            firmware_version=f"sim-{__version__}",
+            layout=config.layout if config.sensor_segments is None else "custom",
+            sensor_segments=self.segments,
+            rate_hz=config.rate_hz,
+            gyr_full_scale_dps=config.gyr_full_scale_dps,
+            acc_full_scale_g=config.acc_full_scale_g,
+            mag_lsb_uT=config.mag_lsb_uT,
+        )
+
+    def _kinematics(self, t_s, angles_rad, wrist_rad) -> GloveKinematics:
+        arm = self.arm.with_wrist(t_s if wrist_rad is not None else None, wrist_rad)
+        return GloveKinematics(t_s, angles_rad, self.hand, self.segments, self._mounting, arm)
+
+    def _field_at(self, tt: np.ndarray) -> np.ndarray:
+        out = np.broadcast_to(self.earth_field_uT, (tt.size, 3)).copy()
+        for d in self.disturbances:
+            out += d.field_at(tt)
+        return out
+
+    def frames(self, first: int, stop: int, motion_first: int, angles_rad, wrist_rad=None) -> FrameBlock:
+        """Frames ``first .. stop - 1`` for the joint trajectory sampled at frames ``motion_first ..``.
+
+        ``angles_rad`` (M, 20) (and ``wrist_rad`` (M, 2) when the simulation has a wrist) are the trajectory at
+        frames ``motion_first .. motion_first + M - 1``, which must cover ``first .. stop - 1``; a margin of a few
+        dozen frames on each side (where the session has them) makes the spline there equal to the whole
+        session's to far below one count.
+        """
+        if not 0 <= first < stop <= self.n_frames:
+            raise ValueError(f"frames {first}..{stop - 1} outside 0..{self.n_frames - 1}")
+        angles = np.asarray(angles_rad, dtype=float)
+        m = angles.shape[0]
+        if motion_first > first or motion_first + m < stop or angles.shape != (m, N_JOINTS) or m < 4:
+            raise ValueError(f"a trajectory of {m} samples from frame {motion_first} does not cover frames "
+                             f"{first}..{stop - 1}")
+        if self.with_wrist != (wrist_rad is not None):
+            raise ValueError("wrist angles must be given exactly when the simulation has a wrist")
+        if not np.all(np.isfinite(angles)) or (wrist_rad is not None and not np.all(np.isfinite(wrist_rad))):
+            raise ValueError("the joint trajectory contains NaN or infinity")
+        kin = self._kinematics(self.t_s[motion_first:motion_first + m], angles, wrist_rad)
+        rows = slice(first, stop)
+        gyr, acc, mag, now = true_readings(kin, self.t_s[rows], self._field_at, local_field=self.local_field)
+        k = stop - first
+        s_count = len(self.segments)
+        raw = {name: np.empty((k, s_count, 3), dtype=np.int16) for name in ("gyr", "acc", "mag")}
+        status = np.zeros((k, s_count), dtype=np.uint8)
+        glove = self.glove
+        for s, err in enumerate(self.errors):
+            g, a, mm = apply_errors(gyr[:, s], acc[:, s], mag[:, s], err, self._noise[s].window(rows))
+            raw["gyr"][:, s], sat_g = quantise(g, glove.gyr_lsb_per_rad_s)
+            raw["acc"][:, s], sat_a = quantise(a, glove.acc_lsb_per_m_s2)
+            raw["mag"][:, s], sat_m = quantise(mm, 1.0 / glove.mag_lsb_uT)
+            status[:, s] |= np.where(sat_g, STATUS_GYR_SATURATED, 0).astype(np.uint8)
+            status[:, s] |= np.where(sat_a, STATUS_ACC_SATURATED, 0).astype(np.uint8)
+            status[:, s] |= np.where(sat_m, STATUS_MAG_OVERFLOW, 0).astype(np.uint8)
+        if self._missed is not None:
+            missed = self._missed[rows]
+            for name in raw:
+                raw[name][missed] = 0
+            status[missed] = STATUS_MISSING
+        return FrameBlock(first, raw["gyr"], raw["acc"], raw["mag"], status, self.keep[rows].copy(), gyr, acc, mag,
+                          now.rotation, now.palm_rotation)
+
+    def details(self) -> dict:
+        """What was drawn, for the ground truth's ``details``."""
+        return {
+            "simulator_version": __version__,
+            "hand": json.loads(self.hand.to_json()),
+            "config": _config_dict(self.config),
+            "imu_errors": [e.to_dict() for e in self.errors],
+            "earth_field_uT": self.earth_field_uT.tolist(),
+            "gravity_m_s2": GRAVITY_M_S2,
+            "heading_rad": self.arm.heading_rad,
+            "magnetic_disturbances": [asdict(d) for d in self.disturbances],
+            **({} if self.local_field is None else {"field_sources": [asdict(s) for s in self.local_field.sources]}),
+            "frames_dropped": int(self.n_frames - self.keep.sum()),
+        }
+
+    def recording(self, angles_rad, wrist_rad=None, gesture_labels=None, phase_labels=None, rep_index=None,
+                  source: str = "") -> Recording:
+        """The whole session for the trajectory ``angles_rad`` (n_frames, 20) (and ``wrist_rad``), with its truth."""
+        n = self.n_frames
+        angles = np.asarray(angles_rad, dtype=float)
+        block = self.frames(0, n, 0, angles, wrist_rad)
+        keep = block.keep
+        frame_no = np.arange(n)[keep]
+        truth = GroundTruth(
+            joint_names=JOINT_NAMES,
+            angles_rad=angles[keep],
+            sensor_quat_wxyz=quat.from_matrix(block.sensor_rotation)[keep],
+            palm_quat_wxyz=quat.from_matrix(block.palm_rotation)[keep],
+            gyr_rad_s=block.true_gyr_rad_s[keep],
+            acc_m_s2=block.true_acc_m_s2[keep],
+            mag_uT=block.true_mag_uT[keep],
+            gesture_labels=_labels(gesture_labels, n)[keep],
+            phase_labels=_labels(phase_labels, n)[keep],
+            rep_index=(np.full(n, -1) if rep_index is None else np.asarray(rep_index, dtype=np.int64))[keep],
+            details=self.details(),
+        )
+        return Recording(
+            glove=self.glove,
+            device_timestamp_us=np.rint(frame_no * 1e6 / self.config.rate_hz).astype(np.int64),
+            seq=(frame_no % 65536).astype(np.uint16),
+            raw_gyr=block.raw_gyr[keep],
+            raw_acc=block.raw_acc[keep],
+            raw_mag=block.raw_mag[keep],
+            imu_status=block.imu_status[keep],
+            truth=truth,
+            source=source,
+        )
+
+
 def simulate(
     t_s: np.ndarray,
     angles_rad: np.ndarray,
@@ -234,104 +429,10 @@ def simulate(
     dt = 1.0 / config.rate_hz
     if abs(t[0]) > 1e-9 or np.max(np.abs(np.diff(t) - dt)) > 1e-6 * dt + 1e-9:
         raise ValueError(f"t_s must start at 0 and be uniform at {config.rate_hz} Hz")
-    segments = config.segments()
-    hand = config.hand()
-    rng = _streams(config.seed, config.glove_seed)
-    errors = [draw_errors(config.errors, rng["errors"]) for _ in segments]
-    mounting = np.array([e.mounting_quat_wxyz for e in errors])
-    arm = ArmMotion(
-        rng["arm"],
-        config.still_until_s,
-        wrist_t_s=t if wrist_rad is not None else None,
-        wrist_rad=wrist_rad,
-        settings=config.arm,
-        heading_rad=None if config.heading_deg is None else np.radians(config.heading_deg),
-        palm_path=palm_path,
-    )
-    kin = GloveKinematics(t, angles, hand, segments, mounting, arm)
-    disturbances = list(config.magnetic_disturbances)
-    if config.random_magnetic_disturbance:
-        disturbances.append(random_disturbance(rng["disturbance"], config.still_until_s + 2.0, t[-1] - 1.0))
-    b_earth = earth_field_enu(config.field_total_uT, config.inclination_deg)
-
-    def field_at(tt: np.ndarray) -> np.ndarray:
-        out = np.broadcast_to(b_earth, (tt.size, 3)).copy()
-        for d in disturbances:
-            out += d.field_at(tt)
-        return out
-
-    local = _local_field(config, kin, arm, t, segments, rng["table"])
-    gyr, acc, mag, now = true_readings(kin, t, field_at, local_field=local)
-
-    glove = GloveInfo(
-        serial_number=config.serial_number,
-        firmware_version=f"sim-{__version__}",
-        layout=config.layout if config.sensor_segments is None else "custom",
-        sensor_segments=segments,
-        rate_hz=config.rate_hz,
-        gyr_full_scale_dps=config.gyr_full_scale_dps,
-        acc_full_scale_g=config.acc_full_scale_g,
-        mag_lsb_uT=config.mag_lsb_uT,
-    )
-    s_count = len(segments)
-    raw = {k: np.empty((n, s_count, 3), dtype=np.int16) for k in ("gyr", "acc", "mag")}
-    status = np.zeros((n, s_count), dtype=np.uint8)
-    for s, err in enumerate(errors):
-        g, a, m = corrupt(gyr[:, s], acc[:, s], mag[:, s], err, config.errors, config.rate_hz, rng["noise"])
-        raw["gyr"][:, s], sat_g = quantise(g, glove.gyr_lsb_per_rad_s)
-        raw["acc"][:, s], sat_a = quantise(a, glove.acc_lsb_per_m_s2)
-        raw["mag"][:, s], sat_m = quantise(m, 1.0 / glove.mag_lsb_uT)
-        status[:, s] |= np.where(sat_g, STATUS_GYR_SATURATED, 0).astype(np.uint8)
-        status[:, s] |= np.where(sat_a, STATUS_ACC_SATURATED, 0).astype(np.uint8)
-        status[:, s] |= np.where(sat_m, STATUS_MAG_OVERFLOW, 0).astype(np.uint8)
-    if config.imu_miss_rate > 0:
-        missed = rng["misses"].random((n, s_count)) < config.imu_miss_rate
-        for k in raw:
-            raw[k][missed] = 0
-        status[missed] = STATUS_MISSING
-
-    keep = np.ones(n, dtype=bool)
-    if config.frame_drop_rate > 0:
-        keep = (rng["drops"].random(n) >= config.frame_drop_rate) | (t < config.still_until_s)
-    frame_no = np.arange(n)[keep]
-
-    palm_q = quat.from_matrix(now.palm_rotation)
-    details = {
-        "simulator_version": __version__,
-        "hand": json.loads(hand.to_json()),
-        "config": _config_dict(config),
-        "imu_errors": [e.to_dict() for e in errors],
-        "earth_field_uT": b_earth.tolist(),
-        "gravity_m_s2": GRAVITY_M_S2,
-        "heading_rad": arm.heading_rad,
-        "magnetic_disturbances": [asdict(d) for d in disturbances],
-        **({} if local is None else {"field_sources": [asdict(s) for s in local.sources]}),
-        "frames_dropped": int(n - keep.sum()),
-    }
-    truth = GroundTruth(
-        joint_names=JOINT_NAMES,
-        angles_rad=angles[keep],
-        sensor_quat_wxyz=quat.from_matrix(now.rotation)[keep],
-        palm_quat_wxyz=palm_q[keep],
-        gyr_rad_s=gyr[keep],
-        acc_m_s2=acc[keep],
-        mag_uT=mag[keep],
-        gesture_labels=_labels(gesture_labels, n)[keep],
-        phase_labels=_labels(phase_labels, n)[keep],
-        rep_index=(np.full(n, -1) if rep_index is None else np.asarray(rep_index, dtype=np.int64))[keep],
-        details=details,
-    )
-    return Recording(
-        glove=glove,
-        device_timestamp_us=np.rint(frame_no * 1e6 / config.rate_hz).astype(np.int64),
-        seq=(frame_no % 65536).astype(np.uint16),
-        raw_gyr=raw["gyr"][keep],
-        raw_acc=raw["acc"][keep],
-        raw_mag=raw["mag"][keep],
-        imu_status=status[keep],
-        truth=truth,
-        source=source,
-    )
+    wrist = None if wrist_rad is None else np.asarray(wrist_rad, dtype=float)
+    sim = GloveSimulation(n, config, angles[0], None if wrist is None else wrist[0], with_wrist=wrist is not None,
+                          palm_path=palm_path)
+    return sim.recording(angles, wrist, gesture_labels, phase_labels, rep_index, source=source)
 
 
 def _local_field(config: SimulationConfig, kin: GloveKinematics, arm: ArmMotion, t: np.ndarray, segments,

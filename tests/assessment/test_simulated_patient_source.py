@@ -10,6 +10,7 @@ import pytest
 
 from assessment.protocols import Cue, ProtocolRunner, load_protocol
 from assessment.simulated_patient_source import (
+    BLOCK_FRAMES,
     CuedPatient,
     CuedSimulatedGlove,
     PatientSettings,
@@ -164,6 +165,11 @@ def test_the_patient_follows_the_cues_and_the_stream_is_one_simulation_of_them()
     src.close()
     assert go == pytest.approx(predicted_go_times_s(p))
     assert src.simulations == 1 + p.reps
+    # A cue costs at most the block computed ahead of the stream, never a re-simulation of the session: the
+    # pause a cue puts in the stream (frames held back from the recorder, lost if the session is killed) is
+    # one block's computation, whatever the session's length.
+    sent_through = round(frames[-1].device_timestamp_us * settings.rate_hz / 1e6) + 1
+    assert sent_through <= src.frames_computed <= sent_through + (p.reps + 1) * BLOCK_FRAMES
     # The hand answered each cue: it started moving a reaction time after the "go", never before.
     for cue_s, rep in zip(go, src.patient.patient.repetitions):
         assert rep.cue_s == cue_s and 0.2 < rep.onset_s - cue_s < 1.5
