@@ -27,4 +27,9 @@ def make_solver(glove: GloveInfo, hand: Hand):
     factory = getattr(module, "make_solver", None)
     if factory is None:
         return None
-    return factory(hand, glove.sensor_segments)
+    solver = factory(hand, glove.sensor_segments)
+    # A live stream: load the compiled kernels now, not on the first frame solved (see the function).
+    load = getattr(module, "load_compiled_code", None)
+    if load is not None:
+        load(hand, glove.sensor_segments)
+    return solver

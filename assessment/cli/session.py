@@ -107,7 +107,7 @@ def run_session(db, patient: str, protocol, source_url: str, hand_length_mm: flo
     """
     from assessment.session import GuidedSession, SessionError, patient_hand_length, session_hand
     from glove.pipeline import Pipeline, PipelineError
-    from glove.solver import make_solver
+    from glove.solver import load_compiled_code, make_solver
     from glove.sources import SourceError
 
     try:
@@ -126,6 +126,7 @@ def run_session(db, patient: str, protocol, source_url: str, hand_length_mm: flo
         try:
             calibration = session.calibration(glove)
             pipeline = Pipeline(glove, hand, calibration, solver=make_solver(hand, glove.sensor_segments))
+            load_compiled_code(hand, glove.sensor_segments)  # not on the first frame solved: frames would wait
             session.begin(pipeline)
         except (PipelineError, ValueError) as exc:
             raise SessionError(f"cannot process glove {glove.serial_number}: {exc}") from exc

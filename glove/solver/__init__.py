@@ -40,5 +40,24 @@ def make_solver(
     return SynergySolver(hand, sensor_segments, model=model, noise_deg=noise_deg, **kwargs)
 
 
+def load_compiled_code(hand: Hand, sensor_segments) -> None:
+    """Load the compiled kernels the layout's solver runs on, before a live session needs them.
+
+    numba loads a kernel from its cache at the kernel's first call: 0.3-0.9 s on this machine for the reduced
+    layout's solver, paid on the first frame solved. In a live session that first frame comes when the
+    reference pose is found, with seconds of frames waiting behind it, which then reach the recorder that much
+    later (and are lost if the process is killed meanwhile). Solving one posture with a throwaway solver of the
+    same kind moves that cost before the session starts; the session's own solver keeps its state untouched.
+    """
+    import numpy as np
+
+    solver = make_solver(hand, sensor_segments)
+    rotations = np.broadcast_to(np.eye(3), (1, len(tuple(sensor_segments)), 3, 3)).copy()
+    if hasattr(solver, "solve_with_sd"):
+        solver.solve_with_sd(rotations)
+    else:
+        solver.solve(rotations)
+
+
 __all__ = ["FullLayoutSolver", "MixtureSolver", "SynergySolver", "make_solver", "covers_all_joints",
-           "DEFAULT_NOISE_DEG"]
+           "load_compiled_code", "DEFAULT_NOISE_DEG"]
