@@ -1,5 +1,7 @@
-"""GUI benchmarks (they import Qt, so they live in ``app/``, not in ``glove/benchmarks``)."""
+"""Benchmarks of the whole program: the GUI (it imports Qt, so it lives in ``app/``, not in
+``glove/benchmarks``) and the fault probe (it drives every layer through the command line)."""
 
 BENCHMARKS: dict[str, tuple[str, str]] = {
     "gui": ("app.benchmarks.gui", "GUI frame rate and worst GUI-thread stall while a full glove streams"),
+    "faults": ("app.benchmarks.faults", "the fault probe: bad options and files through the real command line"),
 }
