@@ -57,6 +57,12 @@ def _per_frame(rec: Recording, backend: str, latencies: list[float]) -> None:
         latencies.append(clock() - t0)
 
 
+def _batch_numpy_inputs(rec: Recording) -> None:
+    f = OrientationFilter(rec.gyr_rad_s.shape[1], rec.rate_hz, backend="numba")
+    f.compiled_inputs = False
+    f.run(rec.gyr_rad_s, rec.acc_m_s2, rec.mag_uT)
+
+
 def _imufusion(rec: Recording) -> None:
     import imufusion
 
@@ -108,6 +114,10 @@ def measure(n_sensors: int, rate_hz: float, seconds: float, repeat: int) -> dict
     paths: dict[str, Callable[[], object]] = {}
     for b in backends:
         paths[f"batch_{b}"] = lambda b=b: estimate(rec.gyr_rad_s, rec.acc_m_s2, rec.mag_uT, rate_hz, backend=b)
+    if "numba" in backends:
+        # The previous implementation, side by side: the compiled loop after the input screening in numpy.
+        paths["batch_numba_numpy_inputs"] = lambda: _batch_numpy_inputs(rec)
+    for b in backends:
         paths[f"per_frame_{b}"] = lambda b=b: _per_frame(rec, b, latencies[b])
     if importlib.util.find_spec("imufusion"):
         paths["imufusion"] = lambda: _imufusion(rec)
@@ -131,6 +141,7 @@ def measure(n_sensors: int, rate_hz: float, seconds: float, repeat: int) -> dict
     ratios = {}
     if "numba" in backends:
         ratios["batch numba/numpy"] = rates["batch_numba"] / rates["batch_numpy"]
+        ratios["batch compiled/numpy input screening"] = rates["batch_numba"] / rates["batch_numba_numpy_inputs"]
         ratios["per_frame numba/numpy"] = rates["per_frame_numba"] / rates["per_frame_numpy"]
     if "imufusion" in rates:
         ratios["batch/imufusion"] = rates["batch"] / rates["imufusion"]
@@ -170,6 +181,9 @@ def run(args: argparse.Namespace) -> int:
                 lat = result["per_frame_latency_us"][b]
                 line += f"   median {lat['median']:,.0f} us, p99 {lat['p99']:,.0f} us"
             print(line)
+    if "batch_numba_numpy_inputs" in rates:
+        print(f"  {'batch':<10} {'numba':<9} {rates['batch_numba_numpy_inputs']:>14,.0f} "
+              f"{realtime['batch_numba_numpy_inputs']:>11,.0f}x   inputs screened in numpy (before)")
     if "imufusion" in rates:
         print(f"  {'imufusion':<10} {'C':<9} {rates['imufusion']:>14,.0f} {realtime['imufusion']:>11,.0f}x")
     if result["ratios"]:

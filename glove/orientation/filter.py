@@ -121,6 +121,8 @@ class OrientationFilter:
         self._core = core_class(self.n_sensors, dt, self.settings)
         if self.backend == "numba":
             self._run_frames = _numba_loop_class()(self._core)
+        #: Screen the inputs in one compiled pass (the same numbers; ``bench throughput`` times both).
+        self.compiled_inputs = self.backend == "numba"
         self._rest = RestDetector(self.n_sensors, dt, self.settings)
         self._initialised = np.zeros(self.n_sensors, dtype=bool)
         self._status = np.full(self.n_sensors, _NOT_INITIALISED)
@@ -180,7 +182,7 @@ class OrientationFilter:
         ValueError
             On wrong shapes or a sensor count other than S.
         """
-        prepared = prepare(gyr_rad_s, acc_m_s2, mag_uT, self.settings)
+        prepared = prepare(gyr_rad_s, acc_m_s2, mag_uT, self.settings, compiled=self.compiled_inputs)
         fr = frames_mod.build(prepared, self.settings)
         if fr.n_sensors != self.n_sensors:
             raise ValueError(f"this filter runs {self.n_sensors} sensors, the inputs hold {fr.n_sensors}")

@@ -103,7 +103,8 @@ def _as_frames(name: str, x: object) -> np.ndarray:
 
 
 def prepare(
-    gyr_rad_s: object, acc_m_s2: object, mag_uT: object | None, settings: OrientationSettings
+    gyr_rad_s: object, acc_m_s2: object, mag_uT: object | None, settings: OrientationSettings,
+    compiled: bool = False,
 ) -> Prepared:
     """Validate shapes, flag and clean bad samples.
 
@@ -115,6 +116,9 @@ def prepare(
         Same shape in uT, or ``None`` for a 6-axis filter.
     settings
         Supplies gravity and the full-scale ranges.
+    compiled
+        Screen the samples in one compiled pass (:mod:`glove.orientation.inputs_numba`, the same numbers bit
+        for bit) rather than in numpy; the numba backend's choice.
 
     Raises
     ------
@@ -134,6 +138,8 @@ def prepare(
     single = gyr.ndim == 2
     if single:
         gyr, acc, mag = gyr[:, None, :], acc[:, None, :], mag[:, None, :]
+    if compiled:
+        return _prepare_compiled(gyr, acc, mag, settings, single)
 
     flags = np.zeros(gyr.shape[:2], dtype=np.uint16)
 
@@ -180,3 +186,28 @@ def prepare(
         flags=flags,
         single=single,
     )
+
+
+_SCREEN_BITS = np.array([Status.GYR_INVALID, Status.GYR_SATURATED, Status.ACC_INVALID, Status.ACC_SATURATED,
+                         Status.ACC_REJECTED, Status.MAG_INVALID, Status.MAG_MISSING, Status.MAG_SATURATED],
+                        dtype=np.int64)
+
+
+def _prepare_compiled(gyr: np.ndarray, acc: np.ndarray, mag: np.ndarray, settings: OrientationSettings,
+                      single: bool) -> Prepared:
+    """:func:`prepare`'s screening in one compiled pass over (N, S, 3) arrays."""
+    from glove.orientation.inputs_numba import screen_all
+
+    limits = np.array([SATURATION_FRACTION * settings.gyr_range_rad_s, SATURATION_FRACTION * settings.acc_range_m_s2,
+                       SATURATION_FRACTION * settings.mag_range_uT, settings.gravity_m_s2, settings.acc_gate_m_s2,
+                       ACC_MISSING_BELOW_M_S2, MAG_MISSING_BELOW_UT])
+    shape, plane = gyr.shape, gyr.shape[:2]
+    out = Prepared(
+        gyr_rad_s=np.empty(shape), acc_g=np.empty(shape), mag_uT=np.empty(shape), gyr_ok=np.empty(plane, bool),
+        acc_ok=np.empty(plane, bool), mag_ok=np.empty(plane, bool), acc_dev_m_s2=np.empty(plane),
+        mag_norm_uT=np.empty(plane), gyr_norm_rad_s=np.empty(plane), flags=np.empty(plane, np.uint16), single=single,
+    )
+    screen_all(np.ascontiguousarray(gyr), np.ascontiguousarray(acc), np.ascontiguousarray(mag), limits, _SCREEN_BITS,
+               out.gyr_rad_s, out.acc_g, out.mag_uT, out.gyr_ok, out.acc_ok, out.mag_ok, out.acc_dev_m_s2,
+               out.mag_norm_uT, out.gyr_norm_rad_s, out.flags)
+    return out
