@@ -27,6 +27,15 @@ upgraded one step at a time from whatever version it has; a database newer than 
   to the stroke; sessions of the unaffected hand are the patient's own norm). Sessions stored before v6 were
   measured with the right-hand model, the only one there was, so they get ``right``; their role follows the
   patient's ``affected_hand`` (``unknown`` when that is unknown). Indexed for a patient's trend per hand.
+- **v7**: home programs and weekly adherence (``docs/programs.md``). ``patients.timezone`` (the IANA zone of
+  the patient's calendar, e.g. ``Europe/Berlin``; NULL until a program is set: then this computer's zone),
+  ``programs`` (one row per program a therapist set: a stable random ``uuid`` and an ``updated_utc``, so a
+  program edited at the clinic replaces the home's copy idempotently; start and end as local dates; sessions
+  per day, days per week, notes, who set it and where; ``withdrawn_utc`` when it was withdrawn, kept for the
+  history), ``program_exercises`` (its exercises: protocol, repetitions and sets, optional TAM and success
+  rate targets) and ``adherence_weeks`` (sessions done and prescribed per patient and local ISO week, as
+  computed then; a recomputation that changes a week keeps the previous row, ``superseded_utc`` set, so past
+  weeks never change without trace).
 
 Raw frames: one row per batch of frames (at most 250 ms: 25 frames at 100 Hz), the arrays as little-endian
 bytes. At 100 Hz with 12 IMUs a frame is 8 + 2 + 12 × (3 × 3 × 2 + 1) = 238 bytes, 23.8 kB/s, 86 MB an
@@ -178,8 +187,64 @@ V6 = (
     "CREATE INDEX sessions_by_patient_hand ON sessions (patient_id, hand, started_utc)",
 )
 
+PROGRAM_ORIGINS = ("home", "clinic")
+
+# Dates are local calendar dates 'YYYY-MM-DD': date(x, '+0 days') gives the same text back only for a valid one
+# (a bare date(x) passes 2026-02-30).
+V7 = (
+    "ALTER TABLE patients ADD COLUMN timezone TEXT CHECK (timezone IS NULL OR length(timezone) BETWEEN 1 AND 64)",
+    f"""CREATE TABLE programs (
+        id INTEGER PRIMARY KEY,
+        uuid TEXT NOT NULL UNIQUE CHECK (length(uuid) = 36),
+        patient_id INTEGER NOT NULL REFERENCES patients(id) ON DELETE RESTRICT,
+        start_date TEXT NOT NULL CHECK (date(start_date, '+0 days') IS start_date),
+        end_date TEXT CHECK (end_date IS NULL OR (date(end_date, '+0 days') IS end_date AND end_date >= start_date)),
+        sessions_per_day INTEGER NOT NULL CHECK (sessions_per_day BETWEEN 1 AND 6),
+        days_per_week INTEGER NOT NULL CHECK (days_per_week BETWEEN 1 AND 7),
+        notes TEXT NOT NULL DEFAULT '',
+        author TEXT NOT NULL DEFAULT '',
+        origin TEXT NOT NULL DEFAULT 'home' CHECK (origin IN {PROGRAM_ORIGINS!r}),
+        created_utc TEXT NOT NULL,
+        updated_utc TEXT NOT NULL,
+        withdrawn_utc TEXT
+    )""",
+    """CREATE TABLE program_exercises (
+        id INTEGER PRIMARY KEY,
+        program_id INTEGER NOT NULL REFERENCES programs(id) ON DELETE CASCADE,
+        position INTEGER NOT NULL CHECK (position >= 0),
+        protocol TEXT NOT NULL,
+        repetitions INTEGER NOT NULL CHECK (repetitions BETWEEN 1 AND 100),
+        sets INTEGER NOT NULL CHECK (sets BETWEEN 1 AND 10),
+        target_tam_rad REAL CHECK (target_tam_rad IS NULL OR target_tam_rad > 0),
+        target_success_rate REAL CHECK (target_success_rate IS NULL OR target_success_rate BETWEEN 0 AND 1),
+        UNIQUE (program_id, position),
+        UNIQUE (program_id, protocol)
+    )""",
+    """CREATE TABLE adherence_weeks (
+        id INTEGER PRIMARY KEY,
+        uuid TEXT NOT NULL UNIQUE CHECK (length(uuid) = 36),
+        patient_id INTEGER NOT NULL REFERENCES patients(id) ON DELETE RESTRICT,
+        week_start TEXT NOT NULL CHECK (date(week_start, '+0 days') IS week_start AND strftime('%w', week_start) = '1'),
+        timezone TEXT NOT NULL,
+        sessions_done INTEGER NOT NULL CHECK (sessions_done >= 0),
+        sessions_prescribed INTEGER NOT NULL CHECK (sessions_prescribed >= 0),
+        sessions_partial INTEGER NOT NULL CHECK (sessions_partial >= 0),
+        final INTEGER NOT NULL CHECK (final IN (0, 1)),
+        programs_json TEXT NOT NULL,
+        days_json TEXT NOT NULL,
+        rule_version INTEGER NOT NULL,
+        computed_utc TEXT NOT NULL,
+        superseded_utc TEXT,
+        CHECK (sessions_done <= sessions_prescribed)
+    )""",
+    "CREATE INDEX programs_by_patient ON programs (patient_id, start_date)",
+    "CREATE INDEX program_exercises_by_program ON program_exercises (program_id, position)",
+    # At most one current (not superseded) figure per patient and week.
+    "CREATE UNIQUE INDEX adherence_current ON adherence_weeks (patient_id, week_start) WHERE superseded_utc IS NULL",
+)
+
 # MIGRATIONS[n] takes a database from version n - 1 to n.
-MIGRATIONS: dict[int, tuple[str, ...]] = {1: V1, 2: V2, 3: V3, 4: V4, 5: V5, 6: V6}
+MIGRATIONS: dict[int, tuple[str, ...]] = {1: V1, 2: V2, 3: V3, 4: V4, 5: V5, 6: V6, 7: V7}
 LATEST_VERSION = max(MIGRATIONS)
 
 
