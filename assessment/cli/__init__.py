@@ -1,4 +1,5 @@
-"""Headless commands of the assessment layer: ``session``, ``history``, ``report``, ``train-gestures``.
+"""Headless commands of the assessment layer: ``session``, ``history``, ``report``, ``program``,
+``train-gestures``, ``recover``.
 
 Each module listed in :data:`COMMANDS` exposes ``add_arguments(parser)`` and ``run(args) -> int``, as in
 :mod:`glove.cli`.
@@ -15,6 +16,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "history": ("assessment.cli.history", "list a patient's sessions with their key metrics"),
     "report": ("assessment.cli.report", "write a patient's progress report (PDF: tables and plots over sessions)"),
     "train-gestures": ("assessment.cli.train_gestures", "train the gesture recogniser on simulated patients"),
+    "program": ("assessment.cli.program", "set or show a patient's home program, today's plan and adherence per week"),
     "recover": ("assessment.cli.recover", "copy what can still be read from a damaged session database into a new one"),
 }
 

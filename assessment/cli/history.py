@@ -6,6 +6,8 @@ repetitions recognised as the gesture cued, mean reaction time, mean peak speed,
 Motion of the four fingers (percent of each finger's norm, ``~`` when any is estimated) and data-quality
 warnings. ``--json`` gives every figure of :class:`assessment.summaries.SessionSummary` as one object
 (SI units). The figures come from :mod:`assessment.summaries`, as the report's and the progress view's do.
+A patient with a home program also gets the adherence per week (``docs/programs.md``; ``--json``:
+``adherence``, the stored weeks, and ``program``, the one in force today).
 """
 
 from __future__ import annotations
@@ -17,6 +19,9 @@ import sys
 import numpy as np
 
 from assessment.cli import open_database
+from assessment.cli.program import print_adherence
+from assessment.programs import patient_adherence
+from assessment.storage import StorageError
 from assessment.summaries import patient_history
 
 
@@ -37,13 +42,16 @@ def run(args: argparse.Namespace) -> int:
         return 1
     try:
         rows = patient_history(db, args.patient)
-    except ValueError as exc:
+        weeks, program = patient_adherence(db, args.patient)
+    except (ValueError, StorageError) as exc:
         print(f"glove-rehab history: {exc}", file=sys.stderr)
         return 1
     finally:
         db.close()
     if args.json:
-        print(json.dumps({"patient": args.patient, "sessions": [r.to_dict() for r in rows]}))
+        print(json.dumps({"patient": args.patient, "sessions": [r.to_dict() for r in rows],
+                          "adherence": [w.to_dict() for w in weeks],
+                          "program": None if program is None else program.to_dict()}))
         return 0
     print(f"patient {args.patient}: {len(rows)} session(s)")
     print(f"{'id':>4}  {'date (UTC)':<16} {'protocol':<16} {'layout':<7} {'status':<10} {'ok/with mvt':>11} "
@@ -63,4 +71,5 @@ def run(args: argparse.Namespace) -> int:
     if any(f.tam.estimated for r in rows for f in r.fingers.values()):
         print("~: about, estimated (the uncertainty of at least one finger's TAM exceeds the threshold), "
               "not a measurement")
+    print_adherence(weeks)
     return 0
