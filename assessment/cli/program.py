@@ -79,18 +79,18 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                         "for the patient, else this computer's)")
     s.add_argument("--new-patient", action="store_true", help="add the patient when there is none of that name")
     s.add_argument("--json", action="store_true", help="print the program set as one JSON object")
-    s.set_defaults(action_func=_set)
+    s.set_defaults(func=_set, action_func=_set)
 
     show = sub.add_parser("show", help="the program in force, today's plan and adherence per week")
     _common(show)
     show.add_argument("--all", action="store_true", help="every program set, withdrawn ones included")
     show.add_argument("--json", action="store_true", help="print one JSON object")
-    show.set_defaults(action_func=_show)
+    show.set_defaults(func=_show, action_func=_show)
 
     w = sub.add_parser("withdraw", help="withdraw a program (kept in the history, no longer in force)")
     _common(w)
     w.add_argument("--uuid", required=True, help="the program's identifier (program show --all lists them)")
-    w.set_defaults(action_func=_withdraw)
+    w.set_defaults(func=_withdraw, action_func=_withdraw)
 
 
 def run(args: argparse.Namespace) -> int:
