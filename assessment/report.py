@@ -16,6 +16,9 @@ Pages, A4 portrait:
 4. **Repetitions** (as many pages as needed): the latest session repetition by repetition, then every
    repetition of the earlier sessions that did not succeed, with why.
 
+A patient with a home program gets a page after the sessions: **Home program and adherence**, the program
+in force, the programs set, and the adherence per week (:mod:`assessment.programs.report`).
+
 A number whose uncertainty exceeds the documented threshold is printed "about X +/- Y deg (estimated)",
 never as a measurement; a session stored without uncertainties says "not recorded".
 
@@ -476,11 +479,35 @@ def _repetition_pages(sessions: list[SessionSummary]) -> list[Page]:
     return pages
 
 
+def _program_pages(section) -> list[Page]:
+    from assessment.programs.report import PROGRAM_HEADER, WEEK_HEADER
+
+    page = _new_page("Home program and adherence")
+    pages = [page]
+    for paragraph in section.summary:
+        page.text(paragraph, size=8.5, gap=0.12)
+    for title, header, rows, widths in (
+            ("Programs set", PROGRAM_HEADER, section.programs, [0.8, 0.8, 2.97, 1.3, 1.3]),
+            ("Adherence per week", WEEK_HEADER, section.weeks, [1.0, 1.6, 0.9, 1.4, 2.27])):
+        page.text(title, size=11, weight="bold")
+        left = _table(page, header, rows, widths)
+        while left:
+            page = _new_page(f"{title} (continued)")
+            pages.append(page)
+            left = _table(page, header, left, widths)
+    return pages
+
+
 def report_figures(db, patient: str) -> list:
     """The report's pages as :class:`matplotlib.figure.Figure` objects (``ValueError``: no such patient)."""
+    from assessment.programs.report import program_section
+
     sessions = patient_history(db, patient)
     generated = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     pages = [p.fig for p in _sessions_pages(patient, sessions, generated)]
+    section = program_section(db, patient)
+    if section is not None:
+        pages += [p.fig for p in _program_pages(section)]
     if sessions:
         pages.append(_progress_page(sessions))
         pages += [p.fig for p in _latest_pages(sessions[-1])]

@@ -168,17 +168,11 @@ def _set(args: argparse.Namespace) -> int:
 
 
 def describe(program) -> str:
-    """``"Fist clench 2 x 10, 2 sessions a day, 5 days a week"`` (one line)."""
-    parts = []
-    for e in program.exercises:
-        words = f"{e.title()} {e.dose()}"
-        if e.target_tam_rad is not None:
-            words += f", target TAM {math.degrees(e.target_tam_rad):.0f} deg"
-        if e.target_success_rate is not None:
-            words += f", target success {100 * e.target_success_rate:.0f} %"
-        parts.append(words)
-    return (f"{'; '.join(parts)}; {program.sessions_per_day} session(s) a day, {program.days_per_week} day(s) "
-            "a week")
+    """``"Fist clench 2 x 10; 2 session(s) a day, 5 day(s) a week"`` (one line)."""
+    from assessment.programs.report import exercises_text
+
+    return (f"{exercises_text(program)}; {program.sessions_per_day} session(s) a day, {program.days_per_week} "
+            "day(s) a week")
 
 
 def _show(args: argparse.Namespace) -> int:
