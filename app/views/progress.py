@@ -41,6 +41,7 @@ from app.context import AppContext
 from app.engine import StatusSnapshot
 from app.views.live_joints import joint_label
 from app.views.session import closing_deg
+from app.widgets.adherence_table import AdherenceTable
 from app.widgets.hand3d import Hand3DView
 from assessment.metrics.norms import joint_norms
 from assessment.summaries import (
@@ -216,6 +217,7 @@ class ProgressView(QWidget):
         self.detail_tabs.addTab(self.joints_table, "R&anges")
         self.detail_tabs.addTab(self.fingers_table, "&Fingers")
         self.detail_tabs.addTab(self.curve_plot, "&Curves")
+        self.detail_tabs.addTab(AdherenceTable(ctx), "A&dherence")  # the home program, week by week
         for k, tip in enumerate(("each figure over the sessions, at their dates", "the session's repetitions, with "
                                  "why each failed one failed", "each joint's active range beside its normal range",
                                  "each finger's total active motion, ASSH grade and the norm used",

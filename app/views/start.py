@@ -25,6 +25,7 @@ from app.background import run_in_background
 from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
 from app.widgets.link_badge import LinkBadge
+from app.widgets.todays_plan import TodaysPlan
 from assessment.storage import HAND_LENGTH_RANGE_MM, check_hand_length_mm
 
 
@@ -159,7 +160,11 @@ class StartView(QWidget):
 
         cols = QHBoxLayout()
         cols.addWidget(pbox, 2)
-        cols.addWidget(gbox, 3)
+        self.todays_plan = TodaysPlan(ctx)  # the home program: today's exercises, and its editor
+        right = QVBoxLayout()  # under the glove, where there is room: the patient list keeps its height
+        right.addWidget(gbox, 1)
+        right.addWidget(self.todays_plan)
+        cols.addLayout(right, 3)
         layout = QVBoxLayout(self)
         layout.addWidget(heading)
         layout.addLayout(cols, 1)

@@ -1,0 +1,54 @@
+"""What the program widgets read and write, as plain functions for background jobs (like :mod:`app.data`):
+each opens its own connection and returns plain data, so the GUI thread never waits on SQLite."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from datetime import date
+from pathlib import Path
+
+from assessment import programs as prog
+from assessment.programs.calendar import local_zone_name, today
+from assessment.storage import Database
+
+
+@dataclass(frozen=True)
+class ProgramState:
+    """A patient's programs as the widgets show them.
+
+    Attributes
+    ----------
+    today : today in the patient's calendar (this computer's zone until a program stores theirs).
+    zone_name : that calendar's IANA zone.
+    plan : today's plan (None: no program was ever set).
+    programs : every program set, oldest first, withdrawn ones included.
+    weeks : the adherence per week, refreshed and stored, oldest first.
+    """
+
+    today: date
+    zone_name: str
+    plan: prog.TodaysPlan | None
+    programs: list[prog.Program]
+    weeks: list[prog.StoredWeek]
+
+    @property
+    def latest(self) -> prog.Program | None:
+        """The program to start an edit from: the last one set that is not withdrawn."""
+        live = [p for p in self.programs if p.withdrawn_utc is None]
+        return live[-1] if live else None
+
+
+def program_state(db_path: Path, patient_id: int) -> ProgramState:
+    """The patient's plan, programs and adherence (the weeks are refreshed and stored on the way)."""
+    with Database.open(db_path) as db:
+        zone_name = prog.patient_timezone(db, patient_id) or local_zone_name()
+        weeks = prog.refresh_adherence(db, patient_id)
+        return ProgramState(today(zone_name), zone_name, prog.plan_for_today(db, patient_id),
+                            prog.programs(db, patient_id), weeks)
+
+
+def save_program(db_path: Path, patient_id: int, program: prog.Program) -> None:
+    """Store a new program for the patient and refresh their adherence."""
+    with Database.open(db_path) as db:
+        prog.save_program(db, patient_id, program)
+        prog.refresh_adherence(db, patient_id)

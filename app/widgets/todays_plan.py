@@ -1,0 +1,82 @@
+"""Today's plan on the patient's start view: each exercise of their home program with what is done today
+("Fist clench 2 x 10: 1 of 2 done"), this week's sessions, the therapist's notes, and the button that opens
+the program editor (:mod:`app.widgets.program_editor`).
+
+Marks are a shape and words (✔ done, ○ to do), never a colour alone; the text is the patient's size (the
+start view's style). The plan is read in a background job whenever the patient changes or sessions are
+written.
+"""
+
+from __future__ import annotations
+
+from PySide6.QtWidgets import QGroupBox, QHBoxLayout, QLabel, QPushButton, QVBoxLayout, QWidget
+
+from app.background import run_in_background
+from app.context import AppContext
+from app.program_data import ProgramState, program_state
+
+
+class TodaysPlan(QGroupBox):
+    """The chosen patient's plan for today."""
+
+    def __init__(self, ctx: AppContext, parent: QWidget | None = None):
+        super().__init__("Today's exercises", parent)
+        self.ctx = ctx
+        self.state: ProgramState | None = None
+        self.items = QLabel("")
+        self.items.setWordWrap(True)
+        self.items.setAccessibleName("today's plan")
+        self.week = QLabel("")
+        self.week.setAccessibleName("this week")
+        self.notes = QLabel("")
+        self.notes.setWordWrap(True)
+        self.edit_button = QPushButton("Set the home pro&gram…")
+        self.edit_button.setToolTip("For the therapist: the exercises, how often, from when")
+        self.edit_button.clicked.connect(self.open_editor)
+        self.editor = None
+        layout = QVBoxLayout(self)
+        layout.addWidget(self.items)
+        layout.addWidget(self.week)
+        layout.addWidget(self.notes)
+        row = QHBoxLayout()
+        row.addStretch(1)
+        row.addWidget(self.edit_button)
+        layout.addLayout(row)
+        ctx.patient_changed.connect(lambda *_: self.reload())
+        ctx.data_changed.connect(self.reload)
+        self.reload()
+
+    def reload(self) -> None:
+        pid = self.ctx.patient_id
+        self.edit_button.setEnabled(pid is not None)
+        if pid is None:
+            self.show_state(None)
+            return
+        run_in_background(lambda: program_state(self.ctx.db_path, pid), self.show_state,
+                          lambda m: self.items.setText(f"✖ Cannot read today's plan: {m}"), context=self)
+
+    def show_state(self, state: ProgramState | None) -> None:
+        self.state = state
+        plan = None if state is None else state.plan
+        if state is None:
+            self.items.setText("Choose a patient to see their exercises for today.")
+        elif plan is None or plan.program is None:
+            self.items.setText("No exercise program for today.")
+        else:
+            self.items.setText("\n".join(("✔ " if item.complete else "○ ") + item.text() for item in plan.items))
+        week = None if plan is None else plan.week
+        self.week.setText(f"This week: {week.sessions_done} of {week.sessions_prescribed} sessions done"
+                          if week is not None and week.sessions_prescribed else "")
+        notes = "" if plan is None or plan.program is None else plan.program.notes
+        self.notes.setText(f"Note from your therapist: {notes}" if notes else "")
+        self.week.setVisible(bool(self.week.text()))
+        self.notes.setVisible(bool(notes))
+
+    def open_editor(self) -> None:
+        """The program editor for the chosen patient (modal; saving reloads every view)."""
+        from app.widgets.program_editor import ProgramEditor
+
+        if self.ctx.patient_id is None:
+            return
+        self.editor = ProgramEditor(self.ctx, self.state, self.window())
+        self.editor.open()
