@@ -26,6 +26,8 @@ class TodaysPlan(QGroupBox):
         self.items = QLabel("")
         self.items.setWordWrap(True)
         self.items.setAccessibleName("today's plan")
+        self.hint = QLabel("")  # what to choose on the exercise page for a session to count
+        self.hint.setWordWrap(True)
         self.week = QLabel("")
         self.week.setAccessibleName("this week")
         self.notes = QLabel("")
@@ -36,6 +38,7 @@ class TodaysPlan(QGroupBox):
         self.editor = None
         layout = QVBoxLayout(self)
         layout.addWidget(self.items)
+        layout.addWidget(self.hint)
         layout.addWidget(self.week)
         layout.addWidget(self.notes)
         row = QHBoxLayout()
@@ -64,6 +67,10 @@ class TodaysPlan(QGroupBox):
             self.items.setText("No exercise program for today.")
         else:
             self.items.setText("\n".join(("✔ " if item.complete else "○ ") + item.text() for item in plan.items))
+        todo = [] if plan is None else [i for i in plan.items if not i.complete]
+        self.hint.setText("A session: " + "; ".join(f"{i.title}, {i.exercise.required_repetitions} repetitions"
+                                                    for i in todo) + "." if todo else "")
+        self.hint.setVisible(bool(todo))
         week = None if plan is None else plan.week
         self.week.setText(f"This week: {week.sessions_done} of {week.sessions_prescribed} sessions done"
                           if week is not None and week.sessions_prescribed else "")

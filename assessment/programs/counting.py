@@ -61,7 +61,15 @@ def classify(session: SessionRecord, required_repetitions: int) -> str:
 
 
 def session_records(db, patient_id: int) -> list[SessionRecord]:
-    """Every stored session of a patient as a :class:`SessionRecord`, in start order."""
-    return [SessionRecord(s.id, s.protocol, s.started_utc, s.status, s.hand_role,
-                          sum(r["outcome"] in DONE_OUTCOMES for r in db.repetitions(s.id)))
+    """Every stored session of a patient as a :class:`SessionRecord`, in start order.
+
+    The repetitions done are counted in one query over the patient's sessions (not one per session: a year
+    of two sessions a day is 730 sessions, read whenever the plan is shown).
+    """
+    marks = ", ".join("?" * len(DONE_OUTCOMES))
+    done = dict(db.conn.execute(
+        f"SELECT r.session_id, count(*) FROM repetitions r JOIN sessions s ON s.id = r.session_id "
+        f"WHERE s.patient_id = ? AND r.outcome IN ({marks}) GROUP BY r.session_id",
+        (patient_id, *DONE_OUTCOMES)).fetchall())
+    return [SessionRecord(s.id, s.protocol, s.started_utc, s.status, s.hand_role, done.get(s.id, 0))
             for s in db.sessions(patient_id)]

@@ -20,8 +20,9 @@ SETS_RANGE = (1, 10)
 PER_DAY_RANGE = (1, 6)
 """Sessions a day: more than six guided sessions of one exercise a day is not a home program."""
 DAYS_PER_WEEK_RANGE = (1, 7)
-MAX_SESSION_REPS = 500
-"""Repetitions × sets of one session at most: the protocol runner's limit (``glove.ranges.MAX_REPS``)."""
+MAX_SESSION_REPS = 30
+"""Repetitions × sets of one session at most: the most the window's exercise page runs in one session (its
+repetitions box goes to 30), so that every program can be done from the window."""
 TAM_TARGET_RANGE_DEG = (1.0, 1100.0)
 """A target Total Active Motion per finger, degrees (a finger's TAM norm is about 260 deg; 1100 leaves room
 for the thumb and any norm)."""
@@ -62,7 +63,8 @@ class Exercise:
         _whole(self.sets, "sets", SETS_RANGE)
         if self.required_repetitions > MAX_SESSION_REPS:
             raise ValueError(f"{self.sets} sets of {self.repetitions} make {self.required_repetitions} repetitions "
-                             f"in one session; at most {MAX_SESSION_REPS}")
+                             f"in one session; at most {MAX_SESSION_REPS} (the most one session runs in the window): "
+                             "prescribe more sessions a day instead")
         if self.target_tam_rad is not None:
             lo, hi = (math.radians(x) for x in TAM_TARGET_RANGE_DEG)
             if not (isinstance(self.target_tam_rad, (int, float)) and lo <= self.target_tam_rad <= hi):
@@ -137,6 +139,22 @@ class Program:
 
     def exercise(self, protocol: str) -> Exercise | None:
         return next((e for e in self.exercises if e.protocol == protocol), None)
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "Program":
+        """The program of :meth:`to_dict` (e.g. sent down by a clinic), checked like any other: ``ValueError``
+        with a plain message for anything missing or out of range."""
+        try:
+            exercises = tuple(Exercise(e["protocol"], e["repetitions"], e.get("sets", 1), e.get("target_tam_rad"),
+                                       e.get("target_success_rate")) for e in d["exercises"])
+            return cls(exercises=exercises, sessions_per_day=d["sessions_per_day"], days_per_week=d["days_per_week"],
+                       start=date.fromisoformat(d["start"]),
+                       end=None if d.get("end") is None else date.fromisoformat(d["end"]),
+                       notes=d.get("notes", ""), author=d.get("author", ""), uuid=d["uuid"],
+                       origin=d.get("origin", "home"), created_utc=d.get("created_utc", ""),
+                       updated_utc=d.get("updated_utc", ""), withdrawn_utc=d.get("withdrawn_utc"))
+        except (KeyError, TypeError, AttributeError) as exc:
+            raise ValueError(f"not a program: missing or malformed {exc}") from None
 
     def to_dict(self) -> dict:
         """JSON-able: dates ISO, TAM targets in rad (SI), as ``program show --json`` prints it."""

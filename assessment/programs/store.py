@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from datetime import date, datetime
 
 from assessment.programs.adherence import RULE_VERSION, WeekAdherence, compute_week, weeks_to_compute
-from assessment.programs.calendar import local_zone_name, today, zone
+from assessment.programs.calendar import local_zone_name, today, week_start, zone
 from assessment.programs.counting import session_records
 from assessment.programs.model import Exercise, Program
 from assessment.programs.plan import TodaysPlan, todays_plan
@@ -204,8 +204,10 @@ def compute_weeks(db, patient_id: int, now_utc: datetime | None = None) -> tuple
     mondays = set(weeks_to_compute(progs, day))
     mondays |= {date.fromisoformat(r[0]) for r in db.conn.execute(
         "SELECT week_start FROM adherence_weeks WHERE patient_id = ? AND superseded_utc IS NULL", (patient_id,))}
-    sessions = session_records(db, patient_id)
-    return zone_name, [compute_week(progs, sessions, zone_name, m, day) for m in sorted(mondays)]
+    by_week: dict[date, list] = {}
+    for s in session_records(db, patient_id):  # each week reads its own sessions only
+        by_week.setdefault(week_start(s.day(zone_name)), []).append(s)
+    return zone_name, [compute_week(progs, by_week.get(m, []), zone_name, m, day) for m in sorted(mondays)]
 
 
 def refresh_adherence(db, patient_id: int, now_utc: datetime | None = None) -> list[StoredWeek]:

@@ -10,6 +10,7 @@ from PySide6.QtWidgets import QDialog
 
 from assessment.programs import Exercise, Program, programs, save_program
 from assessment.programs.calendar import local_zone_name, today
+from assessment.programs.model import MAX_SESSION_REPS
 from assessment.storage import Database
 from tests.app.conftest import add_patient
 from tests.assessment.program_helpers import store_session
@@ -70,6 +71,8 @@ def test_a_therapist_sets_the_program_with_the_keyboard_and_the_plan_shows_it(ma
     assert (p.sessions_per_day, p.days_per_week, p.notes, p.author) == (3, 6, "Slowly, and breathe.", "T. Therapist")
     qtbot.waitUntil(lambda: "Fist clench 2 x 12: 0 of 3 done" in plan.items.text(), timeout=5000)
     assert plan.items.text().startswith("○ ")
+    assert plan.hint.text() == "A session: Fist clench, 24 repetitions."  # what to choose on the exercise page
+    assert window.session_view.reps_spin.maximum() >= MAX_SESSION_REPS  # every program can be done there
     assert plan.notes.text() == "Note from your therapist: Slowly, and breathe."
     screenshot(window, "1-start-todays-plan")
 
@@ -112,7 +115,7 @@ def test_the_plan_counts_the_sessions_done_today_and_the_therapist_sees_the_week
     window.ctx.data_changed.emit()  # what a finished session does
     plan = window.start_view.todays_plan
     qtbot.waitUntil(lambda: plan.items.text() == "✔ Fist clench 2 x 5: 2 of 2 done, 1 stopped early", timeout=5000)
-    assert plan.week.text().startswith("This week: 2 of ")
+    assert plan.week.text().startswith("This week: 2 of ") and not plan.hint.isVisible()  # nothing left today
     from app.widgets.adherence_table import AdherenceTable
 
     (adherence,) = window.progress_view.findChildren(AdherenceTable)

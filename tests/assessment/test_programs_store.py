@@ -58,6 +58,22 @@ def test_saving_a_program_is_idempotent_by_uuid_and_the_newer_copy_wins(db):
         save_program(db, 999, dataclasses.replace(p, uuid="0b8b2a7e-1d1a-4c1e-9b7e-3f1f7c9f0a11"))
 
 
+def test_a_program_travels_as_json_and_back_unchanged(db):
+    """What a clinic sends down is the ``program show --json`` object; a broken one is refused plainly."""
+    import json
+
+    p = Program((FIST, Exercise("index_point", 5, target_tam_rad=3.5, target_success_rate=0.75)), 3, 6,
+                date(2026, 12, 14), date(2027, 1, 31), notes="Slowly", author="T.", origin="clinic",
+                created_utc="2026-12-10T09:00:00+00:00", updated_utc="2026-12-11T09:00:00+00:00")
+    assert Program.from_dict(json.loads(json.dumps(p.to_dict()))) == p
+    broken = p.to_dict()
+    del broken["days_per_week"]
+    with pytest.raises(ValueError, match="not a program: missing or malformed 'days_per_week'"):
+        Program.from_dict(broken)
+    with pytest.raises(ValueError, match="sessions per day"):
+        Program.from_dict({**p.to_dict(), "sessions_per_day": 99})
+
+
 def test_the_patients_zone_is_stored_with_the_first_program(db):
     pid = db.add_patient("Ann")
     assert patient_timezone(db, pid) is None
