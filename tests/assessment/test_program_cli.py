@@ -122,3 +122,22 @@ def test_an_unknown_patient_is_refused_unless_added_on_purpose(db_path, capsys):
     assert (code, out) == (0, "Ann: no program set\n")
     code, _, err = run_cli(capsys, "program", "withdraw", "--patient", "Ann", "--uuid", "nope", "--db", db_path)
     assert code == 1 and "has no program 'nope'" in err
+
+
+@pytest.mark.slow
+def test_real_guided_sessions_count_by_the_repetitions_the_glove_measured(db_path, capsys):
+    """End to end: two guided sessions of a simulated patient (``session --headless``), stored and read back;
+    the one with fewer repetitions than prescribed is partial, the other done."""
+    code, _, err = run_cli(capsys, "program", "set", "--patient", "Ann", "--exercise", "fist_clench", "--reps", "3",
+                           "--per-day", "2", "--days-per-week", "7", "--db", db_path)
+    assert code == 0, err
+    for reps in (2, 3):
+        code, out, err = run_cli(capsys, "session", "--headless", "--patient", "Ann", "--protocol", "fist_clench",
+                                 "--reps", str(reps), "--source", "sim://?speed=max&seed=3", "--db", db_path, "--json")
+        assert code == 0, err
+    with Database.open(db_path) as db:
+        moved = [sum(r["outcome"] != "no_movement" for r in db.repetitions(s.id)) for s in db.sessions()]
+    assert moved == [2, 3]  # what the glove measured (the simulated patient follows every cue)
+    code, out, _ = run_cli(capsys, "program", "show", "--patient", "Ann", "--db", db_path, "--json")
+    plan = json.loads(out)["plan"][0]
+    assert (plan["done"], plan["partial"]) == (1, 1) and plan["text"] == "Fist clench 3: 1 of 2 done, 1 stopped early"
