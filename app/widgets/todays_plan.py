@@ -3,12 +3,13 @@
 the program editor (:mod:`app.widgets.program_editor`).
 
 Marks are a shape and words (✔ done, ○ to do), never a colour alone; the text is the patient's size (the
-start view's style). The plan is read in a background job whenever the patient changes or sessions are
-written.
+start view's style). The plan is read in a background job whenever the patient changes, sessions are
+written, or the patient's day changes at midnight.
 """
 
 from __future__ import annotations
 
+from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import QGroupBox, QHBoxLayout, QLabel, QPushButton, QVBoxLayout, QWidget
 
 from app.background import run_in_background
@@ -47,7 +48,18 @@ class TodaysPlan(QGroupBox):
         layout.addLayout(row)
         ctx.patient_changed.connect(lambda *_: self.reload())
         ctx.data_changed.connect(self.reload)
+        # Past midnight in the patient's calendar the plan is a new day's: checked once a minute (cheap).
+        self.day_timer = QTimer(self)
+        self.day_timer.setInterval(60_000)
+        self.day_timer.timeout.connect(self.reload_on_new_day)
+        self.day_timer.start()
         self.reload()
+
+    def reload_on_new_day(self) -> None:
+        from assessment.programs.calendar import today
+
+        if self.state is not None and today(self.state.zone_name) != self.state.today:
+            self.reload()
 
     def reload(self) -> None:
         pid = self.ctx.patient_id

@@ -214,15 +214,16 @@ def refresh_adherence(db, patient_id: int, now_utc: datetime | None = None) -> l
     """Compute and store the patient's weekly adherence (module docstring); returns the current figures of
     every week with something prescribed or stored, oldest first. On a read-only database the figures are
     computed and returned, not stored (``stored`` False)."""
-    zone_name, weeks = compute_weeks(db, patient_id, now_utc)
-    if zone_name is None:
-        return []
     if db.read_only:
+        zone_name, weeks = compute_weeks(db, patient_id, now_utc)
         return [StoredWeek(w.week_start, w.sessions_done, w.sessions_prescribed, w.sessions_partial, w.final,
                            zone_name, tuple(u for u, _ in w.programs), "", False, json.loads(w.days_json()), False)
                 for w in weeks if w.sessions_prescribed or w.sessions_partial]
     now = utc_now()
+    # Read and write in one transaction: two views refreshing at once (each on its own connection) never
+    # store figures computed from an older state over newer ones.
     with db.transaction() as c:
+        zone_name, weeks = compute_weeks(db, patient_id, now_utc)
         for w in weeks:
             _store_week(c, patient_id, w, zone_name, now)
     return stored_weeks(db, patient_id)

@@ -116,6 +116,15 @@ def test_the_plan_counts_the_sessions_done_today_and_the_therapist_sees_the_week
     plan = window.start_view.todays_plan
     qtbot.waitUntil(lambda: plan.items.text() == "✔ Fist clench 2 x 5: 2 of 2 done, 1 stopped early", timeout=5000)
     assert plan.week.text().startswith("This week: 2 of ") and not plan.hint.isVisible()  # nothing left today
+    # At midnight the plan turns to the new day (here: the plan shown was yesterday's).
+    import dataclasses
+    from datetime import timedelta
+
+    plan.state = dataclasses.replace(plan.state, today=day - timedelta(days=1))
+    plan.items.setText("yesterday's")
+    plan.reload_on_new_day()
+    qtbot.waitUntil(lambda: plan.state.today == day and plan.items.text() != "yesterday's", timeout=5000)
+
     from app.widgets.adherence_table import AdherenceTable
 
     (adherence,) = window.progress_view.findChildren(AdherenceTable)
