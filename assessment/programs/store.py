@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from datetime import date, datetime
 
 from assessment.programs.adherence import RULE_VERSION, WeekAdherence, compute_week, weeks_to_compute
-from assessment.programs.calendar import local_zone_name, today, week_start, zone
+from assessment.programs.calendar import local_zone_name, parse_utc, today, week_start, zone
 from assessment.programs.counting import session_records
 from assessment.programs.model import Exercise, Program
 from assessment.programs.plan import TodaysPlan, todays_plan
@@ -58,14 +58,20 @@ def save_program(db, patient_id: int, program: Program, *, zone_name: str | None
     now = utc_now()
     created = program.created_utc or now
     updated = program.updated_utc or created
+    for stamp in (created, updated, program.withdrawn_utc):
+        if stamp is not None:
+            try:
+                parse_utc(stamp)
+            except ValueError:
+                raise ValueError(f"not a time: {stamp!r} (ISO 8601, e.g. 2026-12-14T09:00:00+00:00)") from None
     with db.transaction() as c:
         if c.execute("SELECT 1 FROM patients WHERE id = ?", (patient_id,)).fetchone() is None:
             raise ValueError(f"no patient with id {patient_id}")
         row = c.execute("SELECT id, patient_id, updated_utc FROM programs WHERE uuid = ?", (program.uuid,)).fetchone()
         if row is not None and row[1] != patient_id:
             raise ValueError(f"program {program.uuid} belongs to another patient")
-        if row is not None and row[2] >= updated:
-            return False  # the stored copy is this one or newer
+        if row is not None and parse_utc(row[2]) >= parse_utc(updated):
+            return False  # the stored copy is this one or newer (as instants: a clinic may write "Z")
         values = (program.start.isoformat(), None if program.end is None else program.end.isoformat(),
                   program.sessions_per_day, program.days_per_week, program.notes, program.author, program.origin,
                   created, updated, program.withdrawn_utc)

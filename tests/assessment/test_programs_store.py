@@ -51,6 +51,12 @@ def test_saving_a_program_is_idempotent_by_uuid_and_the_newer_copy_wins(db):
     assert not save_program(db, pid, p)  # an older copy does not undo the newer one
     assert programs(db, pid) == [newer]
     assert db.conn.execute("SELECT count(*) FROM program_exercises").fetchone()[0] == 1
+    # Times compare as instants, whatever their spelling: 09:30Z is newer than 09:00+00:00, 10:00+01:00 is not.
+    assert not save_program(db, pid, dataclasses.replace(p, notes="x", updated_utc="2026-12-11T10:00:00+01:00"))
+    assert save_program(db, pid, dataclasses.replace(newer, notes="Z", updated_utc="2026-12-11T09:30:00Z"))
+    assert programs(db, pid)[0].notes == "Z"
+    with pytest.raises(ValueError, match="not a time"):
+        save_program(db, pid, dataclasses.replace(newer, updated_utc="yesterday"))
     other = db.add_patient("Bob")
     with pytest.raises(ValueError, match="another patient"):
         save_program(db, other, dataclasses.replace(newer, updated_utc="2026-12-12T09:00:00+00:00"))
