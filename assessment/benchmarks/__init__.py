@@ -1,6 +1,7 @@
 """Benchmarks of the assessment layer (``glove-rehab bench ...``; listed as in :mod:`glove.benchmarks`)."""
 
 BENCHMARKS: dict[str, tuple[str, str]] = {
+    "adherence": ("assessment.benchmarks.adherence", "time to count a year of home-program sessions into weeks"),
     "gestures": ("assessment.benchmarks.gestures", "gesture recognition accuracy and confusion, both layouts"),
     "metrics": ("assessment.benchmarks.metrics", "onset, TAM and movement-end errors of the metrics under noise"),
 }

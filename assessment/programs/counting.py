@@ -61,15 +61,16 @@ def classify(session: SessionRecord, required_repetitions: int) -> str:
 
 
 def session_records(db, patient_id: int) -> list[SessionRecord]:
-    """Every stored session of a patient as a :class:`SessionRecord`, in start order.
+    """Every stored session of a patient as a :class:`SessionRecord`, in start order (as
+    :meth:`~assessment.storage.Database.sessions` orders them).
 
-    The repetitions done are counted in one query over the patient's sessions (not one per session: a year
-    of two sessions a day is 730 sessions, read whenever the plan is shown).
+    One query for the sessions and their repetitions done together, the columns counting needs only: a year
+    of two sessions a day of two exercises is 1,460 sessions, read whenever the plan is shown.
     """
     marks = ", ".join("?" * len(DONE_OUTCOMES))
-    done = dict(db.conn.execute(
-        f"SELECT r.session_id, count(*) FROM repetitions r JOIN sessions s ON s.id = r.session_id "
-        f"WHERE s.patient_id = ? AND r.outcome IN ({marks}) GROUP BY r.session_id",
-        (patient_id, *DONE_OUTCOMES)).fetchall())
-    return [SessionRecord(s.id, s.protocol, s.started_utc, s.status, s.hand_role, done.get(s.id, 0))
-            for s in db.sessions(patient_id)]
+    rows = db.conn.execute(
+        "SELECT s.id, s.protocol, s.started_utc, s.status, s.hand_role, "
+        f"(SELECT count(*) FROM repetitions r WHERE r.session_id = s.id AND r.outcome IN ({marks})) "
+        "FROM sessions s WHERE s.patient_id = ? ORDER BY s.started_utc, s.id",
+        (*DONE_OUTCOMES, patient_id)).fetchall()
+    return [SessionRecord(*r) for r in rows]

@@ -162,3 +162,14 @@ def test_a_read_only_database_gives_the_figures_without_storing_them(tmp_path):
             assert db.conn.execute("SELECT count(*) FROM adherence_weeks").fetchone()[0] == 0
     finally:
         os.chmod(path, 0o600)
+
+
+def test_the_adherence_benchmark_counts_two_weeks_as_the_rules_say():
+    from assessment.benchmarks.adherence import measure
+
+    r = measure(14)
+    # Sessions k = 0-3 a day (fist 8:00, 17:00, index 8:00, 17:00); (4 * day + k) % 10 == 9 stops early. Week 2
+    # (days 7-13, 28 sessions) stops early at 29 (day 7, fist), 39 (day 9, index) and 49 (day 12, fist): fist 12
+    # done, index 13, each capped at 5 days x 2 = 10. The third week is today's, with nothing done yet.
+    assert (r["sessions"], r["weeks"]) == (56, 3)
+    assert r["last_full_week"] == {"week_start": "2026-01-12", "done": 20, "prescribed": 20, "partial": 3}
