@@ -40,3 +40,15 @@ def test_the_report_has_a_program_page_with_adherence_per_week(tmp_path):
     with Database.open(path) as db:  # a patient without a program gets no such page
         db.add_patient("Bob")
         assert not any("Home program" in page_text(p) for p in report_figures(db, "Bob"))
+
+
+def test_a_long_program_continues_its_weeks_on_further_pages(tmp_path):
+    with Database.open(tmp_path / "db.sqlite3") as db:
+        pid = db.add_patient("Ann")
+        save_program(db, pid, Program((Exercise("fist_clench", 10),), 1, 7, start=date(2025, 1, 6),
+                                      end=date(2026, 11, 29)), zone_name="UTC")  # 99 weeks, Monday to Sunday
+        texts = [page_text(p) for p in report_figures(db, "Ann")]
+    program_pages = [t for t in texts if t.startswith("Home program") or t.startswith("Adherence per week (cont")]
+    assert len(program_pages) >= 2
+    weeks = set(re.findall(r"(20\d\d-\d\d-\d\d) 0 / 7 0 %", " ".join(program_pages)))
+    assert len(weeks) == 99 and min(weeks) == "2025-01-06" and max(weeks) == "2026-11-23"
