@@ -22,7 +22,8 @@ class ProgramState:
     zone_name : that calendar's IANA zone.
     plan : today's plan (None: no program was ever set).
     programs : every program set, oldest first, withdrawn ones included.
-    weeks : the adherence per week, refreshed and stored, oldest first.
+    weeks : the adherence per week, refreshed and stored (computed only when the database cannot be
+        written), oldest first.
     """
 
     today: date
@@ -42,7 +43,7 @@ def program_state(db_path: Path, patient_id: int) -> ProgramState:
     """The patient's plan, programs and adherence (the weeks are refreshed and stored on the way)."""
     with Database.open(db_path) as db:
         zone_name = prog.patient_timezone(db, patient_id) or local_zone_name()
-        weeks = prog.refresh_adherence(db, patient_id)
+        weeks = prog.weeks_to_show(db, patient_id)
         return ProgramState(today(zone_name), zone_name, prog.plan_for_today(db, patient_id),
                             prog.programs(db, patient_id), weeks)
 
@@ -51,4 +52,4 @@ def save_program(db_path: Path, patient_id: int, program: prog.Program) -> None:
     """Store a new program for the patient and refresh their adherence."""
     with Database.open(db_path) as db:
         prog.save_program(db, patient_id, program)
-        prog.refresh_adherence(db, patient_id)
+        prog.weeks_to_show(db, patient_id)  # stored now, or at the next look when the disk is full

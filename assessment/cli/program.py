@@ -150,9 +150,9 @@ def _set(args: argparse.Namespace) -> int:
         if args.timezone is not None:
             set_patient_timezone(db, pid, args.timezone)
         save_program(db, pid, program, zone_name=zone_name)
-        from assessment.programs import refresh_adherence
+        from assessment.programs import weeks_to_show
 
-        refresh_adherence(db, pid)
+        weeks_to_show(db, pid)  # stored now, or at the next look when the disk is full
     except ValueError as exc:
         return _fail(str(exc), 2)
     except StorageError as exc:  # a full disk, a read-only file: one line, never a traceback
@@ -176,7 +176,7 @@ def describe(program) -> str:
 
 
 def _show(args: argparse.Namespace) -> int:
-    from assessment.programs import plan_for_today, programs, refresh_adherence
+    from assessment.programs import plan_for_today, programs, weeks_to_show
     from assessment.programs.store import patient_timezone
 
     db = open_database(args, "program", create=False)
@@ -187,7 +187,7 @@ def _show(args: argparse.Namespace) -> int:
         if pid is None:
             return _fail(f"no patient named {args.patient!r}")
         progs = programs(db, pid)
-        weeks = refresh_adherence(db, pid)
+        weeks = weeks_to_show(db, pid)
         plan = plan_for_today(db, pid)
         zone_name = patient_timezone(db, pid)
     except StorageError as exc:  # a full disk, a read-only file: one line, never a traceback
@@ -251,9 +251,9 @@ def _withdraw(args: argparse.Namespace) -> int:
         if pid is None or found is None or found.uuid not in {p.uuid for p in programs(db, pid)}:
             return _fail(f"{args.patient!r} has no program {args.uuid!r} (program show --all lists them)")
         changed = withdraw_program(db, found.uuid)
-        from assessment.programs import refresh_adherence
+        from assessment.programs import weeks_to_show
 
-        refresh_adherence(db, pid)
+        weeks_to_show(db, pid)  # stored now, or at the next look when the disk is full
     except StorageError as exc:  # a full disk, a read-only file: one line, never a traceback
         return _fail(str(exc))
     finally:

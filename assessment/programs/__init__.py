@@ -21,11 +21,13 @@ from assessment.programs.store import (
     save_program,
     set_patient_timezone,
     stored_weeks,
+    weeks_to_show,
     withdraw_program,
 )
 
 __all__ = [
     "RULE_VERSION", "Exercise", "PlanItem", "Program", "SessionRecord", "StoredWeek", "TodaysPlan", "WeekAdherence",
     "compute_week", "format_rate", "patient_adherence", "patient_timezone", "plan_for_today", "program_on", "programs",
-    "refresh_adherence", "save_program", "set_patient_timezone", "stored_weeks", "todays_plan", "withdraw_program",
+    "refresh_adherence", "save_program", "set_patient_timezone", "stored_weeks", "todays_plan", "weeks_to_show",
+    "withdraw_program",
 ]

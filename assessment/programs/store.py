@@ -25,6 +25,7 @@ from assessment.programs.counting import session_records
 from assessment.programs.model import Exercise, Program
 from assessment.programs.plan import TodaysPlan, todays_plan
 from assessment.storage.database import utc_now
+from assessment.storage.errors import StorageError
 
 _PROGRAM_COLUMNS = ("uuid, start_date, end_date, sessions_per_day, days_per_week, notes, author, origin, "
                     "created_utc, updated_utc, withdrawn_utc, id")
@@ -221,10 +222,7 @@ def refresh_adherence(db, patient_id: int, now_utc: datetime | None = None) -> l
     every week with something prescribed or stored, oldest first. On a read-only database the figures are
     computed and returned, not stored (``stored`` False)."""
     if db.read_only:
-        zone_name, weeks = compute_weeks(db, patient_id, now_utc)
-        return [StoredWeek(w.week_start, w.sessions_done, w.sessions_prescribed, w.sessions_partial, w.final,
-                           zone_name, tuple(u for u, _ in w.programs), "", False, json.loads(w.days_json()), False)
-                for w in weeks if w.sessions_prescribed or w.sessions_partial]
+        return computed_weeks(db, patient_id, now_utc)
     now = utc_now()
     # Read and write in one transaction: two views refreshing at once (each on its own connection) never
     # store figures computed from an older state over newer ones.
@@ -233,6 +231,14 @@ def refresh_adherence(db, patient_id: int, now_utc: datetime | None = None) -> l
         for w in weeks:
             _store_week(c, patient_id, w, zone_name, now)
     return stored_weeks(db, patient_id)
+
+
+def computed_weeks(db, patient_id: int, now_utc: datetime | None = None) -> list[StoredWeek]:
+    """The weekly figures as :func:`refresh_adherence` would store them, computed only (``stored`` False)."""
+    zone_name, weeks = compute_weeks(db, patient_id, now_utc)
+    return [StoredWeek(w.week_start, w.sessions_done, w.sessions_prescribed, w.sessions_partial, w.final,
+                       zone_name, tuple(u for u, _ in w.programs), "", False, json.loads(w.days_json()), False)
+            for w in weeks if w.sessions_prescribed or w.sessions_partial]
 
 
 def stored_weeks(db, patient_id: int, *, superseded: bool = False) -> list[StoredWeek]:
@@ -264,7 +270,16 @@ def patient_adherence(db, patient_name: str, now_utc: datetime | None = None) ->
     if pid is None:
         raise ValueError(f"no patient named {patient_name!r}")
     plan = plan_for_today(db, pid, now_utc)
-    return refresh_adherence(db, pid, now_utc), None if plan is None else plan.program
+    return weeks_to_show(db, pid, now_utc), None if plan is None else plan.program
+
+
+def weeks_to_show(db, patient_id: int, now_utc: datetime | None = None) -> list[StoredWeek]:
+    """:func:`refresh_adherence`, or the figures computed only (``stored`` False) when the database cannot
+    be written: a full or failing disk must not keep anyone from reading (``docs/storage.md``, "Faults")."""
+    try:
+        return refresh_adherence(db, patient_id, now_utc)
+    except StorageError:
+        return computed_weeks(db, patient_id, now_utc)
 
 
 def format_rate(rate: float | None) -> str:

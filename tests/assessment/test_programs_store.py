@@ -173,3 +173,24 @@ def test_the_adherence_benchmark_counts_two_weeks_as_the_rules_say():
     # done, index 13, each capped at 5 days x 2 = 10. The third week is today's, with nothing done yet.
     assert (r["sessions"], r["weeks"]) == (56, 3)
     assert r["last_full_week"] == {"week_start": "2026-01-12", "done": 20, "prescribed": 20, "partial": 3}
+
+
+def test_a_full_database_still_shows_the_figures_and_refuses_to_store_them_plainly(db):
+    """SQLITE_FULL forced with PRAGMA max_page_count: history, the report and the window still read the
+    weeks (computed, not stored); storing says so in a plain StorageError."""
+    from assessment.storage import StorageError
+
+    pid = db.add_patient("Ann")
+    save_program(db, pid, Program((FIST,), 1, 7, date(2026, 1, 5)), zone_name="UTC")  # 51 weeks to store
+    for day in range(14, 21):
+        store_session(db, pid, "fist_clench", f"2026-12-{day}T08:00:00+00:00", moved=20)
+    pages = db.conn.execute("PRAGMA page_count").fetchone()[0]
+    db.conn.execute(f"PRAGMA max_page_count = {pages}")
+    now = utc("2026-12-22T08:00:00")
+    with pytest.raises(StorageError, match="full"):
+        refresh_adherence(db, pid, now)
+    weeks, program = patient_adherence(db, "Ann", now)
+    assert len(weeks) == 51 and not any(w.stored for w in weeks)
+    assert [(w.week_start, w.sessions_done, w.sessions_prescribed) for w in weeks[-2:]] == \
+        [(date(2026, 12, 14), 7, 7), (date(2026, 12, 21), 0, 7)]
+    assert program is not None and stored_weeks(db, pid) == []
