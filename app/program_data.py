@@ -3,12 +3,13 @@ each opens its own connection and returns plain data, so the GUI thread never wa
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from datetime import date
 from pathlib import Path
 
 from assessment import programs as prog
 from assessment.programs.calendar import local_zone_name, today
+from assessment.programs.targets import target_checks
 from assessment.storage import Database
 
 
@@ -31,6 +32,8 @@ class ProgramState:
     plan: prog.TodaysPlan | None
     programs: list[prog.Program]
     weeks: list[prog.StoredWeek]
+    targets: list = field(default_factory=list)
+    """:class:`~assessment.programs.targets.TargetCheck` of the program in force (the last 7 days)."""
 
     @property
     def latest(self) -> prog.Program | None:
@@ -44,8 +47,11 @@ def program_state(db_path: Path, patient_id: int) -> ProgramState:
     with Database.open(db_path) as db:
         zone_name = prog.patient_timezone(db, patient_id) or local_zone_name()
         weeks = prog.weeks_to_show(db, patient_id)
-        return ProgramState(today(zone_name), zone_name, prog.plan_for_today(db, patient_id),
-                            prog.programs(db, patient_id), weeks)
+        plan = prog.plan_for_today(db, patient_id)
+        day = today(zone_name)
+        checks = [] if plan is None or plan.program is None else \
+            target_checks(db, patient_id, plan.program, zone_name, day)
+        return ProgramState(day, zone_name, plan, prog.programs(db, patient_id), weeks, checks)
 
 
 def save_program(db_path: Path, patient_id: int, program: prog.Program) -> None:

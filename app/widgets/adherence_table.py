@@ -69,7 +69,8 @@ class AdherenceTable(QWidget):
         current = state.plan.program if state.plan is not None else None
         self.summary.setText("No program in force today." if current is None else
                              f"Program in force since {current.start}: {exercises_text(current)}; "
-                             f"{current.sessions_per_day} a day, {current.days_per_week} days a week.")
+                             f"{current.sessions_per_day} a day, {current.days_per_week} days a week."
+                             + "".join(f"\n{c.text()}." for c in state.targets))
         for w in reversed(state.weeks):  # newest first
             notes = [] if w.final else ["this week, so far"]
             if w.revised:

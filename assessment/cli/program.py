@@ -178,6 +178,7 @@ def describe(program) -> str:
 def _show(args: argparse.Namespace) -> int:
     from assessment.programs import plan_for_today, programs, weeks_to_show
     from assessment.programs.store import patient_timezone
+    from assessment.programs.targets import target_checks
 
     db = open_database(args, "program", create=False)
     if db is None:
@@ -190,6 +191,8 @@ def _show(args: argparse.Namespace) -> int:
         weeks = weeks_to_show(db, pid)
         plan = plan_for_today(db, pid)
         zone_name = patient_timezone(db, pid)
+        checks = [] if plan is None or plan.program is None else \
+            target_checks(db, pid, plan.program, zone_name, plan.day)
     except StorageError as exc:  # a full disk, a read-only file: one line, never a traceback
         return _fail(str(exc))
     finally:
@@ -201,7 +204,8 @@ def _show(args: argparse.Namespace) -> int:
             "program": None if current is None else current.to_dict(),
             "plan": [] if plan is None else [{"protocol": i.exercise.protocol, "text": i.text(), "done": i.done,
                                               "partial": i.partial, "per_day": i.per_day} for i in plan.items],
-            "programs": [p.to_dict() for p in progs], "adherence": [w.to_dict() for w in weeks]}))
+            "programs": [p.to_dict() for p in progs], "adherence": [w.to_dict() for w in weeks],
+            "targets": [c.to_dict() for c in checks]}))
         return 0
     if not progs:
         print(f"{args.patient}: no program set")
@@ -212,6 +216,10 @@ def _show(args: argparse.Namespace) -> int:
               + f": {describe(current)}")
     for line in plan.lines():
         print(f"  {line}")
+    if checks:
+        print("targets (the last 7 days, what the glove measured):")
+        for c in checks:
+            print(f"  {c.text()}")
     if args.all:
         print("programs set (oldest first):")
         for p in progs:

@@ -58,6 +58,13 @@ def program_section(db, patient_name: str) -> ProgramSection | None:
         summary = [f"Program in force since {current.start}" + (f" until {current.end}" if current.end else "")
                    + f": {exercises_text(current)}; {current.sessions_per_day} session(s) of each a day, "
                    f"{current.days_per_week} day(s) a week." + (f" Notes: {current.notes}" if current.notes else "")]
+    if current is not None:
+        from assessment.programs.calendar import today
+        from assessment.programs.targets import target_checks
+
+        checks = target_checks(db, pid, current, zone_name, today(zone_name))
+        if checks:
+            summary.append("Targets, against what the glove measured: " + " ".join(f"{c.text()}." for c in checks))
     summary.append(
         f"Adherence per week, Monday to Sunday in the patient's calendar ({zone_name}): sessions done of the "
         "sessions prescribed. A session is done when it ran the prescribed exercise to its end with at least the "

@@ -58,11 +58,16 @@ def test_a_program_is_set_shown_and_counted_in_the_patients_calendar(db_path, ca
     assert "  Note from your therapist: Slowly, and breathe.\n" in out
     assert "target TAM 200 deg, target success 80 %" in out
     assert f"week of {day - timedelta(days=day.weekday())}:   1 / " in out and "this week, so far" in out
+    # Targets against what was measured since the program began (the session of 3 days ago is not): 10 + 4
+    # successful of 27 repetitions with a movement (the helper's sessions succeed every other repetition).
+    assert f"  Fist clench, {day} to {day} (2 session(s)): success 14 of 27 repetitions with a movement (52 %), " \
+        "target 80 %; mean TAM not measured, target 200 deg\n" in out
 
     code, out, _ = run_cli(capsys, "program", "show", "--patient", "Ann", "--db", db_path, "--json")
     shown = json.loads(out)
     assert shown["plan"][0]["done"] == 1 and shown["plan"][0]["partial"] == 1
     assert shown["adherence"][0]["sessions_done"] == 1 and shown["adherence"][0]["sessions_partial"] == 1
+    assert [(t["successes"], t["attempts"], t["tam_rad"]) for t in shown["targets"]] == [(14, 27, None)]
 
     code, out, _ = run_cli(capsys, "history", "--patient", "Ann", "--db", db_path, "--json")
     hist = json.loads(out)

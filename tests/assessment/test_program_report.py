@@ -35,6 +35,7 @@ def test_the_report_has_a_program_page_with_adherence_per_week(tmp_path):
     # 2 sessions a day, 5 days a week: 10 prescribed; Monday 1 + Tuesday 2 (of 3) = 3 done; Wednesday stopped early.
     assert re.search(r"2026-11-30 3 / 10 30 % 1\b", text), text
     assert "Europe/Berlin" in text and "stopped early" in text
+    assert "Targets" not in text  # no program in force today (it ended on December 6th): nothing to compare
     assert len(re.findall(rb"/Type\s*/Page(?!s)", out.read_bytes())) == len(pages)
 
     with Database.open(path) as db:  # a patient without a program gets no such page
@@ -52,3 +53,16 @@ def test_a_long_program_continues_its_weeks_on_further_pages(tmp_path):
     assert len(program_pages) >= 2
     weeks = set(re.findall(r"(20\d\d-\d\d-\d\d) 0 / 7 0 %", " ".join(program_pages)))
     assert len(weeks) == 99 and min(weeks) == "2025-01-06" and max(weeks) == "2026-11-23"
+
+
+def test_the_program_page_puts_the_targets_beside_what_was_measured(tmp_path):
+    from assessment.programs.calendar import today
+
+    with Database.open(tmp_path / "db.sqlite3") as db:
+        pid = db.add_patient("Ann")
+        day = today("UTC")
+        save_program(db, pid, Program((Exercise("fist_clench", 10, target_success_rate=0.8),), 1, 7, start=day),
+                     zone_name="UTC")
+        text = page_text(report_figures(db, "Ann")[1])
+    assert (f"Targets, against what the glove measured: Fist clench, {day} to {day}: no session, nothing to "
+            "compare with the targets.") in text
