@@ -107,8 +107,8 @@ def test_the_plan_counts_the_sessions_done_today_and_the_therapist_sees_the_week
     day = today(zone_name)
     now = datetime.now(timezone.utc).isoformat()
     with Database.open(db_path) as db:
-        save_program(db, pid, Program((Exercise("fist_clench", 5, 2),), sessions_per_day=2, days_per_week=7,
-                                      start=day), zone_name=zone_name)
+        save_program(db, pid, Program((Exercise("fist_clench", 5, 2, target_success_rate=0.5),), sessions_per_day=2,
+                                      days_per_week=7, start=day), zone_name=zone_name)
         store_session(db, pid, "fist_clench", now, moved=10)
         store_session(db, pid, "fist_clench", now, moved=10)
         store_session(db, pid, "fist_clench", now, moved=3, status="incomplete")
@@ -132,3 +132,6 @@ def test_the_plan_counts_the_sessions_done_today_and_the_therapist_sees_the_week
     week = adherence.rows()[0]
     assert week[1].startswith("2 / ") and week[3] == "1" and week[4] == "this week, so far"
     assert "Fist clench 2 x 5" in adherence.summary.text()
+    # The target beside what was measured: 5 + 5 + 2 successful of 23 repetitions with a movement.
+    assert f"Fist clench, {day} to {day} (3 session(s)): success 12 of 23 repetitions with a movement (52 %), " \
+        "target 50 %." in adherence.summary.text()
