@@ -222,9 +222,11 @@ def _show(args: argparse.Namespace) -> int:
             print(f"  {c.text()}")
     if args.all:
         print("programs set (oldest first):")
+        from assessment.programs.report import state
+
         for p in progs:
-            state = f"withdrawn {p.withdrawn_utc[:10]}" if p.withdrawn_utc else "set " + p.created_utc[:10]
-            print(f"  {p.uuid}  from {p.start}" + (f" to {p.end}" if p.end else "") + f", {state}: {describe(p)}")
+            print(f"  {p.uuid}  from {p.start}" + (f" to {p.end}" if p.end else "")
+                  + f", {state(progs, p)}: {describe(p)}")
     print_adherence(weeks)
     return 0
 

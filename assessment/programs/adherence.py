@@ -45,6 +45,14 @@ def program_on(programs: list[Program], day: date) -> Program | None:
     return latest if latest.end is None or day <= latest.end else None
 
 
+def replaced_from(programs: list[Program], program: Program) -> date | None:
+    """The day from which another program replaces ``program`` (None: none does, before its end)."""
+    key = (program.start, program.created_utc, program.uuid)
+    later = [p.start for p in programs if p.withdrawn_utc is None and (p.start, p.created_utc, p.uuid) > key
+             and (program.end is None or p.start <= program.end)]
+    return min(later) if later else None
+
+
 @dataclass(frozen=True)
 class ExerciseDay:
     """One exercise on one day: sessions ``done``, of them ``counted`` (at most the sessions per day), and

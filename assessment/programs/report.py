@@ -36,6 +36,16 @@ def exercises_text(p: Program) -> str:
     return "; ".join(parts)
 
 
+def state(progs: list[Program], p: Program) -> str:
+    """``"set 2026-12-01 by T. at the clinic; replaced from 2026-12-09"``, or withdrawn."""
+    from assessment.programs.adherence import replaced_from
+
+    words = f"withdrawn {p.withdrawn_utc[:10]}" if p.withdrawn_utc else f"set {p.created_utc[:10]}"
+    words += (f" by {p.author}" if p.author else "") + (" at the clinic" if p.origin == "clinic" else "")
+    replaced = None if p.withdrawn_utc else replaced_from(progs, p)
+    return words + (f"; replaced from {replaced}" if replaced is not None else "")
+
+
 def _week_row(w: StoredWeek) -> list[str]:
     notes = [] if w.final else ["this week, so far"]
     if w.revised:
@@ -73,7 +83,5 @@ def program_section(db, patient_name: str) -> ProgramSection | None:
         "repetitions, is counted apart and not as done.")
     rows = [[p.start.isoformat(), "-" if p.end is None else p.end.isoformat(), exercises_text(p),
              f"{p.sessions_per_day} a day, {p.days_per_week} days a week",
-             (f"withdrawn {p.withdrawn_utc[:10]}" if p.withdrawn_utc else f"set {p.created_utc[:10]}")
-             + (f" by {p.author}" if p.author else "") + (" at the clinic" if p.origin == "clinic" else "")]
-            for p in progs]
+             state(progs, p)] for p in progs]
     return ProgramSection(summary, rows, [_week_row(w) for w in weeks])

@@ -10,7 +10,7 @@ from datetime import date
 import pytest
 
 from assessment.programs import Exercise, Program, SessionRecord, compute_week, program_on, todays_plan
-from assessment.programs.adherence import prescribed_days, weeks_to_compute
+from assessment.programs.adherence import prescribed_days, replaced_from, weeks_to_compute
 from assessment.programs.calendar import local_date, local_zone_name, today, week_start
 from assessment.programs.counting import DONE, NOT_COUNTED, PARTIAL, classify
 
@@ -121,6 +121,12 @@ def test_which_program_is_in_force():
     assert program_on([old, ended], date(2026, 12, 19)) is None  # an older program is not revived
     withdrawn = prog(POINT, start=date(2026, 12, 16), withdrawn_utc="2026-12-17T00:00:00+00:00")
     assert program_on([old, withdrawn], date(2026, 12, 19)) is old  # as if it had never been set
+    assert replaced_from([old, new, same_day], old) == date(2026, 12, 16)
+    assert replaced_from([old, new, same_day], new) == date(2026, 12, 16)  # never in force: set again that day
+    assert replaced_from([old, new, same_day], same_day) is None
+    assert replaced_from([old, withdrawn], old) is None
+    short = prog(FIST, start=date(2026, 12, 1), end=date(2026, 12, 10))
+    assert replaced_from([short, new], short) is None  # it ended before the new one started
 
 
 @pytest.mark.parametrize("zone_name, utc, local", [

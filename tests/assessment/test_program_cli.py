@@ -87,6 +87,7 @@ def test_a_program_is_set_shown_and_counted_in_the_patients_calendar(db_path, ca
         [("index_point", 5, 1), ("range_of_motion", 3, 1)]
     code, out, _ = run_cli(capsys, "program", "show", "--patient", "Ann", "--all", "--db", db_path)
     assert out.count(" from ") >= 2 and second["uuid"] in out and got["program"]["uuid"] in out
+    assert f"; replaced from {tomorrow}: Fist clench 2 x 10" in out
     code, out, _ = run_cli(capsys, "program", "withdraw", "--patient", "Ann", "--uuid", second["uuid"],
                            "--db", db_path)
     assert code == 0 and "withdrawn" in out
