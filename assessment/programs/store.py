@@ -152,6 +152,8 @@ class StoredWeek:
     revised: bool
     days: dict
     stored: bool = True
+    uuid: str = ""
+    """The stored row's identifier (for the clinic's copy); '' when not stored."""
 
     @property
     def rate(self) -> float | None:
@@ -162,7 +164,7 @@ class StoredWeek:
                 "sessions_prescribed": self.sessions_prescribed, "sessions_partial": self.sessions_partial,
                 "adherence": None if self.rate is None else round(self.rate, 4), "final": self.final,
                 "timezone": self.timezone, "programs": list(self.programs), "computed_utc": self.computed_utc,
-                "revised": self.revised, "days": self.days}
+                "revised": self.revised, "days": self.days, "uuid": self.uuid or None}
 
 
 def _same_figures(row, week: WeekAdherence, zone_name: str) -> bool:
@@ -246,11 +248,13 @@ def stored_weeks(db, patient_id: int, *, superseded: bool = False) -> list[Store
     rows = db.conn.execute(
         "SELECT week_start, sessions_done, sessions_prescribed, sessions_partial, final, timezone, programs_json, "
         "computed_utc, days_json, (SELECT count(*) FROM adherence_weeks o WHERE o.patient_id = a.patient_id AND "
-        "o.week_start = a.week_start AND o.superseded_utc IS NOT NULL) FROM adherence_weeks a WHERE patient_id = ? "
+        "o.week_start = a.week_start AND o.superseded_utc IS NOT NULL), uuid FROM adherence_weeks a "
+        "WHERE patient_id = ? "
         f"AND superseded_utc IS {'NOT ' if superseded else ''}NULL ORDER BY week_start, computed_utc",
         (patient_id,)).fetchall()
     return [StoredWeek(date.fromisoformat(r[0]), r[1], r[2], r[3], bool(r[4]), r[5],
-                       tuple(p["uuid"] for p in json.loads(r[6])), r[7], r[9] > 0, json.loads(r[8])) for r in rows]
+                       tuple(p["uuid"] for p in json.loads(r[6])), r[7], r[9] > 0, json.loads(r[8]), True, r[10])
+            for r in rows]
 
 
 def plan_for_today(db, patient_id: int, now_utc: datetime | None = None) -> TodaysPlan | None:

@@ -118,6 +118,7 @@ def test_stored_weeks_grow_while_running_and_keep_their_trace_once_over(db):
     weeks = refresh_adherence(db, pid, after)
     assert [(w.week_start, w.sessions_done, w.sessions_prescribed, w.final) for w in weeks] == \
         [(date(2026, 12, 14), 4, 10, True), (date(2026, 12, 21), 0, 10, False)]
+    assert all(len(w.uuid) == 36 for w in weeks) and len({w.uuid for w in weeks}) == 2
     before = db.conn.execute("SELECT count(*) FROM adherence_weeks").fetchone()[0]
     assert refresh_adherence(db, pid, after) == weeks  # nothing changed: nothing written
     assert db.conn.execute("SELECT count(*) FROM adherence_weeks").fetchone()[0] == before
