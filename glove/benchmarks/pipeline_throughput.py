@@ -3,17 +3,82 @@
 Part of ``glove-rehab bench throughput``. A simulated session (fist clenches, both layouts) is reprocessed
 at once (``glove.pipeline.reconstruct``: calibration, orientation, alignment, joint solver), and fed frame by
 frame as the live worker does; the live latency is that of one ``Pipeline.feed`` call for one frame, after
-the reference pose (whose one-time catch-up of held-back frames is reported apart).
+the reference pose (whose one-time catch-up of held-back frames is reported apart). The live latency is
+measured twice, side by side: with the machine as it is, and with the other core deliberately busy (a
+spinning process the bench starts on another CPU than its own and stops afterwards), as when a live session
+shares a laptop with a video call.
 """
 
 from __future__ import annotations
 
+import multiprocessing
+import os
 import time
 
 import numpy as np
 
 TARGET_REPROCESS_S = 10.0  # a 10-minute 100 Hz reduced-layout recording (issue 4)
-TARGET_LIVE_P99_MS = 5.0
+TARGET_LIVE_P99_MS = 2.0  # with the other core busy (issue 18)
+
+
+def _spin(seconds: float, cpu: int | None) -> None:
+    """Keep one CPU busy for ``seconds`` (the deliberate load on the other core)."""
+    if cpu is not None and hasattr(os, "sched_setaffinity"):
+        os.sched_setaffinity(0, {cpu})
+    stop, x = time.monotonic() + seconds, 0
+    while time.monotonic() < stop:
+        x += 1
+
+
+class OtherCoreLoad:
+    """A spinning process on another CPU than this one, while the ``with`` block runs (at most ``limit_s``)."""
+
+    def __init__(self, limit_s: float = 600.0) -> None:
+        self.limit_s = limit_s
+        self.cpu: int | None = None
+        self._proc: multiprocessing.Process | None = None
+
+    def __enter__(self) -> "OtherCoreLoad":
+        if hasattr(os, "sched_getaffinity"):
+            mine = sorted(os.sched_getaffinity(0))
+            if len(mine) > 1:
+                # Measure on the first CPU, load the second: "the other core" is then literally the other one.
+                os.sched_setaffinity(0, {mine[0]})
+                self.cpu = mine[1]
+        self._proc = multiprocessing.get_context("spawn").Process(target=_spin, args=(self.limit_s, self.cpu),
+                                                                  daemon=True)
+        self._proc.start()
+        time.sleep(0.2)  # let it start spinning before the measurement does
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self._proc.terminate()
+        self._proc.join(5.0)
+        if self.cpu is not None:
+            os.sched_setaffinity(0, set(range(os.cpu_count() or 1)))
+
+
+def _live_latency(rec, hand, cal, n_live: int) -> tuple[list[float], float]:
+    """Seconds of each one-frame ``Pipeline.feed`` after the reference, and the reference's catch-up."""
+    from glove.pipeline import Pipeline
+    from glove.solver import make_solver
+
+    p = Pipeline(rec.glove, hand, cal, solver=make_solver(hand, rec.glove.sensor_segments))
+    lat, catch_up = [], 0.0
+    for k in range(n_live):
+        t0 = time.perf_counter()
+        emitted = p.feed(rec.raw_gyr[k : k + 1], rec.raw_acc[k : k + 1], rec.raw_mag[k : k + 1],
+                         rec.imu_status[k : k + 1], rec.device_timestamp_us[k : k + 1])
+        dt = time.perf_counter() - t0
+        if emitted.frame_index.size > 1:
+            catch_up = dt  # the frames held back during the reference pose, once
+        elif emitted.frame_index.size == 1:
+            lat.append(dt)
+    return lat, catch_up
+
+
+def _summary_ms(lat: list[float]) -> dict:
+    return {"median": float(np.median(lat) * 1e3), "p99": float(np.percentile(lat, 99) * 1e3)}
 
 
 def _session(layout: str, minutes: float, rate_hz: float):
@@ -30,7 +95,7 @@ def _session(layout: str, minutes: float, rate_hz: float):
 def measure_pipeline(minutes: float = 10.0, live_seconds: float = 30.0, rate_hz: float = 100.0) -> dict:
     """Reprocessing time and live latency for both layouts (see the module docstring)."""
     from glove.hand import hand_from_size
-    from glove.pipeline import Pipeline, reconstruct
+    from glove.pipeline import reconstruct
     from glove.solver import make_solver
 
     hand = hand_from_size(180.0)
@@ -42,24 +107,18 @@ def measure_pipeline(minutes: float = 10.0, live_seconds: float = 30.0, rate_hz:
         batch_s = time.perf_counter() - t0
         assert res.angles_rad.shape[0] == rec.n_frames
         n_live = min(rec.n_frames, int(live_seconds * rate_hz))
-        p = Pipeline(rec.glove, hand, cal, solver=make_solver(hand, rec.glove.sensor_segments))
-        lat, catch_up = [], 0.0
-        for k in range(n_live):
-            t0 = time.perf_counter()
-            emitted = p.feed(rec.raw_gyr[k : k + 1], rec.raw_acc[k : k + 1], rec.raw_mag[k : k + 1],
-                             rec.imu_status[k : k + 1], rec.device_timestamp_us[k : k + 1])
-            dt = time.perf_counter() - t0
-            if emitted.frame_index.size > 1:
-                catch_up = dt  # the frames held back during the reference pose, once
-            elif emitted.frame_index.size == 1:
-                lat.append(dt)
+        lat, catch_up = _live_latency(rec, hand, cal, n_live)
+        with OtherCoreLoad() as load:
+            lat_loaded, _ = _live_latency(rec, hand, cal, n_live)
         out[layout] = {
             "recording_s": rec.n_frames / rate_hz,
             "frames": rec.n_frames,
             "batch_s": batch_s,
             "batch_frames_per_s": rec.n_frames / batch_s,
             "live_frames_per_s": 1.0 / float(np.mean(lat)),
-            "live_latency_ms": {"median": float(np.median(lat) * 1e3), "p99": float(np.percentile(lat, 99) * 1e3)},
+            "live_latency_ms": _summary_ms(lat),
+            "live_latency_other_core_busy_ms": _summary_ms(lat_loaded),
+            "load_cpu": load.cpu,
             "reference_catch_up_ms": catch_up * 1e3,
         }
     scale = (10.0 * 60.0 * rate_hz) / out["reduced"]["frames"]
@@ -72,10 +131,11 @@ def print_pipeline(result: dict) -> None:
     print("whole pipeline (calibration, orientation, alignment, joint solver), one core:")
     for layout in ("reduced", "full"):
         r = result[layout]
-        lat = r["live_latency_ms"]
+        lat, busy = r["live_latency_ms"], r["live_latency_other_core_busy_ms"]
         print(f"  {layout:<8} batch {r['recording_s']:.0f} s of recording in {r['batch_s']:.2f} s "
               f"({r['batch_frames_per_s']:,.0f} frames/s); live {r['live_frames_per_s']:,.0f} frames/s, latency "
-              f"median {lat['median']:.2f} ms, p99 {lat['p99']:.2f} ms (target < {TARGET_LIVE_P99_MS:g} ms); "
+              f"median {lat['median']:.2f} ms, p99 {lat['p99']:.2f} ms; with the other core busy median "
+              f"{busy['median']:.2f} ms, p99 {busy['p99']:.2f} ms (target < {TARGET_LIVE_P99_MS:g} ms); "
               f"reference catch-up {r['reference_catch_up_ms']:.0f} ms once")
     print(f"  a 10-minute 100 Hz reduced-layout recording reprocesses in {result['reduced_10_min_reprocess_s']:.1f} s "
           f"(target < {TARGET_REPROCESS_S:g} s)")
