@@ -11,6 +11,8 @@ BENCHMARKS: dict[str, tuple[str, str]] = {
     "orientation": ("glove.benchmarks.orientation", "orientation RMSE on the BROAD trials, beside open filters"),
     "throughput": ("glove.benchmarks.throughput", "IMU-samples/s of the orientation filter for a 12-IMU glove"),
     "reconstruction": ("glove.benchmarks.reconstruction", "joint-angle RMSE against ground truth, both layouts"),
+    "disturbance": ("glove.benchmarks.disturbance",
+                    "joint-angle RMSE with a phone, a magnet, a watch, a steel table, or no calibration"),
     "uncertainty": ("glove.benchmarks.uncertainty", "calibration of the joint angles' SDs, both layouts"),
     "solvers": ("glove.benchmarks.solvers", "per-joint RMSE of every joint solver from true orientations"),
     "rehab-postures": ("glove.benchmarks.rehab_postures",
