@@ -2,18 +2,21 @@
 
 Every function of the hand model takes a :class:`Hand`; :func:`default_hand` gives an adult hand and
 :func:`hand_from_size` scales the published ratios (``resources/hand_model.json``) to one person.
+A hand has a side: the numbers describe the right hand (the canonical model); a left hand is its mirror
+image (:mod:`glove.handedness`, ``docs/hands.md``), with the same joint angles meaning the same posture.
 Lengths in metres, angles in radians.
 """
 
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
 import numpy as np
 
 import resources
+from glove.handedness import check_side
 from glove.joints import DIGITS, FINGERS, JOINT_NAMES
 
 _MM = 1e-3
@@ -26,7 +29,12 @@ def _model_data() -> dict:
 
 @dataclass(frozen=True)
 class Hand:
-    """One person's hand for the kinematic model (right hand; the palm frame is x distal, y radial, z dorsal).
+    """One person's hand for the kinematic model.
+
+    The geometry is given for the right hand, in its palm frame (x distal, y radial, z dorsal); ``side``
+    says which hand this is. A left hand's poses (:func:`glove.kinematics.forward`) are the mirror image of
+    the right hand's across the palm's x-z plane, its palm frame x distal, y ulnar, z dorsal
+    (:mod:`glove.handedness`).
 
     Attributes
     ----------
@@ -44,6 +52,8 @@ class Hand:
         ``(20, 2)`` lower and upper active limit per joint of :data:`JOINT_NAMES`.
     segment_thickness_m
         Distance from a bone's axis to the dorsal skin, where an IMU sits.
+    side
+        ``'right'`` or ``'left'``.
     """
 
     hand_length_m: float
@@ -54,16 +64,25 @@ class Hand:
     thumb_rest_rad: tuple[float, float, float]
     joint_limits_rad: np.ndarray = field(repr=False)
     segment_thickness_m: float = 0.0
+    side: str = "right"
+
+    def __post_init__(self) -> None:
+        check_side(self.side)
+
+    def with_side(self, side: str) -> "Hand":
+        """The same person's other (or same) hand: identical geometry, mirrored when ``side`` is ``'left'``."""
+        return self if side == self.side else replace(self, side=check_side(side))
 
     def to_json(self) -> str:
-        """The two numbers that define a hand built by :func:`hand_from_size`."""
-        return json.dumps({"hand_length_mm": self.hand_length_m / _MM, "hand_breadth_mm": self.hand_breadth_m / _MM})
+        """The numbers that define a hand built by :func:`hand_from_size`: its size and side."""
+        return json.dumps({"hand_length_mm": self.hand_length_m / _MM, "hand_breadth_mm": self.hand_breadth_m / _MM,
+                           "side": self.side})
 
     @staticmethod
     def from_json(text: str) -> "Hand":
-        """Inverse of :meth:`to_json`."""
+        """Inverse of :meth:`to_json` (a hand stored before hands had a side is a right hand)."""
         d = json.loads(text)
-        return hand_from_size(float(d["hand_length_mm"]), float(d["hand_breadth_mm"]))
+        return hand_from_size(float(d["hand_length_mm"]), float(d["hand_breadth_mm"]), side=d.get("side", "right"))
 
 
 def joint_limits_rad() -> np.ndarray:
@@ -72,11 +91,13 @@ def joint_limits_rad() -> np.ndarray:
     return np.radians(np.array([[lim[n]["min"], lim[n]["max"]] for n in JOINT_NAMES], dtype=float))
 
 
-def hand_from_size(hand_length_mm: float, hand_breadth_mm: float | None = None) -> Hand:
+def hand_from_size(hand_length_mm: float, hand_breadth_mm: float | None = None, side: str = "right") -> Hand:
     """A hand scaled from its length and breadth in millimetres (breadth defaults to the adult ratio).
 
-    Raises ``ValueError`` outside 100-260 mm length (no adult or child hand a glove fits).
+    ``side`` is ``'right'`` or ``'left'``. Raises ``ValueError`` outside 100-260 mm length (no adult or child
+    hand a glove fits) or for another side.
     """
+    check_side(side)
     data = _model_data()
     default = data["default_hand"]
     if hand_breadth_mm is None:
@@ -109,10 +130,11 @@ def hand_from_size(hand_length_mm: float, hand_breadth_mm: float | None = None) 
         thumb_rest_rad=tuple(float(np.radians(rest[k])) for k in ("radial_splay", "palmar_tilt", "pronation")),
         joint_limits_rad=joint_limits_rad(),
         segment_thickness_m=geo["segment_thickness_ratio_of_length"] * L,
+        side=side,
     )
 
 
-def default_hand() -> Hand:
-    """The default adult hand of ``resources/hand_model.json``."""
+def default_hand(side: str = "right") -> Hand:
+    """The default adult hand of ``resources/hand_model.json``, right or left."""
     d = _model_data()["default_hand"]
-    return hand_from_size(d["hand_length_mm"], d["hand_breadth_mm"])
+    return hand_from_size(d["hand_length_mm"], d["hand_breadth_mm"], side=side)

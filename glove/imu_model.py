@@ -13,6 +13,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from glove import quaternion as quat
+from glove.handedness import mirror_axial, mirror_points, mirror_quaternions, mirror_rotations
 
 
 @dataclass(frozen=True)
@@ -87,6 +88,20 @@ class ImuErrors:
     def from_dict(d: dict) -> "ImuErrors":
         return ImuErrors(**{k: np.asarray(v, dtype=float) for k, v in d.items()})
 
+    def mirrored(self) -> "ImuErrors":
+        """The same imperfections on the mirror-image glove (``glove.handedness``): matrices ``F A F``, the
+        gyroscope bias (an angular rate) ``-F b``, the other offsets ``F b``, the mounting ``F M F``.
+
+        A left glove of a glove seed is the mirror image of that seed's right glove, so that the same seeds
+        give a left session that mirrors the right one exactly (what checks the pipeline's mirror).
+        """
+        return ImuErrors(
+            gyr_bias_rad_s=mirror_axial(self.gyr_bias_rad_s), gyr_matrix=mirror_rotations(self.gyr_matrix),
+            acc_bias_m_s2=mirror_points(self.acc_bias_m_s2), acc_matrix=mirror_rotations(self.acc_matrix),
+            mag_hard_iron_uT=mirror_points(self.mag_hard_iron_uT), mag_soft_iron=mirror_rotations(self.mag_soft_iron),
+            mounting_quat_wxyz=mirror_quaternions(self.mounting_quat_wxyz),
+        )  # fmt: skip
+
 
 def _sensor_matrix(rng: np.random.Generator, scale_max: float, cross_max: float) -> np.ndarray:
     m = np.diag(1.0 + rng.uniform(-scale_max, scale_max, 3))
@@ -119,18 +134,23 @@ def corrupt(
     model: Mpu9250ErrorModel,
     rate_hz: float,
     rng: np.random.Generator,
+    mirror_noise: bool = False,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Apply one IMU's errors to its true readings (N, 3) in the sensor frame; returns SI float arrays.
 
-    The gyroscope bias starts at ``errors.gyr_bias_rad_s`` and random-walks from there.
+    The gyroscope bias starts at ``errors.gyr_bias_rad_s`` and random-walks from there. ``mirror_noise``
+    mirrors the random draws as :meth:`ImuErrors.mirrored` does the errors (the same distribution; a left
+    glove's draws mirror the right glove's of the same seed).
     """
     n = true_gyr_rad_s.shape[0]
     gyr_std, acc_std, mag_std = model.noise_std(rate_hz)
+    axial, polar = (mirror_axial, mirror_points) if mirror_noise else (np.asarray, np.asarray)
     walk_step = np.radians(model.gyr_bias_random_walk_dps_rts) / np.sqrt(rate_hz)
-    bias = errors.gyr_bias_rad_s + np.cumsum(rng.normal(0.0, 1.0, (n, 3)) * walk_step, axis=0)
-    gyr = true_gyr_rad_s @ errors.gyr_matrix.T + bias + rng.normal(0.0, 1.0, (n, 3)) * gyr_std
-    acc = true_acc_m_s2 @ errors.acc_matrix.T + errors.acc_bias_m_s2 + rng.normal(0.0, 1.0, (n, 3)) * acc_std
-    mag = true_mag_uT @ errors.mag_soft_iron.T + errors.mag_hard_iron_uT + rng.normal(0.0, 1.0, (n, 3)) * mag_std
+    bias = errors.gyr_bias_rad_s + np.cumsum(axial(rng.normal(0.0, 1.0, (n, 3))) * walk_step, axis=0)
+    gyr = true_gyr_rad_s @ errors.gyr_matrix.T + bias + axial(rng.normal(0.0, 1.0, (n, 3))) * gyr_std
+    acc = true_acc_m_s2 @ errors.acc_matrix.T + errors.acc_bias_m_s2 + polar(rng.normal(0.0, 1.0, (n, 3))) * acc_std
+    mag = (true_mag_uT @ errors.mag_soft_iron.T + errors.mag_hard_iron_uT
+           + polar(rng.normal(0.0, 1.0, (n, 3))) * mag_std)
     return gyr, acc, mag
 
 

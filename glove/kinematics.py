@@ -12,7 +12,15 @@ y radial, z dorsal; see ``resources/hand_model.json``).
 
 Segment frames (where an IMU sits) follow the palm's convention on each bone: origin at the bone's proximal
 joint centre, x along the bone distally, y towards the bone's radial side (its flexion axis), z dorsal (the
-nail side). All functions are vectorised over postures: angles ``(20,)`` or ``(N, 20)`` in radians, in
+nail side).
+
+Both hands: the DH chains describe the right hand (the canonical model). :func:`forward` of a left hand
+(``hand.side == 'left'``) is the right hand's pose mirrored across the palm's x-z plane
+(:mod:`glove.handedness`): positions ``F p``, frames ``F R F`` (right-handed: x distal, y ulnar, z dorsal),
+joint axes ``-F a``, for the same joint angles. :func:`jacobians` follow from that pose, and
+:func:`sensor_offset_m` is the same in each hand's own segment frame.
+
+All functions are vectorised over postures: angles ``(20,)`` or ``(N, 20)`` in radians, in
 :data:`glove.joints.JOINT_NAMES` order.
 """
 
@@ -24,6 +32,7 @@ from functools import lru_cache
 import numpy as np
 
 from glove.hand import Hand
+from glove.handedness import mirror_axial, mirror_points, mirror_rotations
 from glove.joints import (
     DIGIT_SEGMENTS,
     DIGITS,
@@ -98,6 +107,9 @@ def digit_chain(hand: Hand, digit: str) -> DigitChain:
     from the middle finger (radially for thumb, index and middle; ulnarly for ring and little). Row 1's
     twist then turns z onto the radial flexion axis, so every flexion is a positive rotation that takes the
     bone towards the palm.
+
+    The chain is the right hand's whatever ``hand.side`` says: the canonical model, in which the solvers
+    work (a left glove's orientations are mirrored into it by the pipeline, ``docs/hands.md``).
     """
     lengths = hand.segment_lengths_m[digit]
     if digit == "thumb":
@@ -187,8 +199,25 @@ def _as_postures(angles_rad) -> tuple[np.ndarray, bool]:
 def forward(hand: Hand, angles_rad) -> HandPose:
     """Poses of every segment, fingertip and joint axis for postures ``angles_rad`` (20,) or (N, 20).
 
-    A single posture gives arrays with a leading axis of length 1.
+    The pose is that of ``hand.side`` in its own palm frame: a left hand's is the mirror image of the right
+    hand's (module docstring). A single posture gives arrays with a leading axis of length 1.
     """
+    pose = _forward_right(hand, angles_rad)
+    if hand.side == "left":
+        return mirror_pose(pose)
+    return pose
+
+
+def mirror_pose(pose: HandPose) -> HandPose:
+    """The other hand's pose for the same joint angles: points ``F p``, frames ``F R F``, axes ``-F a``."""
+    return HandPose(
+        mirror_rotations(pose.segment_rotation), mirror_points(pose.segment_origin_m), mirror_points(pose.fingertip_m),
+        mirror_axial(pose.joint_axis), mirror_points(pose.joint_origin_m),
+    )  # fmt: skip
+
+
+def _forward_right(hand: Hand, angles_rad) -> HandPose:
+    """:func:`forward` of the right hand of this size (the DH chains as written)."""
     a, _ = _as_postures(angles_rad)
     n = a.shape[0]
     rot = np.empty((n, N_SEGMENTS, 3, 3))
@@ -253,7 +282,8 @@ def jacobians(hand: Hand, angles_rad, pose: HandPose | None = None) -> HandJacob
     """Jacobians of segment orientations and fingertip positions at postures (20,) or (N, 20).
 
     Column j of a segment's angular Jacobian is joint j's axis when j lies on the chain before that
-    segment; of a fingertip's linear Jacobian, ``axis_j x (tip - joint_origin_j)``.
+    segment; of a fingertip's linear Jacobian, ``axis_j x (tip - joint_origin_j)``. For a left hand both
+    come from its mirrored pose: angular columns ``-F a``, linear ``(-F a) x (F l) = F (a x l)``.
     """
     if pose is None:
         pose = forward(hand, angles_rad)

@@ -42,6 +42,9 @@ def add_scenario_arguments(p: argparse.ArgumentParser) -> None:
                         "calibrate and exercise with the same one")
     p.add_argument("--repetition", type=bounded_int(*REPETITION_RANGE), default=0,
                    help="which repetition of a CyberGlove CSV trial (default: 0)")
+    p.add_argument("--hand", choices=("right", "left", "unknown"), default="right",
+                   help="the hand wearing the glove (default: right); unknown: a right hand whose glove does not "
+                        "say its side (wire protocol 1.0)")
     p.add_argument("--hand-length-mm", type=bounded_float(*HAND_LENGTH_RANGE_MM), default=180.0,
                    help="wrist crease to middle fingertip, 100-260 (default: 180)")
     p.add_argument("--hand-breadth-mm", type=bounded_float(*HAND_BREADTH_RANGE_MM), default=None,
@@ -100,6 +103,7 @@ def scenario_from_args(args: argparse.Namespace):
         watch=args.watch,
         steel_table=args.steel_table,
         moving_sources=args.moving_sources,
+        hand=args.hand,
     )
 
 

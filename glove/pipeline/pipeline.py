@@ -12,6 +12,11 @@ give the same numbers. The stages:
    flexed enough, the palm IMU's yaw from their flexion axes, used from the next frame on;
 5. the joint solver, from each segment's orientation relative to the palm.
 
+Both hands: stages 4-5 work in the canonical hand model, the right hand's. For a left hand the orientations
+of stage 3 (earth <- sensor, measured on the left hand) are mirrored into it, ``q -> (w, -x, y, -z)``
+(:mod:`glove.handedness`, ``docs/hands.md``), before alignment; the joint angles that come out keep their one
+sign convention. ``sensor_quat_wxyz`` of the output stays the measured (physical) orientation.
+
 Frames come out in order, each exactly once, with their device time; the ones held back during the
 reference pose come out together when it ends.
 """
@@ -26,6 +31,7 @@ from glove.alignment import Alignment, reference_alignment, refine_palm_yaw
 from glove.calibration import GloveCalibration
 from glove.device import STATUS_MISSING, GloveInfo
 from glove.hand import Hand
+from glove.handedness import mirror_quaternions
 from glove.orientation import OrientationFilter, OrientationSettings, Status
 from glove.pipeline.reference import ReferenceSettings, causal_still, find_reference
 
@@ -63,7 +69,8 @@ class PipelineOutput:
     frame_index : (K,) position of each frame in the stream (0 = the first frame fed).
     device_timestamp_us : (K,) the device clock of each frame.
     sensor_quat_wxyz : (K, S, 4) orientation of each IMU, earth <- sensor.
-    segment_rot_palm : (K, S, 3, 3) each IMU's segment relative to the palm (palm <- segment).
+    segment_rot_palm : (K, S, 3, 3) each IMU's segment relative to the palm (palm <- segment), in the
+        canonical (right-hand) model: for a left hand, the mirror ``F R F`` of its own (``docs/hands.md``).
     angles_rad : (K, 20) joint angles, or None when the pipeline has no solver.
     refined : (K,) bool, the palm IMU's yaw had been refined for this frame.
     orientation_status : (K, S) uint16, what the orientation filter did (:class:`glove.orientation.Status`).
@@ -113,8 +120,10 @@ class Pipeline:
 
     Parameters
     ----------
-    glove : the glove's description (layout, rate, full scales).
-    hand : the patient's hand model.
+    glove : the glove's description (layout, rate, full scales, the hand it is made for).
+    hand : the patient's hand model; ``hand.side`` is the hand that wears the glove. A glove that says it is
+        for the other hand is refused (``PipelineError``); one that cannot say (``glove.hand == 'unknown'``)
+        is processed as ``hand.side``.
     calibration : the glove's stored calibration, or None (raw sensors, 6-axis: heading drifts).
     solver : an object with ``step(seg_rot_palm (S, 3, 3)) -> (20,)`` and ``solve((K, S, 3, 3)) -> (K, 20)``
         that continue the same state, and their ``step_with_sd``/``solve_with_sd`` twins that also return each
@@ -131,8 +140,17 @@ class Pipeline:
     ) -> None:
         if calibration is not None and len(calibration.imus) != glove.n_imus:
             raise PipelineError(f"the calibration is for {len(calibration.imus)} IMUs, this glove has {glove.n_imus}")
+        if glove.hand in ("left", "right") and glove.hand != hand.side:
+            raise PipelineError(
+                f"this glove is for the {glove.hand} hand, but the session is for the {hand.side} hand: put the "
+                f"glove on the {glove.hand} hand and choose that hand, or use a {hand.side}-hand glove"
+            )
         self.glove = glove
         self.hand = hand
+        # Alignment and solving happen in the canonical (right-hand) model; a left glove's orientations are
+        # mirrored into it (see the module docstring).
+        self._model_hand = hand.with_side("right")
+        self._mirror = hand.side == "left"
         self.calibration = calibration
         self.settings = settings
         self.solver = solver
@@ -202,8 +220,14 @@ class Pipeline:
         q, status = self._orient(gyr, acc, mag)
         # The filter settles during the first part of the still pose; align on its second half.
         mid = window.start + (window.stop - window.start) // 2
-        self.alignment = reference_alignment(q, self.glove.sensor_segments, self.hand, slice(mid, window.stop), rate)
+        self.alignment = reference_alignment(
+            self._canonical(q), self.glove.sensor_segments, self._model_hand, slice(mid, window.stop), rate
+        )
         return self._finish(q, status, ts, 0)
+
+    def _canonical(self, q: np.ndarray) -> np.ndarray:
+        """Measured orientations (..., S, 4) in the canonical hand model: mirrored for a left hand."""
+        return mirror_quaternions(q) if self._mirror else q
 
     def _orient(self, gyr, acc, mag) -> tuple[np.ndarray, np.ndarray]:
         result = self._filter.run(gyr - self._bias, acc, mag if self.use_mag else None)
@@ -216,9 +240,10 @@ class Pipeline:
     def _finish(self, q: np.ndarray, status: np.ndarray, ts: np.ndarray, first: int) -> PipelineOutput:
         """Alignment (refining the palm yaw once enough flexion was seen), then the solver.
 
-        ``q`` (n, S, 4) are the orientations of frames ``first .. first + n - 1`` of the stream.
+        ``q`` (n, S, 4) are the measured orientations of frames ``first .. first + n - 1`` of the stream.
         """
         n = q.shape[0]
+        measured, q = q, self._canonical(q)
         rel = self.alignment.relative_to_palm(q)
         refined = np.full(n, self._refined)
         if not self._refined:
@@ -232,7 +257,8 @@ class Pipeline:
             self._flexed_frames = int(count[last])
             if reached.size:
                 self.alignment = refine_palm_yaw(
-                    self.alignment, np.concatenate(self._refine_buffer), self.hand, self.settings.refine_min_flexion_deg
+                    self.alignment, np.concatenate(self._refine_buffer), self._model_hand,
+                    self.settings.refine_min_flexion_deg,
                 )
                 self._refine_buffer = []
                 self._refined = True
@@ -241,7 +267,7 @@ class Pipeline:
         angles = sd = None
         if self.solver is not None:
             angles, sd = self._solve(rel)
-        return PipelineOutput(np.arange(first, first + n), ts, q, rel, angles, refined, status, sd)
+        return PipelineOutput(np.arange(first, first + n), ts, measured, rel, angles, refined, status, sd)
 
     def _solve(self, rel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Joint angles (n, 20) and their SD (n, 20) of ``rel`` (n, S, 3, 3); a single frame goes through

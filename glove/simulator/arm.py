@@ -13,6 +13,10 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 
 from glove import quaternion as quat
+from glove.handedness import F
+
+# The left arm's mirror plane in the room: the vertical plane through north (keeps gravity and the field).
+_EARTH_MIRROR = np.diag([-1.0, 1.0, 1.0])
 
 
 @dataclass(frozen=True)
@@ -42,6 +46,12 @@ class ArmMotion:
     wrist_t_s, wrist_rad : (M,), (M, 2) wrist flexion (palmar positive) and radial deviation, or None.
     palm_path : optional function of time ``t (M,) -> (M, 4)`` giving a large, deliberate rotation of the
         forearm (for example a calibration figure-eight), applied after the heading and before the sway.
+    side : ``'right'`` or ``'left'``, the hand's side. A left arm moves as the mirror image of the right
+        arm of the same random draws across the vertical plane through north (earth x -> -x, which keeps
+        gravity and the earth's field), with the palm frame of a left hand (x distal, y ulnar, z dorsal,
+        ``glove.handedness``): ``R_left = F_e R_right F``. Its wrist flexes about +y as the right's does and
+        deviates radially about -z. A random heading is mirrored with it (``pi - heading``); a given
+        ``heading_rad`` is where the left forearm points.
     """
 
     def __init__(
@@ -53,9 +63,16 @@ class ArmMotion:
         settings: ArmMotionSettings = ArmMotionSettings(),
         heading_rad: float | None = None,
         palm_path=None,
+        side: str = "right",
     ) -> None:
         self.settings = settings
-        self.heading_rad = float(rng.uniform(0, 2 * np.pi)) if heading_rad is None else float(heading_rad)
+        self._left = side == "left"
+        if heading_rad is not None:
+            heading = float(heading_rad)
+        else:
+            drawn = float(rng.uniform(0, 2 * np.pi))
+            heading = float(np.mod(np.pi - drawn, 2 * np.pi)) if self._left else drawn
+        self.heading_rad = heading  # where this forearm points, radians from east towards north
         self.still_until_s = float(still_until_s)
         lo, hi = settings.sway_band_hz
         k = 3  # components per axis: a sum of incommensurate sines looks irregular
@@ -85,7 +102,9 @@ class ArmMotion:
         """Palm orientation (M, 3, 3) earth <- palm and wrist centre position (M, 3) in metres at ``t_s``."""
         t = np.asarray(t_s, dtype=float)
         rotvec, disp = self._sway(t)
-        heading = quat.from_axis_angle(np.array([0.0, 0.0, 1.0]), np.full(t.shape, self.heading_rad))
+        # A left arm: the mirror image (earth x -> -x, palm y -> -y) of the right arm pointing at pi - heading.
+        psi = np.pi - self.heading_rad if self._left else self.heading_rad
+        heading = quat.from_axis_angle(np.array([0.0, 0.0, 1.0]), np.full(t.shape, psi))
         if self._palm_path is not None:
             heading = quat.multiply(heading, self._palm_path(t))
         q = quat.multiply(heading, quat.from_rotation_vector(rotvec))
@@ -94,4 +113,8 @@ class ArmMotion:
             flex = quat.from_axis_angle(np.array([0.0, 1.0, 0.0]), w[:, 0])
             dev = quat.from_axis_angle(np.array([0.0, 0.0, 1.0]), w[:, 1])
             q = quat.multiply(q, quat.multiply(flex, dev))
-        return quat.to_matrix(q), self._origin + disp
+        r, p = quat.to_matrix(q), self._origin + disp
+        if self._left:
+            r = _EARTH_MIRROR @ r @ F
+            p = p @ _EARTH_MIRROR
+        return r, p

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 from scipy.interpolate import CubicSpline
 
+from glove.device import GLOVE_HANDS
 from glove.hand import joint_limits_rad
 from glove.motion import GESTURES
 from glove.motion.profiles import min_jerk
@@ -71,6 +72,8 @@ class GloveOptions:
     steel_table : the hand rests on a steel table top (images of the sources, patchy remanence).
     moving_sources : the phone, laptop and magnet are brought in from three times their distance and taken
         away again every 10 s once the reference pose is over; else they lie still for the whole session.
+    hand : the hand that wears the glove, ``'right'`` or ``'left'`` (a glove made for that hand, which says
+        so in its hello); ``'unknown'``: a right hand whose glove does not say its side (protocol 1.0).
     """
 
     layout: str = "reduced"
@@ -88,6 +91,7 @@ class GloveOptions:
     watch: bool = False
     steel_table: bool = False
     moving_sources: bool = False
+    hand: str = "right"
 
     def __post_init__(self) -> None:
         # One schema for every way a simulated glove is made (``simulate``, ``simulate-glove``, ``sim://``, a
@@ -205,6 +209,8 @@ def check_options(obj) -> None:
     optional = {f.name for f in dataclasses.fields(obj) if "None" in str(f.type)}
     if hasattr(obj, "layout") and obj.layout not in LAYOUTS:
         raise ValueError(f"layout must be full or reduced, got {obj.layout!r}")
+    if hasattr(obj, "hand") and obj.hand not in GLOVE_HANDS:
+        raise ValueError(f"hand must be {', '.join(GLOVE_HANDS)}, got {obj.hand!r:.40}")
     for name, (low, high), kind in OPTION_RANGES:
         if not hasattr(obj, name):
             continue
@@ -381,6 +387,8 @@ def simulation_config(s: GloveOptions, reference_end_s: float = 0.0, **overrides
         seed=s.seed,
         hand_length_mm=s.hand_length_mm,
         hand_breadth_mm=s.hand_breadth_mm,
+        side="right" if s.hand == "unknown" else s.hand,
+        glove_says_side=s.hand != "unknown",
         random_magnetic_disturbance=s.magnetic_disturbance,
         source_placements=s.source_placements(),
         steel_table=SteelTable() if s.steel_table else None,

@@ -11,6 +11,13 @@ Physics, per IMU at each sample time t:
   :mod:`glove.simulator.magnetic` plus, with sources or a steel table configured, the field of each dipole
   (and its image in the table) at the IMU's own position ``p`` (:mod:`glove.simulator.field_sources`);
 
+A left hand is simulated as a left hand, not as a mirrored right hand's output: its segment poses come
+from :func:`~glove.kinematics.forward` of the left hand (the mirror image of the right hand's, with the same
+joint angles), its arm moves as the mirror image of a right arm (:class:`~glove.simulator.arm.ArmMotion`),
+its glove is the mirror image of the same seed's right glove (:meth:`ImuErrors.mirrored`), and every reading
+is computed from those poses in the one real world (gravity, the earth's field, dipoles at their world
+positions), so the pipeline's mirror of a left glove is checked by an independent path (``docs/hands.md``).
+
 then the MPU9250 error model (:mod:`glove.imu_model`), int16 quantisation and saturation, and optionally
 frames lost on the way. The joint trajectory is interpolated with a cubic spline (C2: continuous
 acceleration), so rates and accelerations are defined between its samples too. Every random draw comes
@@ -28,6 +35,7 @@ from scipy.interpolate import CubicSpline
 from glove import quaternion as quat
 from glove.device import STATUS_ACC_SATURATED, STATUS_GYR_SATURATED, STATUS_MAG_OVERFLOW, STATUS_MISSING, GloveInfo
 from glove.hand import Hand, hand_from_size
+from glove.handedness import check_side
 from glove.imu_model import ImuErrors, Mpu9250ErrorModel, corrupt, draw_errors, quantise
 from glove.joints import JOINT_NAMES, N_JOINTS, SEGMENT_INDEX
 from glove.kinematics import forward, sensor_offset_m
@@ -59,6 +67,9 @@ class SimulationConfig:
     glove_seed : the source of the glove's own errors (biases, scales, iron, mountings); ``seed`` when None.
         The same glove worn in several sessions keeps its errors: give each session its own ``seed``.
     hand_length_mm, hand_breadth_mm : the hand (breadth from the adult ratio when None).
+    side : ``'right'`` or ``'left'``: the hand simulated, wearing a glove made for it.
+    glove_says_side : the glove's description names its side (``GloveInfo.hand``); when False it says
+        ``'unknown'``, as a glove with wire protocol 1.0 firmware does.
     errors : the MPU9250 error model; :meth:`Mpu9250ErrorModel.ideal` for error-free sensors.
     gyr_full_scale_dps, acc_full_scale_g, mag_lsb_uT : the glove's full-scale settings.
     field_total_uT, inclination_deg : the geomagnetic field.
@@ -82,6 +93,8 @@ class SimulationConfig:
     glove_seed: int | None = None
     hand_length_mm: float = 180.0
     hand_breadth_mm: float | None = None
+    side: str = "right"
+    glove_says_side: bool = True
     errors: Mpu9250ErrorModel = field(default_factory=Mpu9250ErrorModel)
     gyr_full_scale_dps: float = 2000.0
     acc_full_scale_g: float = 8.0
@@ -105,12 +118,13 @@ class SimulationConfig:
             v = getattr(self, name)
             if not (0.0 <= v < 0.5):
                 raise ValueError(f"{name} must be in [0, 0.5), got {v}")
+        check_side(self.side)
 
     def segments(self) -> tuple[str, ...]:
         return tuple(self.sensor_segments) if self.sensor_segments is not None else layout_segments(self.layout)
 
     def hand(self) -> Hand:
-        return hand_from_size(self.hand_length_mm, self.hand_breadth_mm)
+        return hand_from_size(self.hand_length_mm, self.hand_breadth_mm, side=self.side)
 
 
 @dataclass(frozen=True)
@@ -238,6 +252,11 @@ def simulate(
     hand = config.hand()
     rng = _streams(config.seed, config.glove_seed)
     errors = [draw_errors(config.errors, rng["errors"]) for _ in segments]
+    left = hand.side == "left"
+    if left:
+        # A left glove is the mirror image of the same seed's right glove: each IMU's imperfections and its
+        # mounting on the segment (F M F) mirrored (ImuErrors.mirrored).
+        errors = [e.mirrored() for e in errors]
     mounting = np.array([e.mounting_quat_wxyz for e in errors])
     arm = ArmMotion(
         rng["arm"],
@@ -247,6 +266,7 @@ def simulate(
         settings=config.arm,
         heading_rad=None if config.heading_deg is None else np.radians(config.heading_deg),
         palm_path=palm_path,
+        side=hand.side,
     )
     kin = GloveKinematics(t, angles, hand, segments, mounting, arm)
     disturbances = list(config.magnetic_disturbances)
@@ -272,12 +292,14 @@ def simulate(
         gyr_full_scale_dps=config.gyr_full_scale_dps,
         acc_full_scale_g=config.acc_full_scale_g,
         mag_lsb_uT=config.mag_lsb_uT,
+        hand=hand.side if config.glove_says_side else "unknown",
     )
     s_count = len(segments)
     raw = {k: np.empty((n, s_count, 3), dtype=np.int16) for k in ("gyr", "acc", "mag")}
     status = np.zeros((n, s_count), dtype=np.uint8)
     for s, err in enumerate(errors):
-        g, a, m = corrupt(gyr[:, s], acc[:, s], mag[:, s], err, config.errors, config.rate_hz, rng["noise"])
+        g, a, m = corrupt(gyr[:, s], acc[:, s], mag[:, s], err, config.errors, config.rate_hz, rng["noise"],
+                          mirror_noise=left)
         raw["gyr"][:, s], sat_g = quantise(g, glove.gyr_lsb_per_rad_s)
         raw["acc"][:, s], sat_a = quantise(a, glove.acc_lsb_per_m_s2)
         raw["mag"][:, s], sat_m = quantise(m, 1.0 / glove.mag_lsb_uT)

@@ -68,8 +68,12 @@ def _rz(a: np.ndarray) -> np.ndarray:
 
 
 def digit_geometry(hand: Hand) -> dict[str, DigitGeometry]:
-    """The :class:`DigitGeometry` of every digit of ``hand``."""
-    zero = forward(hand, np.zeros(N_JOINTS)).segment_rotation[0]
+    """The :class:`DigitGeometry` of every digit of ``hand``, in the canonical (right-hand) frame.
+
+    The solvers work in that frame for either hand: the pipeline mirrors a left glove's orientations into
+    it before alignment (``docs/hands.md``), and a left hand's joint angles are the same numbers.
+    """
+    zero = forward(hand.with_side("right"), np.zeros(N_JOINTS)).segment_rotation[0]
     out = {}
     for d in DIGITS:
         chain = digit_chain(hand, d)
