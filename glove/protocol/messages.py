@@ -31,7 +31,7 @@ from glove.joints import SEGMENT_INDEX, SEGMENT_NAMES
 from glove.protocol import cobs
 
 PROTOCOL_MAJOR = 1
-PROTOCOL_MINOR = 0
+PROTOCOL_MINOR = 1  # 1.1: the hello ends with the side the glove is made for (1.0 hellos are still read)
 
 MSG_HELLO = 0x01  # device -> host: who the glove is
 MSG_DATA = 0x02  # device -> host: one sample of every IMU
@@ -42,7 +42,7 @@ HEADER = struct.Struct("<BBBHQ")
 HEADER_SIZE = HEADER.size  # 13
 CRC_SIZE = 4
 MIN_PACKET = HEADER_SIZE + CRC_SIZE
-MAX_PACKET = 512  # longest packet a receiver accepts (a 16-IMU data frame is 322 bytes, a hello at most 238)
+MAX_PACKET = 512  # longest packet a receiver accepts (a 16-IMU data frame is 322 bytes, a hello at most 239)
 MAX_IMUS = len(SEGMENT_NAMES)  # one IMU per segment at most (16)
 MAX_TEXT = 64  # bytes of UTF-8 in each hello string
 TIMESTAMP_LIMIT_US = 1 << 63  # device timestamps must fit the recordings' int64
@@ -54,6 +54,10 @@ IMU_RECORD_SIZE = IMU_RECORD.itemsize  # 19
 # Fixed part of the hello payload after the segment indices: rate (mHz), gyro full scale (dps),
 # accelerometer full scale (g), magnetometer resolution (nT per LSB).
 HELLO_SCALES = struct.Struct("<IHBH")
+# The side byte that ends a hello from minor 1 on; a 1.0 hello has none (the glove's side is 'unknown').
+HELLO_SIDES = {1: "right", 2: "left"}
+HELLO_SIDE_CODES = {side: code for code, side in HELLO_SIDES.items()}
+MINOR_WITH_SIDE = 1
 
 _crc32 = zlib.crc32
 
@@ -107,7 +111,8 @@ class Hello:
     """Who the glove is: sent on connect and whenever the host asks.
 
     ``seq`` is the sequence number the next data frame will carry, so a receiver notices frames lost right
-    after a hello; ``device_timestamp_us`` is the device clock when the hello was sent.
+    after a hello; ``device_timestamp_us`` is the device clock when the hello was sent. ``protocol_minor``
+    of a decoded hello is the sender's; an encoded one is :func:`hello_minor` of its glove.
     """
 
     glove: GloveInfo
@@ -184,8 +189,16 @@ def _text(value: str, what: str) -> bytes:
     return bytes([len(raw)]) + raw
 
 
+def hello_minor(glove: GloveInfo) -> int:
+    """The protocol minor a hello of ``glove`` is sent with: 1 (with its side), or 0 when it cannot say.
+
+    A glove whose side is ``'unknown'`` is one whose firmware predates the side byte: it speaks 1.0.
+    """
+    return 0 if glove.hand == "unknown" else PROTOCOL_MINOR
+
+
 def encode_hello(hello: Hello) -> bytes:
-    """The packet (header, payload, CRC; not yet framed) of a hello."""
+    """The packet (header, payload, CRC; not yet framed) of a hello, at :func:`hello_minor` of its glove."""
     g = hello.glove
     if not 1 <= g.n_imus <= MAX_IMUS:
         raise ValueError(f"{g.n_imus} IMUs; the protocol carries 1..{MAX_IMUS}")
@@ -200,11 +213,14 @@ def encode_hello(hello: Hello) -> bytes:
         + _text(g.serial_number, "serial number")
         + _text(g.layout, "layout")
     )
-    return _packet(MSG_HELLO, hello.seq, hello.device_timestamp_us, payload)
+    minor = hello_minor(g)
+    if minor >= MINOR_WITH_SIDE:
+        payload += bytes([HELLO_SIDE_CODES[g.hand]])
+    return _packet(MSG_HELLO, hello.seq, hello.device_timestamp_us, payload, minor)
 
 
-def encode_data(frame: DataFrame) -> bytes:
-    """The packet of a data frame; counts must fit int16 and status uint8."""
+def encode_data(frame: DataFrame, minor: int = PROTOCOL_MINOR) -> bytes:
+    """The packet of a data frame, sent by a glove speaking 1.``minor``; counts must fit int16 and status uint8."""
     n = frame.n_imus
     if not 1 <= n <= MAX_IMUS:
         raise ValueError(f"{n} IMUs; the protocol carries 1..{MAX_IMUS}")
@@ -213,7 +229,7 @@ def encode_data(frame: DataFrame) -> bytes:
     rec["gyr"] = frame.raw_gyr
     rec["acc"] = frame.raw_acc
     rec["mag"] = frame.raw_mag
-    return _packet(MSG_DATA, frame.seq, frame.device_timestamp_us, bytes([n]) + rec.tobytes())
+    return _packet(MSG_DATA, frame.seq, frame.device_timestamp_us, bytes([n]) + rec.tobytes(), minor)
 
 
 def encode_request_hello() -> bytes:
@@ -327,6 +343,13 @@ def _decode_hello(payload: memoryview, seq: int, ts: int, minor: int, exact: boo
                 raise MalformedError(f"hello {what} of {length} bytes runs past the payload or the limit")
             texts.append(raw.decode("utf-8"))
             pos += 1 + length
+        hand = "unknown"  # a 1.0 glove does not say which hand it is for
+        if minor >= MINOR_WITH_SIDE:
+            code = p[pos]
+            if code not in HELLO_SIDES:
+                raise MalformedError(f"hello side byte {code} is neither 1 (right hand) nor 2 (left hand)")
+            hand = HELLO_SIDES[code]
+            pos += 1
     except (IndexError, struct.error) as exc:
         raise MalformedError(f"hello payload of {len(p)} bytes is truncated") from exc
     except UnicodeDecodeError as exc:
@@ -343,6 +366,7 @@ def _decode_hello(payload: memoryview, seq: int, ts: int, minor: int, exact: boo
             gyr_full_scale_dps=float(gyr_dps),
             acc_full_scale_g=float(acc_g),
             mag_lsb_uT=mag_nt / 1000.0,
+            hand=hand,
         )
     except ValueError as exc:
         raise MalformedError(f"hello describes an impossible glove: {exc}") from exc

@@ -10,6 +10,10 @@ Like the reference firmware on a USB port, the glove samples all the time but se
 the port open (the master reports POLLHUP while no one has the slave open), and greets each new host with a
 hello. So a host that connects late gets the current frames, not a backlog.
 
+The hello names the side the recording's glove is made for (wire protocol 1.1); a recording whose glove's
+side is ``unknown`` is sent as a 1.0 glove sends it, without the side, in every packet
+(:func:`glove.protocol.messages.hello_minor`).
+
 Linux (``os.openpty`` and the pty's POLLHUP).
 """
 
@@ -27,6 +31,7 @@ import tty
 import numpy as np
 
 from glove.protocol import DataFrame, Hello, RequestHello, StreamDecoder, encode_data, encode_hello, frame
+from glove.protocol.messages import hello_minor
 from glove.recording import Recording
 
 BACKLOG_S = 0.5  # bytes the reader has not taken, in seconds of stream, beyond which frames are dropped
@@ -209,7 +214,7 @@ class PtyGlove:
             if self.drop_rate and self._rng.random() < self.drop_rate:
                 self.dropped += 1
                 return
-            wire = bytearray(frame(encode_data(f)))
+            wire = bytearray(frame(encode_data(f, hello_minor(self.recording.glove))))
             damaged = bool(self.corrupt_rate) and self._rng.random() < self.corrupt_rate
             if damaged:
                 wire[self._rng.integers(len(wire))] ^= 1 << int(self._rng.integers(8))

@@ -71,6 +71,7 @@ def _hello_line(h: Hello) -> str:
     fields += [str(round(g.rate_hz * 1000)), str(int(g.gyr_full_scale_dps)), str(int(g.acc_full_scale_g)),
                str(round(g.mag_lsb_uT * 1000))]
     fields += [_hex(t.encode()) for t in (g.firmware_version, g.serial_number, g.layout)]
+    fields.append(str({"right": 1, "left": 2}.get(g.hand, 0)))  # 0: a side the firmware refuses to send
     return "H " + " ".join(fields)
 
 
@@ -118,6 +119,7 @@ def test_hellos_byte_identical(harness):
             gyr_full_scale_dps=float(rng.choice(GYR_FULL_SCALES_DPS)),
             acc_full_scale_g=float(rng.choice(ACC_FULL_SCALES_G)),
             mag_lsb_uT=float(rng.choice(MAG_LSB_UT)),
+            hand=("right", "left")[k % 2],  # the firmware always names its side (protocol 1.1)
         )
         hellos.append(Hello(glove, int(rng.integers(0, 65536)), int(rng.integers(0, 2**63))))
     out = harness([_hello_line(h) for h in hellos])
@@ -128,6 +130,9 @@ def test_hellos_byte_identical(harness):
 def test_encoder_refuses_what_the_protocol_cannot_carry(harness):
     zero = DataFrame(0, 0, np.zeros(0, np.uint8), *(np.zeros((0, 3), np.int16),) * 3)
     assert harness([_data_line(zero), "D 0 0 17" + " 0" * 170]) == ["-", "-"]
+    # A hello without a valid side (the Python side of the check: the decoder refuses it too).
+    no_side = _hello_line(Hello(GloveInfo("S", "f", "reduced", ("palm",), 100.0)))
+    assert harness([no_side, no_side[:-1] + "3"]) == ["-", "-"]
 
 
 def test_receiver_accepts_a_request_and_refuses_what_python_refuses(harness):
@@ -138,7 +143,7 @@ def test_receiver_accepts_a_request_and_refuses_what_python_refuses(harness):
     unknown = frame(repack(encode_request_hello(), msg_type=0x55))
     body = encode_request_hello()[:-4] + b"\x01"
     with_payload = frame(body + struct.pack("<I", zlib.crc32(body)))
-    newer_minor = frame(repack(encode_request_hello(), minor=1, extra=b"\x01"))
+    newer_minor = frame(repack(encode_request_hello(), minor=2, extra=b"\x01"))
     cases = {
         "request": (request, [MSG_REQUEST_HELLO]),
         "garbage then request": (b"\x13\x37\xff" * 50 + request, [RX_ERR["cobs"], MSG_REQUEST_HELLO]),
@@ -149,8 +154,8 @@ def test_receiver_accepts_a_request_and_refuses_what_python_refuses(harness):
         "newer minor appends": (newer_minor, [MSG_REQUEST_HELLO]),
         "overrun then request": (b"\x01" * 600 + request, [RX_ERR["overrun"], MSG_REQUEST_HELLO]),
         "hello and data are valid": (
-            frame(encode_hello(Hello(GloveInfo("S", "f", "reduced", ("palm",), 100.0)))) + frame(encode_data(
-                DataFrame(1, 2, np.zeros(1, np.uint8), *(np.zeros((1, 3), np.int16),) * 3))),
+            frame(encode_hello(Hello(GloveInfo("S", "f", "reduced", ("palm",), 100.0, hand="left"))))
+            + frame(encode_data(DataFrame(1, 2, np.zeros(1, np.uint8), *(np.zeros((1, 3), np.int16),) * 3))),
             [MSG_HELLO, MSG_DATA],
         ),
         "nothing": (b"\x00\x00\x00", []),
@@ -175,3 +180,25 @@ def test_firmware_layout_tables_match_the_shipped_layouts(layout):
     assert [SEGMENT_NAMES[int(seg)] for _, _, seg in rows] == list(layout_segments(layout))
     slots = [(int(ch), int(addr, 16)) for ch, addr, _ in rows]
     assert len(set(slots)) == len(slots) and all(ch < 8 for ch, _ in slots)  # one IMU per address, 8 channels
+
+
+@pytest.mark.parametrize("flags, side", [(["-DGLOVE_HAND_RIGHT"], 1), (["-DGLOVE_HAND_LEFT"], 2), ([], None),
+                                         (["-DGLOVE_HAND_RIGHT", "-DGLOVE_HAND_LEFT"], None)])
+def test_firmware_config_names_the_side_it_is_built_for(tmp_path, flags, side):
+    """The build flag of platformio.ini picks the hello's side; no flag (or both) does not build."""
+    if shutil.which("gcc") is None:
+        pytest.skip("gcc is not installed")
+    src = tmp_path / "side.c"
+    src.write_text('#include <stdio.h>\n#include "glove_protocol.h"\n#include "glove_config.h"\n'
+                   "int main(void) { printf(\"%d %d\\n\", GLOVE_SIDE, GLOVE_SIDE == GP_SIDE_LEFT ? 2 : 1); "
+                   "return GLOVE_SLOTS[0].segment; }\n")
+    exe = tmp_path / "side"
+    built = subprocess.run(["gcc", "-std=c99", "-Wall", "-Werror", f"-I{FIRMWARE / 'src'}", "-DGLOVE_LAYOUT_REDUCED",
+                            *flags, str(src), "-o", str(exe)], capture_output=True, text=True)
+    if side is None:
+        assert built.returncode != 0 and "GLOVE_HAND_RIGHT or GLOVE_HAND_LEFT" in built.stderr
+        return
+    assert built.returncode == 0, built.stderr
+    assert subprocess.run([str(exe)], capture_output=True, text=True).stdout.split() == [str(side), str(side)]
+    ini = (FIRMWARE / "platformio.ini").read_text()
+    assert ini.count("-D GLOVE_HAND_LEFT") == 2 and ini.count("-D GLOVE_HAND_RIGHT") == 2  # both layouts, both hands

@@ -13,7 +13,7 @@ from glove.protocol.decoder import MAX_ENCODED
 from glove.protocol.sequence import SequenceTracker
 from tests.glove.wire_helpers import glove_info, random_frames, wire_of
 
-HELLO = Hello(glove_info("reduced"), seq=0, device_timestamp_us=0)
+HELLO = Hello(glove_info("reduced", hand="left"), seq=0, device_timestamp_us=0)
 
 
 def feed_in_chunks(dec: StreamDecoder, data: bytes, sizes: list[int]) -> list:

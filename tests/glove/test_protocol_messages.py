@@ -9,15 +9,17 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from glove.device import ACC_FULL_SCALES_G, GYR_FULL_SCALES_DPS, LAYOUT_NAMES, MAG_LSB_UT, GloveInfo
+from glove.device import ACC_FULL_SCALES_G, GLOVE_HANDS, GYR_FULL_SCALES_DPS, LAYOUT_NAMES, MAG_LSB_UT, GloveInfo
 from glove.joints import SEGMENT_NAMES
 from glove.protocol import (
     PROTOCOL_MAJOR,
+    PROTOCOL_MINOR,
     CrcError,
     DataFrame,
     Hello,
     MalformedError,
     RequestHello,
+    StreamDecoder,
     UnknownTypeError,
     VersionError,
     cobs,
@@ -27,7 +29,7 @@ from glove.protocol import (
     encode_request_hello,
     frame,
 )
-from glove.protocol.messages import HEADER, MAX_PACKET, MSG_DATA
+from glove.protocol.messages import HEADER, MAX_PACKET, MSG_DATA, MSG_HELLO, hello_minor
 from tests.glove.wire_helpers import glove_info, random_frames
 
 
@@ -60,15 +62,16 @@ def test_crc_is_ieee_802_3_crc32():
     assert zlib.crc32(b"123456789") == 0xCBF43926
 
 
-def test_golden_data_frame_bytes_match_the_specification():
+@pytest.mark.parametrize("minor", [1, 0])
+def test_golden_data_frame_bytes_match_the_specification(minor):
     f = DataFrame(
         seq=0x1234, device_timestamp_us=0x0102030405,
         imu_status=np.array([0x01], np.uint8),
         raw_gyr=np.array([[1, -1, 256]], np.int16), raw_acc=np.array([[0, 2, 3]], np.int16),
         raw_mag=np.array([[-32768, 32767, 0]], np.int16),
     )
-    packet = encode_data(f)
-    header = bytes([1, 0, 0x02, 0x34, 0x12, 0x05, 0x04, 0x03, 0x02, 0x01, 0, 0, 0])
+    packet = encode_data(f) if minor == PROTOCOL_MINOR else encode_data(f, minor)
+    header = bytes([1, minor, 0x02, 0x34, 0x12, 0x05, 0x04, 0x03, 0x02, 0x01, 0, 0, 0])
     payload = bytes([1, 0x01, 1, 0, 0xFF, 0xFF, 0, 1, 0, 0, 2, 0, 3, 0, 0, 0x80, 0xFF, 0x7F, 0, 0])
     assert packet[:-4] == header + payload
     assert packet[-4:] == struct.pack("<I", zlib.crc32(header + payload))
@@ -90,13 +93,15 @@ def gloves(draw):
         gyr_full_scale_dps=draw(st.sampled_from(GYR_FULL_SCALES_DPS)),
         acc_full_scale_g=draw(st.sampled_from(ACC_FULL_SCALES_G)),
         mag_lsb_uT=draw(st.sampled_from(MAG_LSB_UT)),
+        hand=draw(st.sampled_from(GLOVE_HANDS)),
     )
 
 
 @settings(max_examples=300, deadline=None)
 @given(gloves(), st.integers(0, 65535), st.integers(0, 2**63 - 1))
 def test_hello_round_trips(glove, seq, ts):
-    hello = Hello(glove, seq, ts)
+    # A glove that names its side speaks 1.1; one that cannot say, 1.0 (the decoded hello says which).
+    hello = Hello(glove, seq, ts, protocol_minor=hello_minor(glove))
     assert decode_packet(encode_hello(hello)) == hello
     assert decode_packet(cobs.decode(frame(encode_hello(hello))[1:-1])) == hello
 
@@ -131,7 +136,7 @@ def test_unknown_message_type_is_refused():
 def test_newer_minor_may_append_fields_older_readers_ignore():
     f = random_frames(1, 6, 1)[0]
     assert decode_packet(repack(encode_data(f), minor=3, extra=b"\x01\x02")).equals(f)
-    hello = Hello(glove_info())
+    hello = Hello(glove_info(hand="left"))  # a 1.1 hello: its side byte, then what 1.3 appended
     assert decode_packet(repack(encode_hello(hello), minor=3, extra=b"\x09")).glove == hello.glove
     # The same extra bytes from a sender of this minor are a layout error.
     with pytest.raises(MalformedError):
@@ -197,3 +202,55 @@ def test_encoder_refuses_what_the_wire_cannot_carry():
     with pytest.raises(ValueError, match="UTF-8"):
         encode_hello(Hello(replace(glove_info(), firmware_version="é" * 33)))  # 66 bytes of UTF-8
     assert len(encode_data(random_frames(1, 16, 0)[0])) <= MAX_PACKET
+
+
+def _hello_body(minor: int, side: bytes) -> bytes:
+    """A hello of a reduced glove as the specification lays it out, by hand (not through the encoder)."""
+    payload = bytes([6]) + bytes(SEGMENT_NAMES.index(s) for s in glove_info("reduced").sensor_segments)
+    payload += struct.pack("<IHBH", 100_000, 2000, 8, 150)
+    for text in (b"1.0.0", b"GR-0001", b"reduced"):
+        payload += bytes([len(text)]) + text
+    return HEADER.pack(1, minor, MSG_HELLO, 5, 1000) + payload + side
+
+
+def _with_crc(body: bytes) -> bytes:
+    return body + struct.pack("<I", zlib.crc32(body))
+
+
+@pytest.mark.parametrize("code, hand", [(b"\x01", "right"), (b"\x02", "left")])
+def test_a_1_1_hello_ends_with_the_side_of_the_glove(code, hand):
+    packet = _with_crc(_hello_body(1, code))
+    hello = decode_packet(packet)
+    assert hello.glove.hand == hand and hello.protocol_minor == 1
+    assert encode_hello(Hello(glove_info("reduced", hand=hand), 5, 1000)) == packet  # the encoder's bytes too
+
+
+def test_a_1_0_hello_is_still_read_and_its_side_is_unknown():
+    hello = decode_packet(_with_crc(_hello_body(0, b"")))
+    assert hello.glove.hand == "unknown" and hello.protocol_minor == 0
+    assert hello.glove.sensor_segments == glove_info("reduced").sensor_segments
+    # A 1.0 hello carries no side byte: one more is a layout error, not a side.
+    with pytest.raises(MalformedError, match="trailing"):
+        decode_packet(_with_crc(_hello_body(0, b"\x02")))
+
+
+@pytest.mark.parametrize("code", [0, 3, 76, 255])
+def test_a_hello_with_a_bad_side_is_refused_with_a_clear_message(code):
+    packet = _with_crc(_hello_body(1, bytes([code])))
+    with pytest.raises(MalformedError, match=f"side byte {code} is neither 1 \\(right hand\\) nor 2 \\(left hand\\)"):
+        decode_packet(packet)
+    # In a stream: counted and reported, never raised; the next good hello is taken.
+    dec = StreamDecoder()
+    good = _with_crc(_hello_body(1, b"\x02"))
+    out = dec.feed(frame(packet) + frame(good))
+    assert [m.glove.hand for m in out] == ["left"]
+    assert dec.counters.decode_errors == 1 and "side byte" in dec.last_error
+
+
+def test_a_1_1_hello_without_its_side_byte_is_truncated():
+    with pytest.raises(MalformedError, match="truncated"):
+        decode_packet(_with_crc(_hello_body(1, b"")))
+
+
+def test_this_program_speaks_1_1():
+    assert (PROTOCOL_MAJOR, PROTOCOL_MINOR) == (1, 1)

@@ -126,3 +126,30 @@ def test_sim_url_options_take_the_type_their_scenario_field_declares():
         src.close()
     with pytest.raises(SourceError, match="not a valid int"):
         open_source("sim://?glove_seed=2.5")
+
+
+@pytest.mark.parametrize("hand, says", [("left", "left"), ("right", "right"), ("unknown", "unknown")])
+def test_sim_url_hand_is_the_side_the_glove_says(hand, says):
+    """``sim://?hand=`` picks the hand simulated; ``unknown`` is a right glove whose hello does not say."""
+    with open_source(f"sim://?motion=pinch&reps=1&seed=2&hand={hand}&speed=max") as src:
+        assert src.read_hello().hand == says
+    side = run_scenario(Scenario(motion="pinch", reps=1, seed=2, hand=hand)).truth.details["hand"]["side"]
+    assert side == ("right" if hand == "unknown" else hand)
+
+
+def test_a_bad_sim_hand_says_what_is_wrong():
+    with pytest.raises((SourceError, ValueError), match="hand must be left, right, unknown, got 'both'"):
+        open_source("sim://?motion=pinch&hand=both")
+
+
+def test_a_recording_keeps_its_side_and_an_old_one_reads_as_unknown(tmp_path):
+    rec = run_scenario(Scenario(motion="pinch", reps=1, seed=4, hand="left", reference_s=1.0))
+    back = load(save(rec, tmp_path / "left.npz"))
+    assert back.glove.hand == "left" and back.glove == rec.glove
+    # A file written before the side was stored: its glove description has no "hand".
+    data = dict(np.load(tmp_path / "left.npz", allow_pickle=False))
+    old = json.loads(str(data["glove_json"]))
+    del old["hand"]
+    data["glove_json"] = np.array(json.dumps(old))
+    np.savez(tmp_path / "old.npz", **data)
+    assert load(tmp_path / "old.npz").glove.hand == "unknown"

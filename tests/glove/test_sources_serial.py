@@ -10,6 +10,7 @@ import subprocess
 import sys
 import threading
 import time
+from dataclasses import replace
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -393,3 +394,17 @@ def test_reader_survives_each_kind_of_port_error_and_loses_no_frame_that_arrived
     # Played out, the second port falls silent and is lost in turn: reopening goes on.
     assert c.lost_frames == 400 - c.frames_ok == 1 and c.decode_errors == 1  # the cut frame's tail
     assert c.disconnects >= 1 and c.reconnects >= 1
+
+
+@pytest.mark.parametrize("hand", ["left", "unknown"])
+def test_the_pty_glove_says_its_side_in_a_1_1_hello_or_speaks_1_0_when_it_cannot(hand):
+    rec = run_scenario(replace(SCENARIO, hand=hand))
+    with RunningGlove(rec) as running:
+        src = open_source(f"serial://{running.path}")
+        try:
+            hello = src.read_hello(timeout_s=5)
+            frames = [src.read(timeout_s=2) for _ in range(5)]
+        finally:
+            src.close()
+    assert hello == rec.glove and hello.hand == hand
+    assert None not in frames

@@ -9,8 +9,9 @@ from glove.layouts import layout_segments
 from glove.protocol import DataFrame, Hello, encode_data, encode_hello, frame
 
 
-def glove_info(layout: str = "full", serial_number: str = "GR-0001", rate_hz: float = 100.0) -> GloveInfo:
-    return GloveInfo(serial_number, "1.0.0", layout, layout_segments(layout), rate_hz)
+def glove_info(layout: str = "full", serial_number: str = "GR-0001", rate_hz: float = 100.0,
+               hand: str = "unknown") -> GloveInfo:
+    return GloveInfo(serial_number, "1.0.0", layout, layout_segments(layout), rate_hz, hand=hand)
 
 
 def random_frames(n: int, n_imus: int, seed: int, small: bool = False, rate_hz: float = 100.0,

@@ -15,6 +15,16 @@
 #define GLOVE_MUX_ADDRESS 0x70 /* TCA9548A with A0..A2 low */
 #define GLOVE_I2C_HZ 400000    /* the MPU9250's fast mode: a 12-IMU sweep takes about 7 ms of the 10 */
 
+/* The hand the glove is sewn for, sent in the hello (protocol 1.1): a left glove is the mirror image of a
+ * right one, with the same wire order of segments. Chosen at build time (see platformio.ini). */
+#if defined(GLOVE_HAND_LEFT) && !defined(GLOVE_HAND_RIGHT)
+#define GLOVE_SIDE 2 /* GP_SIDE_LEFT */
+#elif defined(GLOVE_HAND_RIGHT) && !defined(GLOVE_HAND_LEFT)
+#define GLOVE_SIDE 1 /* GP_SIDE_RIGHT */
+#else
+#error "define exactly one of GLOVE_HAND_RIGHT or GLOVE_HAND_LEFT (see platformio.ini)"
+#endif
+
 typedef struct {
     uint8_t mux_channel;
     uint8_t i2c_address;

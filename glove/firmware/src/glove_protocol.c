@@ -116,6 +116,7 @@ size_t gp_frame_hello(const gp_hello *h, uint16_t seq, uint64_t timestamp_us, ui
     size_t n;
     int ok = 1;
     if (h->n_imus < 1 || h->n_imus > GP_MAX_IMUS) return 0;
+    if (h->side != GP_SIDE_RIGHT && h->side != GP_SIDE_LEFT) return 0;
     n = put_header(pkt, GP_MSG_HELLO, seq, timestamp_us);
     pkt[n++] = h->n_imus;
     memcpy(pkt + n, h->segments, h->n_imus);
@@ -129,6 +130,7 @@ size_t gp_frame_hello(const gp_hello *h, uint16_t seq, uint64_t timestamp_us, ui
     if (ok) n += put_text(pkt + n, h->serial_number, &ok);
     if (ok) n += put_text(pkt + n, h->layout, &ok);
     if (!ok) return 0;
+    pkt[n++] = h->side;
     return finish(pkt, n, out, cap);
 }
 

@@ -20,7 +20,7 @@ extern "C" {
 #endif
 
 #define GP_PROTOCOL_MAJOR 1
-#define GP_PROTOCOL_MINOR 0
+#define GP_PROTOCOL_MINOR 1 /* 1.1: the hello ends with the side the glove is made for */
 
 #define GP_MSG_HELLO 0x01         /* device -> host */
 #define GP_MSG_DATA 0x02          /* device -> host */
@@ -31,6 +31,8 @@ extern "C" {
 #define GP_MAX_PACKET 512
 #define GP_MAX_IMUS 16 /* one per hand segment */
 #define GP_MAX_TEXT 64 /* bytes of UTF-8 per hello string */
+#define GP_SIDE_RIGHT 1 /* the hello's side byte (protocol 1.1) */
+#define GP_SIDE_LEFT 2
 #define GP_IMU_RECORD_SIZE 19
 /* Longest frame on the wire: COBS adds one byte per 254, plus the two delimiters. */
 #define GP_MAX_FRAME (GP_MAX_PACKET + GP_MAX_PACKET / 254 + 1 + 2)
@@ -69,6 +71,7 @@ typedef struct {
     const char *firmware_version;
     const char *serial_number; /* the USB serial number, so the host finds the glove again after a replug */
     const char *layout;        /* "full" or "reduced" */
+    uint8_t side;              /* GP_SIDE_RIGHT or GP_SIDE_LEFT: the hand the glove is made for */
 } gp_hello;
 
 /* CRC-32 (IEEE 802.3) of n bytes; gp_crc32("123456789", 9) == 0xCBF43926. */
@@ -80,7 +83,8 @@ size_t gp_cobs_encode(const uint8_t *in, size_t n, uint8_t *out);
 /* Undo COBS (delimiters excluded); returns the decoded length, or -1 for input no encoder produces. */
 int32_t gp_cobs_decode(const uint8_t *in, size_t n, uint8_t *out, size_t cap);
 
-/* The wire bytes of a hello (delimiters included) in out; returns their number, 0 if invalid or cap too small.
+/* The wire bytes of a hello (delimiters included) in out; returns their number, 0 if invalid (a side other
+ * than GP_SIDE_RIGHT or GP_SIDE_LEFT included) or cap too small.
  * seq is the sequence number the next data frame will carry. */
 size_t gp_frame_hello(const gp_hello *hello, uint16_t seq, uint64_t timestamp_us, uint8_t *out, size_t cap);
 

@@ -96,6 +96,7 @@ void setup() {
     hello.firmware_version = GLOVE_FIRMWARE_VERSION;
     hello.serial_number = serial_number;
     hello.layout = GLOVE_LAYOUT;
+    hello.side = GLOVE_SIDE;
     gp_receiver_init(&rx);
     init_imus();
     next_sample_us = micros();

@@ -3,7 +3,7 @@
  *
  *   C <hex>                                    -> CRC-32 of the bytes, 8 hex digits
  *   D seq ts n (status g0 g1 g2 a0 a1 a2 m0 m1 m2)*n -> wire bytes of the data frame
- *   H seq ts n seg*n rate_mhz gyr_dps acc_g mag_nt fw_hex sn_hex layout_hex -> wire bytes of the hello
+ *   H seq ts n seg*n rate_mhz gyr_dps acc_g mag_nt fw_hex sn_hex layout_hex side -> wire bytes of the hello
  *   R <hex>                                    -> receiver results, comma-separated, of feeding the bytes
  *
  * An empty byte string is written "-". Used by tests/glove/test_firmware_encoder.py.
@@ -80,6 +80,7 @@ int main(void) {
             h.firmware_version = texts[0];
             h.serial_number = texts[1];
             h.layout = texts[2];
+            h.side = (uint8_t)strtoul(next(&save), NULL, 10);
             print_hex(wire, gp_frame_hello(&h, seq, ts, wire, sizeof wire));
         } else if (cmd[0] == 'R') {
             size_t n = unhex(next(&save), bytes, sizeof bytes), i;
