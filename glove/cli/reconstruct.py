@@ -22,6 +22,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="the patient's hand length, 100-260 mm (default: 180)")
     p.add_argument("--hand-breadth-mm", type=bounded_float(*HAND_BREADTH_RANGE_MM), default=None,
                    help="the patient's hand breadth, 40-140 mm")
+    p.add_argument("--hand", choices=("right", "left"), default=None,
+                   help="the hand that wore the glove (default: the side the glove says; right when it does not "
+                        "say). A glove made for the other hand is refused")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -46,7 +49,8 @@ def run(args: argparse.Namespace) -> int:
         else:
             print("glove-rehab reconstruct: no --calibration: magnetometers unused, headings will drift",
                   file=sys.stderr)
-        hand = hand_from_size(args.hand_length_mm, args.hand_breadth_mm)
+        side = args.hand or (rec.glove.hand if rec.glove.hand in ("left", "right") else "right")
+        hand = hand_from_size(args.hand_length_mm, args.hand_breadth_mm, side=side)
         out = reconstruct(rec, hand, calibration, solver=make_solver(hand, rec.glove.sensor_segments))
     except (RecordingError, ValueError, PipelineError) as exc:
         print(f"glove-rehab reconstruct: {exc}", file=sys.stderr)
@@ -65,5 +69,6 @@ def run(args: argparse.Namespace) -> int:
     except OSError as exc:
         print(f"glove-rehab reconstruct: cannot write {args.out}: {exc}", file=sys.stderr)
         return 1
-    print(f"wrote {args.out}: {t_s.size} frames x 20 joints ({rec.glove.layout} layout, {rec.glove.n_imus} IMUs)")
+    print(f"wrote {args.out}: {t_s.size} frames x 20 joints ({rec.glove.layout} layout, {rec.glove.n_imus} IMUs, "
+          f"{side} hand)")
     return 0

@@ -1,4 +1,9 @@
-"""Forward kinematics against hand-computed poses, Jacobians against finite differences and paper eq. 25."""
+"""Forward kinematics against hand-computed poses, Jacobians against finite differences and paper eq. 25.
+
+Every test runs for a right and a left hand: the left hand's pose is the right's mirrored across the palm's
+x-z plane (``glove.handedness``), so its radial side is -y; hand-computed positions are mirrored with
+``radial``, the sign of the palm's y along the radial side.
+"""
 
 import dataclasses
 
@@ -11,9 +16,14 @@ from glove.joints import FINGERTIPS, JOINT_INDEX, JOINT_NAMES, SEGMENT_INDEX, SE
 from glove.kinematics import forward, jacobians, sensor_offset_m
 
 
-@pytest.fixture(scope="module")
-def hand():
-    return default_hand()
+@pytest.fixture(scope="module", params=["right", "left"])
+def hand(request):
+    return default_hand(request.param)
+
+
+def radial(hand) -> float:
+    """+1 when the palm's y axis points radially (right hand), -1 when ulnarly (left hand)."""
+    return 1.0 if hand.side == "right" else -1.0
 
 
 def posture(**deg):
@@ -26,9 +36,10 @@ def posture(**deg):
 def test_flat_hand_fingers_lie_along_their_rest_direction(hand):
     pose = forward(hand, np.zeros(20))
     for finger in ("index", "middle", "ring", "little"):
-        mcp = np.array(hand.mcp_position_m[finger])
+        m = np.diag([1.0, radial(hand), 1.0])
+        mcp = m @ hand.mcp_position_m[finger]
         length = sum(hand.segment_lengths_m[finger][1:])
-        splay = hand.mcp_splay_rad[finger]
+        splay = radial(hand) * hand.mcp_splay_rad[finger]  # towards the radial side
         expected = mcp + length * np.array([np.cos(splay), np.sin(splay), 0.0])
         tip = pose.fingertip_m[0, FINGERTIPS.index(f"{finger}_tip")]
         np.testing.assert_allclose(tip, expected, atol=1e-12)
@@ -42,7 +53,7 @@ def test_flat_hand_fingers_lie_along_their_rest_direction(hand):
 def test_middle_finger_flexion_by_hand(hand):
     # MCP 90 deg, PIP 90 deg: the proximal phalanx points palmar, the middle phalanx points proximally.
     pose = forward(hand, posture(middle_mcp_flex=90, middle_pip_flex=90))
-    mcp = np.array(hand.mcp_position_m["middle"])
+    mcp = np.array(hand.mcp_position_m["middle"]) * [1.0, radial(hand), 1.0]
     _, l1, l2, l3 = hand.segment_lengths_m["middle"]
     expected_tip = mcp + np.array([-(l2 + l3), 0.0, -l1])
     np.testing.assert_allclose(pose.fingertip_m[0, 2], expected_tip, atol=1e-12)
@@ -58,7 +69,8 @@ def test_middle_finger_flexion_by_hand(hand):
 def test_abduction_moves_away_from_middle_finger(hand, finger, sign):
     rest = forward(hand, np.zeros(20)).fingertip_m[0, FINGERTIPS.index(f"{finger}_tip"), 1]
     moved = forward(hand, posture(**{f"{finger}_mcp_abd": 15})).fingertip_m[0, FINGERTIPS.index(f"{finger}_tip"), 1]
-    assert sign * (moved - rest) > 0.01  # metres, radially (+y) for index/middle, ulnarly for ring/little
+    # metres, radially (+y on a right hand, -y on a left) for index/middle, ulnarly for ring/little
+    assert sign * radial(hand) * (moved - rest) > 0.01
 
 
 def test_flexion_moves_every_tip_towards_the_palm(hand):
@@ -68,7 +80,8 @@ def test_flexion_moves_every_tip_towards_the_palm(hand):
     for k, tip in enumerate(FINGERTIPS):
         assert fist.fingertip_m[0, k, 2] < rest.fingertip_m[0, k, 2] - 0.01, tip
     # The flexed thumb crosses the palm towards the little finger.
-    assert fist.fingertip_m[0, 0, 1] < rest.fingertip_m[0, 0, 1] - 0.03
+    assert radial(hand) * (fist.fingertip_m[0, 0, 1] - rest.fingertip_m[0, 0, 1]) < -0.03
+    middle_mcp = middle_mcp * [1.0, radial(hand), 1.0]
     assert np.linalg.norm(fist.fingertip_m[0, 0] - middle_mcp) < np.linalg.norm(rest.fingertip_m[0, 0] - middle_mcp)
 
 
@@ -105,8 +118,8 @@ def test_segment_lengths_preserved_in_any_posture(hand):
 
 
 def test_bigger_hand_scales_positions(hand):
-    big = hand_from_size(200.0, 90.0)
-    small = hand_from_size(160.0, 72.0)
+    big = hand_from_size(200.0, 90.0, side=hand.side)
+    small = hand_from_size(160.0, 72.0, side=hand.side)
     a = posture(index_mcp_flex=30, index_pip_flex=40)
     np.testing.assert_allclose(forward(big, a).fingertip_m * 160 / 200, forward(small, a).fingertip_m, atol=1e-12)
 

@@ -1,4 +1,9 @@
-"""The pipeline from raw counts to segment orientations: accuracy against the simulator, live == batch."""
+"""The pipeline from raw counts to segment orientations: accuracy against the simulator, live == batch.
+
+The tests of the chain run for a right and a left glove (``side``); a left glove's orientations are mirrored
+into the canonical (right-hand) model before alignment, so ``segment_rot_palm`` is compared with the right
+hand's model.
+"""
 
 import numpy as np
 import pytest
@@ -6,7 +11,7 @@ import pytest
 from glove import quaternion as quat
 from glove.calibration_session import calibrate_session
 from glove.hand import hand_from_size
-from glove.joints import SEGMENT_INDEX
+from glove.joints import JOINT_NAMES, SEGMENT_INDEX
 from glove.kinematics import forward
 from glove.pipeline import Pipeline, PipelineError, PipelineOutput, reconstruct
 from glove.pipeline.reference import ReferenceSettings, causal_still, find_reference
@@ -15,24 +20,32 @@ from glove.simulator.scenario import Scenario, run_scenario
 SEED = 7
 
 
-@pytest.fixture(scope="module")
-def calibration():
-    return calibrate_session(run_scenario(Scenario(motion="calibration", layout="full", seed=SEED))).calibration
+@pytest.fixture(scope="module", params=["right", "left"])
+def side(request):
+    return request.param
 
 
 @pytest.fixture(scope="module")
-def session():
-    return run_scenario(Scenario(motion="fist_clench", layout="full", reps=4, seed=SEED, impairment=0.3))
+def calibration(side):
+    return calibrate_session(run_scenario(Scenario(motion="calibration", layout="full", seed=SEED,
+                                                   hand=side))).calibration
+
+
+@pytest.fixture(scope="module")
+def session(side):
+    return run_scenario(Scenario(motion="fist_clench", layout="full", reps=4, seed=SEED, impairment=0.3, hand=side))
 
 
 def relative_error_deg(out, rec, hand):
     segs = rec.glove.sensor_segments
-    truth = forward(hand, rec.truth.angles_rad[out.frame_index]).segment_rotation[:, [SEGMENT_INDEX[s] for s in segs]]
+    canonical = hand.with_side("right")  # where the pipeline aligns and solves
+    cols = [SEGMENT_INDEX[s] for s in segs]
+    truth = forward(canonical, rec.truth.angles_rad[out.frame_index]).segment_rotation[:, cols]
     return np.degrees(quat.angle_between(quat.from_matrix(out.segment_rot_palm), quat.from_matrix(truth)))
 
 
-def test_segment_orientations_relative_to_palm_match_truth(session, calibration):
-    hand = hand_from_size(180.0)
+def test_segment_orientations_relative_to_palm_match_truth(session, calibration, side):
+    hand = hand_from_size(180.0, side=side)
     out = reconstruct(session, hand, calibration)
     assert out.frame_index.tolist() == list(range(session.n_frames))
     assert out.refined[-1] and not out.refined[0]
@@ -43,8 +56,8 @@ def test_segment_orientations_relative_to_palm_match_truth(session, calibration)
     assert np.percentile(err, 95) < 8.0
 
 
-def test_feeding_frame_by_frame_gives_the_batch_numbers(session, calibration):
-    hand = hand_from_size(180.0)
+def test_feeding_frame_by_frame_gives_the_batch_numbers(session, calibration, side):
+    hand = hand_from_size(180.0, side=side)
     n = 900  # through the reference pose, its release, and the palm-yaw refinement
     part = session.__class__(
         glove=session.glove, device_timestamp_us=session.device_timestamp_us[:n], seq=session.seq[:n],
@@ -70,12 +83,13 @@ def test_feeding_frame_by_frame_gives_the_batch_numbers(session, calibration):
     assert batch.refined.any()
 
 
-def test_magnetic_disturbance_is_reported_per_frame(calibration):
+def test_magnetic_disturbance_is_reported_per_frame(calibration, side):
     from glove.simulator.magnetic import MagneticDisturbance
 
     dist = MagneticDisturbance(start_s=12.0, duration_s=6.0, field_uT=(30.0, 0.0, 20.0))
-    rec = run_scenario(Scenario(motion="fist_clench", layout="full", reps=4, seed=SEED), magnetic_disturbances=(dist,))
-    out = reconstruct(rec, hand_from_size(180.0), calibration)
+    rec = run_scenario(Scenario(motion="fist_clench", layout="full", reps=4, seed=SEED, hand=side),
+                       magnetic_disturbances=(dist,))
+    out = reconstruct(rec, hand_from_size(180.0, side=side), calibration)
     t = (out.device_timestamp_us - out.device_timestamp_us[0]) * 1e-6
     inside = (t > 12.8) & (t < 17.2)
     assert out.magnetic_disturbance[inside].mean() > 0.9
@@ -121,17 +135,18 @@ def test_reference_detection_is_causal():
     assert flags[49:150].all() and not flags[:49].any() and not flags[160:].any()
 
 
+@pytest.mark.parametrize("hand_side", ["right", "left"])
 @pytest.mark.parametrize("layout", ["full", "reduced"])
-def test_joint_angles_and_their_sd_live_equal_batch(layout):
+def test_joint_angles_and_their_sd_live_equal_batch(layout, hand_side):
     from glove.solver import make_solver
 
-    rec = run_scenario(Scenario(motion="fist_clench", layout=layout, reps=1, seed=SEED, impairment=0.2))
+    rec = run_scenario(Scenario(motion="fist_clench", layout=layout, reps=1, seed=SEED, impairment=0.2, hand=hand_side))
     n = min(rec.n_frames, 700)
     part = rec.__class__(
         glove=rec.glove, device_timestamp_us=rec.device_timestamp_us[:n], seq=rec.seq[:n], raw_gyr=rec.raw_gyr[:n],
         raw_acc=rec.raw_acc[:n], raw_mag=rec.raw_mag[:n], imu_status=rec.imu_status[:n],
     )  # fmt: skip
-    hand = hand_from_size(180.0)
+    hand = hand_from_size(180.0, side=hand_side)
     batch = reconstruct(part, hand, None, solver=make_solver(hand, rec.glove.sensor_segments))
     p = Pipeline(rec.glove, hand, None, solver=make_solver(hand, rec.glove.sensor_segments))
     pieces, k, rng = [], 0, np.random.default_rng(1)
@@ -145,3 +160,54 @@ def test_joint_angles_and_their_sd_live_equal_batch(layout):
     assert np.all(np.isfinite(batch.angles_sd_rad)) and np.all(batch.angles_sd_rad > 0)
     np.testing.assert_allclose(live.angles_rad, batch.angles_rad, rtol=0, atol=1e-9)
     np.testing.assert_allclose(live.angles_sd_rad, batch.angles_sd_rad, rtol=0, atol=1e-9)
+
+
+@pytest.fixture(scope="module")
+def mirrored_sessions():
+    """The same motion on a right and a left hand (same seeds), each with its glove's own calibration."""
+    from glove.solver import make_solver
+
+    out = {}
+    for layout in ("full", "reduced"):
+        for hand_side in ("right", "left"):
+            cal = calibrate_session(run_scenario(Scenario(motion="calibration", layout=layout, seed=3,
+                                                          hand=hand_side))).calibration
+            rec = run_scenario(Scenario(motion="fist_clench", layout=layout, reps=2, seed=3, impairment=0.2,
+                                        hand=hand_side))
+            hand = hand_from_size(180.0, side=hand_side)
+            solver = make_solver(hand, rec.glove.sensor_segments)
+            out[layout, hand_side] = rec, reconstruct(rec, hand, cal, solver=solver)
+    return out
+
+
+@pytest.mark.parametrize("layout", ["full", "reduced"])
+def test_a_mirrored_simulation_gives_the_same_joint_angles(mirrored_sessions, layout):
+    """A left hand doing the right hand's motion gives the right hand's joint angles, within 0.5 deg RMS per joint.
+
+    The left session is simulated physically (its own poses, readings from them in the real world); only
+    the pipeline's mirror brings it back into the canonical model. Both are also held to the truth.
+    """
+    (rec_r, right), (rec_l, left) = mirrored_sessions[layout, "right"], mirrored_sessions[layout, "left"]
+    assert rec_l.glove.hand == "left" and not np.array_equal(rec_l.raw_gyr, rec_r.raw_gyr)
+    np.testing.assert_array_equal(left.frame_index, right.frame_index)
+    rms = np.degrees(np.sqrt(np.mean((left.angles_rad - right.angles_rad) ** 2, axis=0)))
+    assert rms.max() < 0.5, dict(zip(JOINT_NAMES, rms.round(3)))
+    truth = rec_l.truth.angles_rad[left.frame_index]
+    flex = [i for i, n in enumerate(JOINT_NAMES) if n.endswith(("mcp_flex", "pip_flex"))]
+    err_l = np.degrees(np.sqrt(np.mean((left.angles_rad[:, flex] - truth[:, flex]) ** 2)))
+    err_r = np.degrees(np.sqrt(np.mean((right.angles_rad[:, flex] - truth[:, flex]) ** 2)))
+    assert err_l < 6.0 and abs(err_l - err_r) < 0.5
+
+
+def test_a_glove_for_the_other_hand_is_refused_and_an_unknown_one_is_taken_as_the_session_says():
+    left = run_scenario(Scenario(motion="rest", layout="reduced", reps=1, seed=1, hand="left", reference_s=1.0))
+    with pytest.raises(PipelineError, match="this glove is for the left hand, but the session is for the right hand"):
+        Pipeline(left.glove, hand_from_size(180.0))
+    right = run_scenario(Scenario(motion="rest", layout="reduced", reps=1, seed=1, reference_s=1.0))
+    with pytest.raises(PipelineError, match="for the right hand, but the session is for the left hand"):
+        reconstruct(right, hand_from_size(180.0, side="left"))
+    # A glove that cannot say (protocol 1.0): processed as the session's hand, either one.
+    unknown = run_scenario(Scenario(motion="rest", layout="reduced", reps=1, seed=1, hand="unknown", reference_s=1.0))
+    assert unknown.glove.hand == "unknown"
+    for hand_side in ("right", "left"):
+        assert Pipeline(unknown.glove, hand_from_size(180.0, side=hand_side)).hand.side == hand_side

@@ -8,10 +8,10 @@ from glove.joints import JOINT_NAMES, indices
 from glove.recording import load
 
 
-@pytest.fixture(scope="module")
-def files(tmp_path_factory):
+@pytest.fixture(scope="module", params=["right", "left"])
+def files(tmp_path_factory, request):
     d = tmp_path_factory.mktemp("cli")
-    common = ["--layout", "full", "--glove-seed", "3"]
+    common = ["--layout", "full", "--glove-seed", "3", "--hand", request.param]
     assert main(["simulate", "--motion", "calibration", *common, "--seed", "50", "--out", str(d / "cal.npz")]) == 0
     assert main(["calibrate", "--in", str(d / "cal.npz"), "--out", str(d / "cal.json")]) == 0
     assert main(["simulate", "--motion", "fist_clench", "--reps", "2", *common, "--seed", "51", "--hand-length-mm",
@@ -22,6 +22,7 @@ def files(tmp_path_factory):
 
 def test_reconstruct_writes_angles_close_to_the_truth(files):
     out = files / "angles.npz"
+    # The side is the one the glove says (no --hand).
     assert main(["reconstruct", "--in", str(files / "fist.npz"), "--calibration", str(files / "cal.json"),
                  "--hand-length-mm", "170", "--out", str(out)]) == 0
     assert (out.stat().st_mode & 0o777) == 0o600
@@ -53,3 +54,12 @@ def test_reconstruct_refuses_a_damaged_recording(tmp_path, capsys):
     bad.write_bytes(b"PK\x03\x04 not really a zip")
     assert main(["reconstruct", "--in", str(bad), "--out", str(tmp_path / "a.npz")]) == 2
     assert "not a glove-rehab recording (not an .npz archive" in capsys.readouterr().err
+
+
+def test_reconstruct_refuses_a_glove_for_the_other_hand(files, tmp_path, capsys):
+    side = load(files / "fist.npz").glove.hand  # what the simulated glove says
+    other = {"right": "left", "left": "right"}[side]
+    code = main(["reconstruct", "--in", str(files / "fist.npz"), "--calibration", str(files / "cal.json"),
+                 "--hand", other, "--out", str(tmp_path / "a.npz")])
+    assert code == 2
+    assert f"this glove is for the {side} hand, but the session is for the {other} hand" in capsys.readouterr().err
