@@ -14,6 +14,10 @@ indistinguishable from the hand's heading; :func:`reference_alignment` takes it 
 flexion axes) lie along the palm's y axis in the model.
 
 Orientations are wxyz quaternions earth (ENU) <- sensor; rotations are 3x3 matrices.
+
+Both hands: alignment works in the canonical (right-hand) model. A left glove's orientations are first
+mirrored into it (``glove.handedness.mirror_quaternions``; the pipeline does this) and aligned with the
+right hand of the same size; a left ``Hand`` is refused here rather than aligned with the wrong geometry.
 """
 
 from __future__ import annotations
@@ -96,6 +100,13 @@ def mean_quaternion(q: np.ndarray) -> np.ndarray:
     return quat.positive_w(vecs[..., :, -1])
 
 
+def _canonical(hand: Hand) -> Hand:
+    if hand.side != "right":
+        raise ValueError("alignment works in the canonical right-hand model: mirror a left glove's orientations "
+                         "(glove.handedness.mirror_quaternions) and align with hand.with_side('right')")
+    return hand
+
+
 def _yaw_of_x_axis(q: np.ndarray) -> np.ndarray:
     x = quat.rotate(q, np.array([1.0, 0.0, 0.0]))
     return np.arctan2(x[..., 1], x[..., 0])
@@ -119,6 +130,7 @@ def reference_alignment(
     rate_hz : sample rate, for the duration check.
     """
     segs = tuple(sensor_segments)
+    hand = _canonical(hand)
     q = np.asarray(sensor_wxyz, dtype=float)[window]
     if q.ndim != 3 or q.shape[1] != len(segs) or q.shape[2] != 4:
         raise ValueError(f"sensor orientations must be (N, {len(segs)}, 4), got {q.shape}")
@@ -172,6 +184,7 @@ def refine_palm_yaw(
     sensor_wxyz : (N, S, 4) orientations earth <- sensor over a stretch with finger flexion.
     """
     segs = alignment.sensor_segments
+    hand = _canonical(hand)
     rel = alignment.relative_to_palm(np.asarray(sensor_wxyz, dtype=float))  # (N, S, 3, 3)
     estimates = []
     splay = hand.mcp_splay_rad

@@ -1,4 +1,8 @@
-"""Sensor-to-segment alignment from the reference pose, its quality verdict, and the palm-yaw refinement."""
+"""Sensor-to-segment alignment from the reference pose, its quality verdict, and the palm-yaw refinement.
+
+The alignment works in the canonical (right-hand) model: a left glove's orientations are mirrored into it
+first, as the pipeline does (``canonical``), and the simulated fists check both sides that way.
+"""
 
 import numpy as np
 import pytest
@@ -6,6 +10,7 @@ import pytest
 from glove import quaternion as quat
 from glove.alignment import mean_quaternion, reference_alignment, refine_palm_yaw
 from glove.hand import hand_from_size
+from glove.handedness import mirror_quaternions
 from glove.joints import JOINT_INDEX, SEGMENT_INDEX
 from glove.kinematics import forward
 from glove.simulator import SimulationConfig, simulate
@@ -14,31 +19,40 @@ from glove.simulator.scenario import Scenario, run_scenario
 RATE = 100.0
 
 
-@pytest.fixture(scope="module")
-def fist():
-    return run_scenario(Scenario(motion="fist_clench", layout="full", reps=3, seed=2, hand_length_mm=172.0))
+@pytest.fixture(scope="module", params=["right", "left"])
+def fist(request):
+    return run_scenario(Scenario(motion="fist_clench", layout="full", reps=3, seed=2, hand_length_mm=172.0,
+                                 hand=request.param))
+
+
+def canonical(rec):
+    """True orientations and mountings of a recording in the canonical model (mirrored for a left glove)."""
+    q = rec.truth.sensor_quat_wxyz
+    mounts = np.array([d["mounting_quat_wxyz"] for d in rec.truth.details["imu_errors"]])
+    if rec.glove.hand == "left":
+        return mirror_quaternions(q), mirror_quaternions(mounts)
+    return q, mounts
 
 
 def relative_error_deg(alignment, rec, hand):
     segs = rec.glove.sensor_segments
     truth = forward(hand, rec.truth.angles_rad).segment_rotation[:, [SEGMENT_INDEX[s] for s in segs]]
-    est = alignment.relative_to_palm(rec.truth.sensor_quat_wxyz)
+    est = alignment.relative_to_palm(canonical(rec)[0])
     return np.degrees(quat.angle_between(quat.from_matrix(est), quat.from_matrix(truth)))
 
 
 def test_reference_pose_then_flexion_recovers_every_mounting(fist):
     hand = hand_from_size(172.0)
     segs = fist.glove.sensor_segments
-    ref = reference_alignment(fist.truth.sensor_quat_wxyz, segs, hand, slice(0, 250), RATE)
+    q, true_mounts = canonical(fist)
+    ref = reference_alignment(q, segs, hand, slice(0, 250), RATE)
     assert ref.quality.ok, ref.quality.problems
     # Before refinement the palm IMU's unseen yaw (up to 6 deg here) tilts the flexion axes of the fingers.
     assert relative_error_deg(ref, fist, hand).max() > 3.0
-    refined = refine_palm_yaw(ref, fist.truth.sensor_quat_wxyz, hand)
-    true_palm_mount = np.array(fist.truth.details["imu_errors"][0]["mounting_quat_wxyz"])
-    true_yaw = quat.to_rotation_vector(true_palm_mount)[2]
+    refined = refine_palm_yaw(ref, q, hand)
+    true_yaw = quat.to_rotation_vector(true_mounts[0])[2]
     assert refined.palm_yaw_correction_rad == pytest.approx(true_yaw, abs=np.radians(0.5))
     assert relative_error_deg(refined, fist, hand).max() < 0.5
-    true_mounts = np.array([d["mounting_quat_wxyz"] for d in fist.truth.details["imu_errors"]])
     # The simulated palm lies truly flat, so every mounting is recovered (up to the arm's micro-motion).
     err = np.degrees(quat.angle_between(refined.mounting_wxyz, true_mounts))
     assert err.max() < 0.3
@@ -48,12 +62,13 @@ def test_noisy_orientations_still_align_within_noise(fist):
     hand = hand_from_size(172.0)
     rng = np.random.default_rng(0)
     noise = quat.from_rotation_vector(rng.normal(0, np.radians(1.0), fist.truth.sensor_quat_wxyz.shape[:-1] + (3,)))
-    noisy = quat.multiply(fist.truth.sensor_quat_wxyz, noise)
+    q = canonical(fist)[0]
+    noisy = quat.multiply(q, noise)
     ref = refine_palm_yaw(reference_alignment(noisy, fist.glove.sensor_segments, hand, slice(0, 250), RATE), noisy,
                           hand)
     segs = fist.glove.sensor_segments
     truth = forward(hand, fist.truth.angles_rad).segment_rotation[:, [SEGMENT_INDEX[s] for s in segs]]
-    est = ref.relative_to_palm(fist.truth.sensor_quat_wxyz)
+    est = ref.relative_to_palm(q)
     err = np.degrees(quat.angle_between(quat.from_matrix(est), quat.from_matrix(truth)))
     assert np.median(err) < 1.0 and err.max() < 3.0
 
@@ -114,3 +129,9 @@ def test_mean_quaternion_ignores_sign_and_averages():
 def test_wrong_shapes_are_refused():
     with pytest.raises(ValueError, match=r"\(N, 2, 4\)"):
         reference_alignment(np.zeros((10, 3, 4)), ("palm", "index_middle"), hand_from_size(180.0), slice(0, 10), RATE)
+
+
+def test_a_left_hand_model_is_refused_with_the_way_to_align_it(fist):
+    with pytest.raises(ValueError, match="mirror a left glove's orientations"):
+        reference_alignment(fist.truth.sensor_quat_wxyz, fist.glove.sensor_segments, hand_from_size(172.0, side="left"),
+                            slice(0, 250), RATE)

@@ -1,4 +1,7 @@
-"""The simulated glove against physics: gyroscope integration, gravity, the geomagnetic field, lever arms."""
+"""The simulated glove against physics: gyroscope integration, gravity, the geomagnetic field, lever arms.
+
+The physics tests run for a right and a left hand (``SIDES``): a left hand is simulated from its own poses.
+"""
 
 import hashlib
 
@@ -15,6 +18,7 @@ from glove.simulator import MagneticDisturbance, SimulationConfig, earth_field_e
 from glove.simulator.arm import ArmMotionSettings
 
 RATE = 100.0
+SIDES = ("right", "left")
 NO_SWAY = ArmMotionSettings(sway_rotation_deg=0.0, sway_translation_mm=0.0)
 
 
@@ -37,9 +41,11 @@ def integrate(q0, gyr, dt):
     return quat.integrate_body_rate(q0, mid, dt)
 
 
-def test_integrated_gyroscope_recovers_true_orientation_ideal_sensors():
+@pytest.mark.parametrize("side", SIDES)
+def test_integrated_gyroscope_recovers_true_orientation_ideal_sensors(side):
     t, a = finger_wave()
-    rec = simulate(t, a, SimulationConfig(layout="full", seed=4, errors=Mpu9250ErrorModel.ideal(), still_until_s=3.0))
+    rec = simulate(t, a, SimulationConfig(side=side, layout="full", seed=4, errors=Mpu9250ErrorModel.ideal(),
+                                          still_until_s=3.0))
     gyr, _, _ = rec.si()
     q = integrate(rec.truth.sensor_quat_wxyz[0], gyr, 1 / RATE)
     err_deg = np.degrees(quat.angle_between(q, rec.truth.sensor_quat_wxyz))
@@ -47,11 +53,12 @@ def test_integrated_gyroscope_recovers_true_orientation_ideal_sensors():
     assert err_deg.max() < 0.3, err_deg.max()
 
 
-def test_integrated_gyroscope_within_stated_noise_with_mpu9250_errors():
+@pytest.mark.parametrize("side", SIDES)
+def test_integrated_gyroscope_within_stated_noise_with_mpu9250_errors(side):
     seconds = 20.0
     t, a = finger_wave(seconds)
     model = Mpu9250ErrorModel()
-    rec = simulate(t, a, SimulationConfig(layout="full", seed=5, errors=model, still_until_s=3.0))
+    rec = simulate(t, a, SimulationConfig(side=side, layout="full", seed=5, errors=model, still_until_s=3.0))
     gyr, _, _ = rec.si()
     for s, err in enumerate(imu_errors_of(rec)):
         # Remove what a calibration would (initial bias, scale and cross-axis); noise and drift remain.
@@ -64,16 +71,18 @@ def test_integrated_gyroscope_within_stated_noise_with_mpu9250_errors():
         assert err_deg.max() < 4 * np.sqrt(3) * sigma + 0.3, (s, err_deg.max(), sigma)
 
 
-def test_accelerometer_reads_gravity_at_rest():
+@pytest.mark.parametrize("side", SIDES)
+def test_accelerometer_reads_gravity_at_rest(side):
     t, a = finger_wave(seconds=6.0, still_s=4.0)
-    rec = simulate(t, a, SimulationConfig(layout="full", seed=6, errors=Mpu9250ErrorModel.ideal(), still_until_s=4.0))
+    rec = simulate(t, a, SimulationConfig(side=side, layout="full", seed=6, errors=Mpu9250ErrorModel.ideal(),
+                                          still_until_s=4.0))
     _, acc, _ = rec.si()
     still = rec.t_s < 3.0
     g_sensor = quat.rotate_inverse(rec.truth.sensor_quat_wxyz[still], np.array([0, 0, 9.81]))
     # Quantisation is 0.0024 m/s²; the arm's micro-motion while still adds a few mm/s².
     np.testing.assert_allclose(acc[still], g_sensor, atol=0.02)
     # And with the datasheet errors, undoing bias and scale gives gravity within the noise.
-    rec = simulate(t, a, SimulationConfig(layout="full", seed=6, still_until_s=4.0))
+    rec = simulate(t, a, SimulationConfig(side=side, layout="full", seed=6, still_until_s=4.0))
     _, acc, _ = rec.si()
     for s, err in enumerate(imu_errors_of(rec)):
         corrected = (acc[still, s] - err.acc_bias_m_s2) @ np.linalg.inv(err.acc_matrix).T
@@ -83,9 +92,10 @@ def test_accelerometer_reads_gravity_at_rest():
         assert np.std(corrected - g_s) == pytest.approx(acc_std, rel=0.15)
 
 
-def test_magnetometer_reads_the_configured_field():
+@pytest.mark.parametrize("side", SIDES)
+def test_magnetometer_reads_the_configured_field(side):
     t, a = finger_wave(seconds=10.0)
-    cfg = SimulationConfig(layout="reduced", seed=7, errors=Mpu9250ErrorModel.ideal(), field_total_uT=45.0,
+    cfg = SimulationConfig(side=side, layout="reduced", seed=7, errors=Mpu9250ErrorModel.ideal(), field_total_uT=45.0,
                            inclination_deg=60.0)
     rec = simulate(t, a, cfg)
     _, _, mag = rec.si()
@@ -99,12 +109,13 @@ def test_magnetometer_reads_the_configured_field():
     np.testing.assert_allclose(dip, 60.0, atol=0.3)
 
 
-def test_lever_arm_gives_centripetal_and_tangential_acceleration():
+@pytest.mark.parametrize("side", SIDES)
+def test_lever_arm_gives_centripetal_and_tangential_acceleration(side):
     amp, w = 0.6, 2 * np.pi * 1.5  # rad, rad/s
     t = np.arange(600) / RATE
     a = np.zeros((t.size, 20))
     a[:, JOINT_INDEX["index_mcp_flex"]] = amp * np.sin(w * t)
-    cfg = SimulationConfig(layout="full", seed=8, errors=Mpu9250ErrorModel.ideal(), arm=NO_SWAY)
+    cfg = SimulationConfig(side=side, layout="full", seed=8, errors=Mpu9250ErrorModel.ideal(), arm=NO_SWAY)
     rec = simulate(t, a, cfg)
     s = rec.glove.sensor_segments.index("index_proximal")
     th_d = amp * w * np.cos(w * t)
@@ -119,10 +130,12 @@ def test_lever_arm_gives_centripetal_and_tangential_acceleration():
     np.testing.assert_allclose(rec.truth.gyr_rad_s[inner, s, [0, 2]], 0.0, atol=1e-6)
 
 
-def test_palm_moves_too():
+@pytest.mark.parametrize("side", SIDES)
+def test_palm_moves_too(side):
     t, a = finger_wave(seconds=20.0)
     rec = simulate(t, a,
-                   SimulationConfig(layout="reduced", seed=9, errors=Mpu9250ErrorModel.ideal(), still_until_s=3.0))
+                   SimulationConfig(side=side, layout="reduced", seed=9, errors=Mpu9250ErrorModel.ideal(),
+                                    still_until_s=3.0))
     palm_rate = np.linalg.norm(rec.truth.gyr_rad_s[:, 0], axis=-1)
     assert palm_rate[rec.t_s < 2.5].max() < np.radians(0.5)  # nearly still in the reference pose
     assert palm_rate[rec.t_s > 8].max() > np.radians(1.0)  # the forearm sways afterwards

@@ -1,11 +1,16 @@
 """Joint solvers: decomposition exact on noise-free FK, IK convergence and limits, warm start, batch == live,
-robustness to orientation noise, and accuracy on held-out CyberGlove subjects."""
+robustness to orientation noise, and accuracy on held-out CyberGlove subjects.
+
+The solvers work in the canonical (right-hand) model for either hand: the tests that build measurements
+from a hand's own poses run for a left hand too, whose relative orientations are mirrored into that model
+as the pipeline mirrors a left glove's (``rel``)."""
 
 import numpy as np
 import pytest
 from scipy.optimize import least_squares
 
 from glove.hand import default_hand, hand_from_size, joint_limits_rad
+from glove.handedness import F, mirror_rotations
 from glove.joints import FINGERS, JOINT_INDEX, JOINT_NAMES, SEGMENT_INDEX, SEGMENT_NAMES, indices
 from glove.kinematics import forward, jacobians
 from glove.layout_optimisation import noisy_relative_rotations, per_joint_rmse_deg
@@ -22,9 +27,9 @@ DIP = indices(f"{f}_dip_flex" for f in FINGERS)
 NON_DIP = [j for j in range(20) if j not in DIP]
 
 
-@pytest.fixture(scope="module")
-def hand():
-    return default_hand()
+@pytest.fixture(scope="module", params=["right", "left"])
+def hand(request):
+    return default_hand(request.param)
 
 
 @pytest.fixture(scope="module")
@@ -39,7 +44,9 @@ def random_postures(n, seed=0, margin_deg=3.0):
 
 
 def rel(hand, theta, segments):
-    return forward(hand, theta).segment_rotation[:, [SEGMENT_INDEX[s] for s in segments]]
+    """Palm <- segment rotations of ``hand`` at ``theta``, in the canonical model the solvers work in."""
+    r = forward(hand, theta).segment_rotation[:, [SEGMENT_INDEX[s] for s in segments]]
+    return mirror_rotations(r) if hand.side == "left" else r
 
 
 def prior_postures(model, n, seed=0):
@@ -52,13 +59,18 @@ def prior_postures(model, n, seed=0):
 # --- geometry ---------------------------------------------------------------------------------------------------
 
 
+@pytest.mark.parametrize("side", ["right", "left"])
 @pytest.mark.parametrize("length_mm", [150.0, 180.0, 220.0])
-def test_fast_rotations_and_jacobians_equal_the_dh_model(length_mm):
-    h = hand_from_size(length_mm)
+def test_fast_rotations_and_jacobians_equal_the_dh_model(length_mm, side):
+    h = hand_from_size(length_mm, side=side)
     th = random_postures(30, seed=1)
-    g = digit_geometry(h)
-    np.testing.assert_allclose(segment_rotations(g, th, SEGMENT_NAMES), forward(h, th).segment_rotation, atol=1e-12)
-    np.testing.assert_allclose(segment_jacobians(g, th, SEGMENT_NAMES), jacobians(h, th).segment_angular, atol=1e-12)
+    g = digit_geometry(h)  # the canonical model whatever the side: the left hand's pose mirrored back
+    pose, jac = forward(h, th), jacobians(h, th)
+    rot, ang = pose.segment_rotation, jac.segment_angular
+    if side == "left":
+        rot, ang = mirror_rotations(rot), -np.einsum("ij,nsjk->nsik", F, ang)
+    np.testing.assert_allclose(segment_rotations(g, th, SEGMENT_NAMES), rot, atol=1e-12)
+    np.testing.assert_allclose(segment_jacobians(g, th, SEGMENT_NAMES), ang, atol=1e-12)
 
 
 # --- full layout ------------------------------------------------------------------------------------------------
@@ -218,9 +230,9 @@ def test_ik_with_noisy_orientations_keeps_observed_angles_close(hand, model):
 
 def test_result_does_not_depend_on_the_hand_size(hand, model):
     th = prior_postures(model, 20, seed=14)
-    r = rel(hand_from_size(150), th, REDUCED)
-    a = SynergySolver(hand_from_size(150), REDUCED).solve(r)
-    b = SynergySolver(hand_from_size(230), REDUCED).solve(r)
+    r = rel(hand_from_size(150, side=hand.side), th, REDUCED)
+    a = SynergySolver(hand_from_size(150, side=hand.side), REDUCED).solve(r)
+    b = SynergySolver(hand_from_size(230, side=hand.side), REDUCED).solve(r)
     np.testing.assert_allclose(a, b, atol=1e-12)
 
 
