@@ -8,9 +8,10 @@ from glove.simulator import imu_errors_of
 from glove.simulator.scenario import Scenario, run_scenario
 
 
-@pytest.fixture(scope="module")
-def session():
-    return run_scenario(Scenario(motion="calibration", layout="reduced", seed=5))
+@pytest.fixture(scope="module", params=["right", "left"])
+def session(request):
+    # A left glove is calibrated like a right one (each IMU on its own); its errors are the mirrored ones.
+    return run_scenario(Scenario(motion="calibration", layout="reduced", seed=5, hand=request.param))
 
 
 def test_finds_the_still_steps_and_not_the_slow_eight(session):
