@@ -27,7 +27,8 @@ here extend the one ``sim://`` schema (:func:`glove.simulator.scenario.parse_sim
 against :mod:`glove.ranges` for both gloves): the scenario's options that apply to a patient (``layout``,
 ``seed`` the patient, ``glove_seed`` which glove, ``impairment``, ``hand_length_mm``, ``hand_breadth_mm``,
 ``rate_hz``, ``reference_s``, the magnetic options ``magnetic_disturbance``, ``phone_cm``, ``laptop_cm``,
-``magnet_cm``, ``watch``, ``steel_table``, ``moving_sources``, and ``frame_drop_rate``), plus the cue options
+``magnet_cm``, ``watch``, ``steel_table``, ``moving_sources``, ``frame_drop_rate``, and ``hand``: ``right``,
+``left``, or ``unknown`` for a right glove whose hello does not say its side), plus the cue options
 ``errors`` (fraction of repetitions done wrong: half another gesture, or none, half only 30-60 % of the
 way), ``reaction_s`` and ``movement_s`` (the nominal healthy reaction and movement times, slowed by
 impairment), and ``speed`` (playback: ``1`` real time, a factor, or ``max``). ``motion``, ``reps`` and
@@ -345,7 +346,7 @@ def calibration_recording(settings: PatientSettings) -> Recording:
     from glove.simulator.scenario import Scenario, run_scenario
 
     s = Scenario(motion="calibration", layout=settings.layout, seed=100_000 + settings.glove_seed,
-                 glove_seed=settings.glove_seed, rate_hz=settings.rate_hz)
+                 glove_seed=settings.glove_seed, rate_hz=settings.rate_hz, hand=settings.hand)
     return run_scenario(s, source="sim calibration")
 
 

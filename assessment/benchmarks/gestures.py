@@ -12,6 +12,11 @@ recognised), confidence of right and wrong answers, the share flagged unsure, an
 With ``--errors`` the patients also do wrong gestures (scored against what the hand did) and incomplete
 ones (30-60 % of the way: no true class, so reported apart: recognised as cued, as rest, unsure).
 
+Both hands: every patient wears a right glove and, in a session of its own, a left glove (the mirror-image
+glove of the same glove seed), and does the same cued session with that hand; the left hand's figures are
+printed beside the right's with their difference (issue 13: within 0.5 percentage points). ``--hands``
+picks the hands.
+
 The issue's target is 98 % with the reduced layout; the paper (Liu et al. 2019) reports 85 % with 6
 sensors and 90 % with 12 on its two gestures.
 """
@@ -35,6 +40,7 @@ BENCH_FIRST_GLOVE = 50
 PATIENTS = ((0.0, 165.0), (0.25, 192.0), (0.5, 178.0), (0.7, 200.0), (0.85, 160.0))
 PROTOCOL_GESTURES = ("index_point", "fist_clench", "open_hand")  # what resources/protocols.json asks for
 TARGET_REDUCED = 0.98
+HANDS = ("right", "left")
 PAPER = {"reduced": 0.85, "full": 0.90}
 
 
@@ -44,6 +50,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--gestures", default=",".join(GESTURES),
                    help=f"comma-separated gestures to cue (default: all six: {','.join(GESTURES)})")
     p.add_argument("--layouts", default="reduced,full", help="layouts (default: reduced,full)")
+    p.add_argument("--hands", default=",".join(HANDS), help="hands wearing the glove (default: right,left)")
     p.add_argument("--patients", type=bounded_int(1, len(PATIENTS)), default=len(PATIENTS),
                    help=f"patients, at most {len(PATIENTS)} (default: all)")
     p.add_argument("--errors", type=bounded_float(0.0, 1.0), default=0.0,
@@ -61,15 +68,15 @@ def _session(job):
     from assessment.recognition.recogniser import recognise_postures
     from assessment.simulated_patient_source import PatientSettings
 
-    spec, layout, gestures, reps_each, errors, hand_model_mm = job
+    spec, layout, gestures, reps_each, errors, hand_model_mm, side = job
     assert isinstance(spec, SimulatedPatientSpec)
     settings = PatientSettings(layout=layout, seed=spec.seed, glove_seed=spec.glove_seed, impairment=spec.impairment,
-                               hand_length_mm=spec.hand_length_mm, errors=errors, speed=float("inf"))
+                               hand_length_mm=spec.hand_length_mm, errors=errors, speed=float("inf"), hand=side)
     rows = []
     for r in simulated_repetitions(mixed_protocol(tuple(gestures), reps_each, spec.seed), settings,
                                    hand_model_mm=hand_model_mm):
         rec = recognise_postures(r.postures, r.reference_rad, layout)
-        rows.append({"layout": layout, "patient": spec.seed, "impairment": spec.impairment,
+        rows.append({"hand": side, "layout": layout, "patient": spec.seed, "impairment": spec.impairment,
                      "hand_length_mm": spec.hand_length_mm, "cued": r.cued, "performed": r.performed,
                      "kind": r.kind, "recognised": rec.gesture, "confidence": rec.confidence,
                      "unsure": rec.unsure, "window": r.postures.window})
@@ -82,10 +89,18 @@ def _split(total: int, parts: int) -> list[int]:
 
 
 def run_benchmark(reps: int = 50, gestures=GESTURES, layouts=("reduced", "full"), n_patients: int = len(PATIENTS),
-                  errors: float = 0.0, jobs: int = 2, assumed_hand_mm: float | None = None) -> dict:
-    """Run the benchmark and return its figures (see the module docstring)."""
+                  errors: float = 0.0, jobs: int = 2, assumed_hand_mm: float | None = None, hands=HANDS) -> dict:
+    """Run the benchmark and return its figures (see the module docstring).
+
+    ``out["hands"][hand]`` holds each hand's figures per layout; ``out["layouts"]`` and
+    ``out["meets_target_reduced"]`` are the first hand's (the right's by default), as before hands had a side;
+    ``out["left_minus_right"]`` the differences when both hands ran.
+    """
     from assessment.recognition.dataset import SimulatedPatientSpec
 
+    hands = tuple(hands)
+    if not hands or any(h not in HANDS for h in hands):
+        raise ValueError(f"--hands must name right and/or left, got {','.join(hands) or 'none'}")
     gestures = tuple(gestures)
     bad = [g for g in gestures if g not in GESTURES]
     if bad:
@@ -96,8 +111,8 @@ def run_benchmark(reps: int = 50, gestures=GESTURES, layouts=("reduced", "full")
                                   glove_seed=BENCH_FIRST_GLOVE + i)
              for i, (imp, hand) in enumerate(PATIENTS[:n_patients])]
     per_patient = _split(reps, n_patients)
-    work = [(s, lay, gestures, k, errors, assumed_hand_mm)
-            for lay in layouts for s, k in zip(specs, per_patient) if k > 0]
+    work = [(s, lay, gestures, k, errors, assumed_hand_mm, side)
+            for side in hands for lay in layouts for s, k in zip(specs, per_patient) if k > 0]
     t0 = time.perf_counter()
     if jobs > 1:
         with ProcessPoolExecutor(max_workers=jobs) as pool:
@@ -110,7 +125,25 @@ def run_benchmark(reps: int = 50, gestures=GESTURES, layouts=("reduced", "full")
     out = {"reps_per_gesture": reps, "gestures": list(gestures), "patients": [
         {"seed": s.seed, "impairment": s.impairment, "hand_length_mm": s.hand_length_mm, "glove_seed": s.glove_seed}
         for s in specs], "errors": errors, "assumed_hand_mm": assumed_hand_mm, "elapsed_s": round(elapsed, 1),
-        "layouts": {}}
+        "hands": {}}
+    for side in hands:
+        out["hands"][side] = _hand_figures([r for r in rows if r["hand"] == side], layouts, specs, labels)
+    first = out["hands"][hands[0]]
+    out["layouts"] = first["layouts"]
+    if "meets_target_reduced" in first:
+        out["meets_target_reduced"] = first["meets_target_reduced"]
+    if set(hands) == set(HANDS):
+        left, right = out["hands"]["left"]["layouts"], out["hands"]["right"]["layouts"]
+        out["left_minus_right"] = {lay: {
+            "accuracy_pp": round(100 * (left[lay]["accuracy"] - right[lay]["accuracy"]), 2),
+            "unsure_pp": round(100 * (left[lay]["unsure_fraction"] - right[lay]["unsure_fraction"]), 2),
+        } for lay in layouts}
+    return out
+
+
+def _hand_figures(rows: list[dict], layouts, specs, labels) -> dict:
+    """Accuracy, confusion and confidence per layout of one hand's repetitions."""
+    out = {"layouts": {}}
     for lay in layouts:
         lr = [r for r in rows if r["layout"] == lay]
         # What the hand did is the truth. Incomplete repetitions (only part of the way) have no true class:
@@ -153,6 +186,16 @@ def run_benchmark(reps: int = 50, gestures=GESTURES, layouts=("reduced", "full")
 
 
 def _print(res: dict) -> None:
+    for side, figures in res["hands"].items():
+        print(f"\n=== {side} hand ===")
+        _print_hand(res, figures)
+    if "left_minus_right" in res:
+        print("\nleft hand minus right hand: " + "; ".join(
+            f"{lay} accuracy {d['accuracy_pp']:+.2f} pp, unsure {d['unsure_pp']:+.2f} pp"
+            for lay, d in res["left_minus_right"].items()) + " (issue 13: within 0.5 pp)")
+
+
+def _print_hand(res: dict, figures: dict) -> None:
     print(f"gesture recognition from raw IMU counts: {res['reps_per_gesture']} repetitions of each of "
           f"{len(res['gestures'])} gestures per layout, {len(res['patients'])} held-out simulated patients "
           f"({res['elapsed_s']:.0f} s)")
@@ -161,7 +204,7 @@ def _print(res: dict) -> None:
     for p in res["patients"]:
         print(f"  patient {p['seed']}: impairment {p['impairment']:.2f}, hand {p['hand_length_mm']:.0f} mm, "
               f"glove {p['glove_seed']}")
-    for lay, r in res["layouts"].items():
+    for lay, r in figures["layouts"].items():
         labels = r["confusion"]["labels"]
         short = [g[:9] for g in labels]
         print(f"\n{lay} layout: accuracy {100 * r['accuracy']:.1f} % over {r['repetitions']} repetitions"
@@ -182,16 +225,16 @@ def _print(res: dict) -> None:
         for name, row in zip(labels, r["confusion"]["rows_performed_columns_recognised"]):
             if sum(row):
                 print(f"  {name:<12}" + "".join(f"{v:>10}" for v in row))
-    if "meets_target_reduced" in res:
+    if "meets_target_reduced" in figures:
         print(f"\nreduced layout target {100 * TARGET_REDUCED:.0f} %: "
-              f"{'met' if res['meets_target_reduced'] else 'NOT met'}")
+              f"{'met' if figures['meets_target_reduced'] else 'NOT met'}")
 
 
 def run(args: argparse.Namespace) -> int:
     try:
         res = run_benchmark(args.reps, [g for g in args.gestures.split(",") if g],
                             tuple(x for x in args.layouts.split(",") if x), args.patients, args.errors, args.jobs,
-                            args.assumed_hand_mm)
+                            args.assumed_hand_mm, tuple(x for x in args.hands.split(",") if x))
     except ValueError as exc:
         print(f"bench gestures: {exc}")
         return 2

@@ -72,11 +72,11 @@ def mixed_protocol(gestures: tuple[str, ...], reps_each: int, seed: int, base: s
 
 
 @lru_cache(maxsize=32)
-def glove_calibration(layout: str, glove_seed: int, rate_hz: float = 100.0):
-    """The calibration of simulated glove ``glove_seed`` from its own simulated calibration session."""
+def glove_calibration(layout: str, glove_seed: int, rate_hz: float = 100.0, hand: str = "right"):
+    """The calibration of simulated glove ``glove_seed`` (made for ``hand``) from its own calibration session."""
     from glove.calibration_session import calibrate_session
 
-    settings = PatientSettings(layout=layout, glove_seed=glove_seed, rate_hz=rate_hz)
+    settings = PatientSettings(layout=layout, glove_seed=glove_seed, rate_hz=rate_hz, hand=hand)
     return calibrate_session(calibration_recording(settings)).calibration
 
 
@@ -87,16 +87,19 @@ def simulated_repetitions(protocol: Protocol, settings: PatientSettings, *, solv
     ``solver``: a joint solver (default: :func:`glove.solver.make_solver` for the layout and hand).
     ``keep_samples``: keep each repetition's samples (from ``PRE_CUE_S`` before its cue to the next cue).
     ``hand_model_mm``: the hand length the pipeline assumes (default: the patient's own, as measured).
+    The pipeline processes the hand the patient wears the glove on (``settings.hand``; a glove that does not
+    say is worn on the right hand).
     """
     from glove.hand import hand_from_size
     from glove.pipeline import reconstruct
     from glove.solver import make_solver
 
-    calibration = glove_calibration(settings.layout, settings.glove_seed, settings.rate_hz)
+    calibration = glove_calibration(settings.layout, settings.glove_seed, settings.rate_hz, settings.hand)
+    side = "left" if settings.hand == "left" else "right"
     if hand_model_mm is None:
-        hand = hand_from_size(settings.hand_length_mm, settings.hand_breadth_mm)
+        hand = hand_from_size(settings.hand_length_mm, settings.hand_breadth_mm, side=side)
     else:
-        hand = hand_from_size(hand_model_mm)
+        hand = hand_from_size(hand_model_mm, side=side)
     go = predicted_go_times_s(protocol)
     for _ in range(3):
         sim = simulate_guided_session(protocol, settings, go)

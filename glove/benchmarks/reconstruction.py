@@ -11,6 +11,11 @@ joints with ground truth: the data's DIP columns are the CyberGlove software's f
 RMSE is printed apart.
 
 RMSE is over the frames after the reference pose and its transition, pooled over all repetitions.
+
+Both hands: each repetition is also played on a left hand wearing a left glove (the mirror-image glove of the
+same glove seed, with its own simulated calibration session), simulated from the left hand's own poses, and
+the pipeline processes it as a left hand. The left hand's RMSE is printed beside the right's with the largest
+per-joint difference (issue 13: within 0.5 deg). ``--hands`` picks the hands.
 """
 
 from __future__ import annotations
@@ -27,6 +32,7 @@ from glove.cli.options import bounded_int
 from glove.joints import JOINT_NAMES
 
 TARGETS_DEG = {"full": (3.0, 6.0), "reduced": (8.0, 16.0)}  # (median, worst joint), issue 4
+HANDS = ("right", "left")
 _DIP = [j for j, n in enumerate(JOINT_NAMES) if n.endswith("_dip_flex")]
 _MEASURED = [j for j in range(len(JOINT_NAMES)) if j not in _DIP]
 
@@ -39,6 +45,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--hand-lengths-mm", default="165,185", help="hand sizes cycled over the trials")
     p.add_argument("--max-repetitions", type=bounded_int(1, 10_000), default=None,
                    help="use at most this many repetitions")
+    p.add_argument("--hands", default=",".join(HANDS), help="hands wearing the glove (default: right,left)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
@@ -70,11 +77,12 @@ def _trials(folder: Path, subjects: list[str]) -> list[Path]:
     return files
 
 
-def _calibrate(layout: str, glove_seed: int):
+def _calibrate(layout: str, glove_seed: int, side: str = "right"):
     from glove.calibration_session import calibrate_session
     from glove.simulator.scenario import Scenario, run_scenario
 
-    rec = run_scenario(Scenario(motion="calibration", layout=layout, seed=10_000 + glove_seed, glove_seed=glove_seed))
+    rec = run_scenario(Scenario(motion="calibration", layout=layout, seed=10_000 + glove_seed, glove_seed=glove_seed,
+                                hand=side))
     return calibrate_session(rec).calibration
 
 
@@ -94,10 +102,15 @@ def run(args: argparse.Namespace) -> int:
         print(f"no reach_grasp trials of subjects {subjects} in {folder}")
         return 2
     lengths = [float(x) for x in args.hand_lengths_mm.split(",")]
+    hands = tuple(x for x in args.hands.split(",") if x)
+    if not hands or any(h not in HANDS for h in hands):
+        print(f"--hands must name right and/or left, got {args.hands!r}")
+        return 2
     layouts = ("full", "reduced")
     t0 = time.perf_counter()
-    cals = {(lay, g): _calibrate(lay, g) for lay in layouts for g in range(args.gloves)}
-    pooled = {lay: _Pooled.new() for lay in layouts}
+    cals = {(lay, g, h): _calibrate(lay, g, h) for lay in layouts for g in range(args.gloves) for h in hands}
+    by_hand = {(lay, h): _Pooled.new() for lay in layouts for h in hands}
+    pooled = {lay: by_hand[lay, hands[0]] for lay in layouts}  # the first hand's: the tables as before
     prior = _Pooled.new()
     paired: list[np.ndarray] = []  # reduced - full, per frame
     runs = 0
@@ -107,17 +120,22 @@ def run(args: argparse.Namespace) -> int:
     for i, (path, rep) in enumerate(jobs):
         length = lengths[i % len(lengths)]
         glove = i % args.gloves
-        hand = hand_from_size(length)
         estimates = {}
-        for lay in layouts:
-            s = Scenario(motion=str(path), layout=lay, seed=i, glove_seed=glove, hand_length_mm=length, repetition=rep)
-            rec = run_scenario(s)
-            out = reconstruct(rec, hand, cals[(lay, glove)], solver=make_solver(hand, rec.glove.sensor_segments))
-            scored = rec.truth.phase_labels == "motion"
-            truth = rec.truth.angles_rad[scored]
-            estimates[lay] = out.angles_rad[scored]
-            pooled[lay].add(estimates[lay], truth)
-            runs += 1
+        for side in hands:
+            hand = hand_from_size(length, side=side)
+            for lay in layouts:
+                s = Scenario(motion=str(path), layout=lay, seed=i, glove_seed=glove, hand_length_mm=length,
+                             repetition=rep, hand=side)
+                rec = run_scenario(s)
+                out = reconstruct(rec, hand, cals[(lay, glove, side)],
+                                  solver=make_solver(hand, rec.glove.sensor_segments))
+                scored = rec.truth.phase_labels == "motion"
+                truth = rec.truth.angles_rad[scored]
+                est = out.angles_rad[scored]
+                by_hand[lay, side].add(est, truth)
+                if side == hands[0]:
+                    estimates[lay] = est
+                runs += 1
         prior.add(np.broadcast_to(model.mean_rad, truth.shape), truth)
         paired.append(estimates["reduced"] - estimates["full"])
     elapsed = time.perf_counter() - t0
@@ -129,7 +147,9 @@ def run(args: argparse.Namespace) -> int:
         "frames_scored_per_layout": pooled["full"].n,
         "elapsed_s": round(elapsed, 1),
         "joints": list(JOINT_NAMES),
+        "hands": list(hands),
         "rmse_deg": {lay: pooled[lay].rmse_deg().round(2).tolist() for lay in layouts},
+        "rmse_deg_by_hand": {h: {lay: by_hand[lay, h].rmse_deg().round(2).tolist() for lay in layouts} for h in hands},
         "prior_only_rmse_deg": prior.rmse_deg().round(2).tolist(),
         "reduced_minus_full_mean_rad": diff.mean(axis=0).round(3).tolist(),
         "reduced_minus_full_sd_rad": diff.std(axis=0).round(3).tolist(),
@@ -152,6 +172,14 @@ def run(args: argparse.Namespace) -> int:
     summary["prior_only"] = {"median_deg": round(float(np.median(prior.rmse_deg())), 2),
                              "max_deg": round(float(prior.rmse_deg().max()), 2)}
     result["summary"] = summary
+    if set(hands) == set(HANDS):
+        diff_deg = {lay: by_hand[lay, "left"].rmse_deg() - by_hand[lay, "right"].rmse_deg() for lay in layouts}
+        result["left_minus_right"] = {lay: {
+            "max_abs_joint_rmse_difference_deg": round(float(np.abs(d).max()), 3),
+            "median_difference_deg": round(float(np.median(d[_MEASURED])), 3),
+            "left_median_deg": round(float(np.median(by_hand[lay, "left"].rmse_deg()[_MEASURED])), 2),
+            "left_max_deg": round(float(by_hand[lay, "left"].rmse_deg()[_MEASURED].max()), 2),
+        } for lay, d in diff_deg.items()}
     if args.json:
         print(json.dumps(result))
         return 0
@@ -171,4 +199,14 @@ def run(args: argparse.Namespace) -> int:
               "function)")
     print(f"prior only: median {summary['prior_only']['median_deg']:.1f} deg, worst "
           f"{summary['prior_only']['max_deg']:.1f} deg")
+    if "left_minus_right" in result:
+        r, left = result["rmse_deg_by_hand"]["right"], result["rmse_deg_by_hand"]["left"]
+        print(f"\nboth hands (the table above is the {hands[0]} hand's): RMSE (deg), right | left")
+        print(f"{'joint':<17}{'full R':>8}{'full L':>8}{'red. R':>8}{'red. L':>8}")
+        for j, name in enumerate(JOINT_NAMES):
+            print(f"{name:<17}{r['full'][j]:>8.2f}{left['full'][j]:>8.2f}{r['reduced'][j]:>8.2f}{left['reduced'][j]:>8.2f}")
+        for lay, d in result["left_minus_right"].items():
+            print(f"{lay:>8}: left hand median {d['left_median_deg']:.2f} deg, worst {d['left_max_deg']:.2f} deg; "
+                  f"largest |left - right| per joint {d['max_abs_joint_rmse_difference_deg']:.3f} deg "
+                  "(issue 13: within 0.5 deg)")
     return 0

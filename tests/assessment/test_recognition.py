@@ -93,11 +93,14 @@ def test_bench_gestures_command_prints_accuracy_and_confusion(capsys):
                  "--patients", "1", "--jobs", "1", "--json"])
     assert code == 0
     res = json.loads(capsys.readouterr().out)
-    r = res["layouts"]["full"]
-    assert r["repetitions"] == 4 and set(res["gestures"]) == {"fist_clench", "open_hand"}
-    cm = np.array(r["confusion"]["rows_performed_columns_recognised"])
-    assert cm.shape == (len(GESTURES), len(GESTURES)) and cm.sum() == 4
-    assert r["accuracy"] == pytest.approx(np.trace(cm) / 4)
-    assert r["accuracy"] == 1.0 and "meets_target_reduced" not in res
+    assert res["layouts"] == res["hands"]["right"]["layouts"]  # the right hand's, as before hands had a side
+    for side in ("right", "left"):  # both hands by default, the left one in a left glove
+        r = res["hands"][side]["layouts"]["full"]
+        assert r["repetitions"] == 4 and set(res["gestures"]) == {"fist_clench", "open_hand"}
+        cm = np.array(r["confusion"]["rows_performed_columns_recognised"])
+        assert cm.shape == (len(GESTURES), len(GESTURES)) and cm.sum() == 4
+        assert r["accuracy"] == pytest.approx(np.trace(cm) / 4)
+        assert r["accuracy"] == 1.0
+    assert "meets_target_reduced" not in res and res["left_minus_right"]["full"]["accuracy_pp"] == 0.0
     code = main(["bench", "gestures", "--gestures", "juggling", "--jobs", "1"])
     assert code == 2 and "unknown gestures" in capsys.readouterr().out
