@@ -161,9 +161,10 @@ def cohort(first_seed: int, n: int, *, impairments=None, hand_lengths_mm=None, g
 
 def patient_repetitions(spec: SimulatedPatientSpec, layout: str, gestures=GESTURES, reps_each: int = 6,
                         errors: float = 0.0, keep_samples: bool = False,
-                        hand_model_mm: float | None = None) -> list[LabelledRepetition]:
-    """A mixed session of one cohort patient on one layout (the unit of work a process pool runs)."""
+                        hand_model_mm: float | None = None, hand: str = "right") -> list[LabelledRepetition]:
+    """A mixed session of one cohort patient on one layout (the unit of work a process pool runs), wearing a
+    glove on ``hand`` (``'right'`` or ``'left'``)."""
     settings = PatientSettings(layout=layout, seed=spec.seed, glove_seed=spec.glove_seed, impairment=spec.impairment,
-                               hand_length_mm=spec.hand_length_mm, errors=errors, speed=float("inf"))
+                               hand_length_mm=spec.hand_length_mm, errors=errors, speed=float("inf"), hand=hand)
     return simulated_repetitions(mixed_protocol(tuple(gestures), reps_each, spec.seed), settings,
                                  keep_samples=keep_samples, hand_model_mm=hand_model_mm)

@@ -20,9 +20,10 @@ from glove.motion import GESTURES
 
 
 @lru_cache(maxsize=None)
-def held_out(seed: int, impairment: float, hand_mm: float, layout: str, reps_each: int, errors: float = 0.0):
+def held_out(seed: int, impairment: float, hand_mm: float, layout: str, reps_each: int, errors: float = 0.0,
+             hand: str = "right"):
     spec = SimulatedPatientSpec(seed=seed, impairment=impairment, hand_length_mm=hand_mm, glove_seed=70 + seed % 100)
-    reps = patient_repetitions(spec, layout, GESTURES, reps_each, errors=errors)
+    reps = patient_repetitions(spec, layout, GESTURES, reps_each, errors=errors, hand=hand)
     return [(r, recognise_postures(r.postures, r.reference_rad, layout)) for r in reps]
 
 
@@ -35,10 +36,32 @@ def test_recognition_on_held_out_patients_reduced_layout():
     assert sum(right) >= 22, [(r.performed, rec.gesture, round(rec.confidence, 2)) for r, rec in rows]
 
 
-def test_recognition_on_a_held_out_patient_full_layout():
-    rows = held_out(7002, 0.4, 182.0, "full", 2)
+@pytest.mark.parametrize("hand", ["right", pytest.param("left", marks=pytest.mark.slow)])  # left: about 10 s more
+def test_recognition_on_a_held_out_patient_full_layout(hand):
+    rows = held_out(7002, 0.4, 182.0, "full", 2, hand=hand)
     right = [rec.gesture == r.performed for r, rec in rows]
     assert sum(right) >= 11, [(r.performed, rec.gesture) for r, rec in rows]
+
+
+@pytest.mark.slow  # both sessions: about 15 s alone, nothing more after the test above
+def test_a_left_hand_session_is_recognised_and_measured_as_the_same_patients_right_hand_session():
+    """The same patient doing the same session with a left glove on the left hand (simulated from the left
+    hand's own poses): the recogniser gives the same answers and every repetition the same metrics, because
+    the joint angles keep one meaning on both hands (the left glove is the mirror-image glove of the same seed,
+    so the two sessions are mirror images and differ only by rounding)."""
+    rows_r = held_out(7002, 0.4, 182.0, "full", 2)
+    rows_l = held_out(7002, 0.4, 182.0, "full", 2, hand="left")
+    assert [r.performed for r, _ in rows_l] == [r.performed for r, _ in rows_r]
+    assert [rec.gesture for _, rec in rows_l] == [rec.gesture for _, rec in rows_r]
+    np.testing.assert_allclose([rec.confidence for _, rec in rows_l], [rec.confidence for _, rec in rows_r],
+                               atol=1e-3)
+    for (left, _), (right, _) in zip(rows_l, rows_r):
+        a, b = left.result, right.result
+        assert (a.outcome, a.detected, a.success) == (b.outcome, b.detected, b.success)
+        for name, unit in a.METRICS:
+            tol = np.radians(0.5) if unit in ("rad", "rad/s") else (0.02 if unit == "s" else 0.01)
+            np.testing.assert_allclose(getattr(a, name), getattr(b, name), atol=tol, equal_nan=True, err_msg=name)
+        np.testing.assert_allclose(a.hold_posture_rad, b.hold_posture_rad, atol=np.radians(0.5))
 
 
 @pytest.mark.slow  # about 13 s (measured with --durations=30)
