@@ -180,6 +180,7 @@ def mirrored_sessions():
     return out
 
 
+@pytest.mark.slow  # four simulated calibrations and sessions: about 15 s on one core
 @pytest.mark.parametrize("layout", ["full", "reduced"])
 def test_a_mirrored_simulation_gives_the_same_joint_angles(mirrored_sessions, layout):
     """A left hand doing the right hand's motion gives the right hand's joint angles, within 0.5 deg RMS per joint.
