@@ -177,3 +177,18 @@ def test_the_patient_follows_the_cues_and_the_stream_is_one_simulation_of_them()
         ref = getattr(once, name)[:n].astype(int)
         assert np.max(np.abs(sent - ref)) <= 1, name
         assert np.mean(sent != ref) < 1e-3, name
+
+
+@pytest.mark.parametrize("hand", ["left", "right", "unknown"])
+def test_the_cued_glove_is_worn_on_the_hand_the_url_names(hand):
+    """``sim://?hand=`` works for the cue-following glove too: its hello says the side (or not, for unknown)."""
+    p = load_protocol("fist_clench", reps=1)
+    src = open_protocol_source(f"sim://?hand={hand}&speed=max", p)
+    try:
+        assert isinstance(src, CuedSimulatedGlove) and src.read_hello(timeout_s=10).hand == hand
+    finally:
+        src.close()
+    assert PatientSettings.from_url(f"sim://?hand={hand}").simulation_config(3.0).side == (
+        "right" if hand == "unknown" else hand)
+    with pytest.raises(SourceError, match="hand must be left, right, unknown"):
+        PatientSettings.from_url("sim://?hand=both")
