@@ -111,6 +111,7 @@ def run(args: argparse.Namespace) -> int:
     cals = {(lay, g, h): _calibrate(lay, g, h) for lay in layouts for g in range(args.gloves) for h in hands}
     by_hand = {(lay, h): _Pooled.new() for lay in layouts for h in hands}
     pooled = {lay: by_hand[lay, hands[0]] for lay in layouts}  # the first hand's: the tables as before
+    mirrored = {lay: _Pooled.new() for lay in layouts}  # left-hand angles against the right hand's, same motion
     prior = _Pooled.new()
     paired: list[np.ndarray] = []  # reduced - full, per frame
     runs = 0
@@ -120,7 +121,7 @@ def run(args: argparse.Namespace) -> int:
     for i, (path, rep) in enumerate(jobs):
         length = lengths[i % len(lengths)]
         glove = i % args.gloves
-        estimates = {}
+        estimates, by_side = {}, {}
         for side in hands:
             hand = hand_from_size(length, side=side)
             for lay in layouts:
@@ -133,9 +134,13 @@ def run(args: argparse.Namespace) -> int:
                 truth = rec.truth.angles_rad[scored]
                 est = out.angles_rad[scored]
                 by_hand[lay, side].add(est, truth)
+                by_side[lay, side] = est
                 if side == hands[0]:
                     estimates[lay] = est
                 runs += 1
+        if set(hands) == set(HANDS):
+            for lay in layouts:
+                mirrored[lay].add(by_side[lay, "left"], by_side[lay, "right"])
         prior.add(np.broadcast_to(model.mean_rad, truth.shape), truth)
         paired.append(estimates["reduced"] - estimates["full"])
     elapsed = time.perf_counter() - t0
@@ -179,6 +184,8 @@ def run(args: argparse.Namespace) -> int:
             "median_difference_deg": round(float(np.median(d[_MEASURED])), 3),
             "left_median_deg": round(float(np.median(by_hand[lay, "left"].rmse_deg()[_MEASURED])), 2),
             "left_max_deg": round(float(by_hand[lay, "left"].rmse_deg()[_MEASURED].max()), 2),
+            # The mirrored simulation: the same motion on both hands gives the same joint angles.
+            "left_vs_right_angles_rms_deg_max_joint": float(f"{mirrored[lay].rmse_deg().max():.3g}"),
         } for lay, d in diff_deg.items()}
     if args.json:
         print(json.dumps(result))
@@ -208,5 +215,6 @@ def run(args: argparse.Namespace) -> int:
         for lay, d in result["left_minus_right"].items():
             print(f"{lay:>8}: left hand median {d['left_median_deg']:.2f} deg, worst {d['left_max_deg']:.2f} deg; "
                   f"largest |left - right| per joint {d['max_abs_joint_rmse_difference_deg']:.3f} deg "
-                  "(issue 13: within 0.5 deg)")
+                  "(issue 13: within 0.5 deg); left-hand angles against the right hand's for the same motion: "
+                  f"RMS {d['left_vs_right_angles_rms_deg_max_joint']:.3g} deg at the worst joint")
     return 0

@@ -134,3 +134,18 @@ def test_the_simulated_left_hand_reads_what_the_mirror_relations_say(mirrored_pa
     q_l, q_r = left.truth.sensor_quat_wxyz, right.truth.sensor_quat_wxyz
     e = np.diag([-1.0, 1.0, 1.0])
     np.testing.assert_allclose(quat.to_matrix(q_l), e @ quat.to_matrix(q_r) @ F, atol=1e-9)
+
+
+@pytest.mark.shared_data
+@pytest.mark.slow  # one repetition, both layouts, both hands, four calibrations: about 15 s
+def test_bench_reconstruction_reports_both_hands_side_by_side(shared_data, capsys):
+    from app.cli import main
+
+    assert main(["bench", "reconstruction", "--motion-data", str(shared_data / "cyberglove"), "--max-repetitions", "1",
+                 "--gloves", "1", "--json"]) == 0
+    res = json.loads(capsys.readouterr().out)
+    assert res["hands"] == ["right", "left"] and res["rmse_deg"] == res["rmse_deg_by_hand"]["right"]
+    for lay in ("full", "reduced"):
+        d = res["left_minus_right"][lay]
+        assert d["max_abs_joint_rmse_difference_deg"] < 0.5 and d["left_vs_right_angles_rms_deg_max_joint"] < 0.5
+        assert len(res["rmse_deg_by_hand"]["left"][lay]) == len(JOINT_NAMES)
