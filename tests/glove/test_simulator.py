@@ -423,14 +423,21 @@ def test_simulate_command_line_source_options():
     import argparse
 
     from glove.cli.simulate import add_scenario_arguments, scenario_from_args
+    from glove.simulator.scenario import simulation_config
 
     p = argparse.ArgumentParser()
     add_scenario_arguments(p)
     args = p.parse_args(["--motion", "fist_clench", "--laptop-cm", "20", "--steel-table", "--watch"])
     s = scenario_from_args(args)
-    assert s.laptop_cm == 20.0 and s.steel_table and s.watch and s.phone_cm is None
+    assert s.laptop_cm == 20.0 and s.steel_table and s.watch and s.phone_cm is None and s.hand == "right"
     with pytest.raises(SystemExit):
         p.parse_args(["--motion", "fist_clench", "--magnet-cm", "200"])
+    for hand, side, says in (("left", "left", True), ("unknown", "right", False)):
+        s = scenario_from_args(p.parse_args(["--motion", "pinch", "--hand", hand]))
+        cfg = simulation_config(s)
+        assert (s.hand, cfg.side, cfg.glove_says_side, cfg.hand().side) == (hand, side, says, side)
+    with pytest.raises(SystemExit):
+        p.parse_args(["--motion", "pinch", "--hand", "both"])
 
 
 def test_compiled_table_field_equals_the_numpy_formula():
