@@ -5,6 +5,8 @@ into the canonical (right-hand) model before alignment, so ``segment_rot_palm`` 
 hand's model.
 """
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -201,7 +203,7 @@ def test_a_mirrored_simulation_gives_the_same_joint_angles(mirrored_sessions, la
 
 
 def test_a_glove_for_the_other_hand_is_refused_and_an_unknown_one_is_taken_as_the_session_says():
-    left = run_scenario(Scenario(motion="rest", layout="reduced", reps=1, seed=1, hand="left", reference_s=1.0))
+    left = run_scenario(Scenario(motion="rest", layout="reduced", reps=1, seed=1, hand="left"))
     with pytest.raises(PipelineError, match="this glove is for the left hand, but the session is for the right hand"):
         Pipeline(left.glove, hand_from_size(180.0))
     right = run_scenario(Scenario(motion="rest", layout="reduced", reps=1, seed=1, reference_s=1.0))
@@ -212,3 +214,8 @@ def test_a_glove_for_the_other_hand_is_refused_and_an_unknown_one_is_taken_as_th
     assert unknown.glove.hand == "unknown"
     for hand_side in ("right", "left"):
         assert Pipeline(unknown.glove, hand_from_size(180.0, side=hand_side)).hand.side == hand_side
+    # A left glove that cannot say (its hello of protocol 1.0), worn on the left hand and processed as the left
+    # hand, gives what it gives when it says so.
+    mute = dataclasses.replace(left, glove=dataclasses.replace(left.glove, hand="unknown"))
+    says, silent = (reconstruct(r, hand_from_size(180.0, side="left")) for r in (left, mute))
+    np.testing.assert_array_equal(silent.segment_rot_palm, says.segment_rot_palm)
