@@ -28,13 +28,17 @@ import tempfile
 import time
 from pathlib import Path
 
+from glove.cli.options import bounded_int
+
 BATCH_S = 0.25  # the recorder's commit interval (assessment.storage.recorder)
 _TIMEOUT_S = 180.0  # a trial that has not got to its kill by then is a failure, not a hang
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--kills", type=int, default=20, help="trials, each one session killed (default 20)")
-    p.add_argument("--seed", type=int, default=0, help="random source of the kill times and patients")
+    p.add_argument("--kills", type=bounded_int(1, 1000), default=20, help="trials, each one session killed, 1-1000 "
+                   "(default 20)")
+    p.add_argument("--seed", type=bounded_int(0, 2**31 - 1), default=0,
+                   help="random source of the kill times and patients")
     p.add_argument("--layout", default="reduced", choices=("reduced", "full"))
     p.add_argument("--json", action="store_true", help="print the results as one JSON object")
 
@@ -117,9 +121,6 @@ def run_probe(kills: int, seed: int, layout: str) -> dict:
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.kills < 1:
-        print("bench kill: --kills must be at least 1")
-        return 2
     res = run_probe(args.kills, args.seed, args.layout)
     if args.json:
         print(json.dumps(res))
