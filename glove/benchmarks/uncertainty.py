@@ -5,18 +5,24 @@ Coverage: the fraction of samples whose error lies within 1 SD (target 68 +/- 5 
 whole pipeline (calibration from the glove's own simulated calibration session, orientation, alignment,
 solver), as ``bench reconstruction`` does:
 
-(a) real motion: CyberGlove reach-and-grasp repetitions played by the simulator; for the reduced layout only
-    the subjects its synergy prior was not fitted on (the others would be in-sample);
+(a) real motion: CyberGlove reach-and-grasp repetitions played by the simulator (for the reduced layout
+    never under a prior fitted on the same subject);
 (b) protocol gestures (fist, open hand, index point, pinch, thumbs-up) of simulated patients, impairment
     spread over 0-0.85, hand lengths 160-205 mm.
 
-Three SDs are scored. *As shipped*: the solvers' SDs as they are. *Cross-validated*: the full layout's IMU
-error model (:class:`glove.solver.uncertainty.ImuErrorModel`) and, for the reduced layout, one scale factor
-of the solver's SD, fitted on the other folds only (leave-one-subject-out, with the patients split into as
-many groups) and scored on the held-out fold. ``--fit`` prints the full layout's model fitted on all the
-training data given (the shipped :data:`~glove.solver.uncertainty.FULL_LAYOUT_IMU_ERROR` came from
-``--fit --subjects s1,s2,s3 --repetitions-per-subject 4 --patients 10 --patient-seed 5000``; *as shipped*
-scores only the subjects and patients it was not fitted on).
+Two SDs are scored. *As shipped*: the solvers' SDs as they are, on data they were not fitted on (the
+reduced layout's: its solver's SD before the per-group factors, times the shipped
+:data:`~glove.solver.mixture.GROUP_SD_SCALES`, the same numbers). *Cross-validated*: the full layout's IMU
+error model (:class:`glove.solver.uncertainty.ImuErrorModel`) and the reduced layout's per-group SD factors
+(:func:`fit_reduced_scales`) fitted on the other folds only (leave-one-subject-out, with the patients split
+into as many groups) and scored on the held-out fold: the figure to go by. ``--fit`` prints both fitted on all
+the training data given (the shipped :data:`~glove.solver.uncertainty.FULL_LAYOUT_IMU_ERROR` came from
+``--fit --subjects s1,s2,s3 --repetitions-per-subject 4 --patients 10 --patient-seed 5000``, the shipped
+``GROUP_SD_SCALES`` from ``--fit --repetitions-per-subject 4 --patients 12 --patient-seed 100``).
+
+Real motion of the reduced layout covers all five subjects: one that trained the shipped grasp prior (s1-s3)
+is solved under a grasp prior refitted on three others without it (:func:`_left_out_solver`), so every
+subject's errors are those of a prior of the shipped size meeting a new hand.
 
 No recording measures a DIP: the CyberGlove's DIP columns are its software's function of PIP
 (``docs/cyberglove-mapping.md``), so DIP coverage on real motion says how far that function lies from the
@@ -50,6 +56,7 @@ GROUPS = {
 }
 DIP = [JOINT_NAMES.index(f"{f}_dip_flex") for f in FINGERS]
 MEASURED = sorted(j for g in GROUPS.values() for j in g)
+ALL_SUBJECTS = ("s1", "s2", "s3", "s4", "s5")  # the CyberGlove subjects; a left-out prior takes a spare from them
 STRIDE = 4  # score every 4th frame: neighbouring frames at 100 Hz carry nearly the same error
 
 
@@ -98,10 +105,55 @@ def _coverage(err: np.ndarray, sd: np.ndarray, cols) -> dict:
     }  # fmt: skip
 
 
-def _report(err: np.ndarray, sd: np.ndarray) -> dict:
-    out = {g: _coverage(err, sd, cols) for g, cols in GROUPS.items()}
+def _report(err: np.ndarray, sd: np.ndarray, groups: dict | None = None) -> dict:
+    """Coverage per joint group (``groups``: name -> joint indices; default :data:`GROUPS`), of all the
+    measured (non-DIP) joints and of the DIPs."""
+    out = {g: _coverage(err, sd, cols) for g, cols in (GROUPS if groups is None else groups).items() if cols}
     out["all_measured"] = _coverage(err, sd, MEASURED)
     out["dip"] = _coverage(err, sd, DIP)
+    return out
+
+
+def reduced_groups() -> dict[str, list[int]]:
+    """The shipped reduced layout's joints by SD group (:data:`glove.solver.mixture.SD_GROUPS`), non-empty."""
+    from glove.hand import hand_from_size
+    from glove.layouts import layout_segments
+    from glove.solver.mixture import SD_GROUPS, sd_groups
+
+    g = sd_groups(hand_from_size(180.0), layout_segments("reduced"))
+    return {name: [j for j in range(len(g)) if g[j] == name] for name in SD_GROUPS if name in g}
+
+
+SCALE_GRID = np.exp(np.linspace(np.log(0.2), np.log(3.0), 271))
+"""Candidate SD factors of a group (0.2-3, 1 % apart)."""
+
+
+def fit_group_scale(z_sets) -> float:
+    """The SD factor ``c`` that brings ``|error| / SD`` samples closest to the targets: the least sum, over the
+    sets in ``z_sets`` (each a 1-D array of |error| / SD, one per kind of motion), of the squared misses of
+    the shares below ``c`` and ``2c`` from 68 % and 95 %, each in units of its tolerance (5 and 3 points).
+    Each set weighs the same whatever its size, so real motion is not outvoted by the simulated patients."""
+    z_sets = [np.asarray(z, dtype=float).ravel() for z in z_sets if np.size(z)]
+    if not z_sets:
+        raise ValueError("no samples to fit an SD factor on")
+    loss = np.zeros(SCALE_GRID.size)
+    for z in z_sets:
+        zs = np.sort(z)
+        below1 = np.searchsorted(zs, SCALE_GRID) / zs.size
+        below2 = np.searchsorted(zs, 2.0 * SCALE_GRID) / zs.size
+        loss += ((below1 - TARGET_1SD[0]) / TARGET_1SD[1]) ** 2 + ((below2 - TARGET_2SD[0]) / TARGET_2SD[1]) ** 2
+    return float(SCALE_GRID[int(np.argmin(loss))])
+
+
+def fit_reduced_scales(data: dict, groups: dict[str, list[int]]) -> dict[str, float]:
+    """Per-group SD factors of the reduced layout from ``data`` ``{kind: (err, sd, ...)}`` (sd before the
+    factors). The undetermined joints are fitted on real motion only (when there is any): their SD is that
+    of a prior fitted on real hands about the answer, and the simulated hands follow the simulator's own
+    synergies, which no measurement backs; the joints the IMUs determine on both kinds."""
+    out = {}
+    for g, cols in groups.items():
+        kinds = ["real"] if g == "undetermined" and "real" in data else list(data)
+        out[g] = round(fit_group_scale([np.abs(data[k][0][:, cols]) / data[k][1][:, cols] for k in kinds]), 3)
     return out
 
 
@@ -127,11 +179,6 @@ def _full_sd(theta: np.ndarray, model, hand, segments) -> np.ndarray:
     from glove.solver.uncertainty import full_layout_sd
 
     return full_layout_sd(digit_geometry(hand), segments, theta, model)
-
-
-def _scale_for_coverage(err: np.ndarray, sd: np.ndarray) -> float:
-    """One factor of the SD: the one that puts 68.3 % of the measured joints' |error| / SD within 1."""
-    return float(np.quantile(np.abs(err[:, MEASURED]) / sd[:, MEASURED], 0.6827))
 
 
 def _calibrate(layout: str, glove_seed: int):
@@ -170,26 +217,51 @@ def _jobs(args):
     return subjects, jobs
 
 
-def run(args: argparse.Namespace) -> int:
+def _left_out_solver(hand, segments, subject: str, subjects, motion_data: str, cache: dict):
+    """The reduced layout's shipped mixture with its grasp component refitted without ``subject`` (one of the
+    subjects the shipped grasp prior was fitted on): on as many subjects as the shipped one, ``subject``
+    replaced by the first other subject of ``subjects``, so that its errors are those of a prior of the shipped
+    size on a new hand. Every joint group's SD factor 1 (the bench fits them)."""
+    from glove.solver.ik import DEFAULT_NOISE_DEG
+    from glove.solver.mixture import SD_SCALES, MixtureSolver
+    from glove.synergy.data import load_motion_data
+    from glove.synergy.fit import fit_synergy_arrays
+    from glove.synergy.model import load_rehab_model, load_synergy_model
+
+    if subject not in cache:
+        trained = load_synergy_model().provenance["training_subjects"]
+        spare = [x for x in subjects if x not in trained]
+        if not spare:
+            raise SystemExit(f"bench uncertainty: to leave {subject} out of the grasp prior, give a subject "
+                             f"besides {', '.join(trained)}")
+        d = load_motion_data(motion_data, [int(x[1:]) for x in trained if x != subject] + [int(spare[0][1:])])
+        cache[subject] = fit_synergy_arrays(np.concatenate([d.postures, *d.trajectories]))
+    rehab = load_rehab_model()
+    w = float(rehab.provenance["mixture_weight"])
+    return MixtureSolver(hand, segments, [cache[subject], rehab], [1.0 - w, w], sd_scales=SD_SCALES,
+                         group_sd_scales={}, noise_deg=DEFAULT_NOISE_DEG)
+
+
+def collect(args: argparse.Namespace, layouts=("full", "reduced")):
+    """Run every session of :func:`_jobs` through the whole pipeline, both layouts.
+
+    Returns ``(subjects, jobs, samples)``: ``samples[(layout, kind)]`` a :class:`_Samples` (kind ``real`` or
+    ``patients``). The reduced layout's SDs are its solver's before the per-group factors
+    (:data:`glove.solver.mixture.GROUP_SD_SCALES` all 1), so that the factors can be fitted and scored here;
+    its real motion of a subject that trained the shipped grasp prior is solved under a grasp prior refitted
+    without that subject (:func:`_left_out_solver`).
+    """
     from glove.hand import hand_from_size
-    from glove.layouts import layout_segments
     from glove.pipeline import reconstruct
     from glove.simulator.scenario import Scenario, run_scenario
     from glove.solver import make_solver
-    from glove.solver.uncertainty import FULL_LAYOUT_FIT_DATA, FULL_LAYOUT_IMU_ERROR
     from glove.synergy.model import load_synergy_model
 
-    t0 = time.perf_counter()
     subjects, jobs = _jobs(args)
-    if not any(k == "real" for k, _, _ in jobs):
-        print(f"no reach_grasp trials of subjects {subjects} in {args.motion_data}")
-        return 2
-    model = load_synergy_model()
-    reduced_real = [s for s in subjects if s not in model.provenance.get("training_subjects", [])]
-    layouts = ("full", "reduced")
+    trained = set(load_synergy_model().provenance.get("training_subjects", []))
     cals = {(lay, g): _calibrate(lay, g) for lay in layouts for g in range(args.gloves)}
     samples = {(lay, kind): _Samples() for lay in layouts for kind in ("real", "patients")}
-    hands = {}
+    hands, priors = {}, {}
     for i, (kind, fold, kw) in enumerate(jobs):
         kw = dict(kw)
         glove = i % args.gloves
@@ -197,25 +269,51 @@ def run(args: argparse.Namespace) -> int:
         length = kw.pop("hand_length_mm", (165.0, 185.0)[i % 2])
         hand = hands.setdefault(length, hand_from_size(length))
         for lay in layouts:
-            if kind == "real" and lay == "reduced" and fold not in reduced_real:
-                continue
             rec = run_scenario(Scenario(layout=lay, seed=seed, glove_seed=glove, hand_length_mm=length, **kw))
-            out = reconstruct(rec, hand, cals[(lay, glove)], solver=make_solver(hand, rec.glove.sensor_segments))
+            segs = rec.glove.sensor_segments
+            if lay == "full":
+                solver = make_solver(hand, segs)
+            elif kind == "real" and fold in trained:
+                solver = _left_out_solver(hand, segs, fold, ALL_SUBJECTS, args.motion_data, priors)
+            else:
+                solver = make_solver(hand, segs, group_sd_scales={})
+            out = reconstruct(rec, hand, cals[(lay, glove)], solver=solver)
             labels = rec.truth.phase_labels
             moving = (labels == "motion") if kind == "real" else ~np.isin(labels, ("reference", "transition"))
             scored = np.flatnonzero(moving)
             scored = scored[::STRIDE]
             samples[(lay, kind)].add(out.angles_rad[scored], out.angles_sd_rad[scored], rec.truth.angles_rad[scored],
                                      f"{fold}|{length}")
+    return subjects, jobs, samples
+
+
+def run(args: argparse.Namespace) -> int:
+    from glove.hand import hand_from_size
+    from glove.layouts import layout_segments
+    from glove.solver.mixture import GROUP_SD_SCALES, GROUP_SD_SCALES_FIT_DATA, group_sd_factors, sd_groups
+    from glove.solver.uncertainty import FULL_LAYOUT_FIT_DATA, FULL_LAYOUT_IMU_ERROR
+
+    t0 = time.perf_counter()
+    subjects, jobs = _jobs(args)
+    if not any(k == "real" for k, _, _ in jobs):
+        print(f"no reach_grasp trials of subjects {subjects} in {args.motion_data}")
+        return 2
+    subjects, jobs, samples = collect(args)
+    layouts = ("full", "reduced")
     # The error model's design depends on the hand only through rest directions, equal for all sizes.
     ref_hand = hand_from_size(180.0)
     full_segs = layout_segments("full")
-    result = {"subjects": subjects, "reduced_layout_real_subjects": reduced_real, "sessions": len(jobs),
+    red_groups = reduced_groups()
+    shipped_factors = group_sd_factors(sd_groups(ref_hand, layout_segments("reduced")), GROUP_SD_SCALES)
+    result = {"subjects": subjects, "reduced_groups": {g: [JOINT_NAMES[j] for j in c] for g, c in red_groups.items()},
+              "sessions": len(jobs),
               "patients": sorted({f for k, f, _ in jobs if k == "patients"}), "targets": {"within_1sd": TARGET_1SD,
               "within_2sd": TARGET_2SD}, "layouts": {}}  # fmt: skip
     for lay in layouts:
         res = {}
         data = {kind: samples[(lay, kind)].arrays() for kind in ("real", "patients") if samples[(lay, kind)].err}
+        groups = None if lay == "full" else red_groups | {
+            "determined": sorted(j for g, c in red_groups.items() if g != "undetermined" for j in c)}
         res["as_shipped"] = {}
         for kind, (e, s, _, key) in data.items():
             keep = np.ones(len(key), dtype=bool)
@@ -223,8 +321,12 @@ def run(args: argparse.Namespace) -> int:
                 fit_on = (set(FULL_LAYOUT_FIT_DATA["subjects"])
                           | {f"p{x}" for x in FULL_LAYOUT_FIT_DATA["patient_seeds"]})
                 keep = np.array([k.split("|")[0] not in fit_on for k in key])
+            else:  # the reduced layout's SDs were collected before its group factors: apply the shipped ones
+                s = s * shipped_factors
+                fit_on = {f"p{x}" for x in GROUP_SD_SCALES_FIT_DATA["patient_seeds"]}
+                keep = np.array([k.split("|")[0] not in fit_on for k in key])
             if keep.any():
-                res["as_shipped"][kind] = _report(e[keep], s[keep])
+                res["as_shipped"][kind] = _report(e[keep], s[keep], groups)
         # Cross-validation: fold k = one real subject + one group of patients; fit on the rest, score on it.
         real_folds = sorted({k.split("|")[0] for k in data["real"][3]}) if "real" in data else []
         pats = sorted({k.split("|")[0] for k in data["patients"][3]}) if "patients" in data else []
@@ -247,12 +349,13 @@ def run(args: argparse.Namespace) -> int:
                     sd[:, DIP] = d[1][held][:, DIP]  # the DIPs keep the coupling's spread: no DIP truth to fit on
                     cv_sd[kind][held] = sd
             else:
-                s_tr = np.concatenate([d[1][train[kind]] for kind, d in data.items()])
-                scale = _scale_for_coverage(e_tr, s_tr)
-                fitted.append(round(scale, 3))
+                scales = fit_reduced_scales({kind: (d[0][train[kind]], d[1][train[kind]])
+                                             for kind, d in data.items() if train[kind].any()}, red_groups)
+                fitted.append(scales)
+                factors = group_sd_factors(sd_groups(ref_hand, layout_segments("reduced")), scales)
                 for kind, d in data.items():
-                    cv_sd[kind][~train[kind]] = d[1][~train[kind]] * scale
-        res["cross_validated"] = {kind: _report(d[0], cv_sd[kind]) for kind, d in data.items()}
+                    cv_sd[kind][~train[kind]] = d[1][~train[kind]] * factors
+        res["cross_validated"] = {kind: _report(d[0], cv_sd[kind], groups) for kind, d in data.items()}
         res["folds"] = n_folds
         res["fitted_per_fold"] = fitted
         if lay == "full":
@@ -264,6 +367,10 @@ def run(args: argparse.Namespace) -> int:
                 th_all = np.concatenate([d[2] for d in data.values()])
                 m = fit_full_error_model(e_all, th_all, ref_hand, full_segs)
                 res["fitted_on_all"] = {"imu_sd_deg": m.sd_deg, "joint_sd_deg": m.joint_sd_deg}
+        else:
+            res["shipped_group_sd_scales"] = {"scales": GROUP_SD_SCALES, "fitted_on": GROUP_SD_SCALES_FIT_DATA}
+            if args.fit:
+                res["fitted_on_all"] = fit_reduced_scales(data, red_groups)
         result["layouts"][lay] = res
     result["elapsed_s"] = round(time.perf_counter() - t0, 1)
     if args.json:
@@ -275,23 +382,26 @@ def run(args: argparse.Namespace) -> int:
 
 def _print(result: dict) -> None:
     print(f"joint-angle SD calibration: {result['sessions']} sessions from raw IMU counts "
-          f"({result['elapsed_s']:.0f} s); real motion of {', '.join(result['subjects'])} (reduced layout: "
-          f"{', '.join(result['reduced_layout_real_subjects']) or 'none'}, the others trained its prior), "
+          f"({result['elapsed_s']:.0f} s); real motion of {', '.join(result['subjects'])} (reduced layout: a "
+          "subject that trained its grasp prior is solved under one refitted without it), "
           f"{len(result['patients'])} simulated patients x {len(PROTOCOL_GESTURES)} gestures")
-    print("coverage = share of samples with |error| < 1 SD (target 68 +/- 5 %) and < 2 SD (target 95 +/- 3 %)")
+    print("coverage = share of samples with |error| < 1 SD (target 68 +/- 5 %) and < 2 SD (target 95 +/- 3 %); "
+          "PASS: both in the band, MISS: not")
+    print("reduced layout groups: " + "; ".join(f"{g}: {', '.join(n)}" for g, n in result["reduced_groups"].items()))
     for lay, res in result["layouts"].items():
         for which in ("as_shipped", "cross_validated"):
             print(f"\n{lay} layout, {which.replace('_', ' ')}"
-                  + (f" (fitted per fold: {res['fitted_per_fold']})"
-                     if which == "cross_validated" and lay == "reduced" else ""))
-            print(f"  {'group':<18}" + "".join(f"{k + ' <1SD <2SD  sd  rmse':>34}" for k in res[which]))
-            for g in (*GROUPS, "all_measured", "dip"):
+                  + (" (held-out folds: one real subject and a group of patients each)"
+                     if which == "cross_validated" else ""))
+            print(f"  {'group':<18}" + "".join(f"{k + ' <1SD <2SD  sd  rmse':>36}" for k in res[which]))
+            rows = next(iter(res[which].values())).keys()
+            for g in rows:
                 row = ""
                 for kind, rep in res[which].items():
                     c = rep[g]
-                    mark = "" if g == "dip" else (" ok" if c["meets_target"] else " --")
+                    mark = "" if g == "dip" else (" PASS" if c["meets_target"] else " MISS")
                     row += (f"{100 * c['within_1sd']:>16.0f}%{100 * c['within_2sd']:>5.0f}%"
-                            f"{c['median_sd_deg']:>5.1f}{c['rmse_deg']:>5.1f}{mark:>3}")
+                            f"{c['median_sd_deg']:>5.1f}{c['rmse_deg']:>5.1f}{mark:>5}")
                 print(f"  {g:<18}{row}")
         if lay == "full":
             m = res["shipped_error_model"]
@@ -299,7 +409,14 @@ def _print(result: dict) -> None:
                   f"{m['fitted_on']['patient_seeds'][0]}-{m['fitted_on']['patient_seeds'][-1]}; "
                   "'as shipped' scores the "
                   f"others only): IMU x/y/z deg {m['imu_sd_deg']}")
-            if "fitted_on_all" in res:
-                print(f"  fitted on all the data given: {json.dumps(res['fitted_on_all'])}")
+        else:
+            m = res["shipped_group_sd_scales"]
+            print(f"  shipped SD factors {m['scales']} (fitted on {json.dumps(m['fitted_on'])}; 'as shipped' "
+                  "scores the other patients only, and real trials it may share)")
+            print(f"  fitted per fold: {res['fitted_per_fold']}")
+            print("  undetermined joints on simulated patients over-cover by design: their SD is the real-hand "
+                  "grasp prior's, which the simulated hands' own synergies do not follow")
+        if "fitted_on_all" in res:
+            print(f"  fitted on all the data given: {json.dumps(res['fitted_on_all'])}")
     print("\nDIP: no recording measures it. Real motion scores the coupling against the CyberGlove software's DIP "
           "function; simulated motion against the simulator's own DIP (about 2/3 PIP). Neither is DIP ground truth.")

@@ -19,6 +19,10 @@ not a measurement of how a patient's little finger follows the ring finger or ho
 and PIP; they may choose the angles, never make such a joint look measured. The sums themselves stay as
 well determined as the IMUs make them (``bench rehab-postures`` scores them).
 
+The joints the IMUs do determine keep only part of each component's own SD factor
+(:data:`DETERMINED_SCALE_POWER`), and last every SD but the DIPs' is multiplied by its group's calibrated
+factor (:data:`GROUP_SD_SCALES`, fitted and scored by ``bench uncertainty``; ``docs/joint-uncertainty.md``).
+
 Each frame is solved independently of the others (only the flexion-sum unwrapping carries over, inside each
 component), so :meth:`MixtureSolver.step` gives the same numbers as :meth:`MixtureSolver.solve`.
 """
@@ -28,7 +32,7 @@ from __future__ import annotations
 import numpy as np
 
 from glove.hand import Hand
-from glove.joints import N_JOINTS
+from glove.joints import JOINT_NAMES, N_JOINTS
 from glove.solver.geometry import digit_geometry, segment_position
 from glove.solver.ik import SynergySolver
 from glove.synergy.model import SynergyModel
@@ -42,6 +46,61 @@ left out of a grasp prior fitted on the other two (72.3 % and 92.1 % at 1.4: the
 underestimates how far a new hand departs from the training hands), and simulated validation patients (seeds
 from 200000; 73.3 % and 91.9 % at 0.65: the simulated hands follow the simulated synergies more closely than
 the Laplace SD allows for). Held-out figures: ``resources/layout_optimisation.md``."""
+
+SD_GROUPS = ("thumb", "finger_abduction", "finger_flex", "undetermined")
+"""The groups of joints whose SD carries one calibrated factor (:data:`GROUP_SD_SCALES`): the joints the IMUs
+determine (:func:`undetermined_joints`), by kind (thumb, finger abduction, finger MCP/PIP flexion), and the
+non-DIP joints they do not (whose SD is at least the grasp prior's, the honest floor). The DIPs are in none:
+no recording measures them, so their SD (the coupling's spread) is not scaled."""
+
+GROUP_SD_SCALES = {"thumb": 0.46, "finger_abduction": 1.06, "finger_flex": 0.52, "undetermined": 0.94}
+"""Factor on the reduced layout's SD per group of :data:`SD_GROUPS`, applied last (after the components are
+combined and the undetermined joints floored), fitted by ``bench uncertainty --fit`` on
+:data:`GROUP_SD_SCALES_FIT_DATA`: for each group the factor whose shares of |error| < 1 SD and < 2 SD come
+closest to 68 % and 95 % (squared misses in units of the tolerance, 5 and 3 points), real motion and
+simulated patients weighing the same; the undetermined joints on real motion alone (their floor is the
+real-hand prior's, which simulated hands need not follow). Four numbers: per joint rather than per group
+would fit noise. The held-out coverage (leave one subject and a group of patients out, the factors refitted
+on the rest) is what ``bench uncertainty`` prints and ``docs/joint-uncertainty.md`` records."""
+
+GROUP_SD_SCALES_FIT_DATA = {"subjects": ["s1", "s2", "s3", "s4", "s5"], "repetitions_per_subject": 4,
+                            "patient_seeds": list(range(100, 112))}
+"""What :data:`GROUP_SD_SCALES` was fitted on (``bench uncertainty --fit``, these options)."""
+
+DETERMINED_SCALE_POWER = 0.5
+"""How much of each component's own factor (:data:`SD_SCALES`) the joints the IMUs determine keep: their SD
+under component ``c`` is its Laplace SD times ``SD_SCALES[c] ** DETERMINED_SCALE_POWER`` (then times the
+group's factor). The components' factors were chosen for how far a prior's guess departs from a hand, which
+matters little where an IMU shows the joint itself. Chosen among 0, 0.5 and 1 on the cross-validated coverage
+of the fitting data (finger abduction, real / simulated patients within 1 SD: 66 / 78 % at 0, 71 / 71 % at
+0.5, 81 / 66 % at 1; the thumb's 62 / 83, 66 / 73, 72 / 67 %)."""
+
+
+def sd_groups(hand: Hand, sensor_segments) -> list[str | None]:
+    """The :data:`SD_GROUPS` name of each of the 20 joints (None for the DIPs)."""
+    undetermined = set(undetermined_joints(hand, sensor_segments).tolist())
+    out: list[str | None] = []
+    for j, name in enumerate(JOINT_NAMES):
+        if name.endswith("_dip_flex"):
+            out.append(None)
+        elif j in undetermined:
+            out.append("undetermined")
+        elif name.startswith("thumb_"):
+            out.append("thumb")
+        else:
+            out.append("finger_abduction" if name.endswith("_abd") else "finger_flex")
+    return out
+
+
+def group_sd_factors(groups: list[str | None], scales: dict[str, float]) -> np.ndarray:
+    """``(20,)`` factor on each joint's SD from the joints' ``groups`` (:func:`sd_groups`) and per-group
+    factors ``{group: factor}``; 1 for a joint whose group is not given (the DIPs always)."""
+    unknown = set(scales) - set(SD_GROUPS)
+    if unknown:
+        raise ValueError(f"unknown SD groups {sorted(unknown)}; known: {', '.join(SD_GROUPS)}")
+    if not all(c > 0 for c in scales.values()):
+        raise ValueError(f"SD factors must be > 0, got {scales}")
+    return np.array([float(scales.get(g, 1.0)) if g is not None else 1.0 for g in groups])
 
 
 class MixtureSolver:
@@ -61,11 +120,19 @@ class MixtureSolver:
     real
         Index of the component fitted on real hands, whose posterior bounds the SD of unobserved joints
         from below (None: no bound).
+    group_sd_scales
+        ``{group: factor}`` on the mixture's final SD per group of :data:`SD_GROUPS` (the floor of the
+        undetermined joints included); None: :data:`GROUP_SD_SCALES`; ``{}``: none (``bench uncertainty``
+        fits them on these).
+    determined_scale_power
+        :data:`DETERMINED_SCALE_POWER` when None (1: each component's own factor, as before the groups).
     **kwargs
         Passed to each component's :class:`~glove.solver.ik.SynergySolver` (``noise_deg``, ``dip``, ...).
     """
 
-    def __init__(self, hand: Hand, sensor_segments, models, weights, sd_scales=None, real: int | None = 0, **kwargs):
+    def __init__(self, hand: Hand, sensor_segments, models, weights, sd_scales=None, real: int | None = 0,
+                 group_sd_scales: dict[str, float] | None = None, determined_scale_power: float | None = None,
+                 **kwargs):
         models = list(models)
         w = np.asarray(weights, dtype=float)
         if len(models) < 1 or w.shape != (len(models),) or np.any(w <= 0):
@@ -83,6 +150,13 @@ class MixtureSolver:
         self.last_component = np.zeros(0, dtype=int)
         self.real = None if real is None else int(real)
         self.undetermined = undetermined_joints(hand, self.sensor_segments)
+        self.sd_groups = sd_groups(hand, self.sensor_segments)
+        self.determined = np.array([j for j, g in enumerate(self.sd_groups) if g not in (None, "undetermined")],
+                                   dtype=int)
+        power = DETERMINED_SCALE_POWER if determined_scale_power is None else float(determined_scale_power)
+        self._determined_rescale = np.array([c.sd_scale for c in self.components]) ** (power - 1.0)
+        self.sd_factors = group_sd_factors(self.sd_groups, GROUP_SD_SCALES if group_sd_scales is None
+                                           else group_sd_scales)
 
     def reset(self) -> None:
         """Forget the previous frames (each component's flexion-sum unwrapping)."""
@@ -119,6 +193,10 @@ class MixtureSolver:
         if not want_sd:
             return out, None
         sd = np.stack(sd)
+        if self.determined.size:
+            # What limits a joint the IMUs determine is mostly the IMUs, not how well a prior fits the hand:
+            # each component's own factor enters these only as its DETERMINED_SCALE_POWER.
+            sd[:, :, self.determined] *= self._determined_rescale[:, None, None]
         resp = np.exp(score - score[best, np.arange(n)])
         resp /= resp.sum(axis=0)
         var = np.sum(resp[:, :, None] * (sd**2 + (th - out[None]) ** 2), axis=0)
@@ -126,7 +204,7 @@ class MixtureSolver:
             u = self.undetermined
             real_var = sd[self.real][:, u] ** 2 + (th[self.real][:, u] - out[:, u]) ** 2
             var[:, u] = np.maximum(var[:, u], real_var)
-        return out, np.sqrt(var)
+        return out, np.sqrt(var) * self.sd_factors
 
     def step_with_sd(self, seg_rot_palm_frame: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Joint angles (20,) and their SD (20,) rad of one frame (S, 3, 3), as :meth:`solve_with_sd`."""

@@ -2,6 +2,11 @@
 speed-up (``tests/glove/data/solver_reference.npz``, written by running this file as a script at commit
 4893ce0, before any solver change).
 
+The reduced layout's SDs changed deliberately once since (branch uncert2: per-group calibrated factors,
+``glove.solver.mixture.GROUP_SD_SCALES``): ``reduced_sd`` and ``reduced_live_sd`` were then rewritten with
+today's solver, the angles and every other array kept as written at 4893ce0, and the SDs as they were kept as
+``reduced_sd_before_group_factors``, which the solver still gives without the factors.
+
 The inputs are rebuilt here from fixed seeds: postures drawn from the grasp prior, from the rehabilitation
 prior, uniformly over the joint range (some outside it, so the limit penalty acts) and a flexion sweep past
 180 deg (the unwrapping), each seen through a glove with slowly varying 3 deg orientation errors; the reduced
@@ -54,6 +59,8 @@ def _outputs(**backend) -> dict:
     r = _inputs("reduced")
     segs = layout_segments("reduced")
     out["reduced_angles"], out["reduced_sd"] = make_solver(hand, segs, **backend).solve_with_sd(r)
+    plain = make_solver(hand, segs, group_sd_scales={}, determined_scale_power=1.0, **backend)
+    out["reduced_sd_before_group_factors"] = plain.solve_with_sd(r)[1]
     live = make_solver(hand, segs, **backend)
     out["reduced_live_angles"], out["reduced_live_sd"] = (np.array(x) for x in zip(*(live.step_with_sd(f) for f in r)))
     warm = SynergySolver(hand, segs, model=load_rehab_model(), warm_start=True, dip="curve")
@@ -69,7 +76,8 @@ def outputs(request):
 
 
 @pytest.mark.parametrize("key", ["reduced_angles", "reduced_sd", "reduced_live_angles", "reduced_live_sd",
-                                 "warm_angles", "warm_sd", "full_angles", "full_sd"])
+                                 "reduced_sd_before_group_factors", "warm_angles", "warm_sd", "full_angles",
+                                 "full_sd"])
 def test_solver_outputs_equal_those_before_the_speed_up(outputs, key):
     expected = np.load(REFERENCE)[key]
     assert outputs[key].shape == expected.shape

@@ -126,7 +126,8 @@ def test_bench_uncertainty_on_a_small_case(capsys):
                          "--gloves", "1", "--json"])  # fmt: skip
     assert uncertainty.run(args) == 0
     r = json.loads(capsys.readouterr().out)
-    assert set(r["layouts"]) == {"full", "reduced"} and r["reduced_layout_real_subjects"] == ["s4"]
+    assert set(r["layouts"]) == {"full", "reduced"} and r["subjects"] == ["s4"]
+    assert set(r["layouts"]["reduced"]["as_shipped"]["real"]) >= {"thumb", "undetermined", "determined", "dip"}
     for lay, res in r["layouts"].items():
         for which in ("as_shipped", "cross_validated"):
             assert set(res[which]) == {"real", "patients"}
@@ -137,3 +138,56 @@ def test_bench_uncertainty_on_a_small_case(capsys):
     assert full["all_measured"]["median_sd_deg"] < 5.0 < full["dip"]["median_sd_deg"]  # measured vs estimated
     assert full["all_measured"]["rmse_deg"] < 3.0
     assert uncertainty.run(p.parse_args(["--motion-data", str(shared_data_dir()), "--subjects", "s9"])) == 2
+
+
+def test_fit_group_scale_recovers_a_known_factor():
+    from glove.benchmarks.uncertainty import fit_group_scale
+
+    rng = np.random.default_rng(4)
+    for k in (0.5, 1.0, 1.8):
+        z = np.abs(rng.normal(size=20000)) * k  # |error| / SD of an SD k times too small: factor k
+        assert abs(fit_group_scale([z, z[:500]]) / k - 1.0) < 0.03
+
+
+def test_group_factors_scale_the_reduced_layouts_sd_per_group():
+    from glove.solver import make_solver
+    from glove.solver.mixture import GROUP_SD_SCALES, sd_groups
+
+    hand = hand_from_size(180.0)
+    theta = np.radians(np.array([10, 20, 30, 20] + [40, 5, 50, 30] * 4, dtype=float))
+    rot = forward(hand, theta).segment_rotation[:, [SEGMENT_INDEX[s] for s in REDUCED]]
+    a0, sd0 = make_solver(hand, REDUCED, group_sd_scales={}).solve_with_sd(rot)
+    a1, sd1 = make_solver(hand, REDUCED).solve_with_sd(rot)
+    np.testing.assert_array_equal(a0, a1)  # the factors change SDs, never angles
+    groups = sd_groups(hand, REDUCED)
+    for j, g in enumerate(groups):
+        expected = 1.0 if g is None else GROUP_SD_SCALES[g]
+        assert np.isclose(sd1[0, j] / sd0[0, j], expected), JOINT_NAMES[j]
+    assert [JOINT_NAMES[j] for j, g in enumerate(groups) if g is None] == [JOINT_NAMES[j] for j in DIP]
+    assert {JOINT_NAMES[j] for j, g in enumerate(groups) if g == "thumb"} == {"thumb_tmc_flex", "thumb_tmc_abd"}
+
+
+@pytest.mark.slow
+def test_reduced_layout_sd_is_calibrated_on_held_out_simulated_patients(tmp_path):
+    """Protocol gestures of 20 simulated patients the factors were not fitted on (seeds 600-619; fitted on
+    100-111), through the whole pipeline: the joints the IMUs determine are covered within the targets, and
+    the undetermined ones are never under-covered (their floor is the real-hand prior's: wide on simulated
+    hands by design)."""
+    from glove.benchmarks import uncertainty
+
+    p = argparse.ArgumentParser()
+    uncertainty.add_arguments(p)
+    args = p.parse_args(["--motion-data", str(tmp_path), "--patients", "20", "--patient-seed", "600", "--gloves", "1"])
+    _, jobs, samples = uncertainty.collect(args, layouts=("reduced",))
+    assert {k for k, _, _ in jobs} == {"patients"}
+    err, sd, _, _ = samples[("reduced", "patients")].arrays()
+    from glove.solver.mixture import GROUP_SD_SCALES, group_sd_factors, sd_groups
+
+    groups = sd_groups(hand_from_size(180.0), REDUCED)
+    z = np.abs(err) / (sd * group_sd_factors(groups, GROUP_SD_SCALES))
+    det = [j for j, g in enumerate(groups) if g not in (None, "undetermined")]
+    und = [j for j, g in enumerate(groups) if g == "undetermined"]
+    c1, c2 = np.mean(z[:, det] < 1.0), np.mean(z[:, det] < 2.0)
+    assert abs(c1 - uncertainty.TARGET_1SD[0]) <= uncertainty.TARGET_1SD[1], c1
+    assert abs(c2 - uncertainty.TARGET_2SD[0]) <= uncertainty.TARGET_2SD[1], c2
+    assert np.mean(z[:, und] < 2.0) >= uncertainty.TARGET_2SD[0] - uncertainty.TARGET_2SD[1]
