@@ -67,6 +67,17 @@ def _fmt(v, fmt: str = "{:.2f}", scale: float = 1.0) -> str:
     return "-" if v is None or not np.isfinite(v) else fmt.format(v * scale)
 
 
+def _fmt_metric(m: dict, name: str, fmt: str = "{:.2f}", scale: float = 1.0) -> str:
+    """A repetition's stored metric with its SD when stored: ``"0.42 ±0.03"``, an estimate ``"~0.42 ±0.30"``."""
+    v = m.get(name)
+    if v is None:
+        return "-"
+    text = _fmt(v.value, fmt, scale)
+    if v.sd is not None and np.isfinite(v.sd):
+        text += " ±" + _fmt(v.sd, fmt, scale)
+    return "~" + text if v.estimated else text
+
+
 def joint_words(name: str) -> str:
     """``index_mcp_flex`` -> ``index MCP flexion`` (``abd``: abduction)."""
     parts = name.split("_")
@@ -436,18 +447,19 @@ def _rep_row(s: SessionSummary, r, with_date: bool) -> list[str]:
     m = r.metrics
     rec = "-" if r.recognised is None else f"{r.recognised.replace('_', ' ')} ({100 * r.confidence:.0f} %)"
     row = [str(r.index + 1), r.gesture.replace("_", " "), describe_outcome(r), rec,
-           _fmt(m["reaction_time_s"].value if "reaction_time_s" in m else None),
-           _fmt(m["peak_speed_rad_s"].value if "peak_speed_rad_s" in m else None, "{:.0f}", DEG),
-           _fmt(m["hold_s"].value if "hold_s" in m else None, "{:.1f}")]
+           _fmt_metric(m, "reaction_time_s"), _fmt_metric(m, "peak_speed_rad_s", "{:.0f}", DEG),
+           _fmt_metric(m, "attainment", "{:.0f}", 100.0), _fmt(m["hold_s"].value if "hold_s" in m else None, "{:.1f}")]
     return ([_date(s.info.started_utc)] if with_date else []) + row
 
 
 def _repetition_pages(sessions: list[SessionSummary]) -> list[Page]:
     latest = sessions[-1]
-    page = _new_page("Repetitions", "Shaded: not successful or no movement detected, with why.")
+    page = _new_page("Repetitions", "Shaded: not successful or no movement detected, with why. ±: one SD; "
+                                    "~: an estimate (see page 1).")
     pages = [page]
-    header = ["rep", "gesture", "outcome", "recognised (confidence)", "reaction s", "peak °/s", "hold s"]
-    widths = [0.35, 0.9, 2.9, 1.3, 0.6, 0.55, 0.57]
+    header = ["rep", "gesture", "outcome", "recognised (confidence)", "reaction s", "peak °/s", "reached %",
+              "hold s"]
+    widths = [0.35, 0.9, 2.45, 1.08, 0.72, 0.64, 0.55, 0.45]
 
     def fill(title, hdr, rows, shade, w):
         nonlocal page
@@ -472,7 +484,7 @@ def _repetition_pages(sessions: list[SessionSummary]) -> list[Page]:
         earlier = earlier[::-1]  # newest first
         fill("Earlier sessions: repetitions that did not succeed, newest first", ["date"] + header,
              [_rep_row(s, r, True) for s, r in earlier], [True] * len(earlier),
-             [0.8] + [0.35, 0.85, 2.55, 1.2, 0.6, 0.5, 0.32])
+             [0.8] + [0.3, 0.8, 2.35, 0.92, 0.72, 0.64, 0.52, 0.4])
     return pages
 
 

@@ -78,6 +78,17 @@ def _angle_cell(v) -> str:
 
 JOINT_COLUMNS = ("Joint", "Active range\n(± 1 SD)", "Normal active\nrange (°)", "Of normal\narc")
 FINGER_COLUMNS = ("Finger", "TAM (± 1 SD)", "Of\nnorm", "ASSH grade", "Norm used")
+
+
+def _reaction_cell(v, fallback_s) -> str:
+    r"""A reaction time with its SD when stored (``"0.42 ± 0.03 s"``; an estimate ``"≈0.42 ± 0.30 s\nestimated"``),
+    else the onset minus the cue, s."""
+    if v is None or v.sd is None:
+        return _fmt(v.value if v is not None else fallback_s, 2)
+    text = f"{v.value:.2f} ± {v.sd:.2f} s"
+    return f"≈{text}\nestimated" if v.estimated else text
+
+
 ESTIMATED_NOTE = "hollow: estimated"
 
 
@@ -446,7 +457,8 @@ class ProgressView(QWidget):
         for i, r in enumerate(summary.repetitions):
             reaction = (r.onset_s - r.cue_s) if r.onset_s is not None else None
             cells = (str(r.index + 1), r.gesture.replace("_", " "), marks[r.outcome] + describe_outcome(r),
-                     _fmt(reaction, 2), _fmt(r.cue_s, 1), _fmt(r.onset_s, 2), _fmt(r.peak_s, 2))
+                     _reaction_cell(r.metrics.get("reaction_time_s"), reaction), _fmt(r.cue_s, 1),
+                     _fmt(r.onset_s, 2), _fmt(r.peak_s, 2))
             for j, text in enumerate(cells):
                 self.reps_table.setItem(i, j, QTableWidgetItem(text))
         self.reps_table.resizeRowsToContents()

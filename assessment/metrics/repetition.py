@@ -21,6 +21,19 @@ timing, smoothness or posture values and enters no average).
 
 Held postures: the median posture over the hold (:mod:`~assessment.metrics.plateau`), and the median of the
 rest before the cue; the session's active ranges and TAM are read from them.
+
+How sure the timing and attainment are, when the angles come with per-frame SDs (``sd_rad``), each to first
+order (``docs/metrics.md``, "How sure a repetition's numbers are"):
+
+- reaction time: the onset fit's own uncertainty (:func:`~assessment.metrics.timing.onset_sd_s`), estimated
+  above :data:`~assessment.metrics.timing.ONSET_ESTIMATED_SD_S`;
+- peak speed: the angular velocities' uncertainty at the peak through the filter and the sample period
+  (:func:`~assessment.metrics.speed.velocity_sd`, :func:`~assessment.metrics.speed.speed_sd`), estimated
+  above :data:`~assessment.metrics.speed.PEAK_SPEED_ESTIMATED_FRACTION` of it;
+- attainment: through its formula from the SDs at the onset and at the peak (:func:`attainment_sd`; the two
+  postures differ, so their errors are taken as independent, and so are the joints'), estimated when the
+  excursion towards the target it stands for, ``attainment_sd * |target - start|``, is less sure than a
+  joint angle may be (:data:`~assessment.metrics.estimated.ESTIMATED_SD_RAD`, 5°).
 """
 
 from __future__ import annotations
@@ -29,13 +42,30 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from assessment.metrics.estimated import ESTIMATED_SD_RAD
 from assessment.metrics.hold import hold_stability
 from assessment.metrics.individuation import individuation_index
 from assessment.metrics.plateau import held_posture
 from assessment.metrics.sparc import sparc
-from assessment.metrics.speed import SMOOTHNESS_CUTOFF_HZ, angular_velocity, movement_speed, sample_rate_hz
+from assessment.metrics.speed import (
+    PEAK_SPEED_ESTIMATED_FRACTION,
+    SMOOTHNESS_CUTOFF_HZ,
+    angular_velocity,
+    frame_jitter_rad,
+    movement_speed,
+    sample_rate_hz,
+    speed_sd,
+    velocity_sd,
+)  # fmt: skip
 from assessment.metrics.success import SuccessCriteria, attainment, is_success
-from assessment.metrics.timing import Movement, OnsetSettings, detect_movements, refine_onset
+from assessment.metrics.timing import (
+    ONSET_ESTIMATED_SD_S,
+    Movement,
+    OnsetSettings,
+    detect_movements,
+    onset_sd_s,
+    refine_onset,
+)  # fmt: skip
 from glove.joints import JOINT_NAMES
 
 RELEASE_FRACTION = 1.0 / 3.0  # a detected movement that undoes this much of the excursion is the release
@@ -101,6 +131,9 @@ class RepetitionResult:
     hold_posture_rad, hold_posture_sd_rad : ``(J,)`` held posture over all the window's joints and its SD,
         rad (``()`` without a movement; SD ``nan`` without per-frame SDs).
     rest_posture_rad, rest_posture_sd_rad : ``(J,)`` the posture at rest before the cue and its SD, rad.
+    reaction_time_sd_s, peak_speed_sd_rad_s, attainment_sd : 1-SD uncertainty of those metrics, in their
+        units (``nan`` without per-frame SDs or when it cannot be propagated; see the module docstring).
+    estimated_metrics : names of the metrics whose SD exceeds their documented threshold: estimates.
     """
 
     index: int
@@ -129,6 +162,10 @@ class RepetitionResult:
     hold_posture_sd_rad: tuple[float, ...] = ()
     rest_posture_rad: tuple[float, ...] = ()
     rest_posture_sd_rad: tuple[float, ...] = ()
+    reaction_time_sd_s: float = float("nan")
+    peak_speed_sd_rad_s: float = float("nan")
+    attainment_sd: float = float("nan")
+    estimated_metrics: tuple[str, ...] = ()
 
     # (name, unit) of each metric a repetition stores; the units are those of the fields.
     METRICS = (
@@ -152,6 +189,19 @@ class RepetitionResult:
     def measured(self) -> bool:
         """A movement was made: the repetition's values enter session averages (``no_movement`` ones do not)."""
         return self.outcome != "no_movement"
+
+    # metric -> the field holding its SD
+    SDS = {"reaction_time_s": "reaction_time_sd_s", "peak_speed_rad_s": "peak_speed_sd_rad_s",
+           "attainment": "attainment_sd"}
+
+    def uncertainty(self) -> dict[str, tuple[float, bool]]:
+        """``{name: (sd, estimated)}`` of the finite metrics whose SD is known (same unit as the metric)."""
+        out = {}
+        for name, field_name in self.SDS.items():
+            v, sd = float(getattr(self, name)), float(getattr(self, field_name))
+            if np.isfinite(v) and np.isfinite(sd):
+                out[name] = (sd, name in self.estimated_metrics)
+        return out
 
     def metrics(self) -> dict[str, tuple[float, str]]:
         """``{name: (value, unit)}`` of the finite metrics of this repetition."""
@@ -196,10 +246,12 @@ def analyse_repetition(t_s: np.ndarray, angles_rad: np.ndarray, cue_s: float, ta
     a = np.asarray(angles_rad, dtype=float)
     sd = None if sd_rad is None else np.asarray(sd_rad, dtype=float).reshape(a.shape)
     act = a[:, [col[j] for j in task.joints]]
+    sd_act = None if sd is None else sd[:, [col[j] for j in task.joints]]
     rest = held_posture(t[t < cue_s], a[t < cue_s], -np.inf, float(cue_s), None if sd is None else sd[t < cue_s])
     rest_fields = {} if rest is None else {"rest_posture_rad": rest.angles_rad, "rest_posture_sd_rad": rest.sd_rad}
     nothing = RepetitionResult(index=index, gesture=task.gesture, cue_s=float(cue_s), detected=False, **rest_fields)
-    speed = movement_speed(angular_velocity(t, act))
+    omega = angular_velocity(t, act)
+    speed = movement_speed(omega)
     baseline = speed[t < cue_s]
     after = t >= cue_s
     if np.count_nonzero(after) < 3:
@@ -216,6 +268,10 @@ def analyse_repetition(t_s: np.ndarray, angles_rad: np.ndarray, cue_s: float, ta
         return _away(index, task, cue_s, t, act, move, rest_fields)
     moves = [m for m in moves if m.onset_index >= move.onset_index]
     onset_index = refine_onset(t, act, t < cue_s, move, offset, task.onset)
+    # Timing sees only the frame-to-frame part of the errors: the per-frame SD, capped by the jitter the
+    # recording shows at rest (an error a stretch of frames shares moves neither the onset nor the speed).
+    sd_fast = None if sd_act is None else _fast_sd(sd_act, act[t < cue_s])
+    reaction_sd = float("nan") if sd_fast is None else onset_sd_s(t, act, sd_fast, t < cue_s, move, offset, task.onset)
     if onset_index != move.onset_index:
         move = replace(move, onset_index=onset_index, onset_s=float(t[onset_index]))
         moves[0] = move
@@ -255,20 +311,56 @@ def analyse_repetition(t_s: np.ndarray, angles_rad: np.ndarray, cue_s: float, ta
     hold_s = hold_end - end_s
     held = held_posture(t, a, end_s, hold_end, sd, centre_s=float(t[peak_index]))
     success = is_success(reaction, att, hold_s, task.criteria, indiv)
+    peak_k = sl.start + int(np.argmax(speed[sl]))
+    speed_unc = att_unc = float("nan")
+    if sd_act is not None:
+        speed_unc = speed_sd(omega[peak_k], velocity_sd(t, sd_fast, peak_k))
+        if np.isfinite(att):
+            att_unc = attainment_sd(start, act[peak_index], task.target_rad, sd_act[move.onset_index],
+                                    sd_act[peak_index])
+    estimated = tuple(name for name, flag in (
+        ("reaction_time_s", reaction_sd > ONSET_ESTIMATED_SD_S),
+        ("peak_speed_rad_s", speed_unc > PEAK_SPEED_ESTIMATED_FRACTION * float(speed[peak_k])),
+        ("attainment", att_unc * norm > ESTIMATED_SD_RAD),
+    ) if flag)  # fmt: skip
     return RepetitionResult(
         index=index, gesture=task.gesture, cue_s=float(cue_s), detected=True, onset_s=onset_s,
         peak_s=float(t[peak_index]), movement_end_s=end_s, release_s=release_s,
         release_end_s=float(t[release.end_index]) if release is not None else float("nan"),
         reaction_time_s=reaction, movement_time_s=end_s - onset_s,
-        peak_speed_rad_s=float(np.max(speed[sl])), sparc=smoothness, hold_s=hold_s, hold_sd_rad=hold.sd_rad,
+        peak_speed_rad_s=float(speed[peak_k]), sparc=smoothness, hold_s=hold_s, hold_sd_rad=hold.sd_rad,
         hold_mean_speed_rad_s=hold.mean_speed_rad_s, peak_excursion_rad=float(excursion[peak_index]),
         attainment=att, individuation=indiv, success=success,
         outcome="success" if success else "not_successful",
         failure_reason="" if success else failure_reason(reaction, att, hold_s, indiv, task, start),
         hold_posture_rad=held.angles_rad if held is not None else (),
         hold_posture_sd_rad=held.sd_rad if held is not None else (),
-        **rest_fields,
+        reaction_time_sd_s=reaction_sd, peak_speed_sd_rad_s=speed_unc, attainment_sd=att_unc,
+        estimated_metrics=estimated, **rest_fields,
     )
+
+
+def _fast_sd(sd_rad: np.ndarray, rest_rad: np.ndarray) -> np.ndarray:
+    """``(N, J)`` the per-frame SDs ``sd_rad`` capped per joint by the jitter measured on the rest before the
+    cue (:func:`~assessment.metrics.speed.frame_jitter_rad`; no cap where it cannot be measured)."""
+    jitter = frame_jitter_rad(rest_rad)
+    return np.minimum(sd_rad, np.where(np.isfinite(jitter), jitter, np.inf)[None, :])
+
+
+def attainment_sd(start_rad: np.ndarray, peak_rad: np.ndarray, target_rad: np.ndarray, start_sd_rad: np.ndarray,
+                  peak_sd_rad: np.ndarray) -> float:
+    """1-SD uncertainty of :func:`~assessment.metrics.success.attainment` from the SDs (J,) rad of the start
+    and peak postures (J,) rad, independent between joints and between the two postures, to first order.
+
+    With ``r = peak - start``, ``d = target - start`` and ``a = r.d / |d|^2``: ``da/dpeak = d / |d|^2`` and
+    ``da/dstart = (2 a d - d - r) / |d|^2``.
+    """
+    s, p, g = (np.asarray(x, dtype=float) for x in (start_rad, peak_rad, target_rad))
+    d, r = g - s, p - s
+    n2 = float(d @ d)
+    a = float(r @ d) / n2
+    dp, ds = d / n2, (2.0 * a * d - d - r) / n2
+    return float(np.sqrt(np.sum((dp * np.asarray(peak_sd_rad)) ** 2 + (ds * np.asarray(start_sd_rad)) ** 2)))
 
 
 def _goes_towards(act: np.ndarray, m: Movement, target_rad: np.ndarray) -> bool:

@@ -66,3 +66,65 @@ def movement_speed(omega_rad_s: np.ndarray) -> np.ndarray:
     """``(N,)`` RMS angular speed over the joints, rad/s, of angular velocities ``(N, J)`` rad/s."""
     w = np.asarray(omega_rad_s, dtype=float)
     return np.sqrt(np.mean(w * w, axis=1))
+
+
+PEAK_SPEED_ESTIMATED_FRACTION = 0.1
+"""A peak speed whose SD exceeds this fraction of it is *estimated*. A tenth is a choice, not a measurement: a
+change of peak speed between sessions smaller than that is not one a therapist would act on, so an
+uncertainty above it would let noise pass for progress."""
+
+
+def velocity_sd(t_s: np.ndarray, sd_rad: np.ndarray, index: int, cutoff_hz: float = SEGMENTATION_CUTOFF_HZ,
+                half_window_s: float = 1.0) -> np.ndarray:
+    """``(J,)`` 1-SD uncertainty, rad/s, of :func:`angular_velocity` at sample ``index``, from the per-frame SDs
+    ``sd_rad`` (N, J) rad of the angles, taken as independent from frame to frame.
+
+    The angular velocity at a sample is a linear combination of the angles, ``omega_j(k) = sum_m h_km
+    theta_j(m)`` (the zero-phase low-pass, then central differences over the sample period), so its variance
+    is ``sum_m h_km^2 sd_j(m)^2``. The weights ``h_k`` are read by passing unit impulses through the same
+    filter, within ``half_window_s`` of the sample (the 6 Hz filter's response has died out well before 1 s).
+    White errors are the ones the speed sees most: an error that changes only as slowly as the posture does
+    moves the speed by about its change over the movement divided by the movement's duration, less than this
+    for any movement longer than a fifth of a second.
+    """
+    t = np.asarray(t_s, dtype=float)
+    sd = np.asarray(sd_rad, dtype=float)
+    n = t.size
+    if sd.ndim != 2 or sd.shape[0] != n or not 0 <= index < n:
+        raise ValueError(f"sd_rad must be (N, J) with N = {n} and index in [0, N), got {sd.shape}, {index}")
+    w = int(np.ceil(half_window_s * sample_rate_hz(t)))
+    lo, hi = max(0, index - w), min(n, index + w + 1)
+    impulses = np.zeros((n, hi - lo))
+    impulses[np.arange(lo, hi), np.arange(hi - lo)] = 1.0
+    h = angular_velocity(t, impulses, cutoff_hz)[index]  # (hi - lo,): weight of each sample on omega(index)
+    return np.sqrt(np.nansum((h[:, None] * sd[lo:hi]) ** 2, axis=0))
+
+
+def speed_sd(omega_rad_s: np.ndarray, omega_sd_rad_s: np.ndarray) -> float:
+    """1-SD uncertainty, rad/s, of :func:`movement_speed` at one sample from its angular velocities ``(J,)``
+    rad/s and their SDs ``(J,)`` rad/s (independent between joints): first order, ``dv/domega_j = omega_j /
+    (J v)``; at zero speed, where the first order fails, the RMS of the errors alone, ``sqrt(mean_j sd_j^2)``."""
+    w = np.asarray(omega_rad_s, dtype=float)
+    s = np.asarray(omega_sd_rad_s, dtype=float)
+    v = float(np.sqrt(np.mean(w * w)))
+    floor = float(np.sqrt(np.mean(s * s)))
+    if not v > 0.0:
+        return floor
+    return float(np.sqrt(np.sum((w / (w.size * v) * s) ** 2)))
+
+
+def frame_jitter_rad(angles_rad: np.ndarray) -> np.ndarray:
+    """``(J,)`` the frame-to-frame (white) part of the angles' error, rad, measured on a stretch at rest
+    ``(N, J)``: the robust SD of the second differences, ``1.4826 MAD(theta(k+1) - 2 theta(k) + theta(k-1))``,
+    over ``sqrt(6)`` (their variance for independent errors of SD s is ``6 s^2``; a posture at rest, and an
+    error that changes slowly, leave them near zero). ``nan`` per joint with fewer than 5 finite samples."""
+    a = np.asarray(angles_rad, dtype=float)
+    if a.ndim != 2:
+        raise ValueError(f"angles must be (N, J), got {a.shape}")
+    d2 = a[2:] - 2.0 * a[1:-1] + a[:-2] if a.shape[0] >= 3 else np.zeros((0, a.shape[1]))
+    out = np.full(a.shape[1], np.nan)
+    for j in range(a.shape[1]):
+        x = d2[np.isfinite(d2[:, j]), j]
+        if x.size >= 5:
+            out[j] = 1.4826 * float(np.median(np.abs(x - np.median(x)))) / np.sqrt(6.0)
+    return out

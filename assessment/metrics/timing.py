@@ -202,30 +202,52 @@ def refine_onset(t_s: np.ndarray, angles_rad: np.ndarray, baseline: np.ndarray, 
     Returns the onset's index into the window (the detected one when there is nothing to refine: no rest,
     a movement of less than 1°, or no admissible fit).
     """
+    fit = _onset_fit(t_s, angles_rad, baseline, movement, first_index, settings)
+    return movement.onset_index if fit is None else fit.onset_index
+
+
+@dataclass(frozen=True)
+class _OnsetFit:
+    """The least-squares fit of :func:`refine_onset` at its best onset: the fitted samples ``tt`` (s) and
+    ``sel`` (their indices into the window), the direction ``u`` (J,), the onset ``t0_s`` and its index, and
+    the coefficients ``(b0, b1, c3, c4)``."""
+
+    onset_index: int
+    t0_s: float
+    tt: np.ndarray
+    sel: np.ndarray
+    u: np.ndarray
+    coef: np.ndarray
+
+
+def _onset_fit(t_s, angles_rad, baseline, movement: Movement, first_index: int,
+               settings: OnsetSettings) -> _OnsetFit | None:
+    """:func:`refine_onset`'s fit, or None when there is nothing to refine."""
     from assessment.metrics.speed import SEGMENTATION_CUTOFF_HZ, lowpass, sample_rate_hz
 
     t = np.asarray(t_s, dtype=float)
     a = np.asarray(angles_rad, dtype=float)
     base = np.asarray(baseline, dtype=bool)
     if np.count_nonzero(base) < 5 or not settings.refine_fraction > 0.0:
-        return movement.onset_index
+        return None
     rest = np.median(a[base], axis=0)
     d = a[movement.end_index] - rest
     norm = float(np.linalg.norm(d))
     if not norm >= np.radians(1.0):
-        return movement.onset_index
-    p = (a - rest) @ (d / norm)
+        return None
+    u = d / norm
+    p = (a - rest) @ u
     lo = max(int(first_index), 0)
     smooth = lowpass(p, sample_rate_hz(t), SEGMENTATION_CUTOFF_HZ)
     reached = np.flatnonzero(smooth[lo:movement.end_index + 1] >= settings.refine_fraction * smooth[movement.end_index])
     if reached.size == 0:
-        return movement.onset_index
+        return None
     top = lo + int(reached[0])
     first = int(np.flatnonzero(base)[0])
-    tt, pp = t[first:top + 1], p[first:top + 1]
-    ok = np.isfinite(pp)
-    tt, pp = tt[ok], pp[ok]
-    best, best_t0 = np.inf, float("nan")
+    sel = np.arange(first, top + 1)
+    sel = sel[np.isfinite(p[sel])]
+    tt, pp = t[sel], p[sel]
+    best, best_t0, best_coef = np.inf, float("nan"), None
     for t0 in t[lo:top + 1]:
         x = np.clip(tt - t0, 0.0, None)
         design = np.column_stack((np.ones_like(x), tt - tt[0], x ** 3, x ** 4))
@@ -235,7 +257,51 @@ def refine_onset(t_s: np.ndarray, angles_rad: np.ndarray, baseline: np.ndarray, 
             continue  # not a movement that only rises from t0 (e.g. a dip of drift, then the rise)
         r = float(np.sum((design @ coef - pp) ** 2))
         if r < best:
-            best, best_t0 = r, float(t0)
+            best, best_t0, best_coef = r, float(t0), coef
     if not np.isfinite(best_t0):
-        return movement.onset_index
-    return int(np.searchsorted(t, best_t0))
+        return None
+    return _OnsetFit(int(np.searchsorted(t, best_t0)), best_t0, tt, sel, u, best_coef)
+
+
+ONSET_ESTIMATED_SD_S = 0.1
+"""A reaction time whose SD exceeds this (s) is *estimated*: 100 ms is the accuracy the onset is held to
+(issue 11: onset within 100 ms for a slow, small movement), so a larger uncertainty is not a measurement."""
+
+
+def onset_sd_s(t_s: np.ndarray, angles_rad: np.ndarray, sd_rad: np.ndarray, baseline: np.ndarray,
+               movement: Movement, first_index: int, settings: OnsetSettings = OnsetSettings()) -> float:
+    """1-SD uncertainty (s) of the onset :func:`refine_onset` gives, from the per-frame SDs of the angles.
+
+    First-order propagation through the least-squares fit: with the fit's model ``p(t; b0, b1, c3, c4, t0)``
+    and its Jacobian ``A`` (n, 5) at the solution over the ``n`` fitted samples (``dp/dt0 = -(3 c3 x^2 +
+    4 c4 x^3)``, ``x = (t - t0)+``), the covariance of the parameters is ``s^2 (A^T A)^-1`` with ``s`` the RMS
+    over the fitted samples of the excursion's per-frame SD, ``sqrt(sum_j u_j^2 sd_j^2)`` (``u`` the fit's
+    direction); to its ``t0`` variance is added the grid's, ``dt^2 / 12`` (the onset is one of the sample
+    times, ``dt`` the sample period). The errors are taken as independent from frame to frame; an error that
+    a whole stretch of frames shares moves the rest level and its drift (``b0``, ``b1``), not the onset, so
+    the per-frame SD, which includes such errors, errs on the wide side.
+
+    Parameters
+    ----------
+    t_s, angles_rad, baseline, movement, first_index, settings
+        As :func:`refine_onset`.
+    sd_rad
+        ``(N, J)`` per-frame SD of the angles, rad.
+
+    Returns ``nan`` when the onset was not refined (a threshold crossing: no fit to propagate through) or
+    the fit is degenerate.
+    """
+    fit = _onset_fit(t_s, angles_rad, baseline, movement, first_index, settings)
+    if fit is None:
+        return float("nan")
+    sd = np.asarray(sd_rad, dtype=float)[fit.sel]
+    s_frame = np.sqrt(np.sum((fit.u * sd) ** 2, axis=1))
+    s = float(np.sqrt(np.nanmean(s_frame**2)))
+    b0, b1, c3, c4 = fit.coef
+    x = np.clip(fit.tt - fit.t0_s, 0.0, None)
+    jac = np.column_stack((np.ones_like(x), fit.tt - fit.tt[0], x**3, x**4, -(3.0 * c3 * x**2 + 4.0 * c4 * x**3)))
+    info = jac.T @ jac
+    if not (np.isfinite(s) and np.linalg.cond(info) < 1e14):
+        return float("nan")
+    dt = float(np.median(np.diff(np.asarray(t_s, dtype=float))))
+    return float(np.sqrt(s**2 * np.linalg.inv(info)[4, 4] + dt**2 / 12.0))

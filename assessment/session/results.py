@@ -25,6 +25,8 @@ def repetition_row(result, recognition) -> dict:
         "detected": bool(result.detected), "success": bool(result.success),
         "outcome": result.outcome, "failure_reason": str(result.failure_reason),
         "metrics": {name: num(v, 4) for name, (v, _unit) in result.metrics().items()},
+        "metric_sd": {name: num(sd, 4) for name, (sd, _est) in result.uncertainty().items()},
+        "estimated": list(result.estimated_metrics),
     }
 
 
@@ -35,7 +37,8 @@ def repetition_summary(result) -> dict:
         "success": bool(result.success), "outcome": result.outcome, "failure_reason": str(result.failure_reason),
         "reaction_time_s": num(result.reaction_time_s), "movement_time_s": num(result.movement_time_s),
         "peak_speed_rad_s": num(result.peak_speed_rad_s), "sparc": num(result.sparc), "hold_s": num(result.hold_s),
-        "attainment": num(result.attainment),
+        "attainment": num(result.attainment), "attainment_sd": num(result.attainment_sd),
+        "attainment_estimated": "attainment" in result.estimated_metrics,
     }
 
 

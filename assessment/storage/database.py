@@ -400,7 +400,8 @@ class Database:
         """Store a repetition (an :class:`~assessment.metrics.RepetitionResult`) and its metrics.
 
         Its ``outcome`` and ``failure_reason`` are stored when the result has them; otherwise the outcome
-        follows ``success`` and the reason is unknown (NULL).
+        follows ``success`` and the reason is unknown (NULL). A metric's ``sd`` and ``estimated`` are stored
+        where the result's ``uncertainty()`` gives them (NULL otherwise).
         """
         def num(x):
             return float(x) if np.isfinite(x) else None
@@ -417,8 +418,13 @@ class Database:
                 (session_id, int(result.index), result.gesture, float(result.cue_s), num(result.onset_s),
                  num(result.peak_s), num(result.release_s), num(result.release_end_s), int(success), outcome,
                  None if reason is None else str(reason))).lastrowid)
-            c.executemany("INSERT INTO metrics (session_id, repetition_id, name, value, unit) VALUES (?, ?, ?, ?, ?)",
-                          [(session_id, rid, name, v, unit) for name, (v, unit) in result.metrics().items()])
+            # A metric's SD and whether it is an estimate, where the result knows them (RepetitionResult.uncertainty).
+            unc = result.uncertainty() if hasattr(result, "uncertainty") else {}
+            c.executemany("INSERT INTO metrics (session_id, repetition_id, name, value, unit, sd, estimated) "
+                          "VALUES (?, ?, ?, ?, ?, ?, ?)",
+                          [(session_id, rid, name, v, unit, *((float(unc[name][0]), int(unc[name][1]))
+                                                              if name in unc else (None, None)))
+                           for name, (v, unit) in result.metrics().items()])
         return rid
 
     def add_metric(self, session_id: int, name: str, value: float, unit: str, subject: str = "",

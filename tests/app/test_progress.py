@@ -111,6 +111,8 @@ def test_the_progress_view_reads_like_the_report(make_window, qtbot, db_path, sc
     view.table.selectRow(2)
     qtbot.waitUntil(lambda: view.detail is not None and view.detail.info.id == view.rows[2].session_id, timeout=5000)
     assert seed.REASON in view.reps_table.item(3, 2).text()
+    # Session 3 (reduced glove): each reaction time with its stored SD.
+    assert view.reps_table.item(0, 3).text() == f"{seed.reaction_s(2, 0):.2f} ± {seed.REACTION_SD_S:.2f} s"
     joints = {view.joints_table.item(i, 0).text(): [view.joints_table.item(i, j).text() for j in range(4)]
               for i in range(view.joints_table.rowCount())}
     assert joints["index DIP flexion"][1].startswith("≈") and joints["index DIP flexion"][1].endswith("\nestimated")

@@ -34,6 +34,8 @@ TAM_PERCENT = {"index": (40, 50, 58, 66, 74, 82), "middle": (45, 52, 60, 68, 76,
 ESTIMATED_SD_DEG = 12.0  # of the estimated joints and the little finger's TAM on the reduced glove
 MEASURED_SD_DEG = 2.0
 UNAFFECTED_NORM = "unaffected hand, session 2"
+REACTION_SD_S = 0.03
+SPEED_SD_DEG_S = 30.0  # the reduced glove's peak speed: an estimate
 
 
 def arom_deg(session: int, joint: str) -> float:
@@ -60,6 +62,17 @@ class SeedRepetition:
     peak_speed_rad_s: float
     outcome: str | None = None
     failure_reason: str | None = None
+    with_sd: bool = False  # the SDs of the timing (sessions 2-6): 30 ms, and 30 deg/s on the reduced glove
+    reduced: bool = False
+
+    def uncertainty(self) -> dict[str, tuple[float, bool]]:
+        """What :meth:`RepetitionResult.uncertainty` gives: ``{metric: (sd, estimated)}``."""
+        if not self.with_sd:
+            return {}
+        speed_sd = float(np.radians(SPEED_SD_DEG_S if self.reduced else 3.0))
+        return {k: v for k, v in {"reaction_time_s": (REACTION_SD_S, False),
+                                  "peak_speed_rad_s": (speed_sd, self.reduced)}.items()
+                if k in self.metrics()}
 
     def metrics(self) -> dict[str, tuple[float, str]]:
         if self.outcome == "no_movement":
@@ -110,7 +123,7 @@ def seed(db_path, name: str = PATIENT) -> int:
                         index=k, gesture="fist_clench", cue_s=5.0 + 6 * k, onset_s=5.0 + 6 * k + reaction_s(s, k),
                         peak_s=6.5 + 6 * k, release_s=8.0 + 6 * k, release_end_s=9.0 + 6 * k, success=o == "s",
                         reaction_time_s=reaction_s(s, k), peak_speed_rad_s=float(np.radians(150 + 10 * s)),
-                        outcome=outcome if v5 else None,
+                        outcome=outcome if v5 else None, with_sd=v5, reduced=layout == "reduced",
                         failure_reason=(REASON if o == "n" else "no movement "
                                                                 "detected" if o == "0" else "") if v5 else None)
                     if not v5 and o == "0":  # before v5 a repetition without movement was just not successful

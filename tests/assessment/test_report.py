@@ -89,6 +89,14 @@ def test_the_repetition_pages_say_why_each_failed(pages):
     assert f"page {len(pages)} of {len(pages)}" in text
 
 
+def test_the_repetition_pages_show_each_timing_with_its_sd_and_mark_estimates(pages):
+    text = " ".join(page_text(p) for p in pages[3:])
+    # The latest session (reduced glove): reaction 0.50 s +/- 30 ms, peak speed 200 deg/s an estimate.
+    assert f"0.50 ±{seed.REACTION_SD_S:.2f}" in text
+    assert f"~200 ±{seed.SPEED_SD_DEG_S:.0f}" in text
+    assert "reached %" in text
+
+
 def test_an_old_session_says_not_recorded(tmp_path):
     path = tmp_path / "old.db"
     seed.seed(path)
