@@ -36,6 +36,21 @@ def _mean(values) -> float | None:
     return float(np.mean(v)) if v else None
 
 
+def _attainment_line(mean: float, reps: list[dict]) -> str:
+    """How far the hand went on average, said as what it is: a reading of the glove, "about" so much; and when
+    a repetition's attainment is an estimate (its SD above the documented threshold, ``attainment_estimated``;
+    ``docs/metrics.md``), said as one in words, with its spread, never by colour alone."""
+    line = f"On average you moved about {min(mean, 1.5) * 100:.0f} % of the way to the target posture"
+    measured = [r for r in reps if r.get("attainment") is not None and np.isfinite(r["attainment"])]
+    if any(r.get("attainment_estimated") for r in measured):
+        sds = [r["attainment_sd"] for r in measured if r.get("attainment_sd") is not None]
+        # The repetitions share the glove's errors (the same joints guessed the same way), so the spread of
+        # the average is that of one repetition (RMS of their SDs), not divided by the square root of their count.
+        spread = f", give or take {100 * np.sqrt(np.mean(np.square(sds))):.0f} %" if sds else ""
+        line += f" (an estimate{spread}: the glove cannot see every joint of your fingers)"
+    return line + "."
+
+
 def summary_lines(summary: dict) -> list[str]:
     """The end summary for the patient, in short plain sentences."""
     reps = summary.get("repetitions", [])
@@ -59,7 +74,7 @@ def summary_lines(summary: dict) -> list[str]:
             lines.append(f"The target was not reached this time (0 of {n}). Every attempt trains your hand.")
         attain = _mean(r.get("attainment") for r in reps)
         if attain is not None:
-            lines.append(f"On average you moved {min(attain, 1.5) * 100:.0f} % of the way to the target posture.")
+            lines.append(_attainment_line(attain, reps))
         reaction = _mean(r.get("reaction_time_s") for r in reps)
         if reaction is not None:
             lines.append(f"You started moving {reaction:.1f} s after “Go”, on average.")

@@ -19,3 +19,25 @@ def test_an_estimated_tam_is_said_as_an_estimate_with_its_spread():
 def test_a_measured_tam_has_no_estimate_note():
     line = next(text for text in summary_lines(_summary(tam_estimated=False)) if "typical full range" in text)
     assert "estimate" not in line and line.endswith("range.")
+
+
+def test_the_attainment_is_said_as_about_so_much():
+    line = next(text for text in summary_lines(_summary()) if "of the way" in text)
+    assert line == "On average you moved about 90 % of the way to the target posture."
+
+
+def test_an_estimated_attainment_is_said_as_an_estimate_with_its_spread():
+    reps = [{"success": True, "detected": True, "attainment": 0.6, "attainment_sd": 0.12,
+             "attainment_estimated": True, "reaction_time_s": 0.4},
+            {"success": True, "detected": True, "attainment": 0.8, "attainment_sd": 0.16,
+             "attainment_estimated": False, "reaction_time_s": 0.4},
+            {"success": False, "detected": False, "attainment": None, "attainment_sd": None,
+             "attainment_estimated": False}]
+    line = next(text for text in summary_lines(_summary(repetitions=reps)) if "of the way" in text)
+    assert line.startswith("On average you moved about 70 % of the way")
+    assert "(an estimate, give or take 14 %" in line  # RMS of 12 and 16
+    # Below the threshold (no repetition estimated): no estimate note, whatever the SD.
+    for r in reps:
+        r["attainment_estimated"] = False
+    line = next(text for text in summary_lines(_summary(repetitions=reps)) if "of the way" in text)
+    assert "estimate" not in line
