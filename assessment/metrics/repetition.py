@@ -268,9 +268,10 @@ def analyse_repetition(t_s: np.ndarray, angles_rad: np.ndarray, cue_s: float, ta
         return _away(index, task, cue_s, t, act, move, rest_fields)
     moves = [m for m in moves if m.onset_index >= move.onset_index]
     onset_index = refine_onset(t, act, t < cue_s, move, offset, task.onset)
-    # Timing sees only the frame-to-frame part of the errors: the per-frame SD, capped by the jitter the
-    # recording shows at rest (an error a stretch of frames shares moves neither the onset nor the speed).
-    sd_fast = None if sd_act is None else _fast_sd(sd_act, act[t < cue_s])
+    # Timing sees only the part of the errors that changes from frame to frame: the per-frame SD, capped by
+    # the fluctuation the recording shows at rest (an error a stretch of frames shares moves neither the
+    # onset nor the speed).
+    sd_fast = None if sd_act is None else _fast_sd(sd_act, t[t < cue_s], act[t < cue_s])
     reaction_sd = float("nan") if sd_fast is None else onset_sd_s(t, act, sd_fast, t < cue_s, move, offset, task.onset)
     if onset_index != move.onset_index:
         move = replace(move, onset_index=onset_index, onset_s=float(t[onset_index]))
@@ -340,10 +341,10 @@ def analyse_repetition(t_s: np.ndarray, angles_rad: np.ndarray, cue_s: float, ta
     )
 
 
-def _fast_sd(sd_rad: np.ndarray, rest_rad: np.ndarray) -> np.ndarray:
-    """``(N, J)`` the per-frame SDs ``sd_rad`` capped per joint by the jitter measured on the rest before the
-    cue (:func:`~assessment.metrics.speed.frame_jitter_rad`; no cap where it cannot be measured)."""
-    jitter = frame_jitter_rad(rest_rad)
+def _fast_sd(sd_rad: np.ndarray, rest_t_s: np.ndarray, rest_rad: np.ndarray) -> np.ndarray:
+    """``(N, J)`` the per-frame SDs ``sd_rad`` capped per joint by the fluctuation measured on the rest before
+    the cue (:func:`~assessment.metrics.speed.frame_jitter_rad`; no cap where it cannot be measured)."""
+    jitter = frame_jitter_rad(rest_t_s, rest_rad)
     return np.minimum(sd_rad, np.where(np.isfinite(jitter), jitter, np.inf)[None, :])
 
 

@@ -113,18 +113,23 @@ def speed_sd(omega_rad_s: np.ndarray, omega_sd_rad_s: np.ndarray) -> float:
     return float(np.sqrt(np.sum((w / (w.size * v) * s) ** 2)))
 
 
-def frame_jitter_rad(angles_rad: np.ndarray) -> np.ndarray:
-    """``(J,)`` the frame-to-frame (white) part of the angles' error, rad, measured on a stretch at rest
-    ``(N, J)``: the robust SD of the second differences, ``1.4826 MAD(theta(k+1) - 2 theta(k) + theta(k-1))``,
-    over ``sqrt(6)`` (their variance for independent errors of SD s is ``6 s^2``; a posture at rest, and an
-    error that changes slowly, leave them near zero). ``nan`` per joint with fewer than 5 finite samples."""
+def frame_jitter_rad(t_s: np.ndarray, angles_rad: np.ndarray) -> np.ndarray:
+    """``(J,)`` the part of the angles' error that changes within a stretch at rest, rad: the robust SD
+    (1.4826 MAD) of the residual of each joint about its least-squares line over the stretch ``(N,)`` s,
+    ``(N, J)`` rad. What a stretch of frames shares, an offset or a slow drift, is left out (it moves neither
+    an onset nor a speed: the onset fit takes the rest level and its drift itself); jitter and fluctuations
+    faster than the stretch stay in. ``nan`` per joint with fewer than 5 finite samples."""
+    t = np.asarray(t_s, dtype=float)
     a = np.asarray(angles_rad, dtype=float)
-    if a.ndim != 2:
-        raise ValueError(f"angles must be (N, J), got {a.shape}")
-    d2 = a[2:] - 2.0 * a[1:-1] + a[:-2] if a.shape[0] >= 3 else np.zeros((0, a.shape[1]))
+    if a.ndim != 2 or a.shape[0] != t.shape[0]:
+        raise ValueError(f"angles must be (N, J) with N = {t.shape[0]}, got {a.shape}")
     out = np.full(a.shape[1], np.nan)
     for j in range(a.shape[1]):
-        x = d2[np.isfinite(d2[:, j]), j]
-        if x.size >= 5:
-            out[j] = 1.4826 * float(np.median(np.abs(x - np.median(x)))) / np.sqrt(6.0)
+        ok = np.isfinite(a[:, j])
+        if np.count_nonzero(ok) < 5:
+            continue
+        x, y = t[ok] - t[ok].mean(), a[ok, j]
+        slope = float(x @ (y - y.mean()) / max(float(x @ x), 1e-12))
+        r = y - y.mean() - slope * x
+        out[j] = 1.4826 * float(np.median(np.abs(r - np.median(r))))
     return out
