@@ -31,9 +31,8 @@ order (``docs/metrics.md``, "How sure a repetition's numbers are"):
   (:func:`~assessment.metrics.speed.velocity_sd`, :func:`~assessment.metrics.speed.speed_sd`), estimated
   above :data:`~assessment.metrics.speed.PEAK_SPEED_ESTIMATED_FRACTION` of it;
 - attainment: through its formula from the SDs at the onset and at the peak (:func:`attainment_sd`; the two
-  postures differ, so their errors are taken as independent, and so are the joints'), estimated when the
-  excursion towards the target it stands for, ``attainment_sd * |target - start|``, is less sure than a
-  joint angle may be (:data:`~assessment.metrics.estimated.ESTIMATED_SD_RAD`, 5°).
+  postures differ, so their errors are taken as independent, and so are the joints'), estimated above
+  :data:`ATTAINMENT_ESTIMATED_SD`.
 """
 
 from __future__ import annotations
@@ -42,7 +41,6 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from assessment.metrics.estimated import ESTIMATED_SD_RAD
 from assessment.metrics.hold import hold_stability
 from assessment.metrics.individuation import individuation_index
 from assessment.metrics.plateau import held_posture
@@ -79,6 +77,9 @@ TOWARDS_FRACTION = 0.25
 # during a hold do not (so a hand that never re-opens ends its movement at its hold, not at the window edge).
 EXTEND_FRACTION = 0.05
 EXTEND_MIN_RAD = float(np.radians(2.0))
+ATTAINMENT_ESTIMATED_SD = 0.05
+"""An attainment whose SD exceeds this (a twentieth of the way to the target) is *estimated*: the same share of
+the way as the joint angles' threshold, 5°, is of a finger joint's range (MCP 90°, PIP 100-110°)."""
 
 
 @dataclass(frozen=True)
@@ -322,7 +323,7 @@ def analyse_repetition(t_s: np.ndarray, angles_rad: np.ndarray, cue_s: float, ta
     estimated = tuple(name for name, flag in (
         ("reaction_time_s", reaction_sd > ONSET_ESTIMATED_SD_S),
         ("peak_speed_rad_s", speed_unc > PEAK_SPEED_ESTIMATED_FRACTION * float(speed[peak_k])),
-        ("attainment", att_unc * norm > ESTIMATED_SD_RAD),
+        ("attainment", att_unc > ATTAINMENT_ESTIMATED_SD),
     ) if flag)  # fmt: skip
     return RepetitionResult(
         index=index, gesture=task.gesture, cue_s=float(cue_s), detected=True, onset_s=onset_s,

@@ -83,6 +83,11 @@ def test_a_three_repetition_session_runs_through_the_gui_into_the_database(make_
     assert all(r["success"] for r in summary["repetitions"]), summary["repetitions"]
     qtbot.waitUntil(lambda: not window.ctx.engine.running, timeout=5000)
     assert view.summary_label.isVisible() and "Well done" in view.summary_label.text()
+    # Each attainment has its SD; the summary says "about" so much, and "an estimate" in words when one is.
+    assert all(r["attainment_sd"] > 0 for r in summary["repetitions"])
+    estimate = any(r["attainment_estimated"] for r in summary["repetitions"])
+    assert "you moved about" in view.summary_label.text()
+    assert ("of the way to the target posture (an estimate" in view.summary_label.text()) == estimate
     assert view.reps_label.text().startswith("Repetition 3 of 3")
     screenshot(window, "3-session-summary")
 
@@ -98,6 +103,8 @@ def test_a_three_repetition_session_runs_through_the_gui_into_the_database(make_
         assert a.shape[0] == t.size > 3000
         assert any(kind == "cue" for _, kind, _ in db.events(info.id))
         assert any(m["name"] == "tam_rad" for m in db.metrics(info.id))
+        timing = [m for m in db.metrics(info.id) if m["name"] in ("reaction_time_s", "peak_speed_rad_s", "attainment")]
+        assert len(timing) == 9 and all(m["sd"] is not None and m["estimated"] is not None for m in timing)
         assert db.integrity_check() == []
 
     window.show_view(4)

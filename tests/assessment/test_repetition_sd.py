@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from assessment.metrics import RepetitionTask, analyse_repetition
-from assessment.metrics.repetition import attainment_sd
+from assessment.metrics.repetition import ATTAINMENT_ESTIMATED_SD, attainment_sd
 from assessment.metrics.speed import angular_velocity, velocity_sd
 from assessment.metrics.success import attainment
 from glove.motion import min_jerk
@@ -97,9 +97,11 @@ def test_attainment_sd_matches_monte_carlo_with_errors_that_follow_the_posture()
     assert np.median(att_sd) == pytest.approx(att.std(), rel=0.15), (np.median(att_sd), att.std())
     exact = attainment(truth[0], truth.max(axis=0), TARGET)
     assert abs(np.mean(att) - exact) < 3.0 * att.std() / np.sqrt(att.size) + 0.01
-    # 6-9 deg at the peak: the excursion towards the target is less sure than 5 deg: an estimate.
-    assert all("attainment" in r.estimated_metrics for r in results)
-    assert all(r.uncertainty()["attainment"] == (r.attainment_sd, True) for r in results)
+    # An estimate exactly when the SD is above a twentieth of the way.
+    for r in results:
+        flag = r.attainment_sd > ATTAINMENT_ESTIMATED_SD
+        assert ("attainment" in r.estimated_metrics) == flag
+        assert r.uncertainty()["attainment"] == (r.attainment_sd, flag)
     small = analyse_repetition(t, truth, CUE_S, TASK, joint_names=JOINTS, sd_rad=sd / 9.0)
     assert "attainment" not in small.estimated_metrics and np.isfinite(small.attainment_sd)
 
