@@ -149,11 +149,14 @@ def fit_reduced_scales(data: dict, groups: dict[str, list[int]]) -> dict[str, fl
     """Per-group SD factors of the reduced layout from ``data`` ``{kind: (err, sd, ...)}`` (sd before the
     factors). The undetermined joints are fitted on real motion only (when there is any): their SD is that
     of a prior fitted on real hands about the answer, and the simulated hands follow the simulator's own
-    synergies, which no measurement backs; the joints the IMUs determine on both kinds."""
+    synergies, which no measurement backs; and their factor is at least 1: that SD is a floor, which the fit
+    may widen but never narrow (narrowed, the little finger's abduction, which no IMU sees, would pass for
+    measured: SD just under 5 deg). The joints the IMUs determine are fitted on both kinds."""
     out = {}
     for g, cols in groups.items():
         kinds = ["real"] if g == "undetermined" and "real" in data else list(data)
-        out[g] = round(fit_group_scale([np.abs(data[k][0][:, cols]) / data[k][1][:, cols] for k in kinds]), 3)
+        c = fit_group_scale([np.abs(data[k][0][:, cols]) / data[k][1][:, cols] for k in kinds])
+        out[g] = round(max(c, 1.0) if g == "undetermined" else c, 3)
     return out
 
 

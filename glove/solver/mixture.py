@@ -53,13 +53,15 @@ determine (:func:`undetermined_joints`), by kind (thumb, finger abduction, finge
 non-DIP joints they do not (whose SD is at least the grasp prior's, the honest floor). The DIPs are in none:
 no recording measures them, so their SD (the coupling's spread) is not scaled."""
 
-GROUP_SD_SCALES = {"thumb": 0.46, "finger_abduction": 1.06, "finger_flex": 0.52, "undetermined": 0.94}
+GROUP_SD_SCALES = {"thumb": 0.46, "finger_abduction": 1.06, "finger_flex": 0.52, "undetermined": 1.0}
 """Factor on the reduced layout's SD per group of :data:`SD_GROUPS`, applied last (after the components are
 combined and the undetermined joints floored), fitted by ``bench uncertainty --fit`` on
 :data:`GROUP_SD_SCALES_FIT_DATA`: for each group the factor whose shares of |error| < 1 SD and < 2 SD come
 closest to 68 % and 95 % (squared misses in units of the tolerance, 5 and 3 points), real motion and
 simulated patients weighing the same; the undetermined joints on real motion alone (their floor is the
-real-hand prior's, which simulated hands need not follow). Four numbers: per joint rather than per group
+real-hand prior's, which simulated hands need not follow) and never below 1 (a floor the fit may widen, not
+narrow: fitted freely it would be 0.94, which would show the little finger's abduction, seen by no IMU, as
+measured in most frames). Four numbers: per joint rather than per group
 would fit noise. The held-out coverage (leave one subject and a group of patients out, the factors refitted
 on the rest) is what ``bench uncertainty`` prints and ``docs/joint-uncertainty.md`` records."""
 
