@@ -13,7 +13,11 @@ A :class:`SessionSummary` is read through the public :class:`~assessment.storage
 - **per joint** (:class:`JointSummary`): active range of motion beside the joint's published normal
   active range (:func:`assessment.metrics.norms.joint_norms`, from ``resources/hand_model.json``; none for
   a joint without a checked published norm);
-- **data quality** (:class:`DataQuality`) and the glove layout.
+- **data quality** (:class:`DataQuality`) and the glove layout;
+- **the hand** (schema v6): which hand wore the glove and its role (affected, unaffected), and the norm the
+  session used (:attr:`SessionSummary.norm`: the unaffected hand's session, :mod:`assessment.session.norms`, or
+  the published norms). Trends are per hand (:func:`trend_series` ``hand=``, :func:`hands_of`): a left and a
+  right hand's figures are never joined into one line.
 
 A number whose uncertainty exceeds the documented threshold is stored with ``estimated`` set (schema v5):
 it is shown as "about X +/- Y deg (estimated)", never as a measurement (:func:`describe_angle`). Sessions
@@ -34,7 +38,7 @@ from datetime import datetime
 import numpy as np
 
 from assessment.metrics import OUTCOMES, PUBLISHED_NORM, TAM_NORM_RAD, assh_grade, success_rate
-from assessment.metrics.norms import JointNorm, joint_norms
+from assessment.metrics.norms import JointNorm, PatientNorms, joint_norms, norm_words, stored_norms
 from glove.joints import DIGIT_JOINTS, DIGITS, FINGERS, JOINT_NAMES
 
 PUBLISHED_NORM_SOURCE = PUBLISHED_NORM.source  # what sessions before the norm was stored were graded against
@@ -154,10 +158,33 @@ class SessionSummary:
     joints: dict[str, JointSummary]
     quality: DataQuality
     metrics: dict[str, Value]  # every session-level metric by ``name`` or ``name:subject``
+    norms: PatientNorms | None = None  # what the session stored of its norms (None: stored before they were)
 
     @property
     def session_id(self) -> int:
         return int(self.info.id)
+
+    @property
+    def hand(self) -> str:
+        """The hand that wore the glove: ``left``, ``right`` or ``unknown``."""
+        return getattr(self.info, "hand", "unknown")
+
+    @property
+    def hand_role(self) -> str:
+        """``affected``, ``unaffected`` or ``unknown``."""
+        return getattr(self.info, "hand_role", "unknown")
+
+    @property
+    def hand_words(self) -> str:
+        """``"left hand (affected)"``, as the reader sees it."""
+        return describe_hand(self.hand, self.hand_role)
+
+    @property
+    def norm(self) -> str:
+        """The norm the session's TAMs were taken against, in words ("the unaffected right hand, session 12",
+        "published norm (260 deg)", or "mixed: ..." when its fingers used different ones)."""
+        return norm_words(f.norm_source for f in self.fingers.values()) if self.fingers else (
+            self.norms.source if self.norms is not None else PUBLISHED_NORM_SOURCE)
 
     @property
     def started(self) -> datetime:
@@ -188,6 +215,7 @@ class SessionSummary:
         return _jsonable({
             "session_id": info.id, "started_utc": info.started_utc, "ended_utc": info.ended_utc,
             "protocol": info.protocol, "layout": info.layout, "status": info.status, "message": info.status_message,
+            "hand": self.hand, "hand_role": self.hand_role, "norm": self.norm,
             "glove": info.glove.serial_number, "repetitions": len(self.repetitions),
             "successes": s.successes, "attempts": s.attempts, "no_movement": s.no_movement,
             "success_rate": s.rate, "success_ci95": [s.low, s.high],
@@ -206,7 +234,8 @@ class SessionSummary:
                          "normal_min_rad": None if a.norm is None else a.norm.min_rad,
                          "normal_max_rad": None if a.norm is None else a.norm.max_rad,
                          "normal_arc_rad": None if a.norm is None else a.norm.arc_rad,
-                         "normal_source": None if a.norm is None else a.norm.source}
+                         "normal_source": None if a.norm is None else a.norm.source,
+                         "percent_of_normal": a.percent_of_normal}
                      for j, a in self.joints.items()},
             "failed_repetitions": [{"index": r.index, "gesture": r.gesture, "outcome": r.outcome,
                                     "failure_reason": r.failure_reason} for r in self.failed],
@@ -334,7 +363,8 @@ def session_summary(db, info) -> SessionSummary:
                                    None if graded is None else bool(graded), float(norm_rad),
                                    ev.get("norm_source") or PUBLISHED_NORM_SOURCE)
 
-    norms = joint_norms()
+    used = stored_norms(events)
+    norms = {**joint_norms(), **(used.joints if used is not None else {})}  # the unaffected hand's where it has them
     arom_sd_events = finished.get("arom_sd_rad") or {}
     arom_est_events = finished.get("arom_estimated") or {}
     joints = {}
@@ -352,7 +382,7 @@ def session_summary(db, info) -> SessionSummary:
     quality = DataQuality(int(info.lost_frames), float(info.lost_frames / info.rate_hz), int(info.reconnections),
                           float(info.magnetic_disturbance_s), frames, quality_warnings(info))
     return SessionSummary(info, tuple(repetitions), success, recognised_as_cued, rep_means, fingers, joints, quality,
-                          session)
+                          session, used)
 
 
 def patient_sessions(db, patient_id: int) -> list[SessionSummary]:
@@ -391,13 +421,27 @@ TRENDS = {
 }
 
 
-def trend_series(rows: list[SessionSummary], trend: str, joint: str | None = None) -> dict[str, np.ndarray]:
+def hands_of(rows: list[SessionSummary]) -> list[str]:
+    """The hands the sessions measured, the affected one first (then left before right, ``unknown`` last)."""
+    found = {r.hand for r in rows}
+    affected = [h for h in ("left", "right") if any(r.hand == h and r.hand_role == "affected" for r in rows)]
+    return affected + [h for h in ("left", "right", "unknown") if h in found and h not in affected]
+
+
+def trend_series(rows: list[SessionSummary], trend: str, joint: str | None = None,
+                 hand: str | None = None) -> dict[str, np.ndarray]:
     """``{label: values (len(rows),)}`` of one trend over the sessions, as shown (degrees, percent; ``nan``
     where a session lacks it).
 
     ``joint``: for ``'arom'``, one of the 20 joints (:data:`glove.joints.JOINT_NAMES`), in degrees; None for
     each digit's mean over its flexion joints. ``'success'`` is the percent of repetitions with movement.
+    ``hand``: only that hand's sessions (``left``, ``right``, ``unknown``); the others' values are ``nan``, so
+    every hand's series shares the sessions' time axis. None: every session (one hand's patient).
     """
+    if hand is not None:
+        every = trend_series(rows, trend, joint)
+        mine = np.array([r.hand == hand for r in rows], dtype=bool)
+        return {k: np.where(mine, v, np.nan) for k, v in every.items()}
     if joint is not None and joint not in JOINT_NAMES:
         raise ValueError(f"unknown joint {joint!r}")
     if joint is not None and trend != "arom":
@@ -438,6 +482,14 @@ def trend_series(rows: list[SessionSummary], trend: str, joint: str | None = Non
 
 
 # --- words for the reader --------------------------------------------------------------------------------
+
+
+def describe_hand(side: str, role: str) -> str:
+    """``"left hand (affected)"``, ``"right hand (unaffected)"``, ``"right hand"`` (role unknown),
+    ``"hand not recorded"``."""
+    if side not in ("left", "right"):
+        return "hand not recorded"
+    return f"{side} hand" + (f" ({role})" if role in ("affected", "unaffected") else "")
 
 
 def describe_angle(v: Value | None, digits: int = 0) -> str:

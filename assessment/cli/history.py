@@ -1,10 +1,13 @@
 """``glove-rehab history --patient NAME``: a patient's sessions with their key figures.
 
-One line per session, oldest first: id, date, protocol, glove layout, status, successful repetitions of
-those with a movement and the 95 % Wilson interval of the rate, repetitions with no movement detected,
-repetitions recognised as the gesture cued, mean reaction time, mean peak speed, the mean Total Active
-Motion of the four fingers (percent of each finger's norm, ``~`` when any is estimated) and data-quality
-warnings. ``--json`` gives every figure of :class:`assessment.summaries.SessionSummary` as one object
+The sessions are listed per hand (the affected hand first: a left and a right hand are two progress
+lines, never one), each hand's block headed by its role and the norm its TAMs were taken against ("norm:
+the unaffected right hand, session 12" or "published norm (260 deg)"; a session whose norm differs from its
+block's says so on its line). One line per session, oldest first: id, date, protocol, glove layout, status,
+successful repetitions of those with a movement and the 95 % Wilson interval of the rate, repetitions with no
+movement detected, repetitions recognised as the gesture cued, mean reaction time, mean peak speed, the mean
+Total Active Motion of the four fingers (percent of each finger's norm, ``~`` when any is estimated) and
+data-quality warnings. ``--json`` gives every figure of :class:`assessment.summaries.SessionSummary` as one object
 (SI units). The figures come from :mod:`assessment.summaries`, as the report's and the progress view's do.
 """
 
@@ -17,7 +20,7 @@ import sys
 import numpy as np
 
 from assessment.cli import open_database
-from assessment.summaries import patient_history
+from assessment.summaries import hands_of, patient_history
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -46,6 +49,21 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps({"patient": args.patient, "sessions": [r.to_dict() for r in rows]}))
         return 0
     print(f"patient {args.patient}: {len(rows)} session(s)")
+    for hand in hands_of(rows):
+        _print_hand(args, [r for r in rows if r.hand == hand])
+    if any(f.tam.estimated for r in rows for f in r.fingers.values()):
+        print("~: about, estimated (the uncertainty of at least one finger's TAM exceeds the threshold), "
+              "not a measurement")
+    return 0
+
+
+def _print_hand(args, rows) -> None:
+    """One hand's sessions: a heading with the hand, its role and its norm, then a line per session."""
+    roles = sorted({r.hand_role for r in rows if r.hand_role != "unknown"})
+    norms = [r.norm for r in rows if r.fingers]
+    latest = norms[-1] if norms else None
+    words = rows[0].hand_words if len(roles) <= 1 else f"{rows[0].hand} hand ({', '.join(roles)})"
+    print(f"\n{words}: {len(rows)} session(s)" + (f"; norm: {latest}" if latest else ""))
     print(f"{'id':>4}  {'date (UTC)':<16} {'protocol':<16} {'layout':<7} {'status':<10} {'ok/with mvt':>11} "
           f"{'95% CI':>9} {'no mvt':>6} {'recog':>5} {'react s':>7} {'peak deg/s':>10} {'TAM %':>6}  data quality")
     for r in rows:
@@ -59,8 +77,5 @@ def run(args: argparse.Namespace) -> int:
               f"{r.layout:<7} {r.info.status:<10} {f'{s.successes}/{s.attempts}':>11} {ci:>9} {s.no_movement:>6} "
               f"{r.recognised_as_cued:>5} {_f(r.rep_means.get('reaction_time_s'), '{:.2f}'):>7} "
               f"{_f(None if peak is None else np.degrees(peak), '{:.0f}'):>10} {tam:>6}  "
-              f"{'; '.join(r.quality.warnings) or 'good'}")
-    if any(f.tam.estimated for r in rows for f in r.fingers.values()):
-        print("~: about, estimated (the uncertainty of at least one finger's TAM exceeds the threshold), "
-              "not a measurement")
-    return 0
+              f"{'; '.join(r.quality.warnings) or 'good'}"
+              + (f"; norm: {r.norm}" if r.fingers and r.norm != latest else ""))

@@ -1,6 +1,7 @@
 """``glove-rehab session --headless``: a whole guided session in the terminal, stored, with its results.
 
     glove-rehab session --headless --patient NAME --protocol PROTOCOL [--reps N] [--source URL] [--db PATH] [--json]
+                        [--hand left|right] [--affected-hand left|right|unknown]
 
 The glove is read from ``--source`` (``serial://auto`` by default; ``sim://...`` gives a simulated patient
 who follows the cues, see :mod:`assessment.simulated_patient_source`). The session is the one the window
@@ -13,6 +14,12 @@ confidence and metrics; with ``--json`` one JSON object on stdout.
 
 A simulated glove with no calibration in the database first runs its own calibration session (still,
 six poses, figure-eight), is calibrated from it, and the calibration is stored for the next sessions.
+
+The hand: ``--hand`` is the hand wearing the glove this session (default: the one the glove says it is
+for); a glove for the other hand is refused with one message, and a glove that cannot say which hand it is
+for (wire protocol v1) needs ``--hand``. ``--affected-hand`` records the hand the stroke affected on the
+patient; a session of that hand is stored as the affected hand's, of the other as the unaffected hand's,
+whose measures are then the patient's own norm (:mod:`assessment.session.norms`).
 """
 
 from __future__ import annotations
@@ -44,6 +51,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="the patient's hand length, wrist crease to middle fingertip, 100-260; stored on a "
                         "patient who has none (default: the patient's stored length, else the simulated hand's "
                         "for sim://, else the default hand's, 180)")
+    p.add_argument("--hand", choices=("left", "right"), default=None,
+                   help="the hand wearing the glove this session (default: the hand the glove says it is for; "
+                        "needed for a glove that cannot say)")
+    p.add_argument("--affected-hand", choices=("left", "right", "unknown"), default=None,
+                   help="the hand the stroke affected, recorded on the patient (default: as recorded before)")
     p.add_argument("--json", action="store_true", help="print the results as one JSON object")
 
 
@@ -86,7 +98,7 @@ def run(args: argparse.Namespace) -> int:
 
     try:
         result = run_session(db, args.patient, protocol, args.source, args.hand_length_mm,
-                             log=lambda text: _log(args, text))
+                             log=lambda text: _log(args, text), hand=args.hand, affected_hand=args.affected_hand)
     except (SessionError, StorageError) as exc:  # no glove; a full disk, read-only or damaged database
         print(f"glove-rehab session: {exc}", file=sys.stderr)
         return 1
@@ -99,13 +111,16 @@ def run(args: argparse.Namespace) -> int:
     return 0 if result["status"] == "complete" else 1
 
 
-def run_session(db, patient: str, protocol, source_url: str, hand_length_mm: float | None = None, log=print) -> dict:
+def run_session(db, patient: str, protocol, source_url: str, hand_length_mm: float | None = None, log=print,
+                hand: str | None = None, affected_hand: str | None = None) -> dict:
     """Run one guided session into ``db`` and return its results (the ``--json`` object).
 
     The session itself is :class:`assessment.session.GuidedSession` (what the window runs too); this only
-    reads the source in chunks and feeds the pipeline.
+    reads the source in chunks and feeds the pipeline. ``hand``: the hand wearing the glove (None: the
+    glove's own); ``affected_hand``: recorded on the patient when given.
     """
     from assessment.session import GuidedSession, SessionError, patient_hand_length, session_hand
+    from assessment.session.sides import GloveSideUnknown, WrongGlove
     from glove.pipeline import Pipeline, PipelineError
     from glove.solver import make_solver
     from glove.sources import SourceError
@@ -114,19 +129,26 @@ def run_session(db, patient: str, protocol, source_url: str, hand_length_mm: flo
         patient_id, hand_length_mm, hand_from = patient_hand_length(db, patient, hand_length_mm)
     except ValueError as exc:
         raise SessionError(str(exc)) from exc
-    session = GuidedSession(db, patient_id, protocol, source_url, log=log)
+    if affected_hand is not None and affected_hand != db.affected_hand(patient_id):
+        db.set_affected_hand(patient_id, affected_hand)
+        log(f"{patient}: the hand the stroke affected is recorded as {affected_hand}")
+    session = GuidedSession(db, patient_id, protocol, source_url, log=log, hand=hand, worn_hand=hand,
+                            ask="say which hand wears it with --hand left or --hand right")
     try:
         source = session.open_source()
         glove = source.read_hello()
     except (SourceError, ValueError, OSError) as exc:
         raise SessionError(f"cannot open the glove at {source_url}: {exc}") from exc
-    hand, hand_from = session_hand(hand_length_mm, source_url, hand_from)
-    log(f"hand model: {hand.hand_length_m * 1000:.0f} mm long ({hand_from})")
     try:
         try:
             calibration = session.calibration(glove)
-            pipeline = Pipeline(glove, hand, calibration, solver=make_solver(hand, glove.sensor_segments))
+            hand_model, hand_from = session_hand(hand_length_mm, source_url, hand_from, side=session.side)
+            log(f"hand model: {session.side} hand, {hand_model.hand_length_m * 1000:.0f} mm long ({hand_from})")
+            pipeline = Pipeline(glove, hand_model, calibration,
+                                solver=make_solver(hand_model, glove.sensor_segments))
             session.begin(pipeline)
+        except (WrongGlove, GloveSideUnknown) as exc:  # the message is the whole story
+            raise SessionError(str(exc)) from exc
         except (PipelineError, ValueError) as exc:
             raise SessionError(f"cannot process glove {glove.serial_number}: {exc}") from exc
         try:
@@ -151,7 +173,7 @@ def run_session(db, patient: str, protocol, source_url: str, hand_length_mm: flo
     finally:
         source.close()
     result = session.results()
-    result["hand_length_mm"] = _num(hand.hand_length_m * 1000.0, 1)
+    result["hand_length_mm"] = _num(hand_model.hand_length_m * 1000.0, 1)
     return result
 
 
@@ -180,8 +202,8 @@ def print_results(result: dict) -> None:
     """The results as a table (degrees and seconds at this edge)."""
     print(f"\nsession {result['session_id']} "
           f"({result['status']}{': ' + result['message'] if result['message'] else ''}): "
-          f"{result['title']}, patient {result['patient']}, glove {result['glove']['serial_number']} "
-          f"({result['glove']['layout']})")
+          f"{result['title']}, patient {result['patient']}, {_hand_text(result)}, glove "
+          f"{result['glove']['serial_number']} ({result['glove']['layout']})")
     head = (f"{'rep':>3}  {'cued':<12} {'recognised':<12} {'conf':>5}  {'ok':<3} {'react s':>7} {'move s':>6} "
             f"{'peak deg/s':>10} {'SPARC':>6} {'hold s':>6} {'attain':>6} {'indiv':>5}")
     print(head)
@@ -204,6 +226,7 @@ def print_results(result: dict) -> None:
     if "success" in s:
         print(f"successful repetitions: {s['success']['successes']} of {s['success']['n']}")
     if s.get("tam"):
+        print(f"norm: {result.get('norm', 'published norm')}")
         print("Total Active Motion: "
               + ", ".join(_tam_text(k, v) for k, v in s["tam"].items() if v["tam_deg"] is not None))
 
@@ -216,3 +239,8 @@ def _tam_text(finger: str, v: dict) -> str:
     est = ", estimated" if v.get("estimated") else ""
     norm = v.get("norm_source", "the norm")
     return f"{finger} {v['tam_deg']:.0f}{sd} deg ({v['percent_of_normal']:.0f} % of {norm}{grade}{est})"
+
+
+def _hand_text(result: dict) -> str:
+    role = result.get("hand_role")
+    return f"{result.get('hand')} hand" + (f" ({role})" if role in ("affected", "unaffected") else "")

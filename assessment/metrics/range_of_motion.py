@@ -28,8 +28,9 @@ Verdan 1983: excellent = normal, good = more than 75 % of normal, fair = more th
 Other scales exist and are not used here (Strickland & Glogovac 1980 grade PIP + DIP only, with 85/70/50 %
 bands; some tables put "excellent" at 85-100 %).
 The boundaries (75 %, 50 %) go to the better grade here. The normal is the TAM of the patient's
-unaffected hand when it has been measured (:func:`unaffected_hand_norms`), else the published 260°
-(:data:`PUBLISHED_NORM`); each result says which (``norm_source``).
+unaffected hand when it has been measured well enough (:func:`unaffected_hand_norms`; which session, by
+:func:`assessment.session.norms.patient_norms`), else the published 260° (:data:`PUBLISHED_NORM`); each result
+says which (``norm_source``).
 
 TAM is *graded* only when both of its ends were asked for: full active flexion (a fist) and full active
 extension (an open hand) in the same session. Read after a fist clench alone its extension end is the
@@ -48,8 +49,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from assessment.metrics.estimated import is_estimated
+from assessment.metrics.estimated import ESTIMATED_SD_RAD, is_estimated
 from glove.joints import FINGERS, JOINT_NAMES
+from glove.synergy.dip import DIP_COUPLING_SD_RAD
 
 TAM_NORM_DEG = 260.0
 TAM_NORM_RAD = float(np.radians(TAM_NORM_DEG))
@@ -254,11 +256,26 @@ def range_from_postures(flexed_rad: np.ndarray, extended_rad: np.ndarray, joint_
     return out
 
 
-def unaffected_hand_norms(tam: dict[str, FingerTAM], session_id: int) -> dict[str, TamNorm]:
-    """Normals from the TAMs measured on the patient's unaffected hand in session ``session_id``.
+# The largest SD a TAM of the unaffected hand may have to be a norm: what the DIP coupling alone adds (no layout
+# measures a DIP: it enters a TAM at most twice, flexion and extension deficit, each with the coupling's SD)
+# on top of MCPs and PIPs measured to the estimate threshold (four terms of at most 5 deg). Every full-layout
+# TAM is within it (11-16 deg on a healthy simulated hand); a reduced-layout TAM, whose MCP/PIP split or whole
+# finger is inferred (24-82 deg), is not, and the published norm stays.
+NORM_MAX_TAM_SD_RAD = float(np.sqrt(2.0 * DIP_COUPLING_SD_RAD ** 2 + 4.0 * ESTIMATED_SD_RAD ** 2))
 
-    Only a graded TAM (full flexion and extension were asked for) that was measured, not estimated, becomes
-    a normal; other fingers are left out and so get the published norm.
+
+def unaffected_hand_norms(tam: dict[str, FingerTAM], session_id: int, side: str | None = None
+                          ) -> dict[str, TamNorm]:
+    """Normals from the TAMs measured on the patient's unaffected hand (``side``) in session ``session_id``.
+
+    A finger's TAM becomes its normal when it was graded (full flexion and extension were asked for) and
+    its SD is at most :data:`NORM_MAX_TAM_SD_RAD` (unknown SDs pass): a TAM is always an estimate through
+    its DIPs, but the affected hand's DIPs come from the same coupling, so the ratio compares like with
+    like. Other fingers are left out and so get the published norm. The source reads "the unaffected
+    right hand, session 12" (without ``side``: "unaffected hand, session 12").
     """
-    return {f: TamNorm(float(t.tam_rad), f"unaffected hand, session {int(session_id)}") for f, t in tam.items()
-            if t.graded and not t.estimated and np.isfinite(t.tam_rad) and t.tam_rad > 0.0}
+    source = (f"the unaffected {side} hand, session {int(session_id)}" if side
+              else f"unaffected hand, session {int(session_id)}")
+    return {f: TamNorm(float(t.tam_rad), source) for f, t in tam.items()
+            if t.graded and np.isfinite(t.tam_rad) and t.tam_rad > 0.0
+            and not float(t.sd_rad) > NORM_MAX_TAM_SD_RAD}

@@ -28,9 +28,10 @@ def patient_hand_length(db: Database, patient: str, hand_length_mm: float | None
     return pid, hand_length_mm, f"--hand-length-mm; the patient's stored {stored:g} mm is kept"
 
 
-def session_hand(hand_length_mm: float | None, source_url: str, hand_from: str = "the patient's stored length"
-                 ) -> tuple[Hand, str]:
-    """(hand model, where its size came from) for a session on ``source_url``.
+def session_hand(hand_length_mm: float | None, source_url: str, hand_from: str = "the patient's stored length",
+                 side: str | None = "right") -> tuple[Hand, str]:
+    """(hand model, where its size came from) for a session on ``source_url`` measuring hand ``side``
+    (``left`` or ``right``; None: right, the model's default).
 
     With no length known, a simulated patient (``sim://``) is measured with its own hand (length and
     breadth from the URL), any other glove with the default hand. The simulated patient's breadth is used
@@ -39,10 +40,11 @@ def session_hand(hand_length_mm: float | None, source_url: str, hand_from: str =
     from assessment.simulated_patient_source import PatientSettings
     from glove.sources.url import split_url
 
+    side = side or "right"
     settings = PatientSettings.from_url(source_url) if split_url(source_url)[0] == "sim" else None
     if hand_length_mm is None and settings is not None:
         hand_length_mm, hand_from = settings.hand_length_mm, "the simulated patient's"
     if hand_length_mm is None:
-        return default_hand(), "the default hand's"
+        return default_hand(side=side), "the default hand's"
     breadth = settings.hand_breadth_mm if settings is not None and hand_length_mm == settings.hand_length_mm else None
-    return hand_from_size(hand_length_mm, breadth), hand_from
+    return hand_from_size(hand_length_mm, breadth, side=side), hand_from

@@ -27,6 +27,7 @@ from typing import Callable
 
 import numpy as np
 
+from assessment.metrics.norms import NORMS_EVENT, PatientNorms
 from assessment.protocols import (
     CalibrationFailed,
     Cue,
@@ -38,9 +39,12 @@ from assessment.protocols import (
 from assessment.protocols.definitions import Protocol
 from assessment.recognition import SessionRecogniser
 from assessment.session.calibration import glove_calibration
+from assessment.session.norms import patient_norms
 from assessment.session.results import num, repetition_row, repetition_summary, store_session_metrics
+from assessment.session.sides import hand_role, session_side
 from assessment.simulated_patient_source import CuedSimulatedGlove, follows_cues, open_protocol_source
 from assessment.storage import Database, RecordingStopped, SessionRecorder
+from assessment.summaries import describe_hand
 from glove.calibration import GloveCalibration
 from glove.device import GloveInfo
 from glove.pipeline import Pipeline, PipelineError, PipelineOutput
@@ -82,15 +86,26 @@ class GuidedSession:
     protocol : what is asked.
     source_url : the glove; stored with the session.
     log : where progress lines go (the terminal; the GUI's log).
+    hand : the hand the exercise is for, ``left`` or ``right``; None: the glove's own.
+    worn_hand : the hand the user says wears the glove (``left``, ``right``; None: not said), which stands
+        in for a glove that cannot say (:func:`~assessment.session.sides.session_side`).
+    ask : how the message for a glove that cannot say tells the user to say it.
     """
 
     def __init__(self, db: Database | None, patient_id: int, protocol: Protocol, source_url: str,
-                 log: Callable[[str], None] = lambda _text: None):
+                 log: Callable[[str], None] = lambda _text: None, hand: str | None = None,
+                 worn_hand: str | None = None, ask: str = "say which hand wears it"):
         self.db = db
         self.patient_id = patient_id
         self.protocol = protocol
         self.source_url = source_url
         self.log = log
+        self.exercise_hand = hand
+        self.worn_hand = worn_hand
+        self.ask = ask
+        self.side: str | None = None  # the hand measured, once the glove has said hello
+        self.hand_role = "unknown"
+        self.norms = PatientNorms()
         self.source = None
         self.cued = False
         self.glove: GloveInfo | None = None
@@ -122,7 +137,15 @@ class GuidedSession:
         return isinstance(self.source, CuedSimulatedGlove)
 
     def calibration(self, glove: GloveInfo) -> GloveCalibration | None:
-        """The calibration ``glove`` runs with (see :func:`~assessment.session.calibration.glove_calibration`)."""
+        """The calibration ``glove`` runs with (see :func:`~assessment.session.calibration.glove_calibration`).
+
+        First the hand: the glove must be for the exercise's hand (:attr:`side` is then the hand measured,
+        :attr:`hand_role` its role for this patient); raises
+        :class:`~assessment.session.sides.WrongGlove` or :class:`~assessment.session.sides.GloveSideUnknown`
+        (with the message for the user) before anything is stored.
+        """
+        self.side = session_side(glove.hand, self.exercise_hand, self.worn_hand, self.ask)
+        self.hand_role = hand_role(self.db.affected_hand(self.patient_id), self.side)
         self.glove = glove
         self.glove_id, self.calibration_id, calibration = glove_calibration(self.db, self.source, glove, self.log)
         return calibration
@@ -135,16 +158,24 @@ class GuidedSession:
                                 "a guided session needs them")
         glove = self.glove if self.glove is not None else pipeline.glove
         self.glove = glove
-        self.runner = ProtocolRunner(self.protocol)
+        if self.side is None:  # calibration() was not asked: the hand is still checked
+            self.side = session_side(glove.hand, self.exercise_hand, self.worn_hand, self.ask)
+            self.hand_role = hand_role(self.db.affected_hand(self.patient_id), self.side)
+        # The affected hand is measured against the unaffected hand's last good session, where there is one.
+        self.norms = patient_norms(self.db, self.patient_id, self.side, self.hand_role)
+        self.runner = ProtocolRunner(self.protocol, tam_norms=self.norms.tam)
         self.recogniser = SessionRecogniser(self.protocol, glove.layout)
         if self.cued:
             self.source.attach(self.runner)
         self.session_id = self.db.start_session(self.patient_id, glove, self.protocol.name, source=self.source_url,
-                                                glove_id=self.glove_id, calibration_id=self.calibration_id)
+                                                glove_id=self.glove_id, calibration_id=self.calibration_id,
+                                                hand=self.side, hand_role=self.hand_role)
         self.recorder = SessionRecorder(self.db, self.session_id)
+        self.recorder.add_event(0.0, NORMS_EVENT, self.norms.to_event())  # which norm, said with the session
         self.log(f"session {self.session_id}: {self.protocol.title}, {self.protocol.reps} repetitions, patient "
-                 f"{self._patient_name()}, glove "
+                 f"{self._patient_name()}, {describe_hand(self.side, self.hand_role)}, glove "
                  f"{glove.serial_number} ({glove.layout}, {glove.n_imus} IMUs), from {self.source_url}")
+        self.log(f"norm: {self.norms.source}")
 
     # --- running -------------------------------------------------------------------------------------
 
@@ -292,7 +323,8 @@ class GuidedSession:
         out = {
             "session_id": self.session_id, "patient": self._patient_name(), "protocol": self.protocol.name,
             "title": self.protocol.title, "reps_planned": self.protocol.reps, "status": self.status,
-            "message": self.message, "source": self.source_url,
+            "message": self.message, "source": self.source_url, "hand": self.side, "hand_role": self.hand_role,
+            "norm": self.norms.source,
             "glove": {"serial_number": glove.serial_number, "layout": glove.layout, "n_imus": glove.n_imus},
             "calibration_id": self.calibration_id, "started_utc": info.started_utc, "ended_utc": info.ended_utc,
             "quality": {"lost_frames": info.lost_frames, "reconnections": info.reconnections,
@@ -324,7 +356,8 @@ class GuidedSession:
         fin = self.finished_event
         return {
             "session_id": self.session_id, "reason": reason, "protocol": self.protocol.name,
-            "title": self.protocol.title, "reps_planned": self.protocol.reps,
+            "title": self.protocol.title, "reps_planned": self.protocol.reps, "hand": self.side,
+            "hand_role": self.hand_role, "norm": self.norms.source,
             "complete": bool(fin is not None and fin.complete), "repetitions": list(self.summaries),
             "successes": 0 if fin is None or fin.success is None else fin.success.successes,
             "tam_percent": {} if fin is None else {f: float(t.percent_of_normal) for f, t in fin.tam.items()},

@@ -310,6 +310,21 @@ class Database:
                          (hand_length_mm, patient_id)).rowcount != 1:
                 raise ValueError(f"no patient with id {patient_id}")
 
+    def affected_hand(self, patient_id: int) -> str:
+        """The hand the stroke affected: ``left``, ``right`` or ``unknown`` (never recorded)."""
+        row = self.conn.execute("SELECT affected_hand FROM patients WHERE id = ?", (patient_id,)).fetchone()
+        if row is None:
+            raise ValueError(f"no patient with id {patient_id}")
+        return str(row[0])
+
+    def set_affected_hand(self, patient_id: int, side: str) -> None:
+        """Record the hand the stroke affected (``left``, ``right`` or ``unknown``)."""
+        if side not in HANDS:
+            raise ValueError(f"unknown hand {side!r}; known: {', '.join(HANDS)}")
+        with self.transaction() as c:
+            if c.execute("UPDATE patients SET affected_hand = ? WHERE id = ?", (side, patient_id)).rowcount != 1:
+                raise ValueError(f"no patient with id {patient_id}")
+
     def patient_id(self, name: str) -> int | None:
         row = self.conn.execute("SELECT id FROM patients WHERE name = ?", (name.strip(),)).fetchone()
         return None if row is None else int(row[0])
