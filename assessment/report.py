@@ -8,11 +8,13 @@ Pages, A4 portrait:
    (counted apart, in no average), mean TAM, and data quality (lost frames, reconnections, time under
    magnetic disturbance);
 2. **Progress over time** (dates on the time axis): each finger's TAM as percent of its norm with the ASSH
-   bands, success with its interval, each digit's active range, speed and timing. Estimated points are
-   hollow, and said so in the legend;
-3. **Latest session, joints and fingers**: each joint's active range of motion in degrees beside its
-   normal range (the hand model's published limits), with its uncertainty; each finger's TAM, ASSH grade
-   and the norm it was graded against;
+   bands, success with its interval, each digit's active range, speed and timing; one line per hand (the
+   affected hand solid, the other dashed), never one line through both. Estimated points are hollow, and
+   said so in the legend;
+3. **Latest session, joints and fingers** (of each hand measured, the affected hand first): each joint's
+   active range of motion in degrees beside its normal range (the patient's unaffected hand where it was
+   measured, else the hand model's published ranges), with its uncertainty; each finger's TAM, ASSH grade
+   and the norm it was graded against ("the unaffected right hand, session 12" or the published 260 deg);
 4. **Repetitions** (as many pages as needed): the latest session repetition by repetition, then every
    repetition of the earlier sessions that did not succeed, with why.
 
@@ -43,6 +45,7 @@ from assessment.summaries import (
     describe_grade,
     describe_outcome,
     describe_success,
+    hands_of,
     patient_history,
 )
 from glove.joints import DIGITS, FINGERS, JOINT_NAMES
@@ -197,7 +200,7 @@ def _session_rows(sessions: list[SessionSummary]) -> tuple[list[list[str]], list
                    f"{q.magnetic_disturbance_s:.0f} s magnetic disturbance")
         if s.info.status != "complete":
             quality = f"{s.info.status}: {s.info.status_message or 'ended early'}. " + quality
-        rows.append([_datetime(s.info.started_utc), s.info.protocol.replace("_", " "),
+        rows.append([_datetime(s.info.started_utc), f"{s.info.protocol.replace('_', ' ')}, {s.hand_words}",
                      f"{s.layout} ({s.info.glove.n_imus} IMUs)", describe_success(s.success), tam,
                      ("⚠ " if q.warnings else "") + quality])
         shade.append(bool(q.warnings))
@@ -217,8 +220,8 @@ def _sessions_pages(patient: str, sessions: list[SessionSummary], generated: str
         page.text("No sessions recorded yet.", size=10)
         return pages
     page.text("Sessions", size=11, weight="bold")
-    header = ["date (UTC)", "exercise", "glove layout", "success (95 % CI)", "mean TAM", "data quality"]
-    widths = [0.95, 0.85, 0.9, 1.6, 0.75, 2.12]
+    header = ["date (UTC)", "exercise, hand", "glove layout", "success (95 % CI)", "mean TAM", "data quality"]
+    widths = [0.95, 1.1, 0.85, 1.55, 0.7, 2.02]
     rows, shade = _session_rows(sessions)
     left = _table(page, header, rows, widths, shade=shade)
     while left:
@@ -250,6 +253,14 @@ def _progress_page(sessions: list[SessionSummary]):
     # Sessions on one day (a therapist may run two exercises) spread by the hour; weeks apart by the day.
     pad = max(0.04 * span, 1.0 if span > 2.0 else 0.05)
 
+    # One line per hand: the affected hand solid, the other dashed; the legend names the hand when there are two.
+    hands = hands_of(sessions)
+    styles = {h: ("-", "--", ":")[k] for k, h in enumerate(hands)}
+    words = {h: next(s.hand_words for s in sessions if s.hand == h) for h in hands}
+
+    def per_hand(label: str, h: str) -> str:
+        return label if len(hands) < 2 else f"{label}, {words[h]}"
+
     def points(ax, xv, yv, est, label, marker, color, ls="-"):
         ok = np.isfinite(yv)
         if not ok.any():
@@ -267,10 +278,11 @@ def _progress_page(sessions: list[SessionSummary]):
     for lo, hi, c, g in zip(bounds[:-1], bounds[1:], shades, names):
         ax.axhspan(lo, hi, color=c, lw=0)
         ax.text(1.01, (lo + min(hi, 130)) / 2 / 130, g, transform=ax.transAxes, fontsize=7, va="center", color="0.35")
-    tam = trend_series(sessions, "tam")
-    for k, f in enumerate(FINGERS):
-        est = np.array([bool(s.fingers[f].tam.estimated) if f in s.fingers else False for s in sessions])
-        points(ax, x, tam[f], est, f, "osd^"[k], f"C{k}")
+    for h in hands:
+        tam = trend_series(sessions, "tam", hand=h)
+        for k, f in enumerate(FINGERS):
+            est = np.array([bool(s.fingers[f].tam.estimated) if f in s.fingers else False for s in sessions])
+            points(ax, x, tam[f], est, per_hand(f, h), "osd^"[k], f"C{k}", styles[h])
     ax.set_ylabel("TAM, % of norm")
     ax.set_ylim(0, 130)
     ax.set_title("Total Active Motion per finger (ASSH grade bands)", fontsize=9, loc="left")
@@ -279,14 +291,19 @@ def _progress_page(sessions: list[SessionSummary]):
 
     # Success with its interval.
     ax = axes[1]
-    rate = np.array([100 * s.success.rate if s.success.attempts else np.nan for s in sessions])
-    lo = np.array([100 * s.success.low if s.success.attempts else np.nan for s in sessions])
-    hi = np.array([100 * s.success.high if s.success.attempts else np.nan for s in sessions])
-    ok = np.isfinite(rate)
-    # (clipped at 0: at k = n the interval's upper end may round a hair below the rate)
-    yerr = np.maximum(0.0, [rate[ok] - lo[ok], hi[ok] - rate[ok]])
-    ax.errorbar(x[ok], rate[ok], yerr=yerr, fmt="o-", ms=4, capsize=3, lw=1.2,
-                color="C0", label="successful\n(95 % CI)")
+    for k, h in enumerate(hands):
+        mine = np.array([s.hand == h for s in sessions])
+        rate = np.array([100 * s.success.rate if s.success.attempts else np.nan for s in sessions])
+        lo = np.array([100 * s.success.low if s.success.attempts else np.nan for s in sessions])
+        hi = np.array([100 * s.success.high if s.success.attempts else np.nan for s in sessions])
+        ok = np.isfinite(rate) & mine
+        if not ok.any():
+            continue
+        # (clipped at 0: at k = n the interval's upper end may round a hair below the rate)
+        yerr = np.maximum(0.0, [rate[ok] - lo[ok], hi[ok] - rate[ok]])
+        ax.errorbar(x[ok], rate[ok], yerr=yerr, fmt="o", ms=4, capsize=3, color=f"C{k}")
+        ax.plot(x[ok], rate[ok], color=f"C{k}", lw=1.2, ls=styles[h], marker="o", ms=4,
+                label=per_hand("successful\n(95 % CI)", h))
     nomove = np.array([s.success.no_movement for s in sessions])
     for xi, n in zip(x, nomove):
         if n:
@@ -299,11 +316,12 @@ def _progress_page(sessions: list[SessionSummary]):
 
     # Active range per digit.
     ax = axes[2]
-    arom = trend_series(sessions, "arom")
-    for k, d in enumerate(DIGITS):
-        flex = [j for j in JOINT_NAMES if j.startswith(d) and j.endswith("_flex")]
-        est = np.array([any(s.joints[j].arom.estimated for j in flex if j in s.joints) for s in sessions])
-        points(ax, x, arom[d], est, d, "osd^v"[k], f"C{k}")
+    for h in hands:
+        arom = trend_series(sessions, "arom", hand=h)
+        for k, d in enumerate(DIGITS):
+            flex = [j for j in JOINT_NAMES if j.startswith(d) and j.endswith("_flex")]
+            est = np.array([any(s.joints[j].arom.estimated for j in flex if j in s.joints) for s in sessions])
+            points(ax, x, arom[d], est, per_hand(d, h), "osd^v"[k], f"C{k}", styles[h])
     ax.set_ylabel("mean AROM of\nflexion joints, °")
     ax.set_title("Active range of motion per digit, mean of its flexion joints (hollow: one of them estimated)",
                  fontsize=9, loc="left")
@@ -313,15 +331,18 @@ def _progress_page(sessions: list[SessionSummary]):
 
     # Speed and timing.
     ax = axes[3]
-    points(ax, x, trend_series(sessions, "reaction")["mean of repetitions"], np.zeros(len(x), bool),
-           "reaction time, s", "o", "C0")
-    mt = np.array([s.rep_means.get("movement_time_s", np.nan) for s in sessions])
-    points(ax, x, mt, np.zeros(len(x), bool), "movement time, s", "s", "C2", "--")
+    ax2 = ax.twinx()
+    none = np.zeros(len(x), bool)
+    for h in hands:
+        mine = np.array([s.hand == h for s in sessions])
+        points(ax, x, trend_series(sessions, "reaction", hand=h)["mean of repetitions"], none,
+               per_hand("reaction time, s", h), "o", "C0", styles[h])
+        mt = np.array([s.rep_means.get("movement_time_s", np.nan) if m else np.nan for s, m in zip(sessions, mine)])
+        points(ax, x, mt, none, per_hand("movement time, s", h), "s", "C2", styles[h])
+        points(ax2, x, trend_series(sessions, "peak_speed", hand=h)["mean of repetitions"], none,
+               per_hand("peak speed, °/s (right axis)", h), "d", "C3", styles[h])
     ax.set_ylabel("s (mean)")
     ax.set_ylim(bottom=0)
-    ax2 = ax.twinx()
-    points(ax2, x, trend_series(sessions, "peak_speed")["mean of repetitions"], np.zeros(len(x), bool),
-           "peak speed, °/s (right)", "d", "C3", ":")
     ax2.set_ylabel("peak speed, °/s", color="C3")
     ax2.set_ylim(bottom=0)
     h1, l1 = ax.get_legend_handles_labels()
@@ -352,7 +373,7 @@ def _joint_rows(s: SessionSummary) -> tuple[list[list[str]], list[bool]]:
         if a is None:
             continue
         rows.append([joint_words(j), describe_angle(a.arom), a.describe_norm(), _fmt(a.percent_of_normal, "{:.0f} %"),
-                     "-" if a.norm is None else _source_key(a.norm.source)])
+                     "-" if a.norm is None else _norm_source_words(a.norm.source)])
         shade.append(bool(a.arom.estimated))
     return rows, shade
 
@@ -371,9 +392,11 @@ def _finger_rows(s: SessionSummary) -> tuple[list[list[str]], list[bool]]:
 def _latest_pages(s: SessionSummary) -> list[Page]:
     info = s.info
     q = s.quality
-    page = _new_page(f"Latest session: {_datetime(info.started_utc)} UTC",
+    of = f" of the {s.hand_words}" if s.hand in ("left", "right") else ""
+    page = _new_page(f"Latest session{of}: {_datetime(info.started_utc)} UTC",
                      f"{info.protocol.replace('_', ' ')}, {info.status}; glove {info.glove.serial_number}, "
-                     f"{s.layout} layout ({info.glove.n_imus} IMUs). Success: {describe_success(s.success)}.")
+                     f"{s.layout} layout ({info.glove.n_imus} IMUs). Success: {describe_success(s.success)}. "
+                     f"Norm: {s.norm}.")
     page.text(f"Data quality: {q.frames} frames stored, {q.lost_frames} lost ({q.lost_s:.1f} s), "
               f"{q.reconnections} reconnections, {q.magnetic_disturbance_s:.1f} s under magnetic disturbance"
               + (". ⚠ " + "; ".join(q.warnings) if q.warnings else ": good."), size=8.5, gap=0.2)
@@ -381,7 +404,8 @@ def _latest_pages(s: SessionSummary) -> list[Page]:
     page.text("Active range of motion per joint", size=11, weight="bold")
     page.text("Arc between the most flexed and the most extended posture the patient held, beside the joint's "
               "published average normal active range (negative: hyperextension; where a source gives only the "
-              "total arc, the arc). Shaded: estimated.", size=7.5, color="0.3")
+              "total arc, the arc), or the arc of the patient's unaffected hand where it was measured (norm "
+              "source). Shaded: estimated.", size=7.5, color="0.3")
     rows, shade = _joint_rows(s)
     if rows:
         header = ["joint", "active range (+/- 1 SD)", "normal active range, deg", "of normal arc", "norm source"]
@@ -391,7 +415,8 @@ def _latest_pages(s: SessionSummary) -> list[Page]:
             page = _new_page("Active range of motion per joint (continued)")
             pages.append(page)
             left = _table(page, header, left, widths, shade=shade[len(rows) - len(left):])
-        cited = sorted({a.norm.source for a in s.joints.values() if a.norm is not None})
+        cited = sorted({a.norm.source for a in s.joints.values()
+                        if a.norm is not None and not _own_norm(a.norm.source)})
         if cited:
             sources = _citations()
             page.text("Sources of the norms: " + "; ".join(
@@ -417,6 +442,16 @@ def _citations() -> dict[str, str]:
     import resources
 
     return dict(resources.load_json("hand_model.json").get("sources", {}))
+
+
+def _own_norm(source: str) -> bool:
+    """Whether a norm is the patient's own unaffected hand (not a published source)."""
+    return source.startswith("the unaffected ")
+
+
+def _norm_source_words(source: str) -> str:
+    """A norm's source as the table shows it: the patient's own hand whole, a published one by its key."""
+    return source if _own_norm(source) else _source_key(source)
 
 
 def _source_key(source: str) -> str:
@@ -483,7 +518,8 @@ def report_figures(db, patient: str) -> list:
     pages = [p.fig for p in _sessions_pages(patient, sessions, generated)]
     if sessions:
         pages.append(_progress_page(sessions))
-        pages += [p.fig for p in _latest_pages(sessions[-1])]
+        for hand in hands_of(sessions):  # the latest session of each hand, the affected hand first
+            pages += [p.fig for p in _latest_pages([s for s in sessions if s.hand == hand][-1])]
         pages += [p.fig for p in _repetition_pages(sessions)]
     for k, fig in enumerate(pages):
         fig.text(0.5, 0.25 / A4_IN[1], f"{patient}, page {k + 1} of {len(pages)}", fontsize=7, ha="center", color="0.4")

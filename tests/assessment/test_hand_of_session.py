@@ -160,3 +160,25 @@ def test_trends_history_and_the_norm_are_per_hand(tmp_path, capsys):
     assert "norm: published norm (260 deg)" in left_block  # the first session's own norm, said on its line
     assert right_block.startswith(": 1 session(s); norm: published norm (260 deg)")
     assert stored_norms([]) is None
+
+
+def test_the_report_says_each_hand_and_the_norm_it_used(tmp_path):
+    from assessment.report import report_figures
+    from tests.assessment.test_report import page_text
+
+    with Database.open(tmp_path / "db.sqlite3") as db:
+        pid = db.add_patient("Lefty", affected_hand="left")
+        store(db, pid, 0, "left", "affected", 130.0)
+        right = store(db, pid, 1, "right", "unaffected", 260.0)
+        store(db, pid, 2, "left", "affected", 156.0, norms=patient_norms(db, pid, "left", "affected"))
+        pages = [page_text(f) for f in report_figures(db, "Lefty")]
+    own = f"the unaffected right hand, session {right}"
+    assert "range of motion, left hand (affected)" in pages[0] and "right hand (unaffected)" in pages[0]
+    # One line per hand in the trends, the hand named in the legend.
+    assert "index, left hand (affected)" in pages[1] and "index, right hand (unaffected)" in pages[1]
+    latest = [p for p in pages if p.startswith("Latest session of the")]
+    assert len(latest) == 2 and latest[0].startswith("Latest session of the left hand (affected)")
+    assert latest[1].startswith("Latest session of the right hand (unaffected)")
+    assert f"Norm: {own}." in latest[0] and "Norm: published norm (260 deg)." in latest[1]
+    left_pages = " ".join(pages[pages.index(latest[0]):pages.index(latest[1])])
+    assert own in left_pages.split("Total Active Motion and ASSH grade")[1]  # the finger table's norm used
