@@ -6,7 +6,12 @@ with no movement counted apart) and data quality; the trend is plotted against t
 the success interval as error bars, the normal range beside a joint's active range, and estimated values
 hollow and named so in the legend (never told by colour alone). The detail shows a session's repetitions
 with why each failed one failed, each joint's active range beside its normal range and each finger's TAM,
-grade and norm, and replays the recorded joint angles in the 3D hand (a slider, or Play).
+grade and norm, and replays the recorded joint angles in the 3D hand (a slider, or Play), drawn as the hand
+the session measured.
+
+Trends are per hand (the hand combo above the trend: the affected hand first): a left and a right hand are
+never one line. The trend's legend and a session's detail say which norm the TAMs were taken against ("norm:
+the unaffected right hand, session 12" or the published norm).
 
 The history and a session's recorded curves are read in background jobs.
 """
@@ -50,6 +55,7 @@ from assessment.summaries import (
     describe_grade,
     describe_outcome,
     describe_success,
+    hands_of,
     trend_series,
 )
 from glove.joints import FINGERS, JOINT_NAMES
@@ -62,7 +68,8 @@ STYLES = (Qt.PenStyle.SolidLine, Qt.PenStyle.DashLine, Qt.PenStyle.DotLine, Qt.P
           Qt.PenStyle.SolidLine)
 COLOURS = ("#1f5fbf", "#b00020", "#1b7f3b", "#a15c00", "#6a1b9a")
 # Headers over two lines where that keeps a column narrow; the last column takes what is left and wraps.
-SESSION_COLUMNS = ("#", "Date\n(UTC)", "Exercise\n(glove)", "Status", "Reached\n(95 % CI)", "TAM\n%", "Data\nquality")
+SESSION_COLUMNS = ("#", "Date\n(UTC)", "Exercise\n(hand, glove)", "Status", "Reached\n(95 % CI)", "TAM\n%",
+                   "Data\nquality")
 REP_COLUMNS = ("Rep", "Gesture", "Outcome", "Reaction\n(s)", "Go at\n(s)", "Onset\n(s)", "Peak\n(s)")
 def _angle_cell(v) -> str:
     r"""An angle in a narrow table cell: ``"72 ± 2°"``, an estimate on two lines (``"≈72 ± 9°\nestimated"``), so
@@ -143,6 +150,13 @@ class ProgressView(QWidget):
         self.joint_label = QLabel("&Joint:")
         self.joint_label.setContentsMargins(4, 0, 0, 0)  # the J's hook stays clear of the splitter
         self.joint_label.setBuddy(self.joint_combo)
+        # Which hand's trend: one line per hand, never one through both.
+        self.hand_combo = QComboBox()
+        self.hand_combo.setAccessibleName("hand of the trend")
+        self.hand_combo.currentIndexChanged.connect(self._plot_trend)
+        self.hand_label = QLabel("Han&d:")
+        self.hand_label.setContentsMargins(4, 0, 0, 0)
+        self.hand_label.setBuddy(self.hand_combo)
         # Sessions at their dates (UTC, as the table and the report give them).
         self.trend_plot = pg.PlotWidget(axisItems={"bottom": pg.DateAxisItem(orientation="bottom", utcOffset=0)})
         self.trend_plot.setBackground("w")
@@ -155,6 +169,10 @@ class ProgressView(QWidget):
         self.trend_legend.setAccessibleName("trend legend")
         trend_box = QVBoxLayout()
         trend_box.addWidget(self.trend_combo)
+        hand_row = QHBoxLayout()
+        hand_row.addWidget(self.hand_label)
+        hand_row.addWidget(self.hand_combo, 1)
+        trend_box.addLayout(hand_row)
         joint_row = QHBoxLayout()
         joint_row.addWidget(self.joint_label)
         joint_row.addWidget(self.joint_combo, 1)
@@ -290,7 +308,8 @@ class ProgressView(QWidget):
                 reached += f"\n{s.no_movement} no movement"
             q = r.quality.warnings
             cells = (str(i + 1), r.info.started_utc[:16].replace("T", "\n"),
-                     f"{r.info.protocol.replace('_', ' ')}\n{r.layout} glove",
+                     f"{r.info.protocol.replace('_', ' ')}\n" + (f"{r.hand_words}\n" if r.hand != "unknown" else "")
+                     + f"{r.layout} glove",
                      STATUS_MARKS.get(r.info.status, r.info.status), reached, tam,
                      ("⚠ " + "; ".join(q)) if q else "✔ good")
             for j, text in enumerate(cells):
@@ -304,6 +323,7 @@ class ProgressView(QWidget):
                              + (f"; ⚠ {warnings} with data-quality warnings" if warnings else ""))
         if not rows and self.ctx.patient_id is not None:
             self.message.setText("No sessions yet for this patient.")
+        self._fill_hands(rows)
         self._plot_trend()
         ids = [r.info.id for r in rows]
         if rows:
@@ -315,6 +335,26 @@ class ProgressView(QWidget):
         return None if not items else int(items[0].data(Qt.ItemDataRole.UserRole))
 
     # --- trend -----------------------------------------------------------------------------------------
+
+    def _fill_hands(self, rows: list[SessionSummary]) -> None:
+        """The hands the patient's sessions measured, the affected one first; the choice kept across reloads."""
+        chosen = self.hand_combo.currentData()
+        self.hand_combo.blockSignals(True)
+        self.hand_combo.clear()
+        for h in hands_of(rows):
+            words = next(r.hand_words for r in rows if r.hand == h)
+            n = sum(1 for r in rows if r.hand == h)
+            self.hand_combo.addItem(f"{words[0].upper()}{words[1:]}: {n} session{'s' if n != 1 else ''}", h)
+        i = self.hand_combo.findData(chosen)
+        self.hand_combo.setCurrentIndex(max(i, 0))
+        self.hand_combo.blockSignals(False)
+        self.hand_combo.setEnabled(self.hand_combo.count() > 1)
+        self.hand_label.setEnabled(self.hand_combo.count() > 1)
+
+    def trend_rows(self) -> tuple[list[SessionSummary], str | None]:
+        """(the sessions of the hand chosen for the trend, that hand)."""
+        hand = self.hand_combo.currentData()
+        return [r for r in self.rows if hand is None or r.hand == hand], hand
 
     def _plot_trend(self) -> None:
         self.trend_plot.clear()
@@ -328,12 +368,13 @@ class ProgressView(QWidget):
         # The combo above names the trend; the axis carries its unit (a long title was cut off).
         self.trend_plot.setLabel("left", {"% of normal": "%"}.get(unit, unit) or title)
         self.trend_legend.setText("")
-        if not self.rows:
+        rows, _hand = self.trend_rows()
+        if not rows:
             return
-        x = np.array([r.started.timestamp() for r in self.rows])
+        x = np.array([r.started.timestamp() for r in rows])
         top, any_estimated = 0.0, False
-        estimated = self._estimated(key, joint)
-        for k, (label, v) in enumerate(trend_series(self.rows, key, joint).items()):
+        estimated = self._estimated(rows, key, joint)
+        for k, (label, v) in enumerate(trend_series(rows, key, joint).items()):
             ok = np.isfinite(v)
             if not ok.any():
                 continue
@@ -353,9 +394,9 @@ class ProgressView(QWidget):
             top = max(top, float(np.max(v[ok])))
         if key == "success":
             # The 95 % Wilson interval of each session's success rate.
-            lo = np.array([100 * r.success.low if r.success.attempts else np.nan for r in self.rows])
-            hi = np.array([100 * r.success.high if r.success.attempts else np.nan for r in self.rows])
-            v = trend_series(self.rows, key)["reached"]
+            lo = np.array([100 * r.success.low if r.success.attempts else np.nan for r in rows])
+            hi = np.array([100 * r.success.high if r.success.attempts else np.nan for r in rows])
+            v = trend_series(rows, key)["reached"]
             ok = np.isfinite(v)
             if ok.any():
                 bars = pg.ErrorBarItem(x=x[ok], y=v[ok], top=np.maximum(0.0, hi[ok] - v[ok]),
@@ -364,6 +405,9 @@ class ProgressView(QWidget):
                 self.trend_plot.addItem(bars)
                 legend.append("│ 95 % interval")
         jn = joint_norms().get(joint) if key == "arom" and joint is not None else None
+        own = [r.joints[joint].norm for r in rows if key == "arom" and joint in r.joints
+               and r.joints[joint].norm is not None and r.joints[joint].norm.source.startswith("the unaffected")]
+        jn = own[-1] if own else jn  # the patient's unaffected hand, where it was measured
         if jn is not None:
             arc = float(np.degrees(jn.arc_rad))
             norm = pg.InfiniteLine(arc, angle=0, pen=pg.mkPen("#1b7f3b", width=1, style=Qt.PenStyle.DashLine),
@@ -378,6 +422,11 @@ class ProgressView(QWidget):
                                    label="norm", labelOpts={"position": 0.06, "color": "#1b7f3b"})
             self.trend_plot.addItem(norm)
             top = max(top, 100.0)
+            measured = [r for r in rows if r.fingers]
+            if measured:  # which norm the percentages are of: the latest session's, and the others' when not it
+                used = [r.norm for r in measured]
+                others = sorted(set(used[:-1]) - {used[-1]})
+                legend.append(f"norm: {used[-1]}" + (f" (earlier sessions: {'; '.join(others)})" if others else ""))
         self._date_ticks(x)
         day = 86400.0
         pad = max(2 * day, 0.1 * (x.max() - x.min()))  # room for the outer dates' labels
@@ -403,9 +452,9 @@ class ProgressView(QWidget):
             year = d.year
         self.trend_plot.getAxis("bottom").setTicks([major, [(float(t), "") for t in x]])
 
-    def _estimated(self, key: str, joint: str | None) -> dict[str, np.ndarray]:
+    @staticmethod
+    def _estimated(rows: list[SessionSummary], key: str, joint: str | None) -> dict[str, np.ndarray]:
         """Per series label, which sessions' values are estimated (bool per session)."""
-        rows = self.rows
         if key == "tam":
             return {f: np.array([bool(r.fingers[f].tam.estimated) if f in r.fingers else False for r in rows])
                     for f in FINGERS}
@@ -437,7 +486,8 @@ class ProgressView(QWidget):
         warn = q.warnings
         self.detail_label.setText(
             f"Session {info.id}, {info.started_utc[:16].replace('T', ' ')} UTC: {info.protocol.replace('_', ' ')}, "
-            f"{info.layout} glove ({info.glove.n_imus} IMUs), {duration}. "
+            f"{summary.hand_words}, {info.layout} glove ({info.glove.n_imus} IMUs), {duration}. "
+            + (f"Norm: {summary.norm}. " if summary.fingers else "") +
             f"Success: {describe_success(summary.success)}. "
             f"Data: {q.lost_frames} frames lost, {q.reconnections} reconnections, {q.magnetic_disturbance_s:.0f} s "
             "magnetic disturbance " + ("⚠ " + "; ".join(warn) if warn else "✔ good"))
