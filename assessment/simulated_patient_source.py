@@ -344,8 +344,10 @@ def calibration_recording(settings: PatientSettings) -> Recording:
     """The simulated glove's own calibration session (still, six poses, figure-eight), as a recording."""
     from glove.simulator.scenario import Scenario, run_scenario
 
+    # The glove of that hand: a left glove is the mirror image of the right one of the same seed, with its
+    # own errors, so it is calibrated on its own calibration session.
     s = Scenario(motion="calibration", layout=settings.layout, seed=100_000 + settings.glove_seed,
-                 glove_seed=settings.glove_seed, rate_hz=settings.rate_hz)
+                 glove_seed=settings.glove_seed, rate_hz=settings.rate_hz, hand=settings.hand)
     return run_scenario(s, source="sim calibration")
 
 

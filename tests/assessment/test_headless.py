@@ -23,20 +23,23 @@ def run_cli(capsys, *argv) -> tuple[int, str, str]:
     return code, out.out, out.err
 
 
-@pytest.fixture(scope="module")
-def db_with_sessions(tmp_path_factory):
-    """Two sessions of one patient (the second reuses the glove's calibration) and their outputs.
+@pytest.fixture(scope="module", params=("right", "left"))
+def db_with_sessions(request, tmp_path_factory):
+    """Two sessions of one patient whose ``request.param`` hand is affected, wearing that hand's glove (the
+    second session reuses the glove's calibration), and their outputs.
 
     capsys is per test; the module-scoped runs capture stdout and stderr themselves.
     """
     path = tmp_path_factory.mktemp("headless") / "sessions.db"
     results = []
-    for protocol, reps in (("fist_clench", 3), ("index_point", 2)):
+    for k, (protocol, reps) in enumerate((("fist_clench", 3), ("index_point", 2))):
         out, err = io.StringIO(), io.StringIO()
+        # The first session records the affected side; the second takes the hand from the glove's hello.
+        extra = ["--affected-hand", request.param, "--hand", request.param] if k == 0 else []
         with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
             code = main(["session", "--headless", "--patient", "Ada Lovelace", "--protocol", protocol, "--reps",
-                         str(reps),
-                         "--source", SIM, "--db", str(path), "--json"])
+                         str(reps), "--source", SIM + f"&hand={request.param}", "--db", str(path), "--json",
+                         *extra])
         results.append((code, out.getvalue(), err.getvalue()))
     return path, results
 
@@ -48,6 +51,9 @@ def test_headless_session_prints_one_json_object_and_stores_the_session(db_with_
     res = json.loads(out)  # one JSON object, nothing else on stdout
     assert res["status"] == "complete" and res["protocol"] == "fist_clench" and res["reps_planned"] == 3
     assert res["glove"] == {"serial_number": "SIM-0021", "layout": "reduced", "n_imus": 6}
+    side = res["hand"]
+    assert side in ("left", "right") and res["hand_role"] == "affected"
+    assert res["norm"] == "published norm (260 deg)"  # the unaffected hand was never measured
     assert len(res["repetitions"]) == 3
     for k, r in enumerate(res["repetitions"]):
         assert r["index"] == k and r["cued"] == "fist_clench"
@@ -66,6 +72,8 @@ def test_headless_session_prints_one_json_object_and_stores_the_session(db_with_
         assert db.integrity_check() == []
         (s1, s2) = db.sessions(db.patient_id("Ada Lovelace"))
         assert s1.status == "complete" and s1.calibration_id == res["calibration_id"] is not None
+        assert (s1.hand, s1.hand_role, s2.hand, s2.hand_role) == (side, "affected", side, "affected")
+        assert db.affected_hand(db.patient_id("Ada Lovelace")) == side
         assert db.frame_count(s1.id) == res["quality"]["frames"] > 3000
         reps = db.repetitions(s1.id)
         assert [r["gesture"] for r in reps] == ["fist_clench"] * 3
@@ -188,3 +196,48 @@ def test_a_hand_length_outside_the_model_is_refused_before_anything_is_stored(tm
         assert exit_.value.code == 2
         assert why in capsys.readouterr().err
     assert not path.exists()
+
+
+def test_a_glove_for_the_other_hand_is_refused_and_one_that_cannot_say_needs_the_hand(tmp_path, capsys):
+    path = tmp_path / "sessions.db"
+    common = ["session", "--headless", "--patient", "Lefty", "--protocol", "fist_clench", "--reps", "1", "--db",
+              str(path), "--json"]
+    code, out, err = run_cli(capsys, *common, "--source", SIM + "&hand=right", "--hand", "left")
+    assert code == 1 and out == ""
+    assert err.strip().splitlines()[-1] == (
+        "glove-rehab session: This glove is for the right hand. Today's exercise is for the left hand: "
+        "put on the left-hand glove, or choose the right hand.")
+    code, _, err = run_cli(capsys, *common, "--source", SIM + "&hand=unknown")
+    assert code == 1 and err.strip().splitlines()[-1] == (
+        "glove-rehab session: This glove does not say which hand it is for: say which hand wears it with "
+        "--hand left or --hand right.")
+    with Database.open(path) as db:
+        assert db.sessions() == []  # refused before anything was stored
+    code, out, err = run_cli(capsys, *common, "--source", SIM + "&hand=unknown", "--hand", "right")
+    assert code == 0, err
+    assert json.loads(out)["hand"] == "right" and json.loads(out)["hand_role"] == "unknown"
+
+
+@pytest.mark.slow
+def test_the_unaffected_hand_is_the_norm_of_the_affected_one(tmp_path, capsys):
+    """A patient whose left hand is affected: the right hand's range-of-motion session is the left hand's norm."""
+    path = tmp_path / "sessions.db"
+    sim = "sim://?layout=full&impairment={}&seed=4&glove_seed={}&speed=max&hand={}"
+    common = ["session", "--headless", "--patient", "Lefty", "--protocol", "range_of_motion", "--reps", "2",
+              "--db", str(path), "--json"]
+    code, out, err = run_cli(capsys, *common, "--affected-hand", "left", "--source", sim.format(0.0, 31, "right"))
+    assert code == 0, err
+    right = json.loads(out)
+    assert (right["hand"], right["hand_role"], right["norm"]) == ("right", "unaffected", "published norm (260 deg)")
+    code, out, err = run_cli(capsys, *common, "--source", sim.format(0.5, 32, "left"))
+    assert code == 0, err
+    left = json.loads(out)
+    own = f"the unaffected right hand, session {right['session_id']}"
+    assert (left["hand"], left["hand_role"], left["norm"]) == ("left", "affected", own)
+    assert f"norm: {own}" in err
+    for f, tam in left["summary"]["tam"].items():
+        assert tam["norm_source"] == own and tam["norm_deg"] == pytest.approx(right["summary"]["tam"][f]["tam_deg"],
+                                                                              abs=0.06)
+        assert tam["percent_of_normal"] == pytest.approx(100.0 * tam["tam_deg"] / tam["norm_deg"], abs=0.1)
+    code, out, _ = run_cli(capsys, "history", "--patient", "Lefty", "--db", str(path))
+    assert code == 0 and f"left hand (affected): 1 session(s); norm: {own}" in out
