@@ -26,6 +26,7 @@ class AppContext(QObject):
     """
 
     patient_changed = Signal(object, str)  # id (or None), name
+    hand_changed = Signal(str)  # the hand the exercise is for, 'left' or 'right': the 3D hand redraws
     source_changed = Signal()
     data_changed = Signal()  # sessions or calibrations were written: views reload
 
@@ -40,6 +41,12 @@ class AppContext(QObject):
         self.patient_name = ""
         self.hand_length_mm: float | None = None
         self._hand: Hand | None = None
+        # The hand of today's exercise (the start view's hand choice) and the patient's affected side.
+        self.exercise_hand = "right"
+        self.affected_hand = "unknown"
+        # A simulated glove is made for the exercise's hand; tests set 'unknown' (a glove that cannot say)
+        # or the other hand (a wrong glove).
+        self.sim_hand: str | None = None
         self.source_kind = keys.read(settings, keys.GLOVE_KIND)
         if self.source_kind not in SOURCE_KINDS:
             self.source_kind = keys.GLOVE_KIND.default
@@ -58,10 +65,23 @@ class AppContext(QObject):
 
     def hand(self) -> Hand:
         """The patient's hand model, for the pipeline and the 3D hand: scaled from their hand length, or
-        the default hand when it is not known."""
+        the default hand when it is not known, on the side of today's exercise (:attr:`exercise_hand`)."""
         if self._hand is None:
-            self._hand = default_hand() if self.hand_length_mm is None else hand_from_size(self.hand_length_mm)
+            side = self.exercise_hand
+            self._hand = default_hand(side=side) if self.hand_length_mm is None else hand_from_size(
+                self.hand_length_mm, side=side)
         return self._hand
+
+    def set_hands(self, affected: str, exercise: str) -> None:
+        """The patient's affected side (``left``, ``right``, ``unknown``) and the hand today's exercise is for
+        (``left`` or ``right``)."""
+        if exercise not in ("left", "right"):
+            raise ValueError(f"the exercise is for the left or the right hand, not {exercise!r}")
+        changed = exercise != self.exercise_hand
+        self.affected_hand, self.exercise_hand = affected, exercise
+        if changed:
+            self._hand = None
+            self.hand_changed.emit(exercise)
 
     # --- glove -----------------------------------------------------------------------------------------
 
@@ -112,7 +132,9 @@ class AppContext(QObject):
             seeds = {"seed": glove_seed}
         else:
             seeds = {"seed": self.next_sim_seed()}
-        return "sim://?" + urlencode({"layout": self.sim_layout, **motion, **seeds, "speed": self.sim_speed})
+        hand = self.sim_hand or self.exercise_hand
+        return "sim://?" + urlencode({"layout": self.sim_layout, **motion, **seeds, "speed": self.sim_speed,
+                                      **({"hand": hand} if hand != "right" else {})})
 
     def next_sim_seed(self) -> int:
         seed = keys.read(self.settings, keys.GLOVE_SIM_SEED)

@@ -75,3 +75,16 @@ def export_session_files(db_path: Path, session_id: int, out_dir: Path) -> dict[
 
     with Database.open(db_path) as db:
         return export_session(db, session_id, out_dir)
+
+
+def affected_hand(db_path: Path, patient_id: int) -> str:
+    """The hand the stroke affected, as recorded for the patient: ``left``, ``right`` or ``unknown``."""
+    with Database.open(db_path) as db:
+        return db.affected_hand(patient_id)
+
+
+def set_affected_hand(db_path: Path, patient_id: int, side: str) -> str:
+    """Record the hand the stroke affected (``left``, ``right``, ``unknown``); returns it."""
+    with Database.open(db_path) as db:
+        db.set_affected_hand(patient_id, side)
+        return side

@@ -29,6 +29,7 @@ from assessment.protocols import (
     load_protocol,
 )
 from assessment.session import GuidedSession, Update
+from assessment.session.sides import GloveSideUnknown
 from assessment.storage import Database
 from glove.device import GloveInfo
 from glove.pipeline import Pipeline, PipelineOutput
@@ -46,15 +47,21 @@ class GuidedSessionTask(EngineTask):
     protocol : a protocol name (:func:`assessment.protocols.protocol_names`).
     reps : repetitions.
     source_url : stored with the session.
+    hand : the hand the exercise is for (``left``, ``right``); None: the glove's own.
+    worn_hand : the hand the user said wears a glove that cannot say which hand it is for (None: not asked).
     """
 
     name = "session"
 
-    def __init__(self, db_path: str | Path, patient_id: int, protocol: str, reps: int | None, source_url: str):
+    def __init__(self, db_path: str | Path, patient_id: int, protocol: str, reps: int | None, source_url: str,
+                 hand: str | None = None, worn_hand: str | None = None):
         self.db_path = Path(db_path)
         self.patient_id = patient_id
         self.protocol = load_protocol(protocol, reps)
         self.source_url = source_url
+        self.hand = hand
+        self.worn_hand = worn_hand
+        self.needs_hand = False  # the glove cannot say which hand it is for: the window asks, then starts again
         self.db: Database | None = None
         self.session: GuidedSession | None = None
         self._status: EngineStatus | None = None
@@ -68,12 +75,18 @@ class GuidedSessionTask(EngineTask):
     def open_source(self, url: str):
         # The database is opened once the glove has said hello (calibration_for): the worker ends the task
         # (and this closes it) only from then on.
-        self.session = GuidedSession(None, self.patient_id, self.protocol, url, log=log.info)
+        self.session = GuidedSession(None, self.patient_id, self.protocol, url, log=log.info, hand=self.hand,
+                                     worn_hand=self.worn_hand, ask="say which hand is wearing it")
         return self.session.open_source()
 
     def calibration_for(self, glove: GloveInfo):
         self.db = self.session.db = Database.open(self.db_path)
-        return self.session.calibration(glove)
+        try:
+            return self.session.calibration(glove)
+        except GloveSideUnknown:
+            # Set before the worker reports the failure (a ValueError, with the message) to the window.
+            self.needs_hand = True
+            raise
 
     def begin(self, glove: GloveInfo, pipeline: Pipeline, status: EngineStatus) -> list[EngineEvent]:
         self._status = status

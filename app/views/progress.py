@@ -480,6 +480,8 @@ class ProgressView(QWidget):
     def _show_detail(self, d: data.SessionDetail) -> None:
         self.detail = d
         info = d.info
+        # The replay draws the hand the session measured (a session before hands had a side: a right hand).
+        self.hand_view.set_hand(self.ctx.hand().with_side(info.hand if info.hand in ("left", "right") else "right"))
         duration = f"{d.t_s[-1] - d.t_s[0]:.0f} s of joint angles" if d.t_s.size else "no joint angles recorded"
         summary = d.summary
         q = summary.quality

@@ -29,8 +29,10 @@ from app.engine.events import RecordingStopped, RepetitionDone, SessionEnded, Se
 from app.engine.guided_task import GuidedSessionTask
 from app.views.cues import SOUNDED_STEPS, headline, summary_lines
 from app.widgets.hand3d import Hand3DView
+from app.widgets.which_hand import WhichHand
 from assessment.protocols import CalibrationFailed, CalibrationRestarted, Cue, load_protocol, protocol_names
 from assessment.session import session_hand
+from assessment.session.sides import WrongGlove, session_side
 from glove.joints import FINGERS, JOINT_INDEX, THUMB_JOINTS
 
 CURVE_WINDOW_S = 12.0
@@ -109,11 +111,16 @@ class SessionView(QWidget):
         cl.addWidget(self.instruction_label)
         cl.addWidget(self.reps_label)
         cl.addWidget(self.summary_label)
+        # A glove that cannot say which hand it is for: the patient says, and the session starts again.
+        self.which_hand = WhichHand()
+        self.which_hand.answered.connect(self._hand_answered)
+        cl.addWidget(self.which_hand)
         cl.addStretch(1)
 
         # --- the hand and the curve ---
         self.hand_view = Hand3DView(ctx.hand())
         ctx.patient_changed.connect(lambda *_: self.hand_view.set_hand(ctx.hand()))  # the patient's own size
+        ctx.hand_changed.connect(lambda *_: self.hand_view.set_hand(ctx.hand()))  # and the hand measured today
         self.plot = pg.PlotWidget()
         self.plot.setBackground("w")
         self.plot.setMinimumHeight(170)
@@ -151,6 +158,7 @@ class SessionView(QWidget):
         self.reps_total = 0
         self.session_id: int | None = None
         self._ours = False  # the engine is running our session
+        self._task: GuidedSessionTask | None = None
         self._last_written = -1
         ctx.engine.task_event.connect(self._on_event)
         ctx.engine.stopped.connect(self._on_stopped)
@@ -164,7 +172,9 @@ class SessionView(QWidget):
     def running(self) -> bool:
         return self._ours and self.ctx.engine.running
 
-    def start_session(self) -> None:
+    def start_session(self, worn_hand: str | None = None) -> None:
+        """Start a session of the chosen exercise on today's hand (``worn_hand``: the hand the patient said
+        wears a glove that cannot say which hand it is for)."""
         if self.ctx.patient_id is None:
             self.cue_label.setText("Choose a patient first (Start page)")
             return
@@ -178,7 +188,11 @@ class SessionView(QWidget):
         if engine.running:
             engine.stop()
         url = self.ctx.session_url()
-        task = GuidedSessionTask(self.ctx.db_path, self.ctx.patient_id, protocol, reps, url)
+        side = self.ctx.exercise_hand
+        task = GuidedSessionTask(self.ctx.db_path, self.ctx.patient_id, protocol, reps, url, hand=side,
+                                 worn_hand=worn_hand)
+        self._task = task
+        self.which_hand.setVisible(False)
         self.summary, self.cue, self.session_id = None, None, None
         self.reps_done, self.reps_total = 0, reps
         self.summary_label.setVisible(False)
@@ -189,7 +203,8 @@ class SessionView(QWidget):
         self._ours = True
         # The hand model of the session, chosen as the headless session chooses it (a simulated patient
         # without a measured length is measured with its own hand).
-        hand, _ = session_hand(self.ctx.hand_length_mm, url)
+        hand, _ = session_hand(self.ctx.hand_length_mm, url, side=side)
+        self.hand_view.set_hand(hand)
         engine.start(EngineConfig(url, hand=hand), task)
         self._update_buttons()
 
@@ -236,13 +251,34 @@ class SessionView(QWidget):
             case RecordingStopped():
                 self.instruction_label.setText(event.message)
             case SessionEnded():
+                if event.summary.get("session_id") is None:
+                    return  # it never began (the glove was refused): the failure's message stays
                 self._show_summary(event.summary)
 
     def _on_failed(self, message: str) -> None:
-        if self._ours:
+        if not self._ours:
+            return
+        if self._task is not None and self._task.needs_hand:
+            self.shape_label.setText("?")
+            self.cue_label.setText("Which hand?")
+            self.instruction_label.setText("")
+            self.which_hand.ask()
+            return
+        self.shape_label.setText("✖")
+        self.cue_label.setText("This glove cannot be used" if "This glove is for" in message
+                               else "Something went wrong")
+        self.instruction_label.setText(message)
+
+    def _hand_answered(self, side: str) -> None:
+        """The patient said which hand wears the glove: start again if it is today's hand, else say why not."""
+        try:
+            session_side("unknown", self.ctx.exercise_hand, worn_hand=side)
+        except WrongGlove as exc:
             self.shape_label.setText("✖")
-            self.cue_label.setText("Something went wrong")
-            self.instruction_label.setText(message)
+            self.cue_label.setText("This glove cannot be used")
+            self.instruction_label.setText(str(exc))
+            return
+        self.start_session(worn_hand=side)
 
     def _on_stopped(self, _reason: str) -> None:
         if not self._ours:

@@ -24,6 +24,7 @@ from app import settings as keys
 from app.background import run_in_background
 from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
+from app.widgets.hand_choice import HandChoice
 from app.widgets.link_badge import LinkBadge
 from assessment.storage import HAND_LENGTH_RANGE_MM, check_hand_length_mm
 
@@ -105,6 +106,8 @@ class StartView(QWidget):
         row.addWidget(self.add_button)
         pl.addLayout(row)
         pl.addWidget(self.patient_message)
+        self.hand_choice = HandChoice()  # the affected side and today's hand (issue 13)
+        pl.addWidget(self.hand_choice)
 
         # --- glove ---
         gbox = QGroupBox("2. Which glove?")
@@ -167,8 +170,10 @@ class StartView(QWidget):
         self.setTabOrder(self.patients, self.new_name)
         self.setTabOrder(self.new_name, self.hand_length)
         self.setTabOrder(self.hand_length, self.add_button)
-        self.setTabOrder(self.add_button, self.kind_auto)
+        self.setTabOrder(self.add_button, self.hand_choice)
+        self.setTabOrder(self.hand_choice, self.kind_auto)
 
+        self.hand_choice.bind(ctx)
         ctx.engine.glove_ready.connect(self._glove_ready)
         ctx.engine.failed.connect(self._failed)
         ctx.engine.stopped.connect(lambda _reason: self._update_connect_button())

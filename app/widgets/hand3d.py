@@ -5,6 +5,13 @@ are dots, and the palm is a filled plate from the wrist through the knuckles, so
 a surface and a fist as fingers folded under it. Only the angles come from the engine; the geometry is the
 patient's hand model, so a bigger hand looks bigger, and the camera is fitted to it.
 
+The hand drawn is the hand measured, as its owner sees it. :func:`glove.kinematics.forward` gives a left
+hand as the mirror image of the right one (the thumb on the palm frame's -y side, ``docs/hands.md``), and
+the camera is mirrored with it (:func:`camera_azimuth_deg`: the same angle on the other side of the palm's
+x-z plane): looking over the back of their own hand, palm down, fingers away, a patient sees a right hand
+with its thumb on the left of the screen and a left hand with its thumb on the right, each the mirror
+image of the other.
+
 Drawing cost. The OpenGL view is a :class:`QOpenGLWindow` in a window container, not a ``QOpenGLWidget``: a
 ``QOpenGLWidget`` anywhere in a window (even on a hidden page) makes Qt compose the *whole* window through
 OpenGL on every repaint, which under software OpenGL (Xvfb, remote desktops, old graphics drivers) cost the
@@ -33,7 +40,8 @@ BACKGROUND_RGB = (246, 246, 242)
 # The camera: above the back of the hand, on the thumb side and a little towards the wrist, so the fingers
 # point away from the viewer and a fist shows the knuckles and the folded fingers rather than a pile of bones.
 CAMERA_ELEVATION_DEG = 45.0
-# Around the palm z (dorsal) axis from its x (distal) axis: 90 is the thumb side, 180 the wrist.
+# Around the palm z (dorsal) axis from its x (distal) axis: 90 is the thumb side, 180 the wrist (a right
+# hand's; a left hand's camera is its mirror image, -150).
 CAMERA_AZIMUTH_DEG = 150.0
 CAMERA_FOV_DEG = 45.0
 FIT_MARGIN = 0.72  # of the bounding sphere of the open and the closed hand (a loose bound): the hand fills the view
@@ -86,6 +94,18 @@ def camera_for(hand: Hand) -> tuple[np.ndarray, float]:
     return centre, distance
 
 
+def camera_azimuth_deg(hand: Hand) -> float:
+    """The camera's azimuth for ``hand``: :data:`CAMERA_AZIMUTH_DEG` for a right hand, mirrored for a left one
+    (its thumb is on the palm frame's -y side), so each is seen from its thumb side and the wrist."""
+    return CAMERA_AZIMUTH_DEG if getattr(hand, "side", "right") == "right" else -CAMERA_AZIMUTH_DEG
+
+
+def project_to_screen(points_mm: np.ndarray, hand: Hand) -> np.ndarray:
+    """(N, 2) screen coordinates (right, up; mm, orthographic) of palm-frame points as ``hand``'s camera sees
+    them: what the drawing shows, for checking it (a left hand's thumb must be on the right)."""
+    return np.asarray(points_mm, dtype=float) @ view_axes(azimuth_deg=camera_azimuth_deg(hand)).T
+
+
 def view_axes(elevation_deg: float = CAMERA_ELEVATION_DEG, azimuth_deg: float = CAMERA_AZIMUTH_DEG) -> np.ndarray:
     """(2, 3): the screen's right and up directions in the palm frame for the camera angles (pyqtgraph's)."""
     el, az = np.radians(elevation_deg), np.radians(azimuth_deg)
@@ -104,12 +124,16 @@ def opengl_usable() -> bool:
 class _ProjectedHand(QWidget):
     """The same hand drawn with QPainter from the same camera (orthographic), where OpenGL is not available."""
 
-    def __init__(self, centre: np.ndarray, extent_mm: float, parent: QWidget | None = None):
+    def __init__(self, centre: np.ndarray, extent_mm: float, azimuth_deg: float = CAMERA_AZIMUTH_DEG,
+                 parent: QWidget | None = None):
         super().__init__(parent)
         self.lines: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self.setMinimumSize(320, 260)
         self.centre, self.extent_mm = centre, extent_mm
-        self._axes = view_axes()
+        self._axes = view_axes(azimuth_deg=azimuth_deg)
+
+    def set_azimuth(self, azimuth_deg: float) -> None:
+        self._axes = view_axes(azimuth_deg=azimuth_deg)
 
     def set_lines(self, bones, palm, joints) -> None:
         self.lines = (bones, palm, joints)
@@ -180,7 +204,8 @@ class Hand3DView(QWidget):
         centre, distance = camera_for(self.hand)
         if not opengl_usable():
             self.gl = None
-            self.view = _ProjectedHand(centre, 2.0 * distance * np.tan(np.radians(CAMERA_FOV_DEG) / 2.0))
+            self.view = _ProjectedHand(centre, 2.0 * distance * np.tan(np.radians(CAMERA_FOV_DEG) / 2.0),
+                                       camera_azimuth_deg(self.hand))
             self.uses_opengl = False
         else:
             import pyqtgraph.opengl as gl
@@ -222,13 +247,14 @@ class Hand3DView(QWidget):
             from pyqtgraph import Vector
 
             self.gl.setCameraPosition(pos=Vector(*centre), distance=distance, elevation=CAMERA_ELEVATION_DEG,
-                                      azimuth=CAMERA_AZIMUTH_DEG)
+                                      azimuth=camera_azimuth_deg(self.hand))
         else:
+            self.view.set_azimuth(camera_azimuth_deg(self.hand))
             self.view.centre = centre
             self.view.extent_mm = 2.0 * distance * np.tan(np.radians(CAMERA_FOV_DEG) / 2.0)
 
     def set_hand(self, hand: Hand) -> None:
-        """Draw ``hand`` from now on (a patient's own size), the camera fitted to it."""
+        """Draw ``hand`` from now on (a patient's own size and the side measured), the camera fitted to it."""
         self.hand = hand
         self._fit_camera()
         if self._last is not None:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from app.engine import Engine, EngineConfig
 from app.engine.events import ENGINE_EVENTS, SessionEnded
@@ -33,7 +34,7 @@ def stored(db_path) -> dict:
         return {
             "angles": (t, a, sd),
             "session": (info.protocol, info.layout, info.status, info.status_message, info.source,
-                        info.calibration_id is not None, info.joint_names),
+                        info.calibration_id is not None, info.joint_names, info.hand, info.hand_role),
             "quality": (info.lost_frames, info.reconnections, info.magnetic_disturbance_s),
             "frames": db.frame_count(info.id), "samples": t.size,
             "repetitions": reps, "metrics": db.metrics(info.id), "events": db.events(info.id),
@@ -57,22 +58,24 @@ def same(a, b, path="") -> None:
         assert a == b, (path, a, b)
 
 
-def test_the_gui_task_and_the_headless_session_store_the_same_rows(qtbot, tmp_path):
+@pytest.mark.parametrize("side", ["right", "left"])
+def test_the_gui_task_and_the_headless_session_store_the_same_rows(qtbot, tmp_path, side):
     headless_db, gui_db = tmp_path / "headless.sqlite3", tmp_path / "gui.sqlite3"
     protocol = load_protocol("fist_clench", REPS)
+    sim = SIM + f"&hand={side}"
     with Database.open(headless_db) as db:
-        result = run_session(db, PATIENT, protocol, SIM, log=lambda _text: None)
-    assert result["status"] == "complete"
+        result = run_session(db, PATIENT, protocol, sim, log=lambda _text: None, hand=side, affected_hand=side)
+    assert result["status"] == "complete" and (result["hand"], result["hand_role"]) == (side, "affected")
 
     with Database.open(gui_db) as db:
-        pid = db.add_patient(PATIENT)
+        pid = db.add_patient(PATIENT, affected_hand=side)
     engine = Engine()
-    task = GuidedSessionTask(gui_db, pid, "fist_clench", REPS, SIM)
+    task = GuidedSessionTask(gui_db, pid, "fist_clench", REPS, sim, hand=side)
     events = []
     engine.task_event.connect(events.append)
-    hand, _ = session_hand(None, SIM)
+    hand, _ = session_hand(None, sim, side=side)
     with qtbot.waitSignal(engine.stopped, timeout=180_000) as stopped:
-        engine.start(EngineConfig(SIM, hand=hand), task)
+        engine.start(EngineConfig(sim, hand=hand), task)
     assert stopped.args == ["done"]
     summary = [e for e in events if isinstance(e, SessionEnded)][-1].summary
     # Only state changes cross the worker boundary, each as a typed event: no string kinds, none per sample.

@@ -4,6 +4,7 @@ session stored where the protocol ended (the two-adapter test is tests/app/test_
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from assessment.cli.session import _read_chunk, _stack
 from assessment.protocols import load_protocol
@@ -15,10 +16,11 @@ from glove.solver import make_solver
 SIM = "sim://?layout=reduced&impairment=0.2&seed=11&glove_seed=12&speed=max"
 
 
-def start(db: Database, reps: int = 2) -> tuple[GuidedSession, Pipeline]:
-    session = GuidedSession(db, db.add_patient("P"), load_protocol("fist_clench", reps), SIM)
+def start(db: Database, reps: int = 2, side: str = "right") -> tuple[GuidedSession, Pipeline]:
+    sim = SIM + f"&hand={side}"
+    session = GuidedSession(db, db.add_patient("P"), load_protocol("fist_clench", reps), sim, hand=side)
     glove = session.open_source().read_hello()
-    hand, _ = session_hand(None, SIM)
+    hand, _ = session_hand(None, sim, side=side)
     pipeline = Pipeline(glove, hand, session.calibration(glove), solver=make_solver(hand, glove.sensor_segments))
     session.begin(pipeline)
     return session, pipeline
@@ -59,9 +61,10 @@ def test_a_full_disk_mid_session_fails_the_session_cleanly(tmp_path):
         assert session.window_summary("done")["failure"].startswith("Recording stopped")
 
 
-def test_nothing_after_the_protocols_end_is_stored(tmp_path):
+@pytest.mark.parametrize("side", ["right", "left"])
+def test_nothing_after_the_protocols_end_is_stored(tmp_path, side):
     with Database.open(tmp_path / "db.sqlite3") as db:
-        session, pipeline = start(db)
+        session, pipeline = start(db, side=side)
         try:
             run(session, pipeline)
             session.finish("done")
@@ -76,4 +79,6 @@ def test_nothing_after_the_protocols_end_is_stored(tmp_path):
         assert np.all(np.diff(t) > 0)
         res = session.results()
         assert res["status"] == "complete" and len(res["repetitions"]) == 2
+        assert res["hand"] == side == db.session(session.session_id).hand and res["hand_role"] == "unknown"
+        assert all(r["recognised"] == "fist_clench" and r["success"] for r in res["repetitions"])
         assert res["quality"]["frames"] == frames.size

@@ -1,0 +1,143 @@
+"""Which hand: the hand the stroke affected (recorded on the patient) and the hand today's exercise is for.
+
+Two groups of large radio buttons, in words (never told by colour), each with a keyboard mnemonic and
+arrow keys within its group:
+
+- "Which hand did the stroke affect?": Left, Right, Not known (stored on the patient);
+- "Which hand exercises today?": the left or the right hand, each saying its role ("the affected hand", "the
+  other hand: its ranges become the norm"), the affected hand chosen by default.
+
+The glove must then be for that hand (the session refuses another with one message, and asks which hand
+wears a glove that cannot say: :mod:`assessment.session.sides`). Bound to the window's
+:class:`~app.context.AppContext` (:meth:`HandChoice.bind`), it reads the chosen patient's affected side
+and stores the one the user chooses (background jobs), and keeps the context's hands up to date.
+"""
+
+from __future__ import annotations
+
+from PySide6.QtCore import Signal
+from PySide6.QtWidgets import QButtonGroup, QGroupBox, QHBoxLayout, QLabel, QRadioButton, QVBoxLayout, QWidget
+
+from app import data
+from app.background import run_in_background
+
+AFFECTED_CHOICES = (("left", "&Left"), ("right", "R&ight"), ("unknown", "Not &known"))
+EXERCISE_CHOICES = (("left", "Le&ft hand"), ("right", "Ri&ght hand"))
+
+
+def exercise_words(side: str, affected: str) -> str:
+    """A hand's button text: ``"Left hand: the affected hand"``, ``"Right hand: the other hand (its ranges
+    become the norm)"``, or just the hand when the affected side is not known (mnemonics kept)."""
+    text = dict(EXERCISE_CHOICES)[side]
+    if affected not in ("left", "right"):
+        return text
+    if side == affected:
+        return f"{text}: the affected hand"
+    return f"{text}: the other hand (its ranges become the norm)"
+
+
+class HandChoice(QGroupBox):
+    """The two choices; :attr:`changed` ``(affected, exercise)`` when either changes by the user or
+    :meth:`set_affected`."""
+
+    changed = Signal(str, str)
+    affected_chosen = Signal(str)  # the user chose the affected side (to be stored on the patient)
+
+    def __init__(self, parent: QWidget | None = None):
+        super().__init__("Which hand?", parent)
+        self.setObjectName("hand_choice")
+        self.affected_buttons: dict[str, QRadioButton] = {}
+        self.exercise_buttons: dict[str, QRadioButton] = {}
+        self.affected_group = QButtonGroup(self)
+        self.exercise_group = QButtonGroup(self)
+        affected_row = QHBoxLayout()
+        for side, text in AFFECTED_CHOICES:
+            b = QRadioButton(text)
+            b.setAccessibleName(f"stroke affected: {side}")
+            b.setMinimumHeight(36)  # large targets for a weak hand
+            self.affected_group.addButton(b)
+            self.affected_buttons[side] = b
+            affected_row.addWidget(b)
+            b.toggled.connect(lambda on, s=side: on and self._affected_toggled(s))
+        affected_row.addStretch(1)
+        exercise_box = QVBoxLayout()
+        for side, _text in EXERCISE_CHOICES:
+            b = QRadioButton()
+            b.setAccessibleName(f"exercise the {side} hand")
+            b.setMinimumHeight(36)
+            self.exercise_group.addButton(b)
+            self.exercise_buttons[side] = b
+            exercise_box.addWidget(b)
+            b.toggled.connect(lambda on: on and self._emit())
+        self.affected_buttons["unknown"].setChecked(True)
+        self.exercise_buttons["right"].setChecked(True)
+        self.message = QLabel("")
+        self.message.setWordWrap(True)
+        layout = QVBoxLayout(self)
+        layout.addWidget(QLabel("Which hand did the stroke affect?"))
+        layout.addLayout(affected_row)
+        layout.addWidget(QLabel("Which hand exercises today? (put the glove on it)"))
+        layout.addLayout(exercise_box)
+        layout.addWidget(self.message)
+        self._words()
+
+    @property
+    def affected(self) -> str:
+        return next(s for s, b in self.affected_buttons.items() if b.isChecked())
+
+    @property
+    def exercise(self) -> str:
+        return next(s for s, b in self.exercise_buttons.items() if b.isChecked())
+
+    def set_affected(self, side: str) -> None:
+        """Show the patient's recorded affected side; today's hand becomes the affected hand (when known)."""
+        for b in list(self.affected_buttons.values()) + list(self.exercise_buttons.values()):
+            b.blockSignals(True)
+        self.affected_buttons.get(side, self.affected_buttons["unknown"]).setChecked(True)
+        if side in self.exercise_buttons:
+            self.exercise_buttons[side].setChecked(True)
+        for b in list(self.affected_buttons.values()) + list(self.exercise_buttons.values()):
+            b.blockSignals(False)
+        self._emit()
+
+    def bind(self, ctx) -> None:
+        """Follow ``ctx`` (an :class:`~app.context.AppContext`): the chosen patient's recorded affected side
+        is shown, a side the user chooses is stored on the patient, and ``ctx.set_hands`` follows the choice."""
+        self._ctx = ctx
+        ctx.patient_changed.connect(self._patient_changed)
+        self.changed.connect(ctx.set_hands)
+        self.affected_chosen.connect(self._store_affected)
+        self.changed.emit(self.affected, self.exercise)
+
+    def _patient_changed(self, patient_id, _name: str) -> None:
+        if patient_id is None:
+            return
+        run_in_background(lambda: data.affected_hand(self._ctx.db_path, int(patient_id)), self.set_affected,
+                          self._failed, context=self)
+
+    def _store_affected(self, side: str) -> None:
+        pid = self._ctx.patient_id
+        if pid is None:
+            self.message.setText("Choose the patient first: the affected hand is recorded for them.")
+            return
+        run_in_background(lambda: data.set_affected_hand(self._ctx.db_path, int(pid), side),
+                          lambda _side: self.message.setText(""), self._failed, context=self)
+
+    def _failed(self, message: str) -> None:
+        self.message.setText(f"✖ {message}")
+
+    def _affected_toggled(self, side: str) -> None:
+        if side in self.exercise_buttons:
+            self.exercise_buttons[side].blockSignals(True)
+            self.exercise_buttons[side].setChecked(True)
+            self.exercise_buttons[side].blockSignals(False)
+        self.affected_chosen.emit(side)
+        self._emit()
+
+    def _words(self) -> None:
+        for side, b in self.exercise_buttons.items():
+            b.setText(exercise_words(side, self.affected))
+
+    def _emit(self) -> None:
+        self._words()
+        self.changed.emit(self.affected, self.exercise)
