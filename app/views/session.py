@@ -68,7 +68,7 @@ class SessionView(QWidget):
         self.reps_spin.setAccessibleName("repetitions")
         self.start_button = QPushButton("Start  ▶")
         self.start_button.setObjectName("primary")
-        self.start_button.clicked.connect(self.start_session)
+        self.start_button.clicked.connect(lambda _checked=False: self.start_session())
         self.stop_button = QPushButton("Stop  ■")
         self.stop_button.setObjectName("primary")
         self.stop_button.clicked.connect(self.stop_session)
@@ -278,6 +278,8 @@ class SessionView(QWidget):
             self.cue_label.setText("This glove cannot be used")
             self.instruction_label.setText(str(exc))
             return
+        if self.ctx.engine.running:
+            self.ctx.engine.stop()  # the refused stream may still be closing: let it end first
         self.start_session(worn_hand=side)
 
     def _on_stopped(self, _reason: str) -> None:

@@ -106,8 +106,7 @@ class StartView(QWidget):
         row.addWidget(self.add_button)
         pl.addLayout(row)
         pl.addWidget(self.patient_message)
-        self.hand_choice = HandChoice()  # the affected side and today's hand (issue 13)
-        pl.addWidget(self.hand_choice)
+        self.hand_choice = HandChoice()  # 3. the affected side and today's hand, under the glove
 
         # --- glove ---
         gbox = QGroupBox("2. Which glove?")
@@ -162,7 +161,10 @@ class StartView(QWidget):
 
         cols = QHBoxLayout()
         cols.addWidget(pbox, 2)
-        cols.addWidget(gbox, 3)
+        right = QVBoxLayout()
+        right.addWidget(gbox, 1)
+        right.addWidget(self.hand_choice)
+        cols.addLayout(right, 3)
         layout = QVBoxLayout(self)
         layout.addWidget(heading)
         layout.addLayout(cols, 1)

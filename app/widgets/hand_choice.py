@@ -3,9 +3,9 @@
 Two groups of large radio buttons, in words (never told by colour), each with a keyboard mnemonic and
 arrow keys within its group:
 
-- "Which hand did the stroke affect?": Left, Right, Not known (stored on the patient);
-- "Which hand exercises today?": the left or the right hand, each saying its role ("the affected hand", "the
-  other hand: its ranges become the norm"), the affected hand chosen by default.
+- "Stroke affected": left, right, not known (stored on the patient);
+- "Exercising today": the left or the right hand, each saying its role ("affected", "the other hand", whose
+  sessions become the patient's own norm), the affected hand chosen by default.
 
 The glove must then be for that hand (the session refuses another with one message, and asks which hand
 wears a glove that cannot say: :mod:`assessment.session.sides`). Bound to the window's
@@ -15,8 +15,18 @@ and stores the one the user chooses (background jobs), and keeps the context's h
 
 from __future__ import annotations
 
-from PySide6.QtCore import Signal
-from PySide6.QtWidgets import QButtonGroup, QGroupBox, QHBoxLayout, QLabel, QRadioButton, QVBoxLayout, QWidget
+from PySide6.QtCore import Qt, Signal
+from PySide6.QtWidgets import (
+    QButtonGroup,
+    QGridLayout,
+    QGroupBox,
+    QHBoxLayout,
+    QLabel,
+    QRadioButton,
+    QSizePolicy,
+    QVBoxLayout,
+    QWidget,
+)
 
 from app import data
 from app.background import run_in_background
@@ -25,15 +35,17 @@ AFFECTED_CHOICES = (("left", "&Left"), ("right", "R&ight"), ("unknown", "Not &kn
 EXERCISE_CHOICES = (("left", "Le&ft hand"), ("right", "Ri&ght hand"))
 
 
+GLOVE_HINT = "Put the glove on that hand."
+NORM_HINT = "The other hand's sessions are the norm."
+
+
 def exercise_words(side: str, affected: str) -> str:
-    """A hand's button text: ``"Left hand: the affected hand"``, ``"Right hand: the other hand (its ranges
-    become the norm)"``, or just the hand when the affected side is not known (mnemonics kept)."""
+    """A hand's button text: ``"Left hand (affected)"``, ``"Right hand (the other)"``, or just the hand when
+    the affected side is not known (mnemonics kept)."""
     text = dict(EXERCISE_CHOICES)[side]
     if affected not in ("left", "right"):
         return text
-    if side == affected:
-        return f"{text}: the affected hand"
-    return f"{text}: the other hand (its ranges become the norm)"
+    return f"{text} (affected)" if side == affected else f"{text} (the other)"
 
 
 class HandChoice(QGroupBox):
@@ -44,7 +56,7 @@ class HandChoice(QGroupBox):
     affected_chosen = Signal(str)  # the user chose the affected side (to be stored on the patient)
 
     def __init__(self, parent: QWidget | None = None):
-        super().__init__("Which hand?", parent)
+        super().__init__("3. Which hand?", parent)
         self.setObjectName("hand_choice")
         self.affected_buttons: dict[str, QRadioButton] = {}
         self.exercise_buttons: dict[str, QRadioButton] = {}
@@ -54,31 +66,46 @@ class HandChoice(QGroupBox):
         for side, text in AFFECTED_CHOICES:
             b = QRadioButton(text)
             b.setAccessibleName(f"stroke affected: {side}")
-            b.setMinimumHeight(36)  # large targets for a weak hand
+            b.setMinimumHeight(32)  # large targets for a weak hand
             self.affected_group.addButton(b)
             self.affected_buttons[side] = b
             affected_row.addWidget(b)
-            b.toggled.connect(lambda on, s=side: on and self._affected_toggled(s))
         affected_row.addStretch(1)
-        exercise_box = QVBoxLayout()
+        exercise_box = QVBoxLayout()  # one answer a row: each says its role in words
         for side, _text in EXERCISE_CHOICES:
             b = QRadioButton()
             b.setAccessibleName(f"exercise the {side} hand")
-            b.setMinimumHeight(36)
+            b.setMinimumHeight(32)
             self.exercise_group.addButton(b)
             self.exercise_buttons[side] = b
             exercise_box.addWidget(b)
-            b.toggled.connect(lambda on: on and self._emit())
         self.affected_buttons["unknown"].setChecked(True)
         self.exercise_buttons["right"].setChecked(True)
+        for side, b in self.affected_buttons.items():  # connected once both groups have a choice
+            b.toggled.connect(lambda on, s=side: on and self._affected_toggled(s))
+        for b in self.exercise_buttons.values():
+            b.toggled.connect(lambda on: on and self._exercise_toggled())
         self.message = QLabel("")
         self.message.setWordWrap(True)
+        self.message.setVisible(False)  # only when there is something to say
+        self.hint = QLabel("")
+        self.hint.setWordWrap(True)
+        # One row per question, its answers beside it; the hint under both.
+        grid = QGridLayout()
+        grid.addWidget(QLabel("Stroke affected:"), 0, 0)
+        grid.addLayout(affected_row, 0, 1)
+        today = QLabel("Exercising today:")
+        today.setAlignment(Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignTop)
+        grid.addWidget(today, 1, 0)
+        grid.addLayout(exercise_box, 1, 1)
+        grid.setColumnStretch(1, 1)
         layout = QVBoxLayout(self)
-        layout.addWidget(QLabel("Which hand did the stroke affect?"))
-        layout.addLayout(affected_row)
-        layout.addWidget(QLabel("Which hand exercises today? (put the glove on it)"))
-        layout.addLayout(exercise_box)
+        layout.addLayout(grid)
+        layout.addWidget(self.hint)
         layout.addWidget(self.message)
+        self.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Fixed)  # never squeezed into overlap
+        self._ctx = None
+        self._user_chose = False  # since the patient's recorded side was asked for
         self._words()
 
     @property
@@ -112,21 +139,31 @@ class HandChoice(QGroupBox):
     def _patient_changed(self, patient_id, _name: str) -> None:
         if patient_id is None:
             return
-        run_in_background(lambda: data.affected_hand(self._ctx.db_path, int(patient_id)), self.set_affected,
+        self._user_chose = False
+
+        def recorded(side: str, pid=int(patient_id)) -> None:
+            # A choice the user made while the database was asked, or another patient chosen since, wins.
+            if not self._user_chose and self._ctx.patient_id == pid:
+                self.set_affected(side)
+
+        run_in_background(lambda: data.affected_hand(self._ctx.db_path, int(patient_id)), recorded,
                           self._failed, context=self)
 
     def _store_affected(self, side: str) -> None:
         pid = self._ctx.patient_id
         if pid is None:
             self.message.setText("Choose the patient first: the affected hand is recorded for them.")
+            self.message.setVisible(True)
             return
         run_in_background(lambda: data.set_affected_hand(self._ctx.db_path, int(pid), side),
-                          lambda _side: self.message.setText(""), self._failed, context=self)
+                          lambda _side: self.message.setVisible(False), self._failed, context=self)
 
     def _failed(self, message: str) -> None:
         self.message.setText(f"✖ {message}")
+        self.message.setVisible(True)
 
     def _affected_toggled(self, side: str) -> None:
+        self._user_chose = True
         if side in self.exercise_buttons:
             self.exercise_buttons[side].blockSignals(True)
             self.exercise_buttons[side].setChecked(True)
@@ -134,9 +171,14 @@ class HandChoice(QGroupBox):
         self.affected_chosen.emit(side)
         self._emit()
 
+    def _exercise_toggled(self) -> None:
+        self._user_chose = True
+        self._emit()
+
     def _words(self) -> None:
         for side, b in self.exercise_buttons.items():
             b.setText(exercise_words(side, self.affected))
+        self.hint.setText(GLOVE_HINT + (" " + NORM_HINT if self.affected in ("left", "right") else ""))
 
     def _emit(self) -> None:
         self._words()
