@@ -13,6 +13,7 @@ from assessment.storage import resolve_db_path
 from glove.hand import Hand, default_hand, hand_from_size
 
 SOURCE_KINDS = ("auto", "port", "sim")
+LEFT_GLOVE_SEED_OFFSET = 1_000_000  # the simulated left glove's seed beside the right one's
 
 
 class AppContext(QObject):
@@ -126,13 +127,17 @@ class AppContext(QObject):
         # defaults to its seed, so the URL stays what it was when scripted streams had no glove_seed); a
         # session's patient gets a new seed and names the glove by glove_seed.
         glove_seed = keys.read(self.settings, keys.GLOVE_SIM_GLOVE_SEED)
+        hand = self.sim_hand or self.exercise_hand
+        if hand == "left":
+            # A left glove is another glove, as a real one is another device: its own serial number, so that
+            # neither hand's glove runs on the other's stored calibration.
+            glove_seed += LEFT_GLOVE_SEED_OFFSET
         if not motion:
             seeds = {"seed": self.next_sim_seed(), "glove_seed": glove_seed}
         elif motion.get("motion") == "calibration":
             seeds = {"seed": glove_seed}
         else:
             seeds = {"seed": self.next_sim_seed()}
-        hand = self.sim_hand or self.exercise_hand
         return "sim://?" + urlencode({"layout": self.sim_layout, **motion, **seeds, "speed": self.sim_speed,
                                       **({"hand": hand} if hand != "right" else {})})
 

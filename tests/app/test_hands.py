@@ -142,6 +142,8 @@ def test_a_guided_session_with_a_left_glove_runs_through_the_window(make_window,
     with Database.open(db_path) as db:
         (info,) = db.sessions(pid)
         assert (info.status, info.hand, info.hand_role, info.glove.hand) == ("complete", "left", "affected", "left")
+        # The simulated left glove is another glove than the right one: its own serial, its own calibration.
+        assert info.glove.serial_number == "SIM-1000001" and info.calibration_id is not None
 
 
 def test_the_window_refuses_the_wrong_glove_and_asks_when_the_glove_cannot_say(make_window, qtbot, db_path):
