@@ -198,7 +198,8 @@ class SessionView(QWidget):
         self.summary_label.setVisible(False)
         self.shape_label.setText("◌")
         self.cue_label.setText("Connecting to the glove…")
-        self.instruction_label.setText("Lay your hand flat on the table and keep it still.")
+        # Which hand, in words: the glove must be on it (a glove for the other hand is refused).
+        self.instruction_label.setText(f"Lay your {side} hand flat on the table and keep it still.")
         self._show_reps()
         self._ours = True
         # The hand model of the session, chosen as the headless session chooses it (a simulated patient

@@ -43,8 +43,12 @@ def test_the_progress_view_trends_each_hand_apart_and_says_its_norm(make_window,
     curves = {item.name(): np.asarray(item.yData) for item in view.trend_plot.getPlotItem().listDataItems()}
     np.testing.assert_allclose(curves["index (hollow: estimated)"], [100.0])
     assert "norm: published norm (260 deg)" in view.trend_legend.text()
+    view.table.selectRow(1)
+    qtbot.waitUntil(lambda: "Session 2" in view.detail_label.text(), timeout=5000)
+    assert view.hand_view.hand.side == "right"  # the replay draws the hand the session measured
     view.table.selectRow(2)
     qtbot.waitUntil(lambda: "Session 3" in view.detail_label.text(), timeout=5000)
+    assert view.hand_view.hand.side == "left"
     assert "left hand (affected)" in view.detail_label.text()
     assert f"Norm: the unaffected right hand, session {right}." in view.detail_label.text()
 
@@ -109,6 +113,13 @@ def test_a_guided_session_with_a_left_glove_runs_through_the_window(make_window,
     qtbot.keyClick(start.new_name, Qt.Key.Key_Return)
     qtbot.waitUntil(lambda: window.ctx.patient_name == "Lena Left", timeout=5000)
     choice = start.hand_choice
+    # By keyboard: the arrow keys move within a question's answers (words on every button, no colour).
+    window.activateWindow()
+    qtbot.waitUntil(window.isActiveWindow, timeout=5000)
+    choice.affected_buttons["unknown"].setFocus()
+    qtbot.waitUntil(choice.affected_buttons["unknown"].hasFocus, timeout=5000)
+    qtbot.keyClick(choice.affected_buttons["unknown"], Qt.Key.Key_Left)
+    assert choice.affected == "right" and choice.exercise == "right" and window.ctx.exercise_hand == "right"
     qtbot.mouseClick(choice.affected_buttons["left"], Qt.MouseButton.LeftButton)
     assert choice.exercise == "left" and window.ctx.exercise_hand == "left"
     assert choice.exercise_buttons["left"].text() == "Le&ft hand (affected)"
@@ -128,6 +139,7 @@ def test_a_guided_session_with_a_left_glove_runs_through_the_window(make_window,
     qtbot.keyClicks(view.reps_spin, "2")
     assert view.reps_spin.value() == 2
     qtbot.mouseClick(view.start_button, Qt.MouseButton.LeftButton)
+    assert view.instruction_label.text() == "Lay your left hand flat on the table and keep it still."
     qtbot.waitUntil(lambda: view.cue is not None and view.cue.step == "hold", timeout=30000)
     qtbot.waitUntil(lambda: view.hand_view._last is not None and view.hand_view._last.max() > 0.5, timeout=10000)
     assert view.hand_view.hand.side == "left" and thumb_right_of_little(view.hand_view)
