@@ -230,7 +230,8 @@ class SessionView(QWidget):
                 self.session_id = event.session_id
                 self.reps_total = event.reps
                 if not event.calibrated_glove:
-                    self.instruction_label.setText("Lay your hand flat on the table and keep it still. "
+                    self.instruction_label.setText(f"Lay your {self.ctx.exercise_hand} hand flat on the table and "
+                                                   "keep it still. "
                                                    "(This glove has no stored calibration yet.)")
             case Cue():
                 self.cue = event
