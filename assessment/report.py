@@ -259,7 +259,12 @@ def _progress_page(sessions: list[SessionSummary]):
     words = {h: next(s.hand_words for s in sessions if s.hand == h) for h in hands}
 
     def per_hand(label: str, h: str) -> str:
-        return label if len(hands) < 2 else f"{label}, {words[h]}"
+        return label if len(hands) < 2 else f"{label}, {h}"
+
+    if len(hands) > 1:  # which line is which hand, in words under the title
+        fig.text(MARGIN_IN / A4_IN[0], 1 - (TOP_IN + 0.42) / A4_IN[1],
+                 "; ".join(f"{('solid', 'dashed', 'dotted')[k]}: {words[h]}" for k, h in enumerate(hands)) + ".",
+                 fontsize=9, color="0.3")
 
     def points(ax, xv, yv, est, label, marker, color, ls="-"):
         ok = np.isfinite(yv)

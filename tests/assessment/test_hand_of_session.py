@@ -175,7 +175,8 @@ def test_the_report_says_each_hand_and_the_norm_it_used(tmp_path):
     own = f"the unaffected right hand, session {right}"
     assert "range of motion, left hand (affected)" in pages[0] and "right hand (unaffected)" in pages[0]
     # One line per hand in the trends, the hand named in the legend.
-    assert "index, left hand (affected)" in pages[1] and "index, right hand (unaffected)" in pages[1]
+    assert "index, left" in pages[1] and "index, right" in pages[1]
+    assert "solid: left hand (affected); dashed: right hand (unaffected)." in pages[1]
     latest = [p for p in pages if p.startswith("Latest session of the")]
     assert len(latest) == 2 and latest[0].startswith("Latest session of the left hand (affected)")
     assert latest[1].startswith("Latest session of the right hand (unaffected)")
