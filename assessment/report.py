@@ -414,7 +414,7 @@ def _latest_pages(s: SessionSummary) -> list[Page]:
     rows, shade = _joint_rows(s)
     if rows:
         header = ["joint", "active range (+/- 1 SD)", "normal active range, deg", "of normal arc", "norm source"]
-        widths = [1.55, 2.35, 1.55, 0.72, 1.0]
+        widths = [1.55, 1.95, 1.5, 0.72, 1.45]  # room for "the unaffected right hand, session 12"
         left = _table(page, header, rows, widths, shade=shade)
         while left:
             page = _new_page("Active range of motion per joint (continued)")
