@@ -172,8 +172,7 @@ class StartView(QWidget):
         self.setTabOrder(self.patients, self.new_name)
         self.setTabOrder(self.new_name, self.hand_length)
         self.setTabOrder(self.hand_length, self.add_button)
-        self.setTabOrder(self.add_button, self.hand_choice)
-        self.setTabOrder(self.hand_choice, self.kind_auto)
+        self.setTabOrder(self.add_button, self.kind_auto)
 
         self.hand_choice.bind(ctx)
         ctx.engine.glove_ready.connect(self._glove_ready)

@@ -43,6 +43,11 @@ def test_the_progress_view_trends_each_hand_apart_and_says_its_norm(make_window,
     curves = {item.name(): np.asarray(item.yData) for item in view.trend_plot.getPlotItem().listDataItems()}
     np.testing.assert_allclose(curves["index (hollow: estimated)"], [100.0])
     assert "norm: published norm (260 deg)" in view.trend_legend.text()
+    # A joint's active range beside the unaffected hand's arc, where that hand measured it.
+    view.hand_combo.setCurrentIndex(0)
+    view.trend_combo.setCurrentIndex(view.trend_combo.findData("arom"))
+    view.joint_combo.setCurrentIndex(view.joint_combo.findData("index_pip_flex"))
+    assert f"normal arc 70° (the unaffected right hand, session {right})" in view.trend_legend.text()
     view.table.selectRow(1)
     qtbot.waitUntil(lambda: "Session 2" in view.detail_label.text(), timeout=5000)
     assert view.hand_view.hand.side == "right"  # the replay draws the hand the session measured
@@ -116,9 +121,15 @@ def test_a_guided_session_with_a_left_glove_runs_through_the_window(make_window,
     # By keyboard: the arrow keys move within a question's answers (words on every button, no colour).
     window.activateWindow()
     qtbot.waitUntil(window.isActiveWindow, timeout=5000)
-    choice.affected_buttons["unknown"].setFocus()
-    qtbot.waitUntil(choice.affected_buttons["unknown"].hasFocus, timeout=5000)
-    qtbot.keyClick(choice.affected_buttons["unknown"], Qt.Key.Key_Left)
+    start.connect_button.setFocus()  # Tab reaches the hand choice after the glove's controls, as it sits below
+    qtbot.waitUntil(start.connect_button.hasFocus, timeout=5000)
+    qtbot.keyClick(start.connect_button, Qt.Key.Key_Tab)
+    focused = window.focusWidget()
+    assert focused in choice.affected_buttons.values()  # the first question's answers
+    # The arrow keys move within its answers, towards "Right" (between "Left" and "Not known"); Space chooses.
+    qtbot.keyClick(focused, Qt.Key.Key_Right if focused is choice.affected_buttons["left"] else Qt.Key.Key_Left)
+    assert window.focusWidget() is choice.affected_buttons["right"]
+    qtbot.keyClick(window.focusWidget(), Qt.Key.Key_Space)
     assert choice.affected == "right" and choice.exercise == "right" and window.ctx.exercise_hand == "right"
     qtbot.mouseClick(choice.affected_buttons["left"], Qt.MouseButton.LeftButton)
     assert choice.exercise == "left" and window.ctx.exercise_hand == "left"
