@@ -3,6 +3,10 @@ simulated glove that has none, one made from the glove's own simulated calibrati
 
 A real glove without a stored calibration runs on raw sensors without the magnetometer (the session says
 so); the GUI's calibration wizard or ``glove-rehab calibrate`` makes one.
+
+A calibration made here says which hand's glove it was made for (``glove_hand`` beside the calibration's
+own keys): a simulated left glove and right glove of one seed share a serial number but not their errors
+(the left one is the mirror image), so neither may run on the other's calibration.
 """
 
 from __future__ import annotations
@@ -33,6 +37,10 @@ def stored_calibration(db: Database, glove: GloveInfo,
     if calibration is None or len(calibration.imus) != glove.n_imus:
         log(f"calibration {cal_id} of glove {glove.serial_number} does not fit it; ignored")
         return glove_id, None, None
+    made_for = params.get("glove_hand")
+    if made_for is not None and made_for != glove.hand:
+        log(f"calibration {cal_id} of glove {glove.serial_number} was made for its {made_for}-hand glove; ignored")
+        return glove_id, None, None
     log(f"calibration {cal_id} of glove {glove.serial_number} (stored)")
     return glove_id, cal_id, calibration
 
@@ -58,7 +66,8 @@ def glove_calibration(db: Database, source, glove: GloveInfo, log: Callable[[str
         report = calibrate_session(calibration_recording(source.settings))
         for problem in report.problems:
             log(f"  calibration: {problem}")
-        cal_id = db.add_calibration(glove_id, CALIBRATION_KIND, report.calibration.to_dict())
+        cal_id = db.add_calibration(glove_id, CALIBRATION_KIND,
+                                    {**report.calibration.to_dict(), "glove_hand": glove.hand})
         log(f"calibration {cal_id} stored for glove {glove.serial_number}")
         return glove_id, cal_id, report.calibration
     log(f"glove {glove.serial_number} has no calibration: raw sensors, no magnetometer (run `glove-rehab calibrate`)")

@@ -183,3 +183,22 @@ def test_the_report_says_each_hand_and_the_norm_it_used(tmp_path):
     assert f"Norm: {own}." in latest[0] and "Norm: published norm (260 deg)." in latest[1]
     left_pages = " ".join(pages[pages.index(latest[0]):pages.index(latest[1])])
     assert own in left_pages.split("Total Active Motion and ASSH grade")[1]  # the finger table's norm used
+
+
+def test_a_simulated_glove_never_runs_on_the_calibration_of_its_other_hand(tmp_path):
+    """A left and a right simulated glove of one seed share a serial number but not their errors."""
+    from assessment.session.calibration import CALIBRATION_KIND, stored_calibration
+    from glove.calibration import GloveCalibration, ImuCalibration
+
+    right = GloveInfo("SIM-0005", "sim", "reduced", layout_segments("reduced"), 100.0, hand="right")
+    left = GloveInfo("SIM-0005", "sim", "reduced", layout_segments("reduced"), 100.0, hand="left")
+    params = GloveCalibration(tuple(ImuCalibration() for _ in range(right.n_imus))).to_dict()
+    with Database.open(tmp_path / "db.sqlite3") as db:
+        gid = db.register_glove(right)
+        cal = db.add_calibration(gid, CALIBRATION_KIND, {**params, "glove_hand": "right"})
+        assert stored_calibration(db, right)[1] == cal
+        said = []
+        assert stored_calibration(db, left, said.append)[1:] == (None, None)
+        assert said == [f"calibration {cal} of glove SIM-0005 was made for its right-hand glove; ignored"]
+        plain = db.add_calibration(gid, CALIBRATION_KIND, params)  # the wizard's: a real glove is one hand's
+        assert stored_calibration(db, left)[1] == plain
