@@ -44,7 +44,7 @@ class AppContext(QObject):
         self._hand: Hand | None = None
         # The hand of today's exercise (the start view's hand choice) and the patient's affected side.
         self.exercise_hand = "right"
-        self.affected_hand = "unknown"
+        self.affected_hand: str | None = None  # None: as recorded on the patient
         # A simulated glove is made for the exercise's hand; tests set 'unknown' (a glove that cannot say)
         # or the other hand (a wrong glove).
         self.sim_hand: str | None = None
@@ -61,6 +61,7 @@ class AppContext(QObject):
         self.patient_id, self.patient_name = patient_id, name
         self.hand_length_mm = hand_length_mm
         self._hand = None
+        self.affected_hand = None  # as recorded, until the start view has read it or the user has chosen
         keys.write(self.settings, keys.PATIENT_LAST, name)
         self.patient_changed.emit(patient_id, name)
 

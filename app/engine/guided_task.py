@@ -49,18 +49,20 @@ class GuidedSessionTask(EngineTask):
     source_url : stored with the session.
     hand : the hand the exercise is for (``left``, ``right``); None: the glove's own.
     worn_hand : the hand the user said wears a glove that cannot say which hand it is for (None: not asked).
+    affected_hand : the patient's affected side as the window shows it (None: as recorded).
     """
 
     name = "session"
 
     def __init__(self, db_path: str | Path, patient_id: int, protocol: str, reps: int | None, source_url: str,
-                 hand: str | None = None, worn_hand: str | None = None):
+                 hand: str | None = None, worn_hand: str | None = None, affected_hand: str | None = None):
         self.db_path = Path(db_path)
         self.patient_id = patient_id
         self.protocol = load_protocol(protocol, reps)
         self.source_url = source_url
         self.hand = hand
         self.worn_hand = worn_hand
+        self.affected_hand = affected_hand
         self.needs_hand = False  # the glove cannot say which hand it is for: the window asks, then starts again
         self.db: Database | None = None
         self.session: GuidedSession | None = None
@@ -76,7 +78,8 @@ class GuidedSessionTask(EngineTask):
         # The database is opened once the glove has said hello (calibration_for): the worker ends the task
         # (and this closes it) only from then on.
         self.session = GuidedSession(None, self.patient_id, self.protocol, url, log=log.info, hand=self.hand,
-                                     worn_hand=self.worn_hand, ask="say which hand is wearing it")
+                                     worn_hand=self.worn_hand, ask="say which hand is wearing it",
+                                     affected_hand=self.affected_hand)
         return self.session.open_source()
 
     def calibration_for(self, glove: GloveInfo):

@@ -190,7 +190,7 @@ class SessionView(QWidget):
         url = self.ctx.session_url()
         side = self.ctx.exercise_hand
         task = GuidedSessionTask(self.ctx.db_path, self.ctx.patient_id, protocol, reps, url, hand=side,
-                                 worn_hand=worn_hand)
+                                 worn_hand=worn_hand, affected_hand=self.ctx.affected_hand)
         self._task = task
         self.which_hand.setVisible(False)
         self.summary, self.cue, self.session_id = None, None, None

@@ -105,6 +105,8 @@ class HandChoice(QGroupBox):
         layout.addWidget(self.message)
         self.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Fixed)  # never squeezed into overlap
         self._ctx = None
+        self._wanted: tuple[int, str] | None = None  # the affected side to store, and the one being stored
+        self._writing: tuple[int, str] | None = None
         self._user_chose = False  # since the patient's recorded side was asked for
         self._words()
 
@@ -155,8 +157,26 @@ class HandChoice(QGroupBox):
             self.message.setText("Choose the patient first: the affected hand is recorded for them.")
             self.message.setVisible(True)
             return
-        run_in_background(lambda: data.set_affected_hand(self._ctx.db_path, int(pid), side),
-                          lambda _side: self.message.setVisible(False), self._failed, context=self)
+        # One write at a time, the latest choice last: two quick choices must not land in the wrong order.
+        self._wanted = (int(pid), side)
+        if self._writing is None:
+            self._write_next()
+
+    def _write_next(self) -> None:
+        pid, side = self._writing = self._wanted
+        run_in_background(lambda: data.set_affected_hand(self._ctx.db_path, pid, side), self._written,
+                          self._write_failed, context=self)
+
+    def _written(self, _side: str) -> None:
+        done, self._writing = self._writing, None
+        if self._wanted != done:
+            self._write_next()
+        else:
+            self.message.setVisible(False)
+
+    def _write_failed(self, message: str) -> None:
+        self._writing = None
+        self._failed(message)
 
     def _failed(self, message: str) -> None:
         self.message.setText(f"✖ {message}")

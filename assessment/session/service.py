@@ -90,11 +90,14 @@ class GuidedSession:
     worn_hand : the hand the user says wears the glove (``left``, ``right``; None: not said), which stands
         in for a glove that cannot say (:func:`~assessment.session.sides.session_side`).
     ask : how the message for a glove that cannot say tells the user to say it.
+    affected_hand : the patient's affected side as the user sees it (the window's choice, which it stores
+        too); None: as recorded on the patient.
     """
 
     def __init__(self, db: Database | None, patient_id: int, protocol: Protocol, source_url: str,
                  log: Callable[[str], None] = lambda _text: None, hand: str | None = None,
-                 worn_hand: str | None = None, ask: str = "say which hand wears it"):
+                 worn_hand: str | None = None, ask: str = "say which hand wears it",
+                 affected_hand: str | None = None):
         self.db = db
         self.patient_id = patient_id
         self.protocol = protocol
@@ -103,6 +106,7 @@ class GuidedSession:
         self.exercise_hand = hand
         self.worn_hand = worn_hand
         self.ask = ask
+        self.affected_hand = affected_hand
         self.side: str | None = None  # the hand measured, once the glove has said hello
         self.hand_role = "unknown"
         self.norms = PatientNorms()
@@ -145,7 +149,7 @@ class GuidedSession:
         (with the message for the user) before anything is stored.
         """
         self.side = session_side(glove.hand, self.exercise_hand, self.worn_hand, self.ask)
-        self.hand_role = hand_role(self.db.affected_hand(self.patient_id), self.side)
+        self.hand_role = hand_role(self._affected(), self.side)
         self.glove = glove
         self.glove_id, self.calibration_id, calibration = glove_calibration(self.db, self.source, glove, self.log)
         return calibration
@@ -160,7 +164,7 @@ class GuidedSession:
         self.glove = glove
         if self.side is None:  # calibration() was not asked: the hand is still checked
             self.side = session_side(glove.hand, self.exercise_hand, self.worn_hand, self.ask)
-            self.hand_role = hand_role(self.db.affected_hand(self.patient_id), self.side)
+            self.hand_role = hand_role(self._affected(), self.side)
         # The affected hand is measured against the unaffected hand's last good session, where there is one.
         self.norms = patient_norms(self.db, self.patient_id, self.side, self.hand_role)
         self.runner = ProtocolRunner(self.protocol, tam_norms=self.norms.tam)
@@ -367,6 +371,9 @@ class GuidedSession:
             "tam_estimated": bool(fin is not None and any(t.estimated for t in fin.tam.values())),
             "failure": self.message if self.status == "failed" else "",
         }
+
+    def _affected(self) -> str:
+        return self.affected_hand if self.affected_hand is not None else self.db.affected_hand(self.patient_id)
 
     def _patient_name(self) -> str:
         row = self.db.conn.execute("SELECT name FROM patients WHERE id = ?", (self.patient_id,)).fetchone()
