@@ -13,6 +13,7 @@ from assessment.storage import resolve_db_path
 from glove.hand import Hand, default_hand, hand_from_size
 
 SOURCE_KINDS = ("auto", "port", "sim")
+LEFT_GLOVE_SEED_OFFSET = 1_000_000  # the simulated left glove's seed beside the right one's
 
 
 class AppContext(QObject):
@@ -26,6 +27,7 @@ class AppContext(QObject):
     """
 
     patient_changed = Signal(object, str)  # id (or None), name
+    hand_changed = Signal(str)  # the hand the exercise is for, 'left' or 'right': the 3D hand redraws
     source_changed = Signal()
     data_changed = Signal()  # sessions or calibrations were written: views reload
 
@@ -40,6 +42,12 @@ class AppContext(QObject):
         self.patient_name = ""
         self.hand_length_mm: float | None = None
         self._hand: Hand | None = None
+        # The hand of today's exercise (the start view's hand choice) and the patient's affected side.
+        self.exercise_hand = "right"
+        self.affected_hand: str | None = None  # None: as recorded on the patient
+        # A simulated glove is made for the exercise's hand; tests set 'unknown' (a glove that cannot say)
+        # or the other hand (a wrong glove).
+        self.sim_hand: str | None = None
         self.source_kind = keys.read(settings, keys.GLOVE_KIND)
         if self.source_kind not in SOURCE_KINDS:
             self.source_kind = keys.GLOVE_KIND.default
@@ -53,15 +61,29 @@ class AppContext(QObject):
         self.patient_id, self.patient_name = patient_id, name
         self.hand_length_mm = hand_length_mm
         self._hand = None
+        self.affected_hand = None  # as recorded, until the start view has read it or the user has chosen
         keys.write(self.settings, keys.PATIENT_LAST, name)
         self.patient_changed.emit(patient_id, name)
 
     def hand(self) -> Hand:
         """The patient's hand model, for the pipeline and the 3D hand: scaled from their hand length, or
-        the default hand when it is not known."""
+        the default hand when it is not known, on the side of today's exercise (:attr:`exercise_hand`)."""
         if self._hand is None:
-            self._hand = default_hand() if self.hand_length_mm is None else hand_from_size(self.hand_length_mm)
+            side = self.exercise_hand
+            self._hand = default_hand(side=side) if self.hand_length_mm is None else hand_from_size(
+                self.hand_length_mm, side=side)
         return self._hand
+
+    def set_hands(self, affected: str, exercise: str) -> None:
+        """The patient's affected side (``left``, ``right``, ``unknown``) and the hand today's exercise is for
+        (``left`` or ``right``)."""
+        if exercise not in ("left", "right"):
+            raise ValueError(f"the exercise is for the left or the right hand, not {exercise!r}")
+        changed = exercise != self.exercise_hand
+        self.affected_hand, self.exercise_hand = affected, exercise
+        if changed:
+            self._hand = None
+            self.hand_changed.emit(exercise)
 
     # --- glove -----------------------------------------------------------------------------------------
 
@@ -106,13 +128,19 @@ class AppContext(QObject):
         # defaults to its seed, so the URL stays what it was when scripted streams had no glove_seed); a
         # session's patient gets a new seed and names the glove by glove_seed.
         glove_seed = keys.read(self.settings, keys.GLOVE_SIM_GLOVE_SEED)
+        hand = self.sim_hand or self.exercise_hand
+        if hand == "left":
+            # A left glove is another glove, as a real one is another device: its own serial number, so that
+            # neither hand's glove runs on the other's stored calibration.
+            glove_seed += LEFT_GLOVE_SEED_OFFSET
         if not motion:
             seeds = {"seed": self.next_sim_seed(), "glove_seed": glove_seed}
         elif motion.get("motion") == "calibration":
             seeds = {"seed": glove_seed}
         else:
             seeds = {"seed": self.next_sim_seed()}
-        return "sim://?" + urlencode({"layout": self.sim_layout, **motion, **seeds, "speed": self.sim_speed})
+        return "sim://?" + urlencode({"layout": self.sim_layout, **motion, **seeds, "speed": self.sim_speed,
+                                      **({"hand": hand} if hand != "right" else {})})
 
     def next_sim_seed(self) -> int:
         seed = keys.read(self.settings, keys.GLOVE_SIM_SEED)

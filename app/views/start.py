@@ -24,6 +24,7 @@ from app import settings as keys
 from app.background import run_in_background
 from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
+from app.widgets.hand_choice import HandChoice
 from app.widgets.link_badge import LinkBadge
 from app.widgets.todays_plan import TodaysPlan
 from assessment.storage import HAND_LENGTH_RANGE_MM, check_hand_length_mm
@@ -106,6 +107,7 @@ class StartView(QWidget):
         row.addWidget(self.add_button)
         pl.addLayout(row)
         pl.addWidget(self.patient_message)
+        self.hand_choice = HandChoice()  # 3. the affected side and today's hand, under the glove
 
         # --- glove ---
         gbox = QGroupBox("2. Which glove?")
@@ -163,6 +165,7 @@ class StartView(QWidget):
         self.todays_plan = TodaysPlan(ctx)  # the home program: today's exercises, and its editor
         right = QVBoxLayout()  # under the glove, where there is room: the patient list keeps its height
         right.addWidget(gbox, 1)
+        right.addWidget(self.hand_choice)
         right.addWidget(self.todays_plan)
         cols.addLayout(right, 3)
         layout = QVBoxLayout(self)
@@ -174,6 +177,7 @@ class StartView(QWidget):
         self.setTabOrder(self.hand_length, self.add_button)
         self.setTabOrder(self.add_button, self.kind_auto)
 
+        self.hand_choice.bind(ctx)
         ctx.engine.glove_ready.connect(self._glove_ready)
         ctx.engine.failed.connect(self._failed)
         ctx.engine.stopped.connect(lambda _reason: self._update_connect_button())
