@@ -109,4 +109,8 @@ def conninfo(credential: HomeCredential, credential_file: str | os.PathLike, *, 
     return {"host": credential.host, "port": credential.port, "dbname": credential.dbname,
             "user": credential.user, "password": credential.password, "sslmode": "verify-full",
             "sslrootcert": str(ca_path(credential_file)), "connect_timeout": connect_timeout_s,
-            "application_name": "glove-rehab sync"}
+            "application_name": "glove-rehab sync",
+            # A network that vanishes mid-upload must end the pass within seconds, not TCP's minutes: the
+            # sync then notes it and tries again later.
+            "keepalives": 1, "keepalives_idle": 5, "keepalives_interval": 2, "keepalives_count": 3,
+            "tcp_user_timeout": 15000}

@@ -36,6 +36,10 @@ upgraded one step at a time from whatever version it has; a database newer than 
   rate targets) and ``adherence_weeks`` (sessions done and prescribed per patient and local ISO week, as
   computed then; a recomputation that changes a week keeps the previous row, ``superseded_utc`` set, so past
   weeks never change without trace).
+- **v8**: the clinic sync (``docs/clinic.md``). ``sessions.uuid``, a random UUID that names the session on
+  the clinic server (sessions stored before v8 get one; a trigger gives every new row one), so a push can be
+  repeated without duplicates; ``sync_uploads`` (which sessions the server has confirmed, and when their raw
+  frames went too) and ``sync_state`` (the last attempt, success and error, for ``sync --status``).
 
 Raw frames: one row per batch of frames (at most 250 ms: 25 frames at 100 Hz), the arrays as little-endian
 bytes. At 100 Hz with 12 IMUs a frame is 8 + 2 + 12 × (3 × 3 × 2 + 1) = 238 bytes, 23.8 kB/s, 86 MB an
@@ -243,8 +247,33 @@ V7 = (
     "CREATE UNIQUE INDEX adherence_current ON adherence_weeks (patient_id, week_start) WHERE superseded_utc IS NULL",
 )
 
+# A random (version 4) UUID in SQL: 8-4-4-4-12 lower-case hex digits, '4' and a variant digit in place.
+_UUID4_SQL = ("lower(hex(randomblob(4))) || '-' || lower(hex(randomblob(2))) || '-4' || "
+              "substr(lower(hex(randomblob(2))), 2) || '-' || substr('89ab', 1 + abs(random()) % 4, 1) || "
+              "substr(lower(hex(randomblob(2))), 2) || '-' || lower(hex(randomblob(6)))")
+
+V8 = (
+    "ALTER TABLE sessions ADD COLUMN uuid TEXT CHECK (uuid IS NULL OR length(uuid) = 36)",
+    f"UPDATE sessions SET uuid = {_UUID4_SQL} WHERE uuid IS NULL",
+    "CREATE UNIQUE INDEX sessions_by_uuid ON sessions (uuid)",
+    # Every way a session row is made (the recorder, recover, an older program) gets its identifier here.
+    f"""CREATE TRIGGER sessions_uuid AFTER INSERT ON sessions WHEN NEW.uuid IS NULL BEGIN
+        UPDATE sessions SET uuid = {_UUID4_SQL} WHERE id = NEW.id;
+    END""",
+    """CREATE TABLE sync_uploads (
+        session_id INTEGER PRIMARY KEY REFERENCES sessions(id) ON DELETE CASCADE,
+        server TEXT NOT NULL,
+        uploaded_utc TEXT NOT NULL,
+        frames_uploaded_utc TEXT
+    )""",
+    """CREATE TABLE sync_state (
+        key TEXT PRIMARY KEY,
+        value TEXT NOT NULL
+    )""",
+)
+
 # MIGRATIONS[n] takes a database from version n - 1 to n.
-MIGRATIONS: dict[int, tuple[str, ...]] = {1: V1, 2: V2, 3: V3, 4: V4, 5: V5, 6: V6, 7: V7}
+MIGRATIONS: dict[int, tuple[str, ...]] = {1: V1, 2: V2, 3: V3, 4: V4, 5: V5, 6: V6, 7: V7, 8: V8}
 LATEST_VERSION = max(MIGRATIONS)
 
 

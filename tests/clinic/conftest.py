@@ -15,11 +15,13 @@ from __future__ import annotations
 
 import secrets
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import psycopg
 import pytest
 
 from assessment.clinic import admin
+from assessment.clinic.credentials import HomeCredential
 from assessment.clinic.local_server import LocalServer, ServerNotInstalled
 
 
@@ -74,3 +76,32 @@ def clinic(pg_server):
         conn.close()
         with psycopg.connect(pg_server.dsn(), autocommit=True) as c:
             c.execute(f"DROP DATABASE {dbname} WITH (FORCE)")
+
+
+@dataclass
+class Home:
+    """A home's session database with its credential set up (linked to its local patient)."""
+
+    db_path: Path
+    credential_file: Path
+    credential: HomeCredential
+    patient_id: int
+
+
+@pytest.fixture
+def make_enrolled_home(clinic, tmp_path):
+    """``make_enrolled_home(n_sessions=3, code="P-A", **session_kw)``: a patient on the server, a home
+    database with sessions (:mod:`tests.clinic.home_seed`), enrolled and linked."""
+    from assessment.clinic import credentials
+    from tests.clinic.home_seed import PATIENT, make_home
+
+    def make(n_sessions: int = 3, code: str = "P-A", name: str = "home", **kw) -> Home:
+        admin.add_patient(clinic.admin, code, PATIENT)
+        db_path = tmp_path / name / "home.sqlite3"
+        db_path.parent.mkdir()
+        pid = make_home(db_path, n_sessions, **kw)
+        cred = admin.enrol_home(clinic.admin, code, clinic.address).with_local_patient(PATIENT)
+        path = credentials.save(cred, credentials.credential_path(db_path))
+        return Home(db_path, path, cred, pid)
+
+    return make
