@@ -1,4 +1,5 @@
-"""Headless commands of the assessment layer: ``session``, ``history``, ``report``, ``train-gestures``.
+"""Headless commands of the assessment layer: ``session``, ``history``, ``report``, ``train-gestures``,
+``recover``, ``clinic``, ``sync``.
 
 Each module listed in :data:`COMMANDS` exposes ``add_arguments(parser)`` and ``run(args) -> int``, as in
 :mod:`glove.cli`.
@@ -16,6 +17,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "report": ("assessment.cli.report", "write a patient's progress report (PDF: tables and plots over sessions)"),
     "train-gestures": ("assessment.cli.train_gestures", "train the gesture recogniser on simulated patients"),
     "recover": ("assessment.cli.recover", "copy what can still be read from a damaged session database into a new one"),
+    "clinic": ("assessment.cli.clinic", "administer the clinic server: schema and roles, patients, therapists, homes"),
+    "sync": ("assessment.cli.sync", "send this computer's sessions to the clinic server (--status: what waits)"),
 }
 
 

@@ -95,23 +95,23 @@ def sync(db: Database, credential: credentials.HomeCredential, credential_file: 
     local_state.set_state(db, last_attempt_utc=utc_now())
     try:
         todo = local_state.pending(db, patient_id, frames=frames)
-        if todo:
-            with connect_home(credential, credential_file) as conn:
-                server = server_name(credential)
-                for item in todo:
-                    if stop is not None and stop.is_set():
-                        break
-                    if before_session is not None:
-                        before_session(item)
-                    if item.frames_only:
-                        _upload_frames(conn, db, item, credential.patient_id)
+        # Connect even with nothing to send: the pass checks the credential (a revoked one is said at once).
+        with connect_home(credential, credential_file) as conn:
+            server = server_name(credential)
+            for item in todo:
+                if stop is not None and stop.is_set():
+                    break
+                if before_session is not None:
+                    before_session(item)
+                if item.frames_only:
+                    _upload_frames(conn, db, item, credential.patient_id)
+                    result.frames_uploaded.append(item.uuid)
+                else:
+                    sent = _upload_session(conn, db, item, credential.patient_id, frames=frames)
+                    (result.uploaded if sent else result.already_there).append(item.uuid)
+                    if frames:
                         result.frames_uploaded.append(item.uuid)
-                    else:
-                        sent = _upload_session(conn, db, item, credential.patient_id, frames=frames)
-                        (result.uploaded if sent else result.already_there).append(item.uuid)
-                        if frames:
-                            result.frames_uploaded.append(item.uuid)
-                    local_state.mark_uploaded(db, item.session_id, server, with_frames=frames)
+                local_state.mark_uploaded(db, item.session_id, server, with_frames=frames)
     except (ServerUnreachable, psycopg.OperationalError) as exc:
         result.error = str(exc) if isinstance(exc, ClinicError) else (
             f"the connection to the clinic server was lost ({str(exc).strip().splitlines()[0] if str(exc) else exc}); "

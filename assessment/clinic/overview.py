@@ -1,0 +1,106 @@
+"""The therapist's overview: every assigned patient with the last session, this week's sessions, the TAM and
+AROM trends and flags, in one query on the server.
+
+Run on a therapist's connection, the row-level security policies limit it to the patients assigned to that
+therapist (an administrator sees every patient). The figures come from the summaries the homes computed
+(``clinic.sessions.mean_tam_percent``: the mean over the four fingers of TAM in percent of its norm;
+``mean_arom_rad``: the mean active range of the flexion joints), over the last :data:`TREND_DAYS` days:
+
+- trend: the least-squares slope over the session start times (``regr_slope``), per week;
+- ``declining``: the TAM slope is below :data:`DECLINE_PERCENT_PER_WEEK` over at least
+  :data:`MIN_TREND_SESSIONS` sessions;
+- ``missed sessions``: no session for :data:`MISSED_DAYS` days (or none at all);
+- ``data quality``: over half of the last 14 days' sessions carry a data-quality warning.
+
+The week is the ISO week in UTC (the server does not know each home's time zone); adherence to a program
+is the homes' figure once programs reach the server (not yet: ``None``).
+"""
+
+from __future__ import annotations
+
+import math
+from datetime import datetime
+
+import psycopg
+
+TREND_DAYS = 28
+MIN_TREND_SESSIONS = 4
+DECLINE_PERCENT_PER_WEEK = -2.0
+MISSED_DAYS = 3
+
+OVERVIEW_SQL = f"""
+SELECT p.code, p.display_name, last.started_utc, last.status,
+       coalesce(r.week_sessions, 0), coalesce(r.n_trend, 0), r.tam_slope, r.arom_slope, r.tam_recent,
+       coalesce(r.poor_quality, 0), coalesce(r.n_quality, 0), now()
+FROM clinic.patients p
+LEFT JOIN LATERAL (
+    SELECT s.started_utc, s.status FROM clinic.sessions s WHERE s.patient_id = p.id
+    ORDER BY s.started_utc DESC LIMIT 1) last ON true
+LEFT JOIN LATERAL (
+    SELECT count(*) FILTER (WHERE s.started_utc >= date_trunc('week', now() AT TIME ZONE 'UTC') AT TIME ZONE 'UTC')
+               AS week_sessions,
+           count(s.mean_tam_percent) AS n_trend,
+           regr_slope(s.mean_tam_percent, extract(epoch FROM s.started_utc) / 604800.0) AS tam_slope,
+           regr_slope(s.mean_arom_rad, extract(epoch FROM s.started_utc) / 604800.0) AS arom_slope,
+           avg(s.mean_tam_percent) FILTER (WHERE s.started_utc >= now() - interval '7 days') AS tam_recent,
+           count(*) FILTER (WHERE s.started_utc >= now() - interval '14 days' AND s.quality_warnings > 0)
+               AS poor_quality,
+           count(*) FILTER (WHERE s.started_utc >= now() - interval '14 days') AS n_quality
+    FROM clinic.sessions s
+    WHERE s.patient_id = p.id AND s.started_utc >= now() - interval '{TREND_DAYS} days') r ON true
+ORDER BY p.code
+"""
+
+
+def flags(row: dict) -> list[str]:
+    """The flags of one overview row (see the module docstring)."""
+    out = []
+    slope = row["tam_trend_percent_per_week"]
+    if slope is not None and row["trend_sessions"] >= MIN_TREND_SESSIONS and slope < DECLINE_PERCENT_PER_WEEK:
+        out.append("declining")
+    last = row["last_session_utc"]
+    if last is None or (datetime.fromisoformat(row["as_of_utc"]) - datetime.fromisoformat(last)).days >= MISSED_DAYS:
+        out.append("missed sessions")
+    if row["quality_sessions"] and row["poor_quality_sessions"] * 2 > row["quality_sessions"]:
+        out.append("data quality")
+    return out
+
+
+def overview(conn: psycopg.Connection) -> list[dict]:
+    """One dict per patient the connection may read: ``code``, ``name``, ``last_session_utc``,
+    ``last_status``, ``sessions_this_week``, ``adherence_this_week`` (None until programs reach the server),
+    ``trend_sessions``, ``tam_trend_percent_per_week``, ``arom_trend_rad_per_week``, ``tam_recent_percent``,
+    ``poor_quality_sessions``, ``quality_sessions``, ``as_of_utc`` and ``flags``."""
+    rows = []
+    for (code, name, last, status, week, n_trend, tam_slope, arom_slope, tam_recent, poor, n_quality,
+         now) in conn.execute(OVERVIEW_SQL):
+        row = {"code": code, "name": name, "last_session_utc": None if last is None else last.isoformat(),
+               "last_status": status, "sessions_this_week": int(week), "adherence_this_week": None,
+               "trend_sessions": int(n_trend), "tam_trend_percent_per_week": _num(tam_slope),
+               "arom_trend_rad_per_week": _num(arom_slope), "tam_recent_percent": _num(tam_recent),
+               "poor_quality_sessions": int(poor), "quality_sessions": int(n_quality), "as_of_utc": now.isoformat()}
+        row["flags"] = flags(row)
+        rows.append(row)
+    return rows
+
+
+def _num(x) -> float | None:
+    return None if x is None or not math.isfinite(float(x)) else float(x)
+
+
+def format_overview(rows: list[dict]) -> str:
+    """The overview as a table (degrees and percent at this edge)."""
+    lines = [f"{len(rows)} patient(s)",
+             f"{'code':<10} {'name':<22} {'last session':<16} {'week':>4} {'TAM %':>6} {'TAM/wk':>7} "
+             f"{'AROM deg/wk':>11}  flags"]
+
+    def f(v, fmt):
+        return "-" if v is None else fmt.format(v)
+
+    for r in rows:
+        arom = None if r["arom_trend_rad_per_week"] is None else math.degrees(r["arom_trend_rad_per_week"])
+        last = (r["last_session_utc"] or "-")[:16].replace("T", " ")
+        lines.append(f"{r['code']:<10} {r['name'][:22]:<22} {last:<16} {r['sessions_this_week']:>4} "
+                     f"{f(r['tam_recent_percent'], '{:.0f}'):>6} {f(r['tam_trend_percent_per_week'], '{:+.1f}'):>7} "
+                     f"{f(arom, '{:+.1f}'):>11}  {', '.join(r['flags']) or '-'}")
+    return "\n".join(lines)
