@@ -3,4 +3,5 @@
 BENCHMARKS: dict[str, tuple[str, str]] = {
     "gestures": ("assessment.benchmarks.gestures", "gesture recognition accuracy and confusion, both layouts"),
     "metrics": ("assessment.benchmarks.metrics", "onset, TAM and movement-end errors of the metrics under noise"),
+    "clinic": ("assessment.benchmarks.clinic", "clinic server: overview p95, one upload, 20 homes at once"),
 }

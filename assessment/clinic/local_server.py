@@ -143,7 +143,8 @@ class LocalServer:
 
     @classmethod
     def create(cls, root: str | os.PathLike | None = None, *, port: int | None = None) -> "LocalServer":
-        """A new cluster (``initdb``) in ``root`` (a new temporary folder when None), with TLS and a superuser
+        """A new cluster (``initdb``) in ``root`` (a new temporary folder when None; as root, every folder above
+        it must be open to the server account), with TLS and a superuser
         password; not started (call :meth:`start`). Raises :class:`ServerNotInstalled`."""
         bin_dir = find_pg_bin()
         run_as = None

@@ -14,7 +14,9 @@ The policies are the database's, so they hold whatever client connects with the 
 functions are ``SECURITY DEFINER`` (they read ``homes`` and ``assignments``, which neither group may read)
 with a fixed ``search_path``, and key on ``session_user`` (the login role, which ``SET ROLE`` cannot change).
 A revoked home (``homes.revoked_utc`` set, its role ``NOLOGIN``) matches no patient even on a connection
-opened before the revocation.
+opened before the revocation. The policies call them as ``(SELECT f())``: a sub-select is evaluated once per
+statement (an init plan), where a bare call in a policy may run for every row (a therapist of 1,000
+patients would rebuild the array 50,000 times per overview).
 
 Every child row carries its session's ``patient_id`` and a foreign key on ``(session_uuid, patient_id)``, so
 a policy needs no join and a child row can never point at another patient's session. Rows are keyed by the
@@ -189,10 +191,10 @@ def role_statements() -> list[str]:
         "ALTER TABLE clinic.therapists ENABLE ROW LEVEL SECURITY",
         "DROP POLICY IF EXISTS home_reads_own ON clinic.patients",
         f"CREATE POLICY home_reads_own ON clinic.patients FOR SELECT TO {HOME_GROUP} "
-        "USING (id = clinic.home_patient())",
+        "USING (id = (SELECT clinic.home_patient()))",
         "DROP POLICY IF EXISTS therapist_reads_assigned ON clinic.patients",
         f"CREATE POLICY therapist_reads_assigned ON clinic.patients FOR SELECT TO {THERAPIST_GROUP} "
-        "USING (id = ANY (clinic.my_patients()))",
+        "USING (id = ANY ((SELECT clinic.my_patients())::uuid[]))",
         "DROP POLICY IF EXISTS therapist_reads_self ON clinic.therapists",
         f"CREATE POLICY therapist_reads_self ON clinic.therapists FOR SELECT TO {THERAPIST_GROUP} "
         "USING (role_name = session_user)",
@@ -204,12 +206,12 @@ def role_statements() -> list[str]:
             f"ALTER TABLE clinic.{table} ENABLE ROW LEVEL SECURITY",
             f"DROP POLICY IF EXISTS home_reads_own ON clinic.{table}",
             f"CREATE POLICY home_reads_own ON clinic.{table} FOR SELECT TO {HOME_GROUP} "
-            "USING (patient_id = clinic.home_patient())",
+            "USING (patient_id = (SELECT clinic.home_patient()))",
             f"DROP POLICY IF EXISTS home_inserts_own ON clinic.{table}",
             f"CREATE POLICY home_inserts_own ON clinic.{table} FOR INSERT TO {HOME_GROUP} "
-            "WITH CHECK (patient_id = clinic.home_patient())",
+            "WITH CHECK (patient_id = (SELECT clinic.home_patient()))",
             f"DROP POLICY IF EXISTS therapist_reads_assigned ON clinic.{table}",
             f"CREATE POLICY therapist_reads_assigned ON clinic.{table} FOR SELECT TO {THERAPIST_GROUP} "
-            "USING (patient_id = ANY (clinic.my_patients()))",
+            "USING (patient_id = ANY ((SELECT clinic.my_patients())::uuid[]))",
         ]
     return out
