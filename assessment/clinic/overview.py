@@ -28,16 +28,14 @@ MIN_TREND_SESSIONS = 4
 DECLINE_PERCENT_PER_WEEK = -2.0
 MISSED_DAYS = 3
 
+# One pass over the last TREND_DAYS days of sessions (an index on the start time), grouped by patient; the
+# last session of a patient with none in that window comes from the patient's index. (Measured against a
+# per-patient LATERAL form: as fast for 50 patients, five times faster for 1,000; ``bench clinic``.)
 OVERVIEW_SQL = f"""
-SELECT p.code, p.display_name, last.started_utc, last.status,
-       coalesce(r.week_sessions, 0), coalesce(r.n_trend, 0), r.tam_slope, r.arom_slope, r.tam_recent,
-       coalesce(r.poor_quality, 0), coalesce(r.n_quality, 0), now()
-FROM clinic.patients p
-LEFT JOIN LATERAL (
-    SELECT s.started_utc, s.status FROM clinic.sessions s WHERE s.patient_id = p.id
-    ORDER BY s.started_utc DESC LIMIT 1) last ON true
-LEFT JOIN LATERAL (
-    SELECT count(*) FILTER (WHERE s.started_utc >= date_trunc('week', now() AT TIME ZONE 'UTC') AT TIME ZONE 'UTC')
+WITH r AS (
+    SELECT s.patient_id,
+           max(s.started_utc) AS last_recent,
+           count(*) FILTER (WHERE s.started_utc >= date_trunc('week', now() AT TIME ZONE 'UTC') AT TIME ZONE 'UTC')
                AS week_sessions,
            count(s.mean_tam_percent) AS n_trend,
            regr_slope(s.mean_tam_percent, extract(epoch FROM s.started_utc) / 604800.0) AS tam_slope,
@@ -47,7 +45,16 @@ LEFT JOIN LATERAL (
                AS poor_quality,
            count(*) FILTER (WHERE s.started_utc >= now() - interval '14 days') AS n_quality
     FROM clinic.sessions s
-    WHERE s.patient_id = p.id AND s.started_utc >= now() - interval '{TREND_DAYS} days') r ON true
+    WHERE s.started_utc >= now() - interval '{TREND_DAYS} days'
+    GROUP BY s.patient_id)
+SELECT p.code, p.display_name, coalesce(r.last_recent, old.started_utc),
+       coalesce(r.week_sessions, 0), coalesce(r.n_trend, 0), r.tam_slope, r.arom_slope, r.tam_recent,
+       coalesce(r.poor_quality, 0), coalesce(r.n_quality, 0), now()
+FROM clinic.patients p
+LEFT JOIN r ON r.patient_id = p.id
+LEFT JOIN LATERAL (
+    SELECT s.started_utc FROM clinic.sessions s WHERE r.patient_id IS NULL AND s.patient_id = p.id
+    ORDER BY s.started_utc DESC LIMIT 1) old ON true
 ORDER BY p.code
 """
 
@@ -68,14 +75,14 @@ def flags(row: dict) -> list[str]:
 
 def overview(conn: psycopg.Connection) -> list[dict]:
     """One dict per patient the connection may read: ``code``, ``name``, ``last_session_utc``,
-    ``last_status``, ``sessions_this_week``, ``adherence_this_week`` (None until programs reach the server),
+    ``sessions_this_week``, ``adherence_this_week`` (None until programs reach the server),
     ``trend_sessions``, ``tam_trend_percent_per_week``, ``arom_trend_rad_per_week``, ``tam_recent_percent``,
     ``poor_quality_sessions``, ``quality_sessions``, ``as_of_utc`` and ``flags``."""
     rows = []
-    for (code, name, last, status, week, n_trend, tam_slope, arom_slope, tam_recent, poor, n_quality,
+    for (code, name, last, week, n_trend, tam_slope, arom_slope, tam_recent, poor, n_quality,
          now) in conn.execute(OVERVIEW_SQL):
         row = {"code": code, "name": name, "last_session_utc": None if last is None else last.isoformat(),
-               "last_status": status, "sessions_this_week": int(week), "adherence_this_week": None,
+               "sessions_this_week": int(week), "adherence_this_week": None,
                "trend_sessions": int(n_trend), "tam_trend_percent_per_week": _num(tam_slope),
                "arom_trend_rad_per_week": _num(arom_slope), "tam_recent_percent": _num(tam_recent),
                "poor_quality_sessions": int(poor), "quality_sessions": int(n_quality), "as_of_utc": now.isoformat()}

@@ -97,6 +97,7 @@ DDL = (
         UNIQUE (uuid, patient_id)
     )""",
     "CREATE INDEX IF NOT EXISTS sessions_by_patient ON clinic.sessions (patient_id, started_utc)",
+    "CREATE INDEX IF NOT EXISTS sessions_by_time ON clinic.sessions (started_utc)",  # the overview's window
     """CREATE TABLE IF NOT EXISTS clinic.repetitions (
         session_uuid uuid NOT NULL,
         patient_id uuid NOT NULL,
