@@ -1,7 +1,8 @@
 """``glove-rehab clinic ACTION``: administer the clinic server (PostgreSQL; ``docs/clinic.md``).
 
 Actions: ``init`` (the clinic schema, group roles and policies), ``add-patient``, ``add-therapist``,
-``assign`` (let a therapist read a patient; ``--remove`` to stop), ``enrol`` (a login and a credential file for
+``assign`` (let a therapist read a patient; ``--remove`` to stop), ``set-program`` (a home program set at
+the clinic, on a therapist's login), ``enrol`` (a login and a credential file for
 one home of one patient), ``revoke`` (a home's login), ``homes`` (the enrolled homes) and ``overview`` (a
 therapist's patients). Every action takes ``--dsn`` (or ``$GLOVE_REHAB_CLINIC_DSN``), a libpq connection
 string; TCP connections always verify the server (``sslmode=verify-full``) against ``--ca``. Secrets are
@@ -56,6 +57,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     a = action("homes", "list the enrolled homes")
     a.add_argument("--patient", default=None, help="one patient's code")
     a.add_argument("--json", action="store_true")
+    a = action("set-program", "set or edit a patient's home program at the clinic (reaches the home at its next sync)")
+    a.add_argument("--patient", required=True, help="the patient's code")
+    a.add_argument("--program", required=True, help="a JSON file with one program as `program show --json` "
+                   "prints it (the same uuid edits that program; withdrawn_utc withdraws it)")
     a = action("overview", "every patient assigned to the therapist of --dsn: last session, adherence, trends")
     a.add_argument("--json", action="store_true")
 
@@ -123,6 +128,21 @@ def _run(args: argparse.Namespace) -> int:
                     for r in rows:
                         state = f"revoked {r['revoked_utc'][:16]}" if r["revoked_utc"] else "active"
                         print(f"{r['login']:<20} {r['patient_code']:<12} enrolled {r['enrolled_utc'][:16]}  {state}")
+            elif args.action == "set-program":
+                from assessment.clinic.programs_sync import send_program
+                from assessment.programs import Program
+
+                try:
+                    doc = json.loads(Path(args.program).read_text(encoding="utf-8"))
+                    if "uuid" not in doc:
+                        import uuid
+
+                        doc["uuid"] = str(uuid.uuid4())
+                    program = Program.from_dict(doc)
+                except (OSError, ValueError) as exc:
+                    raise ClinicError(f"{args.program} is not a program: {exc}") from None
+                stored = send_program(conn, args.patient, program)
+                print(f"program {stored.uuid} set for patient {args.patient}; the home applies it at its next sync")
             elif args.action == "overview":
                 from assessment.clinic.overview import format_overview, overview
 

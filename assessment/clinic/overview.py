@@ -12,8 +12,9 @@ therapist (an administrator sees every patient). The figures come from the summa
 - ``missed sessions``: no session for :data:`MISSED_DAYS` days (or none at all);
 - ``data quality``: over half of the last 14 days' sessions carry a data-quality warning.
 
-The week is the ISO week in UTC (the server does not know each home's time zone); adherence to a program
-is the homes' figure once programs reach the server (not yet: ``None``).
+``sessions_this_week`` counts from Monday 00:00 UTC; ``adherence_this_week`` is the home's own figure for
+its current week (sessions done / prescribed, in the patient's calendar, ``docs/programs.md``), sent up by
+its last sync; None without a program (or before the home's first sync of the week).
 """
 
 from __future__ import annotations
@@ -49,9 +50,13 @@ WITH r AS (
     GROUP BY s.patient_id)
 SELECT p.code, p.display_name, coalesce(r.last_recent, old.started_utc),
        coalesce(r.week_sessions, 0), coalesce(r.n_trend, 0), r.tam_slope, r.arom_slope, r.tam_recent,
-       coalesce(r.poor_quality, 0), coalesce(r.n_quality, 0), now()
+       coalesce(r.poor_quality, 0), coalesce(r.n_quality, 0), now(), adh.sessions_done, adh.sessions_prescribed
 FROM clinic.patients p
 LEFT JOIN r ON r.patient_id = p.id
+LEFT JOIN LATERAL (
+    SELECT a.sessions_done, a.sessions_prescribed FROM clinic.adherence_weeks a
+    WHERE a.patient_id = p.id AND a.superseded_utc IS NULL AND a.week_start > current_date - 7
+    ORDER BY a.week_start DESC, a.computed_utc DESC LIMIT 1) adh ON true
 LEFT JOIN LATERAL (
     SELECT s.started_utc FROM clinic.sessions s WHERE r.patient_id IS NULL AND s.patient_id = p.id
     ORDER BY s.started_utc DESC LIMIT 1) old ON true
@@ -75,14 +80,17 @@ def flags(row: dict) -> list[str]:
 
 def overview(conn: psycopg.Connection) -> list[dict]:
     """One dict per patient the connection may read: ``code``, ``name``, ``last_session_utc``,
-    ``sessions_this_week``, ``adherence_this_week`` (None until programs reach the server),
+    ``sessions_this_week``, ``adherence_this_week`` (0-1, None without a program), ``program_sessions_done``,
+    ``program_sessions_prescribed``,
     ``trend_sessions``, ``tam_trend_percent_per_week``, ``arom_trend_rad_per_week``, ``tam_recent_percent``,
     ``poor_quality_sessions``, ``quality_sessions``, ``as_of_utc`` and ``flags``."""
     rows = []
-    for (code, name, last, week, n_trend, tam_slope, arom_slope, tam_recent, poor, n_quality,
-         now) in conn.execute(OVERVIEW_SQL):
+    for (code, name, last, week, n_trend, tam_slope, arom_slope, tam_recent, poor, n_quality, now, done,
+         prescribed) in conn.execute(OVERVIEW_SQL):
         row = {"code": code, "name": name, "last_session_utc": None if last is None else last.isoformat(),
-               "sessions_this_week": int(week), "adherence_this_week": None,
+               "sessions_this_week": int(week),
+               "adherence_this_week": None if not prescribed else done / prescribed,
+               "program_sessions_done": done, "program_sessions_prescribed": prescribed,
                "trend_sessions": int(n_trend), "tam_trend_percent_per_week": _num(tam_slope),
                "arom_trend_rad_per_week": _num(arom_slope), "tam_recent_percent": _num(tam_recent),
                "poor_quality_sessions": int(poor), "quality_sessions": int(n_quality), "as_of_utc": now.isoformat()}
@@ -98,7 +106,7 @@ def _num(x) -> float | None:
 def format_overview(rows: list[dict]) -> str:
     """The overview as a table (degrees and percent at this edge)."""
     lines = [f"{len(rows)} patient(s)",
-             f"{'code':<10} {'name':<22} {'last session':<16} {'week':>4} {'TAM %':>6} {'TAM/wk':>7} "
+             f"{'code':<10} {'name':<22} {'last session':<16} {'week':>4} {'adh.':>5} {'TAM %':>6} {'TAM/wk':>7} "
              f"{'AROM deg/wk':>11}  flags"]
 
     def f(v, fmt):
@@ -107,7 +115,8 @@ def format_overview(rows: list[dict]) -> str:
     for r in rows:
         arom = None if r["arom_trend_rad_per_week"] is None else math.degrees(r["arom_trend_rad_per_week"])
         last = (r["last_session_utc"] or "-")[:16].replace("T", " ")
-        lines.append(f"{r['code']:<10} {r['name'][:22]:<22} {last:<16} {r['sessions_this_week']:>4} "
+        adh = "-" if r["adherence_this_week"] is None else f"{100 * r['adherence_this_week']:.0f}%"
+        lines.append(f"{r['code']:<10} {r['name'][:22]:<22} {last:<16} {r['sessions_this_week']:>4} {adh:>5} "
                      f"{f(r['tam_recent_percent'], '{:.0f}'):>6} {f(r['tam_trend_percent_per_week'], '{:+.1f}'):>7} "
                      f"{f(arom, '{:+.1f}'):>11}  {', '.join(r['flags']) or '-'}")
     return "\n".join(lines)

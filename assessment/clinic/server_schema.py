@@ -164,6 +164,31 @@ DDL = (
         PRIMARY KEY (session_uuid, first_frame),
         FOREIGN KEY (session_uuid, patient_id) REFERENCES clinic.sessions (uuid, patient_id) ON DELETE CASCADE
     )""",
+    # Programs a therapist sets at the clinic (assessment.programs.Program.to_dict()), sent down to the home,
+    # which applies a copy when it is newer than its own (by uuid and updated_utc).
+    """CREATE TABLE IF NOT EXISTS clinic.programs (
+        uuid uuid PRIMARY KEY,
+        patient_id uuid NOT NULL REFERENCES clinic.patients ON DELETE CASCADE,
+        program jsonb NOT NULL,
+        updated_utc timestamptz NOT NULL,
+        set_by name NOT NULL DEFAULT session_user
+    )""",
+    "CREATE INDEX IF NOT EXISTS programs_by_patient ON clinic.programs (patient_id)",
+    # The weekly adherence the home computed (its adherence_weeks rows, by their uuid): the running week's
+    # row changes in place as sessions come, and a revised week's old row gets its superseded_utc.
+    """CREATE TABLE IF NOT EXISTS clinic.adherence_weeks (
+        uuid uuid PRIMARY KEY,
+        patient_id uuid NOT NULL REFERENCES clinic.patients ON DELETE CASCADE,
+        week_start date NOT NULL,
+        timezone text NOT NULL,
+        sessions_done integer NOT NULL,
+        sessions_prescribed integer NOT NULL,
+        sessions_partial integer NOT NULL,
+        final boolean NOT NULL,
+        computed_utc timestamptz NOT NULL,
+        superseded_utc timestamptz
+    )""",
+    "CREATE INDEX IF NOT EXISTS adherence_by_patient ON clinic.adherence_weeks (patient_id, week_start)",
     # session_user: the login role (current_user is the definer inside these functions).
     """CREATE OR REPLACE FUNCTION clinic.home_patient() RETURNS uuid
         LANGUAGE sql STABLE SECURITY DEFINER SET search_path = pg_catalog, clinic AS $$
@@ -215,4 +240,40 @@ def role_statements() -> list[str]:
             f"CREATE POLICY therapist_reads_assigned ON clinic.{table} FOR SELECT TO {THERAPIST_GROUP} "
             "USING (patient_id = ANY ((SELECT clinic.my_patients())::uuid[]))",
         ]
+    out += [
+        f"GRANT SELECT ON clinic.programs TO {HOME_GROUP}",
+        f"GRANT SELECT, INSERT ON clinic.programs TO {THERAPIST_GROUP}",
+        f"GRANT UPDATE (program, updated_utc, set_by) ON clinic.programs TO {THERAPIST_GROUP}",
+        "ALTER TABLE clinic.programs ENABLE ROW LEVEL SECURITY",
+        "DROP POLICY IF EXISTS home_reads_own ON clinic.programs",
+        f"CREATE POLICY home_reads_own ON clinic.programs FOR SELECT TO {HOME_GROUP} "
+        "USING (patient_id = (SELECT clinic.home_patient()))",
+        "DROP POLICY IF EXISTS therapist_reads_assigned ON clinic.programs",
+        f"CREATE POLICY therapist_reads_assigned ON clinic.programs FOR SELECT TO {THERAPIST_GROUP} "
+        "USING (patient_id = ANY ((SELECT clinic.my_patients())::uuid[]))",
+        "DROP POLICY IF EXISTS therapist_sets_assigned ON clinic.programs",
+        f"CREATE POLICY therapist_sets_assigned ON clinic.programs FOR INSERT TO {THERAPIST_GROUP} "
+        "WITH CHECK (patient_id = ANY ((SELECT clinic.my_patients())::uuid[]))",
+        "DROP POLICY IF EXISTS therapist_edits_assigned ON clinic.programs",
+        f"CREATE POLICY therapist_edits_assigned ON clinic.programs FOR UPDATE TO {THERAPIST_GROUP} "
+        "USING (patient_id = ANY ((SELECT clinic.my_patients())::uuid[])) "
+        "WITH CHECK (patient_id = ANY ((SELECT clinic.my_patients())::uuid[]))",
+        f"GRANT SELECT, INSERT ON clinic.adherence_weeks TO {HOME_GROUP}",
+        f"GRANT UPDATE (sessions_done, sessions_prescribed, sessions_partial, final, computed_utc, superseded_utc) "
+        f"ON clinic.adherence_weeks TO {HOME_GROUP}",
+        f"GRANT SELECT ON clinic.adherence_weeks TO {THERAPIST_GROUP}",
+        "ALTER TABLE clinic.adherence_weeks ENABLE ROW LEVEL SECURITY",
+        "DROP POLICY IF EXISTS home_reads_own ON clinic.adherence_weeks",
+        f"CREATE POLICY home_reads_own ON clinic.adherence_weeks FOR SELECT TO {HOME_GROUP} "
+        "USING (patient_id = (SELECT clinic.home_patient()))",
+        "DROP POLICY IF EXISTS home_inserts_own ON clinic.adherence_weeks",
+        f"CREATE POLICY home_inserts_own ON clinic.adherence_weeks FOR INSERT TO {HOME_GROUP} "
+        "WITH CHECK (patient_id = (SELECT clinic.home_patient()))",
+        "DROP POLICY IF EXISTS home_updates_own ON clinic.adherence_weeks",
+        f"CREATE POLICY home_updates_own ON clinic.adherence_weeks FOR UPDATE TO {HOME_GROUP} "
+        "USING (patient_id = (SELECT clinic.home_patient())) WITH CHECK (patient_id = (SELECT clinic.home_patient()))",
+        "DROP POLICY IF EXISTS therapist_reads_assigned ON clinic.adherence_weeks",
+        f"CREATE POLICY therapist_reads_assigned ON clinic.adherence_weeks FOR SELECT TO {THERAPIST_GROUP} "
+        "USING (patient_id = ANY ((SELECT clinic.my_patients())::uuid[]))",
+    ]
     return out

@@ -1,4 +1,5 @@
-"""Pushing a home's sessions to the clinic server: idempotent, resumable, never in a session's way.
+"""Pushing a home's sessions to the clinic server: idempotent, resumable, never in a session's way. Each
+pass then brings the patient's programs down and sends the weekly adherence up (:mod:`.programs_sync`).
 
 One session is one server transaction: its row (with the home's summary of it, :mod:`assessment.summaries`),
 repetitions, metrics, events and joint-angle batches, and with ``frames`` its raw frame batches; the rows go
@@ -29,6 +30,7 @@ import psycopg
 from assessment.clinic import credentials, local_state
 from assessment.clinic.connect import connect_home
 from assessment.clinic.errors import ClinicError, CredentialRefused, ServerUnreachable
+from assessment.clinic.programs_sync import pull_programs, push_adherence
 from assessment.storage.database import Database, utc_now
 from assessment.summaries import session_summary
 
@@ -51,6 +53,10 @@ class SyncResult:
         UUIDs the server had already (a pass killed after the server's commit): noted, not sent again.
     frames_uploaded : list of str
         UUIDs whose raw frames this pass sent.
+    programs_received : int
+        Programs from the clinic that changed the home's copy.
+    adherence_weeks_sent : int
+        Weekly adherence rows sent up.
     waiting : int
         Sessions still waiting after the pass.
     error : str or None
@@ -60,6 +66,8 @@ class SyncResult:
     uploaded: list[str] = field(default_factory=list)
     already_there: list[str] = field(default_factory=list)
     frames_uploaded: list[str] = field(default_factory=list)
+    programs_received: int = 0
+    adherence_weeks_sent: int = 0
     waiting: int = 0
     error: str | None = None
 
@@ -112,6 +120,12 @@ def sync(db: Database, credential: credentials.HomeCredential, credential_file: 
                     if frames:
                         result.frames_uploaded.append(item.uuid)
                 local_state.mark_uploaded(db, item.session_id, server, with_frames=frames)
+            if stop is None or not stop.is_set():
+                try:
+                    result.programs_received = pull_programs(conn, db, patient_id)
+                    result.adherence_weeks_sent = push_adherence(conn, db, patient_id, credential.patient_id)
+                except ClinicError as exc:  # a program the home cannot use: said, the sessions went all the same
+                    result.error = str(exc)
     except (ServerUnreachable, psycopg.OperationalError) as exc:
         result.error = str(exc) if isinstance(exc, ClinicError) else (
             f"the connection to the clinic server was lost ({str(exc).strip().splitlines()[0] if str(exc) else exc}); "

@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import psycopg
+import psycopg.sql
 import pytest
 
 from assessment.clinic import admin
@@ -74,8 +75,15 @@ def clinic(pg_server):
         for c in made.opened:
             c.close()
         conn.close()
+        # Login roles are the cluster's, not the database's: the test's go with its database, so that every
+        # test starts from a clinic without therapists or homes (the group roles stay).
+        with psycopg.connect(pg_server.dsn(dbname=dbname), autocommit=True) as c:
+            roles = [r for (r,) in c.execute("SELECT role_name FROM clinic.therapists UNION "
+                                             "SELECT role_name FROM clinic.homes")]
         with psycopg.connect(pg_server.dsn(), autocommit=True) as c:
             c.execute(f"DROP DATABASE {dbname} WITH (FORCE)")
+            for role in roles:
+                c.execute(psycopg.sql.SQL("DROP ROLE IF EXISTS {}").format(psycopg.sql.Identifier(role)))
 
 
 @dataclass
