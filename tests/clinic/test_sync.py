@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import time
 
+import numpy as np
 import psycopg
 import pytest
 
@@ -151,3 +152,47 @@ def test_a_server_restarted_while_a_session_is_being_sent_loses_nothing(clinic, 
             again = sync(db, home.credential, home.credential_file)
             assert again.error is None and again.waiting == 0
             assert_server_matches_home(db, conn)
+
+
+def test_a_session_recorded_while_the_server_is_unreachable_is_never_held_up_and_goes_when_it_is_back(
+        clinic, make_enrolled_home):
+    from assessment.clinic.local_server import free_port
+    from assessment.storage import SessionRecorder
+
+    home = make_enrolled_home(2)
+    # The network gone: the credential names a port nothing listens on.
+    reachable = home.credential
+    credentials.save(credentials.HomeCredential(**{**reachable.__dict__, "port": free_port()}), home.credential_file)
+    statuses = []
+    bg = BackgroundSync(home.db_path, interval_s=0.05, on_status=statuses.append)
+    bg.start()
+    try:
+        # A session recorded meanwhile, as the window's recorder writes it: its commits never wait for the sync.
+        with Database.open(home.db_path) as db:
+            info = db.session(1)
+            sid = db.start_session(home.patient_id, info.glove, "fist_clench")
+            rec = SessionRecorder(db, sid)
+            worst = 0.0
+            for k in range(40):
+                t = np.arange(k * 25, (k + 1) * 25) / 100.0
+                rec.add_angles(t, np.zeros((25, 20)))
+                t0 = time.monotonic()
+                rec.flush()
+                worst = max(worst, time.monotonic() - t0)
+            rec.finish("complete")
+        assert worst < 0.5, f"a recorder commit waited {worst:.2f} s"
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline and bg.passes < 3:
+            time.sleep(0.02)
+        assert statuses and statuses[-1].waiting == 3 and "cannot be reached" in statuses[-1].last_error
+        # The network is back (the credential names the server again): the next passes send everything.
+        credentials.save(reachable, home.credential_file)
+        bg.wake()
+        deadline = time.monotonic() + 20
+        while time.monotonic() < deadline and not (statuses[-1].waiting == 0 and statuses[-1].last_error is None):
+            time.sleep(0.05)
+    finally:
+        assert bg.stop(10.0)
+    assert statuses[-1].waiting == 0 and statuses[-1].last_error is None
+    with Database.open(home.db_path) as db:
+        assert_server_matches_home(db, clinic.admin)
