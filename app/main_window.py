@@ -29,6 +29,7 @@ from app.views.session import SessionView
 from app.views.start import StartView
 from app.warm_up import start_warm_up
 from app.widgets.link_badge import LinkBadge
+from app.widgets.sync_status import SyncStatusLabel
 from glove.version import __version__
 
 FRAME_RATE_HZ = 40
@@ -83,6 +84,9 @@ class MainWindow(QMainWindow):
         self.statusBar().addPermanentWidget(self.badge)
         self.message = QLabel("")
         self.statusBar().addWidget(self.message, 1)
+        self.sync_status = SyncStatusLabel(ctx.db_path)  # hidden unless a clinic server is set up
+        self.statusBar().addPermanentWidget(self.sync_status)
+        ctx.data_changed.connect(self.sync_status.wake)
 
         self.start_view.go_session.connect(lambda: self.show_view(2))
         self.start_view.go_calibration.connect(lambda: self.show_view(1))
@@ -150,5 +154,6 @@ class MainWindow(QMainWindow):
         if not self.ctx.engine.stop(STOP_TIMEOUT_S):
             self.message.setText("The glove did not stop in time; closing anyway.")
         wait_for_background(int(STOP_TIMEOUT_S * 1000))
+        self.sync_status.stop()
         self.ctx.settings.sync()
         super().closeEvent(event)
