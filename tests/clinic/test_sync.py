@@ -137,14 +137,14 @@ def test_a_server_restarted_while_a_session_is_being_sent_loses_nothing(clinic, 
 
     home = make_enrolled_home(3, seconds=60.0)
     with Database.open(home.db_path) as db:
-        restarted = threading.Event()
+        stopper = threading.Timer(0.05, lambda: pg_server.stop("immediate"))
 
-        def restart_soon(item):
-            if not restarted.is_set():
-                restarted.set()
-                threading.Timer(0.05, lambda: pg_server.stop("immediate")).start()
+        def stop_soon(item):
+            if not stopper.is_alive() and not stopper.finished.is_set():
+                stopper.start()  # the server goes away while the first session is being sent
 
-        result = sync(db, home.credential, home.credential_file, before_session=restart_soon)
+        result = sync(db, home.credential, home.credential_file, before_session=stop_soon)
+        stopper.join(30)  # the server is down (pg_ctl waits for it) before it is started again
         assert result.error is not None and result.waiting > 0
         pg_server.start()
         with psycopg.connect(clinic.dsn(), autocommit=True) as conn:
