@@ -130,7 +130,7 @@ def sync(db: Database, credential: credentials.HomeCredential, credential_file: 
         result.error = str(exc) if isinstance(exc, ClinicError) else (
             f"the connection to the clinic server was lost ({str(exc).strip().splitlines()[0] if str(exc) else exc}); "
             "the sessions stay on this computer and are uploaded later")
-    except CredentialRefused as exc:
+    except ClinicError as exc:  # refused credential or certificate, a session under another patient
         local_state.set_state(db, last_error=str(exc))
         raise
     result.waiting = len(local_state.pending(db, patient_id))

@@ -196,3 +196,19 @@ def test_a_session_recorded_while_the_server_is_unreachable_is_never_held_up_and
     assert statuses[-1].waiting == 0 and statuses[-1].last_error is None
     with Database.open(home.db_path) as db:
         assert_server_matches_home(db, clinic.admin)
+
+
+def test_a_server_that_cannot_prove_it_is_the_clinics_gets_nothing(clinic, make_enrolled_home, tmp_path):
+    from assessment.clinic.errors import CertificateRefused
+    from assessment.clinic.local_server import make_ca_and_server_cert
+
+    home = make_enrolled_home(2)
+    other_ca, _, _ = make_ca_and_server_cert(tmp_path / "other", name="Not the clinic")
+    forged = credentials.HomeCredential(**{**home.credential.__dict__, "ca_pem": other_ca.read_text()})
+    credentials.save(forged, home.credential_file)
+    with Database.open(home.db_path) as db:
+        with pytest.raises(CertificateRefused, match="did not prove it is the clinic's"):
+            sync(db, forged, home.credential_file)
+        status = sync_status(db)
+        assert status.waiting == 2 and "did not prove" in status.last_error
+    assert clinic.admin.execute("SELECT count(*) FROM clinic.sessions").fetchone()[0] == 0
