@@ -15,7 +15,6 @@ from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import QLabel, QWidget
 
 from assessment.clinic.credentials import credential_path
-from assessment.clinic.sync import BackgroundSync
 
 POLL_MS = 2000
 INTERVAL_S = 300.0
@@ -28,10 +27,13 @@ class SyncStatusLabel(QLabel):
                  poll_ms: int = POLL_MS):
         super().__init__(parent)
         self.setAccessibleName("clinic sync state")
-        self.sync: BackgroundSync | None = None
+        self.sync = None  # assessment.clinic.sync.BackgroundSync, when a credential is set up
         if not credential_path(db_path).exists():
             self.hide()
             return
+        # The PostgreSQL driver is loaded only where a clinic server is set up.
+        from assessment.clinic.sync import BackgroundSync
+
         self.setText("Clinic: checking…")
         self.sync = BackgroundSync(db_path, interval_s=interval_s)
         self.sync.start()
