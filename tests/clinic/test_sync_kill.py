@@ -103,3 +103,34 @@ def test_kill_9_of_a_sync_at_random_points_leaves_no_duplicate_and_loses_nothing
 def _clear(db: Database, admin) -> None:
     db.conn.execute("DELETE FROM sync_uploads")
     admin.execute("DELETE FROM clinic.sessions")
+
+
+@pytest.mark.slow
+def test_kill_9_of_the_sync_command_itself_leaves_no_duplicate_and_loses_nothing(clinic, make_enrolled_home):
+    """The real ``glove-rehab sync --frames`` process, SIGKILLed a few times during its pass (fewer rounds:
+    each pays Python's start-up), then run to the end."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    home = make_enrolled_home(8, seconds=20.0)
+    cmd = [sys.executable, "-m", "app.cli", "sync", "--db", str(home.db_path), "--frames"]
+    rng = np.random.default_rng(16)
+    t0 = time.monotonic()
+    subprocess.run(cmd + ["--status"], cwd=root, capture_output=True, check=True)
+    start_up_s = time.monotonic() - t0
+    killed = 0
+    for _ in range(3):
+        proc = subprocess.Popen(cmd, cwd=root, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        time.sleep(start_up_s + rng.uniform(0.0, 0.6))
+        proc.send_signal(signal.SIGKILL)
+        killed += proc.wait() == -signal.SIGKILL
+        with Database.open(home.db_path, recover=False) as db:
+            assert_server_consistent(clinic.admin)
+            assert_marks_on_server(db, clinic.admin)
+    done = subprocess.run(cmd, cwd=root, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    with Database.open(home.db_path, recover=False) as db:
+        assert_server_matches_home(db, clinic.admin, frames=True)
+    assert killed >= 2
