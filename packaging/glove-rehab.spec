@@ -9,8 +9,10 @@ ROOT = Path(SPECPATH).resolve().parent  # noqa: F821 (SPECPATH is defined by PyI
 
 # Subcommands and benchmarks are imported by name (importlib), which PyInstaller cannot see: list them all.
 hidden = collect_submodules("app") + collect_submodules("glove") + collect_submodules("assessment")
-# psycopg loads its libpq wrapper by name (psycopg_binary: the compiled one with its own libpq).
-hidden += collect_submodules("psycopg") + collect_submodules("psycopg_binary")
+# psycopg loads its libpq wrapper by name: psycopg_binary, the compiled one with its own libpq (named, not
+# collected: it refuses to be imported before psycopg).
+hidden += collect_submodules("psycopg") + ["psycopg_binary", "psycopg_binary.pq", "psycopg_binary._psycopg",
+                                           "psycopg_binary.version"]
 
 a = Analysis(  # noqa: F821
     [str(ROOT / "packaging" / "entry.py")],

@@ -48,7 +48,7 @@ def connect_admin(dsn: str, ca_file: str | os.PathLike | None = None) -> psycopg
         return psycopg.connect(conninfo, autocommit=True)
     except psycopg.OperationalError as exc:
         raise explain_connect_error(exc, str(params.get("host", "")), int(params.get("port", 5432) or 5432),
-                                    str(params.get("user", ""))) from None
+                                    str(params.get("user", "")), home=False) from None
 
 
 def connect_home(credential: credentials.HomeCredential, credential_file: str | os.PathLike,

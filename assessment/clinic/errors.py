@@ -22,10 +22,18 @@ class CertificateRefused(ClinicError):
 KEEP = "the sessions stay on this computer"
 
 
-def explain_connect_error(exc: Exception, host: str, port: int, user: str) -> ClinicError:
-    """The :class:`ClinicError` for a failed ``psycopg.connect`` (``exc``: its ``OperationalError``)."""
+def explain_connect_error(exc: Exception, host: str, port: int, user: str, *, home: bool = True) -> ClinicError:
+    """The :class:`ClinicError` for a failed ``psycopg.connect`` (``exc``: its ``OperationalError``); ``home``:
+    a home's connection (the message says what becomes of its sessions), else an administrator's."""
     text = str(exc)
     low = text.lower()
+    if not home:
+        if "certificate" in low or "ssl" in low and ("verify" in low or "match" in low):
+            return CertificateRefused(f"the server at {host}:{port} did not prove it is the clinic's (its TLS "
+                                      f"certificate is not signed by the CA given or does not name {host})")
+        if "password authentication failed" in low or "not permitted to log in" in low:
+            return CredentialRefused(f"the server refused the login {user} ({_first_line(text)})")
+        return ServerUnreachable(f"cannot connect to the clinic server at {host}:{port} ({_first_line(text)})")
     if "not permitted to log in" in low:
         return CredentialRefused(f"the clinic has revoked this computer's access ({user}); {KEEP}. Ask the clinic "
                                  "to enrol it again if it should still upload")
