@@ -36,6 +36,16 @@ def exercises_text(p: Program) -> str:
     return "; ".join(parts)
 
 
+def state(progs: list[Program], p: Program) -> str:
+    """``"set 2026-12-01 by T. at the clinic; replaced from 2026-12-09"``, or withdrawn."""
+    from assessment.programs.adherence import replaced_from
+
+    words = f"withdrawn {p.withdrawn_utc[:10]}" if p.withdrawn_utc else f"set {p.created_utc[:10]}"
+    words += (f" by {p.author}" if p.author else "") + (" at the clinic" if p.origin == "clinic" else "")
+    replaced = None if p.withdrawn_utc else replaced_from(progs, p)
+    return words + (f"; replaced from {replaced}" if replaced is not None else "")
+
+
 def _week_row(w: StoredWeek) -> list[str]:
     notes = [] if w.final else ["this week, so far"]
     if w.revised:
@@ -58,6 +68,13 @@ def program_section(db, patient_name: str) -> ProgramSection | None:
         summary = [f"Program in force since {current.start}" + (f" until {current.end}" if current.end else "")
                    + f": {exercises_text(current)}; {current.sessions_per_day} session(s) of each a day, "
                    f"{current.days_per_week} day(s) a week." + (f" Notes: {current.notes}" if current.notes else "")]
+    if current is not None:
+        from assessment.programs.calendar import today
+        from assessment.programs.targets import target_checks
+
+        checks = target_checks(db, pid, current, zone_name, today(zone_name))
+        if checks:
+            summary.append("Targets, against what the glove measured: " + " ".join(f"{c.text()}." for c in checks))
     summary.append(
         f"Adherence per week, Monday to Sunday in the patient's calendar ({zone_name}): sessions done of the "
         "sessions prescribed. A session is done when it ran the prescribed exercise to its end with at least the "
@@ -66,7 +83,5 @@ def program_section(db, patient_name: str) -> ProgramSection | None:
         "repetitions, is counted apart and not as done.")
     rows = [[p.start.isoformat(), "-" if p.end is None else p.end.isoformat(), exercises_text(p),
              f"{p.sessions_per_day} a day, {p.days_per_week} days a week",
-             (f"withdrawn {p.withdrawn_utc[:10]}" if p.withdrawn_utc else f"set {p.created_utc[:10]}")
-             + (f" by {p.author}" if p.author else "") + (" at the clinic" if p.origin == "clinic" else "")]
-            for p in progs]
+             state(progs, p)] for p in progs]
     return ProgramSection(summary, rows, [_week_row(w) for w in weeks])
