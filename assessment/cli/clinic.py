@@ -1,12 +1,14 @@
 """``glove-rehab clinic ACTION``: administer the clinic server (PostgreSQL; ``docs/clinic.md``).
 
-Actions: ``init`` (the clinic schema, group roles and policies), ``add-patient``, ``add-therapist``,
-``assign`` (let a therapist read a patient; ``--remove`` to stop), ``set-program`` (a home program set at
-the clinic, on a therapist's login), ``enrol`` (a login and a credential file for
-one home of one patient), ``revoke`` (a home's login), ``homes`` (the enrolled homes) and ``overview`` (a
-therapist's patients). Every action takes ``--dsn`` (or ``$GLOVE_REHAB_CLINIC_DSN``), a libpq connection
-string; TCP connections always verify the server (``sslmode=verify-full``) against ``--ca``. Secrets are
-written to files readable by the user only, never printed unless asked (``--print-password``).
+Actions: ``server start|stop|status --dir DIR`` (a PostgreSQL started for the clinic,
+:mod:`assessment.clinic.local_server`), ``init`` (the clinic schema, group roles and policies),
+``add-patient``, ``add-therapist``, ``assign`` (let a therapist read a patient; ``--remove`` to stop),
+``set-program`` (a home program set at the clinic, on a therapist's login), ``enrol`` (a login and a
+credential file for one home of one patient), ``revoke`` (a home's login), ``homes`` (the enrolled homes)
+and ``overview`` (a therapist's patients). Every action but ``server`` takes ``--dsn`` (or
+``$GLOVE_REHAB_CLINIC_DSN``), a libpq connection string; TCP connections always verify the server
+(``sslmode=verify-full``) against ``--ca``. Secrets are written to files readable by the user only, never
+printed.
 """
 
 from __future__ import annotations
@@ -34,6 +36,15 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                        "chain to (default: sslrootcert of --dsn)")
         return a
 
+    srv = sub.add_parser("server", help="a PostgreSQL started for the clinic in a folder of its own (start, stop, "
+                         "status)", description="a PostgreSQL started for the clinic in a folder of its own")
+    srv.set_defaults(func=run)
+    srv.add_argument("op", choices=("start", "stop", "status"))
+    srv.add_argument("--dir", required=True, help="the server's folder (made on the first start)")
+    srv.add_argument("--listen", default="127.0.0.1",
+                     help="addresses to listen on (default 127.0.0.1; '*' for every interface)")
+    srv.add_argument("--name", action="append", default=None, help="a host name or address the homes connect "
+                     "to, for its certificate (repeat; default localhost and 127.0.0.1; first start only)")
     action("init", "create or update the clinic schema, its roles and row-level security policies")
     a = action("add-patient", "add a patient under the clinic's code")
     a.add_argument("--code", required=True, help="the clinic's code for the patient")
@@ -68,6 +79,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from assessment.clinic.errors import ClinicError
 
+    if args.action == "server":
+        try:
+            return _server(args)
+        except (ClinicError, OSError, RuntimeError) as exc:
+            print(f"{PROG} server: {exc}", file=sys.stderr)
+            return 1
     if not args.dsn:
         print(f"{PROG} {args.action}: give the clinic database with --dsn or $GLOVE_REHAB_CLINIC_DSN", file=sys.stderr)
         return 2
@@ -76,6 +93,52 @@ def run(args: argparse.Namespace) -> int:
     except ClinicError as exc:
         print(f"{PROG} {args.action}: {exc}", file=sys.stderr)
         return 1
+
+
+def _server(args: argparse.Namespace) -> int:
+    """``clinic server start|stop|status``: the first start makes the cluster, its CA and a database
+    ``clinic`` with the clinic schema; the administrator's connection string is written to ``DIR/admin.dsn``
+    (0600)."""
+    import psycopg
+
+    from assessment.clinic import admin
+    from assessment.clinic.errors import ClinicError
+    from assessment.clinic.local_server import LocalServer, ServerNotInstalled
+
+    root = Path(args.dir).resolve()
+    new = not (root / "server.json").exists()
+    if args.op != "start" and new:
+        print(f"no clinic server in {root}")
+        return 0 if args.op == "status" else 1
+    if new:
+        try:
+            hosts = tuple(args.name or ("localhost", "127.0.0.1"))
+            server = LocalServer.create(root, listen=args.listen, hosts=hosts)
+        except ServerNotInstalled as exc:
+            raise ClinicError(str(exc)) from None
+    else:
+        server = LocalServer.load(root)
+    if args.op == "status":
+        print(f"clinic server in {root}: {'running' if server.running else 'stopped'} on port {server.port}")
+        return 0
+    if args.op == "stop":
+        server.stop()
+        print(f"clinic server in {root} stopped")
+        return 0
+    if not server.running:
+        server.start()
+    dsn = server.dsn(dbname="clinic")
+    if new:
+        with psycopg.connect(server.dsn(), autocommit=True) as c:
+            c.execute("CREATE DATABASE clinic")
+        with psycopg.connect(dsn, autocommit=True) as c:
+            admin.init_clinic(c)
+    from glove.private_files import write_private
+
+    write_private(root / "admin.dsn", lambda f: f.write((dsn + "\n").encode()))
+    print(f"clinic server running in {root} on port {server.port}; CA certificate {server.ca_file}; "
+          f"the administrator's --dsn is in {root / 'admin.dsn'}")
+    return 0
 
 
 def _run(args: argparse.Namespace) -> int:

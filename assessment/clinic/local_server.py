@@ -20,6 +20,7 @@ Nothing here is a stand-in for a server: it is PostgreSQL itself, found in ``/us
 from __future__ import annotations
 
 import glob
+import json
 import os
 import pwd
 import secrets
@@ -74,18 +75,28 @@ def _openssl(*args: str, cwd: Path) -> None:
     subprocess.run(["openssl", *args], cwd=cwd, check=True, capture_output=True)
 
 
-def make_ca_and_server_cert(folder: Path, *, name: str = "Glove Rehab clinic") -> tuple[Path, Path, Path]:
+def make_ca_and_server_cert(folder: Path, *, name: str = "Glove Rehab clinic",
+                            hosts: tuple[str, ...] = ("localhost", "127.0.0.1")) -> tuple[Path, Path, Path]:
     """A new CA (``ca.crt``, ``ca.key``) and a server key and certificate it signs (``server.key``,
-    ``server.crt``; names ``localhost`` and ``127.0.0.1``), in ``folder``; returns (ca.crt, server.crt,
-    server.key). Keys are EC P-256, certificates valid 825 days."""
+    ``server.crt``; naming ``hosts``, host names or IP addresses), in ``folder``; returns (ca.crt,
+    server.crt, server.key). Keys are EC P-256, certificates valid 825 days."""
+    import ipaddress
+
+    def san(h: str) -> str:
+        try:
+            ipaddress.ip_address(h)
+            return f"IP:{h}"
+        except ValueError:
+            return f"DNS:{h}"
+
     folder.mkdir(parents=True, exist_ok=True)
     _openssl("req", "-x509", "-new", "-nodes", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:P-256",
              "-keyout", "ca.key", "-out", "ca.crt", "-days", "825", "-subj", f"/CN={name} CA",
              "-addext", "basicConstraints=critical,CA:TRUE", "-addext", "keyUsage=critical,keyCertSign,cRLSign",
              cwd=folder)
     _openssl("req", "-new", "-nodes", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:P-256",
-             "-keyout", "server.key", "-out", "server.csr", "-subj", "/CN=localhost", cwd=folder)
-    (folder / "server.ext").write_text("subjectAltName=DNS:localhost,IP:127.0.0.1\n"
+             "-keyout", "server.key", "-out", "server.csr", "-subj", f"/CN={hosts[0]}", cwd=folder)
+    (folder / "server.ext").write_text(f"subjectAltName={','.join(san(h) for h in hosts)}\n"
                                        "extendedKeyUsage=serverAuth\nbasicConstraints=CA:FALSE\n")
     _openssl("x509", "-req", "-in", "server.csr", "-CA", "ca.crt", "-CAkey", "ca.key", "-CAcreateserial",
              "-out", "server.crt", "-days", "825", "-extfile", "server.ext", cwd=folder)
@@ -142,10 +153,14 @@ class LocalServer:
         return " ".join(f"{k}={_quote(v)}" for k, v in parts.items())
 
     @classmethod
-    def create(cls, root: str | os.PathLike | None = None, *, port: int | None = None) -> "LocalServer":
+    def create(cls, root: str | os.PathLike | None = None, *, port: int | None = None, listen: str = "127.0.0.1",
+               hosts: tuple[str, ...] = ("localhost", "127.0.0.1")) -> "LocalServer":
         """A new cluster (``initdb``) in ``root`` (a new temporary folder when None; as root, every folder above
         it must be open to the server account), with TLS and a superuser
-        password; not started (call :meth:`start`). Raises :class:`ServerNotInstalled`."""
+        password; not started (call :meth:`start`). ``listen``: the addresses it listens on (``127.0.0.1``;
+        ``*`` for every interface of a clinic's server), ``hosts``: the names its certificate carries (the
+        names the homes connect to). Its settings are kept in ``server.json`` (0600) for :meth:`load`.
+        Raises :class:`ServerNotInstalled`."""
         bin_dir = find_pg_bin()
         run_as = None
         if os.geteuid() == 0:
@@ -159,12 +174,17 @@ class LocalServer:
         # A world-traversable parent: the server's account must reach the folder (pytest's own tmp dirs
         # are 0700 root).
         root = Path(root) if root is not None else Path(tempfile.mkdtemp(prefix="glove-rehab-pg-"))
+        if run_as:
+            closed = [p for p in root.resolve().parents if p.exists() and not p.stat().st_mode & 0o001]
+            if closed:
+                raise RuntimeError(f"the server runs as the {run_as!r} account, which cannot reach {root}: "
+                                   f"{closed[0]} is closed to other users (choose a folder under one it can enter)")
         root.mkdir(parents=True, exist_ok=True)
         os.chmod(root, 0o700)
         password = secrets.token_hex(16)
         server = cls(root=root, port=port or free_port(), password=password, bin_dir=bin_dir, run_as=run_as)
         tls = root / "tls"
-        make_ca_and_server_cert(tls)
+        make_ca_and_server_cert(tls, hosts=tuple(hosts))
         (root / "pwfile").write_text(password + "\n")
         os.chmod(root / "pwfile", 0o600)
         server.socket_dir.mkdir(exist_ok=True)
@@ -175,7 +195,7 @@ class LocalServer:
                     "-E", "UTF8", "--locale=C", "--no-sync")
         (root / "pwfile").unlink()
         conf = [
-            "listen_addresses = '127.0.0.1'",
+            f"listen_addresses = '{listen}'",
             f"port = {server.port}",
             f"unix_socket_directories = '{server.socket_dir}'",
             "ssl = on",
@@ -194,14 +214,39 @@ class LocalServer:
         hba = [
             "# TYPE  DATABASE USER ADDRESS METHOD",
             "local   all      all          " + ("peer" if run_as else "trust"),
-            "hostssl all      all  127.0.0.1/32 scram-sha-256",
+            "hostssl all      all  127.0.0.1/32 scram-sha-256" if listen == "127.0.0.1" else
+            "hostssl all      all  all          scram-sha-256",
             "host    all      all  0.0.0.0/0    reject",
             "host    all      all  ::/0         reject",
         ]
         (server.data_dir / "pg_hba.conf").write_text("\n".join(hba) + "\n")
+        state = {"port": server.port, "password": password, "bin_dir": str(bin_dir), "run_as": run_as}
+        (root / "server.json").write_text(json.dumps(state))
+        os.chmod(root / "server.json", 0o600)
         if run_as:
             _chown_tree(root, run_as)
+            os.chown(root / "server.json", 0, 0)  # the superuser's password: readable by this user only
         return server
+
+    @classmethod
+    def load(cls, root: str | os.PathLike) -> "LocalServer":
+        """The server made in ``root`` by :meth:`create` (started or not)."""
+        root = Path(root)
+        try:
+            state = json.loads((root / "server.json").read_text())
+        except FileNotFoundError:
+            raise FileNotFoundError(f"no clinic server in {root} (make one with `glove-rehab clinic server "
+                                    f"--dir {root} start`)") from None
+        return cls(root=root, port=int(state["port"]), password=state["password"], bin_dir=Path(state["bin_dir"]),
+                   run_as=state.get("run_as"))
+
+    @property
+    def running(self) -> bool:
+        """Whether its postmaster runs (``pg_ctl status``)."""
+        cmd = [str(self.bin_dir / "pg_ctl"), "status", "-D", str(self.data_dir)]
+        if self.run_as:
+            cmd = ["runuser", "-u", self.run_as, "--", *cmd]
+        return subprocess.run(cmd, capture_output=True, cwd=self.root).returncode == 0
 
     def _run(self, exe: str, *args: str, timeout: float = 60.0) -> subprocess.CompletedProcess:
         cmd = [str(self.bin_dir / exe), *args]

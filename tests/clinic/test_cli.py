@@ -5,7 +5,9 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import stat
+from pathlib import Path
 
 import psycopg
 
@@ -88,3 +90,37 @@ def test_a_therapist_cannot_administer_the_clinic(clinic, tmp_path, capsys):
     assert clinic.admin.execute("SELECT count(*) FROM clinic.patients").fetchone()[0] == 0
     with psycopg.connect(t_dsn) as conn:
         assert conn.execute("SELECT count(*) FROM clinic.patients").fetchone()[0] == 0
+
+
+def test_a_server_started_for_the_clinic_keeps_its_data_across_a_stop(capsys):
+    """``clinic server start|stop|status``: the first start makes the cluster, its CA and the clinic
+    database; the administrator's connection string lands in a private file; a restart finds the data."""
+    import tempfile
+
+    from assessment.clinic.local_server import LocalServer
+
+    root = Path(tempfile.mkdtemp(prefix="glove-rehab-clinic-")) / "server"
+    try:
+        if os.geteuid() == 0:  # the server account cannot pass through the 0700 folder: said, nothing made
+            assert main(["clinic", "server", "start", "--dir", str(root)]) == 1
+            assert "cannot reach" in capsys.readouterr().err and not root.exists()
+        os.chmod(root.parent, 0o711)  # the server account may pass through
+        assert main(["clinic", "server", "status", "--dir", str(root)]) == 0
+        assert "no clinic server" in _out(capsys)
+        assert main(["clinic", "server", "start", "--dir", str(root)]) == 0
+        assert "clinic server running" in _out(capsys)
+        dsn_file = root / "admin.dsn"
+        assert stat.S_IMODE(os.stat(dsn_file).st_mode) == 0o600
+        assert stat.S_IMODE(os.stat(root / "server.json").st_mode) == 0o600
+        dsn = dsn_file.read_text().strip()
+        assert main(["clinic", "add-patient", "--dsn", dsn, "--code", "P-1", "--name", "Ann"]) == 0
+        assert main(["clinic", "server", "stop", "--dir", str(root)]) == 0
+        assert main(["clinic", "server", "status", "--dir", str(root)]) == 0
+        assert "stopped" in _out(capsys)
+        assert main(["clinic", "server", "start", "--dir", str(root)]) == 0
+        with psycopg.connect(dsn) as conn:
+            assert conn.execute("SELECT code FROM clinic.patients").fetchall() == [("P-1",)]
+    finally:
+        if (root / "server.json").exists():
+            LocalServer.load(root).destroy()
+        shutil.rmtree(root.parent, ignore_errors=True)
