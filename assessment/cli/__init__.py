@@ -1,5 +1,5 @@
 """Headless commands of the assessment layer: ``session``, ``history``, ``report``, ``program``,
-``train-gestures``, ``recover``.
+``train-gestures``, ``recover``, ``clinic``, ``sync``.
 
 Each module listed in :data:`COMMANDS` exposes ``add_arguments(parser)`` and ``run(args) -> int``, as in
 :mod:`glove.cli`.
@@ -18,6 +18,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "train-gestures": ("assessment.cli.train_gestures", "train the gesture recogniser on simulated patients"),
     "program": ("assessment.cli.program", "set or show a patient's home program, today's plan and adherence per week"),
     "recover": ("assessment.cli.recover", "copy what can still be read from a damaged session database into a new one"),
+    "clinic": ("assessment.cli.clinic", "administer the clinic server: schema and roles, patients, therapists, homes"),
+    "sync": ("assessment.cli.sync", "send this computer's sessions to the clinic server (--status: what waits)"),
 }
 
 
