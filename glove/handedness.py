@@ -51,6 +51,12 @@ def check_side(side: str) -> str:
     return side
 
 
+def wrong_glove_message(glove_hand: str, wanted_hand: str) -> str:
+    """The one message that refuses a glove made for the other hand (the pipeline, the session, the window)."""
+    return (f"This glove is for the {glove_hand} hand. Today's exercise is for the {wanted_hand} hand: "
+            f"put on the {wanted_hand}-hand glove, or choose the {glove_hand} hand.")
+
+
 def mirror_points(p) -> np.ndarray:
     """Points or polar vectors (..., 3) reflected: ``F p`` (the y component negated)."""
     out = np.array(p, dtype=float, copy=True)

@@ -17,7 +17,10 @@ when the affected side was never recorded.
 
 from __future__ import annotations
 
-SIDES = ("left", "right")
+from glove.handedness import SIDES, check_side, wrong_glove_message
+
+__all__ = ["SIDES", "GloveSideUnknown", "WrongGlove", "check_side", "hand_role", "other_side", "session_side",
+           "wrong_glove_message"]
 
 
 class WrongGlove(ValueError):
@@ -32,19 +35,6 @@ def other_side(side: str) -> str:
     """``'left'`` -> ``'right'`` and back."""
     check_side(side)
     return "right" if side == "left" else "left"
-
-
-def check_side(side: str) -> str:
-    """``side`` if it is ``left`` or ``right``, else ``ValueError``."""
-    if side not in SIDES:
-        raise ValueError(f"a hand is 'left' or 'right', not {side!r}")
-    return side
-
-
-def wrong_glove_message(glove_hand: str, exercise_hand: str) -> str:
-    """The one message that refuses a glove for the other hand."""
-    return (f"This glove is for the {glove_hand} hand. Today's exercise is for the {exercise_hand} hand: "
-            f"put on the {exercise_hand}-hand glove, or choose the {glove_hand} hand.")
 
 
 def session_side(glove_hand: str, exercise_hand: str | None, worn_hand: str | None = None,

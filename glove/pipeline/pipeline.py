@@ -31,7 +31,7 @@ from glove.alignment import Alignment, reference_alignment, refine_palm_yaw
 from glove.calibration import GloveCalibration
 from glove.device import STATUS_MISSING, GloveInfo
 from glove.hand import Hand
-from glove.handedness import mirror_quaternions
+from glove.handedness import mirror_quaternions, wrong_glove_message
 from glove.orientation import OrientationFilter, OrientationSettings, Status
 from glove.pipeline.reference import ReferenceSettings, causal_still, find_reference
 
@@ -141,10 +141,7 @@ class Pipeline:
         if calibration is not None and len(calibration.imus) != glove.n_imus:
             raise PipelineError(f"the calibration is for {len(calibration.imus)} IMUs, this glove has {glove.n_imus}")
         if glove.hand in ("left", "right") and glove.hand != hand.side:
-            raise PipelineError(
-                f"this glove is for the {glove.hand} hand, but the session is for the {hand.side} hand: put the "
-                f"glove on the {glove.hand} hand and choose that hand, or use a {hand.side}-hand glove"
-            )
+            raise PipelineError(wrong_glove_message(glove.hand, hand.side))
         self.glove = glove
         self.hand = hand
         # Alignment and solving happen in the canonical (right-hand) model; a left glove's orientations are

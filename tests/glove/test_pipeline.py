@@ -204,10 +204,10 @@ def test_a_mirrored_simulation_gives_the_same_joint_angles(mirrored_sessions, la
 
 def test_a_glove_for_the_other_hand_is_refused_and_an_unknown_one_is_taken_as_the_session_says():
     left = run_scenario(Scenario(motion="rest", layout="reduced", reps=1, seed=1, hand="left"))
-    with pytest.raises(PipelineError, match="this glove is for the left hand, but the session is for the right hand"):
+    with pytest.raises(PipelineError, match="This glove is for the left hand. Today.s exercise is for the right hand"):
         Pipeline(left.glove, hand_from_size(180.0))
     right = run_scenario(Scenario(motion="rest", layout="reduced", reps=1, seed=1, reference_s=1.0))
-    with pytest.raises(PipelineError, match="for the right hand, but the session is for the left hand"):
+    with pytest.raises(PipelineError, match="This glove is for the right hand. Today.s exercise is for the left hand"):
         reconstruct(right, hand_from_size(180.0, side="left"))
     # A glove that cannot say (protocol 1.0): processed as the session's hand, either one.
     unknown = run_scenario(Scenario(motion="rest", layout="reduced", reps=1, seed=1, hand="unknown", reference_s=1.0))

@@ -62,4 +62,4 @@ def test_reconstruct_refuses_a_glove_for_the_other_hand(files, tmp_path, capsys)
     code = main(["reconstruct", "--in", str(files / "fist.npz"), "--calibration", str(files / "cal.json"),
                  "--hand", other, "--out", str(tmp_path / "a.npz")])
     assert code == 2
-    assert f"this glove is for the {side} hand, but the session is for the {other} hand" in capsys.readouterr().err
+    assert f"This glove is for the {side} hand. Today's exercise is for the {other} hand" in capsys.readouterr().err
