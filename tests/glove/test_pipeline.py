@@ -195,6 +195,9 @@ def test_a_mirrored_simulation_gives_the_same_joint_angles(mirrored_sessions, la
     np.testing.assert_array_equal(left.frame_index, right.frame_index)
     rms = np.degrees(np.sqrt(np.mean((left.angles_rad - right.angles_rad) ** 2, axis=0)))
     assert rms.max() < 0.5, dict(zip(JOINT_NAMES, rms.round(3)))
+    # How sure each angle is does not depend on the side either: the same SDs, joint by joint, within 2 %.
+    assert left.angles_sd_rad is not None and right.angles_sd_rad is not None
+    np.testing.assert_allclose(left.angles_sd_rad, right.angles_sd_rad, rtol=0.02, atol=np.radians(0.01))
     truth = rec_l.truth.angles_rad[left.frame_index]
     flex = [i for i, n in enumerate(JOINT_NAMES) if n.endswith(("mcp_flex", "pip_flex"))]
     err_l = np.degrees(np.sqrt(np.mean((left.angles_rad[:, flex] - truth[:, flex]) ** 2)))
