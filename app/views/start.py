@@ -128,6 +128,8 @@ class StartView(QWidget):
         self.sim_layout.setAccessibleName("simulated glove layout")
         self.detect_label = QLabel("")
         self.detect_label.setWordWrap(True)
+        # Room for two lines: a grid does not ask a wrapped label for its height at the width it gives it.
+        self.detect_label.setMinimumHeight(2 * self.detect_label.fontMetrics().lineSpacing() + 4)
         gl.addWidget(self.kind_auto, 0, 0, 1, 3)
         gl.addWidget(self.kind_port, 1, 0)
         gl.addWidget(self.port_combo, 1, 1)
@@ -140,10 +142,15 @@ class StartView(QWidget):
         self.badge = LinkBadge()
         self.glove_label = QLabel("")
         self.glove_label.setWordWrap(True)
+        self.glove_label.setVisible(False)  # its row takes no height until there is something to say
         gl.addWidget(self.connect_button, 5, 0)
         gl.addWidget(self.badge, 5, 1, 1, 2)
         gl.addWidget(self.glove_label, 6, 0, 1, 3)
         gl.setColumnStretch(1, 1)
+        gl.setVerticalSpacing(2)  # the rows are tall already (large fonts); the box must fit above the hand
+        gl.setRowStretch(4, 1)  # spare height to the detection message, which wraps onto two lines
+        margins = gl.contentsMargins()
+        gl.setContentsMargins(margins.left(), 2, margins.right(), 2)
         for b in (self.kind_auto, self.kind_port, self.kind_sim):
             b.toggled.connect(self._glove_choice_changed)
         self.port_combo.currentIndexChanged.connect(self._glove_choice_changed)
@@ -160,22 +167,30 @@ class StartView(QWidget):
         nav.addWidget(self.calibrate_button)
         nav.addWidget(self.start_button)
 
+        # Today's plan is one band under the heading, the width of the page (a line per exercise); under it the
+        # two columns: who, and which glove with the hand below it. At 1280 x 800 every line keeps its size.
+        self.todays_plan = TodaysPlan(ctx)  # the home program: today's exercises, and its editor
         cols = QHBoxLayout()
         cols.addWidget(pbox, 2)
-        self.todays_plan = TodaysPlan(ctx)  # the home program: today's exercises, and its editor
-        right = QVBoxLayout()  # under the glove, where there is room: the patient list keeps its height
+        right = QVBoxLayout()
         right.addWidget(gbox, 1)
         right.addWidget(self.hand_choice)
-        right.addWidget(self.todays_plan)
         cols.addLayout(right, 3)
         layout = QVBoxLayout(self)
         layout.addWidget(heading)
+        layout.addWidget(self.todays_plan)
         layout.addLayout(cols, 1)
         layout.addLayout(nav)
         self.setTabOrder(self.patients, self.new_name)
         self.setTabOrder(self.new_name, self.hand_length)
         self.setTabOrder(self.hand_length, self.add_button)
         self.setTabOrder(self.add_button, self.kind_auto)
+        # After the glove: the hand below it, then the home program and the next steps.
+        chain = [self.connect_button, *self.hand_choice.affected_buttons.values(),
+                 *self.hand_choice.exercise_buttons.values(), self.todays_plan.edit_button, self.calibrate_button,
+                 self.start_button]
+        for a, b in zip(chain, chain[1:]):
+            self.setTabOrder(a, b)
 
         self.hand_choice.bind(ctx)
         ctx.engine.glove_ready.connect(self._glove_ready)
@@ -302,19 +317,23 @@ class StartView(QWidget):
         if engine.running:
             engine.stop()
         else:
-            self.glove_label.setText("Connecting…")
+            self._say_glove("Connecting…")
             engine.start(EngineConfig(self.ctx.source_url(reps=40), hand=self.ctx.hand()))
         self._update_connect_button()
 
     def _update_connect_button(self) -> None:
         self.connect_button.setText("&Disconnect" if self.ctx.engine.running else "&Connect the glove")
 
+    def _say_glove(self, text: str) -> None:
+        self.glove_label.setText(text)
+        self.glove_label.setVisible(bool(text))
+
     def _glove_ready(self, glove) -> None:
-        self.glove_label.setText(f"Glove {glove.serial_number}: {glove.n_imus} sensors ({glove.layout} layout), "
+        self._say_glove(f"Glove {glove.serial_number}: {glove.n_imus} sensors ({glove.layout} layout), "
                                  f"{glove.rate_hz:.0f} samples per second.")
 
     def _failed(self, message: str) -> None:
-        self.glove_label.setText(f"✖ {message}")
+        self._say_glove(f"✖ {message}")
 
     def _update_start(self) -> None:
         has = self.ctx.patient_id is not None

@@ -36,7 +36,7 @@ EXERCISE_CHOICES = (("left", "Le&ft hand"), ("right", "Ri&ght hand"))
 
 
 GLOVE_HINT = "Put the glove on that hand."
-NORM_HINT = "The other hand's sessions are the norm."
+NORM_HINT = "The other hand is the norm."
 
 
 def exercise_words(side: str, affected: str) -> str:
@@ -72,6 +72,7 @@ class HandChoice(QGroupBox):
             affected_row.addWidget(b)
         affected_row.addStretch(1)
         exercise_box = QVBoxLayout()  # one answer a row: each says its role in words
+        exercise_box.setSpacing(2)
         for side, _text in EXERCISE_CHOICES:
             b = QRadioButton()
             b.setAccessibleName(f"exercise the {side} hand")
@@ -99,7 +100,9 @@ class HandChoice(QGroupBox):
         grid.addWidget(today, 1, 0)
         grid.addLayout(exercise_box, 1, 1)
         grid.setColumnStretch(1, 1)
+        grid.setVerticalSpacing(2)  # the answers are 32 px targets already; the box must fit under the glove
         layout = QVBoxLayout(self)
+        layout.setSpacing(2)
         layout.addLayout(grid)
         layout.addWidget(self.hint)
         layout.addWidget(self.message)

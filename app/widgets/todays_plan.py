@@ -9,7 +9,7 @@ written, or the patient's day changes at midnight.
 
 from __future__ import annotations
 
-from PySide6.QtCore import QTimer
+from PySide6.QtCore import Qt, QTimer
 from PySide6.QtWidgets import QGroupBox, QHBoxLayout, QLabel, QPushButton, QVBoxLayout, QWidget
 
 from app.background import run_in_background
@@ -37,15 +37,15 @@ class TodaysPlan(QGroupBox):
         self.edit_button.setToolTip("For the therapist: the exercises, how often, from when")
         self.edit_button.clicked.connect(self.open_editor)
         self.editor = None
+        # The plan beside its button, the details under it: one band across the start page.
         layout = QVBoxLayout(self)
-        layout.addWidget(self.items)
+        row = QHBoxLayout()
+        row.addWidget(self.items, 1)
+        row.addWidget(self.edit_button, 0, Qt.AlignmentFlag.AlignTop)
+        layout.addLayout(row)
         layout.addWidget(self.hint)
         layout.addWidget(self.week)
         layout.addWidget(self.notes)
-        row = QHBoxLayout()
-        row.addStretch(1)
-        row.addWidget(self.edit_button)
-        layout.addLayout(row)
         ctx.patient_changed.connect(lambda *_: self.reload())
         ctx.data_changed.connect(self.reload)
         # Past midnight in the patient's calendar the plan is a new day's: checked once a minute (cheap).

@@ -135,7 +135,7 @@ def test_a_guided_session_with_a_left_glove_runs_through_the_window(make_window,
     assert choice.exercise == "left" and window.ctx.exercise_hand == "left"
     assert choice.exercise_buttons["left"].text() == "Le&ft hand (affected)"
     assert choice.exercise_buttons["right"].text() == "Ri&ght hand (the other)"
-    assert choice.hint.text() == "Put the glove on that hand. The other hand's sessions are the norm."
+    assert choice.hint.text() == "Put the glove on that hand. The other hand is the norm."
     assert "hand=left" in window.ctx.session_url()
     pid = window.ctx.patient_id
     with Database.open(db_path) as db:

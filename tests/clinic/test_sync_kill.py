@@ -107,8 +107,8 @@ def _clear(db: Database, admin) -> None:
 
 @pytest.mark.slow
 def test_kill_9_of_the_sync_command_itself_leaves_no_duplicate_and_loses_nothing(clinic, make_enrolled_home):
-    """The real ``glove-rehab sync --frames`` process, SIGKILLed a few times during its pass (fewer rounds:
-    each pays Python's start-up), then run to the end."""
+    """The real ``glove-rehab sync --frames`` process, SIGKILLed during its pass (fewer rounds: each pays
+    Python's start-up), then run to the end: the last round's kill is resumed."""
     import subprocess
     import sys
     from pathlib import Path
@@ -117,13 +117,17 @@ def test_kill_9_of_the_sync_command_itself_leaves_no_duplicate_and_loses_nothing
     home = make_enrolled_home(8, seconds=20.0)
     cmd = [sys.executable, "-m", "app.cli", "sync", "--db", str(home.db_path), "--frames"]
     rng = np.random.default_rng(16)
+    # How long a whole pass takes on this machine now (start-up included), so that the kills land inside one
+    # whatever the machine's speed; then the pass is undone, on both sides, for the rounds below.
     t0 = time.monotonic()
-    subprocess.run(cmd + ["--status"], cwd=root, capture_output=True, check=True)
-    start_up_s = time.monotonic() - t0
+    subprocess.run(cmd, cwd=root, capture_output=True, check=True)
+    pass_s = time.monotonic() - t0
     killed = 0
     for _ in range(3):
+        with Database.open(home.db_path, recover=False) as db:
+            _clear(db, clinic.admin)  # a whole pass to do again, so that the kill lands inside it
         proc = subprocess.Popen(cmd, cwd=root, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        time.sleep(start_up_s + rng.uniform(0.0, 0.6))
+        time.sleep(rng.uniform(0.3, 0.7) * pass_s)
         proc.send_signal(signal.SIGKILL)
         killed += proc.wait() == -signal.SIGKILL
         with Database.open(home.db_path, recover=False) as db:
