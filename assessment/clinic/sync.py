@@ -22,17 +22,17 @@ import json
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
-import psycopg
 
 from assessment.clinic import credentials, local_state
-from assessment.clinic.connect import connect_home
 from assessment.clinic.errors import ClinicError, CredentialRefused, ServerUnreachable
-from assessment.clinic.programs_sync import pull_programs, push_adherence
 from assessment.storage.database import Database, utc_now
 from assessment.summaries import session_summary
+
+if TYPE_CHECKING:
+    import psycopg
 
 SESSION_COLUMNS = ("protocol", "layout", "rate_hz", "glove_json", "joint_names_json", "source", "started_utc",
                    "ended_utc", "status", "status_message", "lost_frames", "magnetic_disturbance_s",
@@ -98,6 +98,13 @@ def sync(db: Database, credential: credentials.HomeCredential, credential_file: 
     Raises :class:`ClinicError` subclasses for a refused credential or certificate; an unreachable server or
     one lost in the middle ends the pass with ``error`` set (the next pass goes on), as the sync state notes.
     """
+    # psycopg (0.15 s to import) and the modules that talk to the server are imported when a pass runs:
+    # ``sync --status`` and the GUI's status line read the local database alone.
+    import psycopg
+
+    from assessment.clinic.connect import connect_home
+    from assessment.clinic.programs_sync import pull_programs, push_adherence
+
     patient_id = local_patient_id(db, credential)
     result = SyncResult()
     local_state.set_state(db, last_attempt_utc=utc_now())

@@ -11,31 +11,28 @@ grade), :mod:`~assessment.metrics.hold` (hold stability), :mod:`~assessment.metr
 :mod:`~assessment.metrics.repetition` (a repetition segmented and measured).
 """
 
-from assessment.metrics.estimated import ESTIMATED_SD_RAD, is_estimated
-from assessment.metrics.hold import HoldStability, hold_stability
-from assessment.metrics.individuation import finger_flexion, individuation_index
-from assessment.metrics.plateau import HeldPosture, held_posture
-from assessment.metrics.range_of_motion import (
-    ASSH_GRADES,
-    PUBLISHED_NORM,
-    TAM_NORM_DEG,
-    TAM_NORM_RAD,
-    FingerTAM,
-    JointRange,
-    TamNorm,
-    active_range,
-    assh_grade,
-    range_from_postures,
-    tam_all_fingers,
-    tam_from_ranges,
-    total_active_motion,
-    unaffected_hand_norms,
-)
-from assessment.metrics.repetition import OUTCOMES, RepetitionResult, RepetitionTask, analyse_repetition
+# sparc is a function named as its module: imported now, before the submodule could be bound to the name
+# (glove.lazy_exports). It needs numpy alone.
 from assessment.metrics.sparc import sparc
-from assessment.metrics.speed import angular_velocity, lowpass, movement_speed
-from assessment.metrics.success import SuccessCriteria, SuccessRate, attainment, is_success, success_rate
-from assessment.metrics.timing import Movement, OnsetSettings, detect_movements, reaction_time_s
+from glove.lazy_exports import lazy_exports
+
+# Everything else is imported at first use: speed and repetition import scipy, estimated the joint solver's
+# package; ``history`` needs the success rate and the norms alone.
+__getattr__, __dir__ = lazy_exports(__name__, {
+    "assessment.metrics.estimated": ("ESTIMATED_SD_RAD", "is_estimated"),
+    "assessment.metrics.hold": ("HoldStability", "hold_stability"),
+    "assessment.metrics.individuation": ("finger_flexion", "individuation_index"),
+    "assessment.metrics.plateau": ("HeldPosture", "held_posture"),
+    "assessment.metrics.range_of_motion": (
+        "ASSH_GRADES", "PUBLISHED_NORM", "TAM_NORM_DEG", "TAM_NORM_RAD", "FingerTAM", "JointRange", "TamNorm",
+        "active_range", "assh_grade", "range_from_postures", "tam_all_fingers", "tam_from_ranges",
+        "total_active_motion", "unaffected_hand_norms",
+    ),
+    "assessment.metrics.repetition": ("OUTCOMES", "RepetitionResult", "RepetitionTask", "analyse_repetition"),
+    "assessment.metrics.speed": ("angular_velocity", "lowpass", "movement_speed"),
+    "assessment.metrics.success": ("SuccessCriteria", "SuccessRate", "attainment", "is_success", "success_rate"),
+    "assessment.metrics.timing": ("Movement", "OnsetSettings", "detect_movements", "reaction_time_s"),
+})
 
 __all__ = [
     "ASSH_GRADES", "ESTIMATED_SD_RAD", "OUTCOMES", "PUBLISHED_NORM", "TAM_NORM_DEG", "TAM_NORM_RAD", "FingerTAM",

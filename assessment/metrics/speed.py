@@ -13,7 +13,6 @@ which does not depend on how many joints take part (a fist uses 12 flexions, ind
 from __future__ import annotations
 
 import numpy as np
-from scipy.signal import butter, sosfiltfilt
 
 # Low-pass corner for the speed used in segmentation and timing, Hz: above voluntary finger movement
 # (< 5 Hz) and below physiological tremor (8-12 Hz), which would otherwise mask movement onsets.
@@ -30,6 +29,10 @@ def lowpass(x: np.ndarray, rate_hz: float, cutoff_hz: float, order: int = 2) -> 
     returned unchanged when the cutoff is at or above 0.9 × Nyquist (nothing to remove) or when it is too
     short to filter without edge effects dominating (fewer than 4 × 3·order samples).
     """
+    # scipy.signal is imported here, when a signal is filtered: it takes about half a second, which
+    # ``history`` and the other commands that read stored figures only would pay for nothing.
+    from scipy.signal import butter, sosfiltfilt
+
     x = np.asarray(x, dtype=float)
     if cutoff_hz >= 0.45 * rate_hz or x.shape[0] < 12 * order:
         return x.copy()
