@@ -110,3 +110,13 @@ def test_lazy_exports_refuses_a_name_twice_or_a_name_of_a_submodule():
         lazy_exports("p", {"p.a": ("x",), "p.b": ("x", "y")})
     with pytest.raises(ValueError, match="submodules"):
         lazy_exports("p", {"p.sparc": "sparc"})
+
+
+def test_bench_startup_times_a_fresh_process_and_refuses_a_failed_command(tmp_path):
+    from app.benchmarks.startup import ROOT as BENCH_ROOT
+    from app.benchmarks.startup import best_of, run_once
+
+    fig = best_of(["--version"], BENCH_ROOT, 2)
+    assert 0.0 < fig["wall_s"] < 30.0 and 5.0 < fig["rss_mib"] < 2000.0
+    with pytest.raises(RuntimeError, match="exited 1"):
+        run_once(["history", "--patient", "nobody", "--db", str(tmp_path / "absent.db")], BENCH_ROOT)

@@ -3,5 +3,6 @@
 
 BENCHMARKS: dict[str, tuple[str, str]] = {
     "gui": ("app.benchmarks.gui", "GUI frame rate and worst GUI-thread stall while a full glove streams"),
+    "startup": ("app.benchmarks.startup", "start-up: wall time and memory of --version, history --json and more"),
     "faults": ("app.benchmarks.faults", "the fault probe: bad options and files through the real command line"),
 }
