@@ -2,10 +2,10 @@
 them, one fresh process each.
 
 ``glove-rehab bench startup`` times ``--version``, ``history --json`` (on a database with sessions),
-``session --help``, ``program show`` and ``sync --status`` (no clinic server set up), each the best of
-``--repeat`` runs (5), in a new Python process started the way ``glove-rehab`` is (``python -m app.cli``, from
-the checkout being measured). Best of n, not the mean: on a shared machine the other processes only ever add
-time, so the minimum is the figure that says what the code costs.
+``session --help``, ``program show``, ``sync --status`` (no clinic server set up) and ``report`` (the PDF
+written), each the best of ``--repeat`` runs (5), in a new Python process started the way ``glove-rehab`` is
+(``python -m app.cli``, from the checkout being measured). Best of n, not the mean: on a shared machine the
+other processes only ever add time, so the minimum is the figure that says what the code costs.
 
 ``--against REV`` measures the same commands beside it on the tree of git revision ``REV`` of this checkout
 (``git archive`` into a temporary folder, run with the same interpreter): the ratio is what counts on a
@@ -43,14 +43,16 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print the results as one JSON object")
 
 
-def commands(db: str, patient: str) -> dict[str, list[str]]:
-    """The commands timed, by name: the arguments after ``glove-rehab``."""
+def commands(db: str, patient: str, out_dir: Path) -> dict[str, list[str]]:
+    """The commands timed, by name: the arguments after ``glove-rehab`` (``report`` writes into ``out_dir``)."""
     return {
         "--version": ["--version"],
         "history --json": ["history", "--patient", patient, "--db", db, "--json"],
         "session --help": ["session", "--help"],
         "program show": ["program", "show", "--patient", patient, "--db", db],
         "sync --status": ["sync", "--status", "--db", db],
+        # The whole report, PDF written: matplotlib's PDF backend is most of it, and it is needed.
+        "report": ["report", "--patient", patient, "--db", db, "--out", str(out_dir / "report.pdf")],
     }
 
 
@@ -118,7 +120,7 @@ def run_bench(repeat: int = 5, against: str | None = None, db: str | None = None
         if against:
             trees[against] = extract_revision(against, tmp_path)
         results = {}
-        for name, argv in commands(db, patient).items():
+        for name, argv in commands(db, patient, tmp_path).items():
             # Interleaved per command, so a burst of load on the machine hits both trees alike.
             results[name] = {label: best_of(argv, tree, repeat) for label, tree in trees.items()}
     return {"repeat": repeat, "against": against, "commands": results, "targets_s": TARGETS_S}
