@@ -15,6 +15,11 @@ not just the heading. Printed per layout and condition: the median and the worst
 with ground truth (the data's DIPs are the CyberGlove software's function of PIP) and the worst joint's
 change from clean, against the targets of issue 16: the full layout at most 1 deg worse with a phone at 10 cm
 or a steel table, at most 3 deg at its worst joint uncalibrated; the reduced layout at most 2 deg worse.
+
+``--constraints hinge`` (or ``all``, with the 2-DoF joints too) runs the pipeline with the kinematic heading
+constraints of :mod:`glove.solver.heading_constraints` (``--constraint-window-s``, ``--constraint-prior``);
+``--subjects`` and ``--conditions`` pick other subjects (to choose those settings on subjects the scoring
+does not use) and fewer conditions.
 """
 
 from __future__ import annotations
@@ -55,6 +60,15 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--repetitions", type=bounded_int(1, 1000), default=6,
                    help="held-out repetitions played per condition and layout (default 6)")
     p.add_argument("--layouts", default="full,reduced", help="comma-separated layouts (default: both)")
+    p.add_argument("--constraints", choices=("off", "hinge", "all"), default="off",
+                   help="kinematic heading constraints: off (default), the hinges, or hinges and 2-DoF joints")
+    p.add_argument("--constraint-window-s", type=float, default=None,
+                   help="time constant (s) of the constraints' averages (default: the settings' default)")
+    p.add_argument("--constraint-prior", type=float, default=None,
+                   help="pull of the heading offsets towards 0 (default: the settings' default)")
+    p.add_argument("--subjects", default=None,
+                   help="comma-separated CyberGlove subjects (default: those the synergy model holds out)")
+    p.add_argument("--conditions", default=None, help="comma-separated conditions (default: all)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
@@ -62,25 +76,36 @@ def _rmse_deg(sq: np.ndarray, n: int) -> np.ndarray:
     return np.degrees(np.sqrt(sq / max(n, 1)))
 
 
-def measure(folder: Path, repetitions: int, layouts: tuple[str, ...]) -> dict:
+def measure(folder: Path, repetitions: int, layouts: tuple[str, ...], constraints=None,
+            subjects: list[str] | None = None, conditions: tuple[str, ...] | None = None) -> dict:
+    """The figures of ``bench disturbance``; ``constraints`` a
+    :class:`~glove.solver.heading_constraints.HeadingConstraintSettings` or None (off)."""
     from glove.benchmarks.reconstruction import _calibrate, _trials
     from glove.cyberglove import read_repetitions
     from glove.hand import hand_from_size
-    from glove.pipeline import reconstruct
+    from glove.pipeline import PipelineSettings, reconstruct
     from glove.simulator.scenario import Scenario, run_scenario
     from glove.solver import make_solver
     from glove.synergy.model import load_synergy_model
 
-    subjects = list(load_synergy_model().provenance["held_out_subjects"])
+    if subjects is None:
+        subjects = list(load_synergy_model().provenance["held_out_subjects"])
+    names = ("clean",) + tuple(c for c in (conditions or CONDITIONS) if c != "clean")
+    unknown = [c for c in names if c not in CONDITIONS]
+    if unknown:
+        raise ValueError(f"unknown conditions {unknown}; known: {', '.join(CONDITIONS)}")
+    settings = PipelineSettings(heading_constraints=constraints)
     files = _trials(folder, subjects)
     if not files:
         raise ValueError(f"no reach_grasp trials of subjects {subjects} in {folder}")
     jobs = [(f, r) for f in files for r in range(len(read_repetitions(f)))][:repetitions]
-    out: dict = {"subjects": subjects, "repetitions": len(jobs), "layouts": {}}
+    out: dict = {"subjects": subjects, "repetitions": len(jobs), "layouts": {},
+                 "constraints": None if constraints is None else vars(constraints)}
     for layout in layouts:
         cals = {g: _calibrate(layout, g) for g in range(2)}
         res = {}
-        for name, options in CONDITIONS.items():
+        for name in names:
+            options = CONDITIONS[name]
             sq, n = np.zeros(len(JOINT_NAMES)), 0
             for i, (path, rep) in enumerate(jobs):
                 glove, length = i % 2, (165.0, 185.0)[i % 2]
@@ -88,7 +113,8 @@ def measure(folder: Path, repetitions: int, layouts: tuple[str, ...]) -> dict:
                 rec = run_scenario(Scenario(motion=str(path), layout=layout, seed=i, glove_seed=glove,
                                             hand_length_mm=length, repetition=rep, **options))
                 cal = None if name == "uncalibrated" else cals[glove]
-                est = reconstruct(rec, hand, cal, solver=make_solver(hand, rec.glove.sensor_segments)).angles_rad
+                solver = make_solver(hand, rec.glove.sensor_segments)
+                est = reconstruct(rec, hand, cal, settings, solver=solver).angles_rad
                 scored = rec.truth.phase_labels == "motion"
                 d = est[scored] - rec.truth.angles_rad[scored]
                 sq += np.sum(d * d, axis=0)
@@ -116,9 +142,21 @@ def run(args: argparse.Namespace) -> int:
     if not layouts or any(x not in ("full", "reduced") for x in layouts):
         print("bench disturbance: --layouts takes full and/or reduced")
         return 2
+    from glove.solver.heading_constraints import HeadingConstraintSettings
+
+    constraints = None
+    if args.constraints != "off":
+        kw = {"two_dof": args.constraints == "all"}
+        if args.constraint_window_s is not None:
+            kw["window_s"] = args.constraint_window_s
+        if args.constraint_prior is not None:
+            kw["prior_weight"] = args.constraint_prior
+        constraints = HeadingConstraintSettings(**kw)
+    subjects = [x for x in args.subjects.split(",") if x] if args.subjects else None
+    conditions = tuple(x for x in args.conditions.split(",") if x) if args.conditions else None
     t0 = time.perf_counter()
     try:
-        res = measure(Path(args.motion_data), args.repetitions, layouts)
+        res = measure(Path(args.motion_data), args.repetitions, layouts, constraints, subjects, conditions)
     except ValueError as exc:
         print(f"bench disturbance: {exc}")
         return 2
@@ -128,6 +166,10 @@ def run(args: argparse.Namespace) -> int:
         return 0
     print(f"joint-angle RMSE (deg) under disturbance, held-out subjects {', '.join(res['subjects'])}, "
           f"{res['repetitions']} repetitions per condition, same seeds ({res['elapsed_s']:.0f} s)")
+    c = res["constraints"]
+    print("  heading constraints: " + ("off" if c is None else
+          f"{'hinges and 2-DoF joints' if c['two_dof'] else 'hinges'}, window {c['window_s']:g} s, "
+          f"prior {c['prior_weight']:g}"))
     for layout, conditions in res["layouts"].items():
         print(f"  {layout} layout:")
         for name, r in conditions.items():

@@ -10,9 +10,11 @@ give the same numbers. The stages:
 3. orientation of every IMU (:mod:`glove.orientation`), from the first frame on;
 4. alignment (:mod:`glove.alignment`): mountings from the reference pose, then, once the fingers have
    flexed enough, the palm IMU's yaw from their flexion axes, used from the next frame on;
-5. the joint solver, from each segment's orientation relative to the palm.
+5. optionally (``PipelineSettings.heading_constraints``), each segment's heading relative to its parent
+   corrected by the joints' kinematic constraints (:mod:`glove.solver.heading_constraints`);
+6. the joint solver, from each segment's orientation relative to the palm.
 
-Both hands: stages 4-5 work in the canonical hand model, the right hand's. For a left hand the orientations
+Both hands: stages 4-6 work in the canonical hand model, the right hand's. For a left hand the orientations
 of stage 3 (earth <- sensor, measured on the left hand) are mirrored into it, ``q -> (w, -x, y, -z)``
 (:mod:`glove.handedness`, ``docs/hands.md``), before alignment; the joint angles that come out keep their one
 sign convention. ``sensor_quat_wxyz`` of the output stays the measured (physical) orientation.
@@ -34,6 +36,8 @@ from glove.hand import Hand
 from glove.handedness import mirror_quaternions
 from glove.orientation import OrientationFilter, OrientationSettings, Status
 from glove.pipeline.reference import ReferenceSettings, causal_still, find_reference
+from glove.quaternion import to_matrix
+from glove.solver.heading_constraints import HeadingConstraints, HeadingConstraintSettings
 
 
 class PipelineError(RuntimeError):
@@ -51,6 +55,8 @@ class PipelineSettings:
     use_magnetometer : fuse the magnetometer (needs a calibration with one; without, 6-axis).
     refine_min_flexion_deg : flexion from the reference that counts towards the palm-yaw refinement.
     refine_after_frames : finger-frames of such flexion needed before refining.
+    heading_constraints : correct relative headings from the joints' kinematic constraints
+        (:mod:`glove.solver.heading_constraints`), or None (off: the headings as the filter gives them).
     """
 
     orientation: OrientationSettings = field(default_factory=OrientationSettings)
@@ -58,6 +64,7 @@ class PipelineSettings:
     use_magnetometer: bool = True
     refine_min_flexion_deg: float = 25.0
     refine_after_frames: int = 200
+    heading_constraints: HeadingConstraintSettings | None = None
 
 
 @dataclass(frozen=True)
@@ -164,6 +171,10 @@ class Pipeline:
         self._refined = False
         self._flexed_frames = 0
         self._refine_buffer: list[np.ndarray] = []
+        self._constraints = None
+        if settings.heading_constraints is not None:
+            self._constraints = HeadingConstraints(self._model_hand, glove.sensor_segments, glove.rate_hz,
+                                                   settings.heading_constraints)
 
     # -- stage 1 -------------------------------------------------------------------------------------------
     def _to_si(self, raw_gyr, raw_acc, raw_mag, imu_status):
@@ -245,6 +256,7 @@ class Pipeline:
         n = q.shape[0]
         measured, q = q, self._canonical(q)
         rel = self.alignment.relative_to_palm(q)
+        palm_q = self._palm_quats(self.alignment, q) if self._constraints is not None else None
         refined = np.full(n, self._refined)
         if not self._refined:
             # Count flexed finger IMUs from the end of the reference pose on; the frame where the count
@@ -263,11 +275,20 @@ class Pipeline:
                 self._refine_buffer = []
                 self._refined = True
                 rel[last + 1 :] = self.alignment.relative_to_palm(q[last + 1 :])
+                if palm_q is not None:
+                    palm_q[last + 1 :] = self._palm_quats(self.alignment, q[last + 1 :])
                 refined[last + 1 :] = True
+        if self._constraints is not None:
+            rel = self._constraints.correct(to_matrix(palm_q), rel)
         angles = sd = None
         if self.solver is not None:
             angles, sd = self._solve(rel)
         return PipelineOutput(np.arange(first, first + n), ts, measured, rel, angles, refined, status, sd)
+
+    @staticmethod
+    def _palm_quats(alignment: Alignment, q: np.ndarray) -> np.ndarray:
+        """(n, 4) the palm segment's orientation earth <- palm under ``alignment``."""
+        return alignment.segment_quats(q)[:, alignment.sensor_segments.index("palm")]
 
     def _solve(self, rel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Joint angles (n, 20) and their SD (n, 20) of ``rel`` (n, S, 3, 3); a single frame goes through
