@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from glove.cli.options import bounded_int
+from glove.cli.options import bounded_float, bounded_int
 from glove.joints import JOINT_NAMES
 
 CONDITIONS: dict[str, dict] = {
@@ -62,9 +62,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--layouts", default="full,reduced", help="comma-separated layouts (default: both)")
     p.add_argument("--constraints", choices=("off", "hinge", "all"), default="off",
                    help="kinematic heading constraints: off (default), the hinges, or hinges and 2-DoF joints")
-    p.add_argument("--constraint-window-s", type=float, default=None,
+    p.add_argument("--constraint-window-s", type=bounded_float(0.0, 600.0, low_open=True), default=None,
                    help="time constant (s) of the constraints' averages (default: the settings' default)")
-    p.add_argument("--constraint-prior", type=float, default=None,
+    p.add_argument("--constraint-prior", type=bounded_float(0.0, 100.0), default=None,
                    help="pull of the heading offsets towards 0 (default: the settings' default)")
     p.add_argument("--subjects", default=None,
                    help="comma-separated CyberGlove subjects (default: those the synergy model holds out)")
