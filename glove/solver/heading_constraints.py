@@ -55,6 +55,9 @@ class HeadingConstraintSettings:
     window_s : time constant (s) of the exponentially weighted averages of the constraint sums.
     prior_weight : pull of ``delta`` towards 0, in fully observing frames' worth of the average (>= 0).
     two_dof : also constrain the 2-DoF joints (MCP, TMC) to the palm; else the hinges only.
+    two_dof_prior_weight : the same pull for the 2-DoF joints, on their cost ``u^T M u + w (1 - cos delta)``;
+        ``M`` holds squared residuals of the perpendicularity, small where the palm is nearly level, so this
+        weight is on another scale than the hinges'.
     thumb : also constrain the thumb's hinges (MCP, IP). Its axes are steep in the world on a hand resting on
         a table, where a small mismatch between the model's axis and the real one (the mounting found at the
         reference pose) becomes a large heading error: measured on simulated sessions, the thumb's hinge
@@ -69,6 +72,7 @@ class HeadingConstraintSettings:
     prior_weight: float = 0.05
     observability_power: float = 1.0
     two_dof: bool = False
+    two_dof_prior_weight: float = 0.01
     thumb: bool = False
 
 
@@ -163,7 +167,7 @@ class HeadingConstraints:
 
     def __init__(self, hand: Hand, sensor_segments, rate_hz: float,
                  settings: HeadingConstraintSettings = HeadingConstraintSettings()):
-        if settings.window_s <= 0 or settings.prior_weight < 0:
+        if settings.window_s <= 0 or settings.prior_weight < 0 or settings.two_dof_prior_weight < 0:
             raise ValueError(f"window_s must be > 0 and prior_weight >= 0, got {settings}")
         self.settings = settings
         self.sensor_segments = tuple(sensor_segments)
@@ -208,7 +212,7 @@ class HeadingConstraints:
                 m = np.zeros((n, 3, 3))
                 m[:, iu[0], iu[1]] = avg
                 m[:, iu[1], iu[0]] = avg
-                out[:, k] = minimise_two_dof(m, 2.0 * self.settings.prior_weight)
+                out[:, k] = minimise_two_dof(m, self.settings.two_dof_prior_weight)
         self.offsets_rad = out[-1].copy()
         return out
 
