@@ -8,6 +8,7 @@ back to the truth; the pipeline tests run the simulator with a steel table and a
 import numpy as np
 import pytest
 
+from glove import quaternion as quat
 from glove.calibration_session import calibrate_session
 from glove.hand import hand_from_size
 from glove.joints import JOINT_INDEX, SEGMENT_INDEX
@@ -211,3 +212,54 @@ def test_pipeline_with_constraints_live_equals_batch(steel_sessions):
     assert live.refined[-1]
     np.testing.assert_allclose(live.angles_rad, batch.angles_rad, atol=1e-9)
     np.testing.assert_allclose(live.segment_rot_palm, batch.segment_rot_palm, atol=1e-9)
+
+
+class _TurnedPipeline(Pipeline):
+    """The pipeline with one IMU's orientation turned about the vertical by ``turn_deg`` from ``TURN_FROM`` on
+    (a heading error the filter did not see, e.g. a field bent at that IMU alone)."""
+
+    imu = 0
+    turn_deg = 0.0
+    frames_seen = 0
+
+    def _orient(self, gyr, acc, mag):
+        q, status = super()._orient(gyr, acc, mag)
+        k = np.arange(self.frames_seen, self.frames_seen + q.shape[0])
+        self.frames_seen += q.shape[0]
+        turn = np.where(k >= TURN_FROM, np.radians(self.turn_deg), 0.0)
+        q = q.copy()
+        q[:, self.imu] = quat.multiply(quat.from_axis_angle(np.array([0.0, 0.0, 1.0]), turn), q[:, self.imu])
+        return q, status
+
+
+TURN_DEG, TURN_FROM = 25.0, 400
+
+
+def test_a_heading_offset_injected_into_one_imu_of_a_simulated_session(steel_sessions):
+    side, cal, _ = steel_sessions
+    rec = run_scenario(Scenario(motion="fist_clench", layout="full", reps=3, seed=6, hand=side))
+    hand = hand_from_size(180.0, side=side)
+    segs = rec.glove.sensor_segments
+    prox, mid = segs.index("index_proximal"), segs.index("index_middle")
+    truth = forward(hand.with_side("right"), rec.truth.angles_rad).segment_rotation  # canonical, as the pipeline
+    truth_rel = np.swapaxes(truth[:, SEGMENT_INDEX["index_proximal"]], -1, -2) @ truth[:, SEGMENT_INDEX["index_middle"]]
+
+    def pip_error_deg(settings, turn_deg=TURN_DEG):
+        """Median angle (deg) between the estimated and the true rotation proximal <- middle phalanx, from 5 s
+        after the turn on (the average has taken it in)."""
+        p = _TurnedPipeline(rec.glove, hand, cal, settings, FullLayoutSolver(hand, segs))
+        p.imu, p.turn_deg = mid, turn_deg
+        out = p.feed(rec.raw_gyr, rec.raw_acc, rec.raw_mag, rec.imu_status, rec.device_timestamp_us)
+        keep = out.frame_index >= TURN_FROM + 500
+        r = out.segment_rot_palm[keep]
+        est = np.swapaxes(r[:, prox], -1, -2) @ r[:, mid]
+        return float(np.median(np.degrees(quat.angle_between(quat.from_matrix(est),
+                                                             quat.from_matrix(truth_rel[out.frame_index[keep]])))))
+
+    base = pip_error_deg(PipelineSettings(), 0.0)
+    off = pip_error_deg(PipelineSettings())
+    on = pip_error_deg(PipelineSettings(heading_constraints=HeadingConstraintSettings()))
+    assert off > base + 15.0, (base, off, on)  # the 25 deg turn shows in the joint
+    # Corrected to within 3 deg of what the undisturbed session gives: the prior keeps about
+    # prior_weight / (|a_h| |b_h| + prior_weight), some 10 %, of the offset (measured 1-2.5 deg of the 25).
+    assert on < base + 3.0, (base, off, on)
