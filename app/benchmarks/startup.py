@@ -56,6 +56,23 @@ def commands(db: str, patient: str, out_dir: Path) -> dict[str, list[str]]:
     }
 
 
+_PEAK_MARK = "@@glove-rehab-peak-kib "
+# ``python -m app.cli ARGV`` that also reports its own peak memory when it exits (a SystemExit included).
+_LAUNCH = (
+    "import atexit, runpy, sys\n"
+    "def _peak():\n"
+    "    try:\n"
+    "        for line in open('/proc/self/status'):\n"
+    "            if line.startswith('VmHWM:'):\n"
+    f"                sys.stderr.write('\\n{_PEAK_MARK}' + line.split()[1] + '\\n')\n"
+    "    except OSError:\n"
+    "        pass\n"
+    "atexit.register(_peak)\n"
+    "sys.argv = ['glove-rehab', *sys.argv[1:]]\n"
+    "runpy.run_module('app.cli', run_name='__main__', alter_sys=True)\n"
+)
+
+
 def run_once(argv: list[str], cwd: Path) -> tuple[float, float]:
     """Wall time (s) and peak resident memory (MiB) of one ``python -m app.cli ARGV`` run in ``cwd``.
 
@@ -67,7 +84,7 @@ def run_once(argv: list[str], cwd: Path) -> tuple[float, float]:
     # The checkout's packages come first on sys.path (cwd), whatever is installed in the interpreter.
     env = dict(os.environ, PYTHONPATH=str(cwd))
     t0 = time.perf_counter()
-    proc = subprocess.Popen([sys.executable, "-m", "app.cli", *argv], cwd=cwd, env=env, stdout=subprocess.DEVNULL,
+    proc = subprocess.Popen([sys.executable, "-c", _LAUNCH, *argv], cwd=cwd, env=env, stdout=subprocess.DEVNULL,
                             stderr=subprocess.PIPE)
     # wait4: this child's own rusage (RUSAGE_CHILDREN would be the maximum over every child so far).
     _, status, usage = os.wait4(proc.pid, 0)
@@ -77,7 +94,10 @@ def run_once(argv: list[str], cwd: Path) -> tuple[float, float]:
     proc.stderr.close()
     if proc.returncode != 0:
         raise RuntimeError(f"glove-rehab {' '.join(argv)} exited {proc.returncode} in {cwd}: {err.strip()[-300:]}")
-    return wall, usage.ru_maxrss / 1024.0  # ru_maxrss is in KiB on Linux
+    # The child's own high-water mark (VmHWM, from its /proc at exit). ru_maxrss also counts the parent's pages
+    # the child held between fork and exec: run from a large process (pytest), it is the parent's size.
+    peak = [line.split()[1] for line in err.splitlines() if line.startswith(_PEAK_MARK)]
+    return wall, (float(peak[-1]) if peak else float(usage.ru_maxrss)) / 1024.0  # KiB -> MiB
 
 
 def best_of(argv: list[str], cwd: Path, repeat: int) -> dict:
