@@ -153,8 +153,10 @@ def _run(args: argparse.Namespace) -> int:
     with connect_admin(args.dsn, args.ca) as conn:
         try:
             if args.action == "init":
-                admin.init_clinic(conn)
-                print(f"clinic schema version {admin.SCHEMA_VERSION} ready in database {conn.info.dbname}")
+                before = admin.init_clinic(conn)
+                upgraded = (f" (upgraded from version {before})" if before is not None and before < admin.SCHEMA_VERSION
+                            else "")
+                print(f"clinic schema version {admin.SCHEMA_VERSION} ready in database {conn.info.dbname}{upgraded}")
             elif args.action == "add-patient":
                 pid = admin.add_patient(conn, args.code, args.name, args.notes)
                 print(f"patient {args.code} added ({pid})")

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import psycopg
 from psycopg import sql
 
+from assessment.clinic import session_days
 from assessment.clinic.credentials import HomeCredential
 from assessment.clinic.errors import ClinicError
 from assessment.clinic.server_schema import DDL, HOME_GROUP, SCHEMA_VERSION, THERAPIST_GROUP, role_statements
@@ -49,9 +50,27 @@ def _role_exists(conn: psycopg.Connection, role: str) -> bool:
     return conn.execute("SELECT 1 FROM pg_roles WHERE rolname = %s", (role,)).fetchone() is not None
 
 
-def init_clinic(conn: psycopg.Connection) -> None:
-    """Create (or bring up to date) the clinic schema, its group roles, grants and policies."""
+def schema_version(conn: psycopg.Connection) -> int | None:
+    """The clinic schema's version in this database (None before ``clinic init``)."""
+    if conn.execute("SELECT to_regclass('clinic.meta')").fetchone()[0] is None:
+        return None
+    row = conn.execute("SELECT value FROM clinic.meta WHERE key = 'schema_version'").fetchone()
+    return None if row is None else int(row[0])
+
+
+def init_clinic(conn: psycopg.Connection) -> int | None:
+    """Create (or bring up to date) the clinic schema, its group roles, grants and policies; returns the schema
+    version the database had before (None for a new clinic).
+
+    Upgrading a database of schema version 1 (before ``clinic.session_days``) creates the daily aggregates and
+    their triggers and fills them from the sessions already there, in the same transaction, with uploads held
+    back by a lock until it commits (so no session is counted twice or missed). Data is never changed.
+    """
     with conn.transaction():
+        before = schema_version(conn)
+        if before is not None and before < 2:
+            # Sessions arriving during the upgrade wait: the triggers that count them are not there yet.
+            conn.execute("LOCK TABLE clinic.sessions IN SHARE ROW EXCLUSIVE MODE")
         for group in (HOME_GROUP, THERAPIST_GROUP):
             if not _role_exists(conn, group):
                 conn.execute(sql.SQL("CREATE ROLE {} NOLOGIN").format(sql.Identifier(group)))
@@ -64,8 +83,12 @@ def init_clinic(conn: psycopg.Connection) -> None:
         conn.execute(sql.SQL("REVOKE ALL ON DATABASE {} FROM PUBLIC").format(db))
         conn.execute(sql.SQL("GRANT CONNECT ON DATABASE {} TO {}, {}").format(
             db, sql.Identifier(HOME_GROUP), sql.Identifier(THERAPIST_GROUP)))
+        if before is not None and before < 2:
+            for statement in session_days.REBUILD:
+                conn.execute(statement)
         conn.execute("INSERT INTO clinic.meta (key, value) VALUES ('schema_version', %s) "
                      "ON CONFLICT (key) DO UPDATE SET value = EXCLUDED.value", (str(SCHEMA_VERSION),))
+    return before
 
 
 def add_patient(conn: psycopg.Connection, code: str, display_name: str, notes: str = "") -> str:

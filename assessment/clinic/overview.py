@@ -29,10 +29,11 @@ MIN_TREND_SESSIONS = 4
 DECLINE_PERCENT_PER_WEEK = -2.0
 MISSED_DAYS = 3
 
-# One pass over the last TREND_DAYS days of sessions (an index on the start time), grouped by patient; the
-# last session of a patient with none in that window comes from the patient's index. (Measured against a
-# per-patient LATERAL form: as fast for 50 patients, five times faster for 1,000; ``bench clinic``.)
-OVERVIEW_SQL = f"""
+# The reference form: one pass over every session of the last TREND_DAYS days (an index on the start time),
+# grouped by patient; the last session of a patient with none in that window comes from the patient's index.
+# Its cost grows with the sessions read (366 ms p95 for a therapist of 1,000 patients, ``bench clinic``); the
+# tests check OVERVIEW_SQL against it.
+SESSIONS_OVERVIEW_SQL = f"""
 WITH r AS (
     SELECT s.patient_id,
            max(s.started_utc) AS last_recent,
@@ -64,6 +65,95 @@ ORDER BY p.code
 """
 
 
+# The windows: the trend's (TREND_DAYS), the quality's (14 days), the recent TAM's (7 days), all ending now,
+# and the UTC week. Each window's figures are the sums of the server's daily aggregates (clinic.session_days,
+# :mod:`.session_days`) of the whole UTC days inside it, plus those of the sessions of its first, partial day
+# read one by one (an index range of one day). So the figures are those of SESSIONS_OVERVIEW_SQL: the same
+# sessions, with the least-squares slope from its sums. Each piece's sums are over x, weeks after the start
+# of its day; shifted by dw, the weeks from now to that day start (x + dw within [-4, 0.2]), they keep their
+# precision. A slope needs 2 pairs and an x spread (N Sxx - Sx^2 above 1e-13 of N Sxx, sessions over a few
+# seconds apart), as regr_slope returns NULL for one pair or equal start times.
+_WINDOWS = f"""
+b AS (SELECT now() AS now_, now() - interval '{TREND_DAYS} days' AS w28, now() - interval '14 days' AS w14,
+             now() - interval '7 days' AS w7,
+             date_trunc('week', now() AT TIME ZONE 'UTC') AT TIME ZONE 'UTC' AS wk),
+e AS (SELECT b.*, (w28 AT TIME ZONE 'UTC')::date AS d28, (w14 AT TIME ZONE 'UTC')::date AS d14,
+             (w7 AT TIME ZONE 'UTC')::date AS d7, (wk AT TIME ZONE 'UTC')::date AS dwk FROM b)"""
+
+
+def _edge(w: str, d: str) -> str:
+    """The sessions of window ``w``'s first, partial UTC day ``d``."""
+    return f"(s.started_utc >= e.{w} AND s.started_utc < ((e.{d} + 1)::timestamp AT TIME ZONE 'UTC'))"
+
+
+_DAY_START = "((s.started_utc AT TIME ZONE 'UTC')::date::timestamp AT TIME ZONE 'UTC')"
+_X = f"(extract(epoch FROM s.started_utc - {_DAY_START}) / 604800.0)::double precision"
+
+
+def _one_session_sums(col: str) -> str:
+    has = f"(s.{col} IS NOT NULL)"
+    return (f"{has}::int, CASE WHEN {has} THEN {_X} ELSE 0 END, CASE WHEN {has} THEN {_X} * {_X} ELSE 0 END, "
+            f"coalesce(s.{col}, 0), coalesce({_X} * s.{col}, 0)")
+
+
+def _slope(p: str) -> str:
+    n, sx, sxx, sy, sxy = (f"{p}_{k}" for k in ("n", "sx", "sxx", "sy", "sxy"))
+    return (f"CASE WHEN {n} >= 2 AND {n} * {sxx} - {sx} * {sx} > 1e-13 * {n} * {sxx} "
+            f"THEN ({n} * {sxy} - {sx} * {sy}) / ({n} * {sxx} - {sx} * {sx}) END")
+
+
+def _shifted(p: str) -> str:
+    """The trend window's sums of ``p`` (tam, arom) over the pieces, x shifted by each piece's dw."""
+    return (f"sum({p}_n) FILTER (WHERE f28) AS {p}_n, "
+            f"sum({p}_sx + {p}_n * dw) FILTER (WHERE f28) AS {p}_sx, "
+            f"sum({p}_sxx + 2 * dw * {p}_sx + {p}_n * dw * dw) FILTER (WHERE f28) AS {p}_sxx, "
+            f"sum({p}_sy) FILTER (WHERE f28) AS {p}_sy, "
+            f"sum({p}_sxy + dw * {p}_sy) FILTER (WHERE f28) AS {p}_sxy")
+
+
+OVERVIEW_SQL = f"""
+WITH {_WINDOWS.strip()},
+pieces AS (
+    SELECT d.patient_id, (d.day::timestamp AT TIME ZONE 'UTC') AS t0, true AS f28, d.day > e.d14 AS f14,
+           d.day > e.d7 AS f7, d.day >= e.dwk AS fwk, d.n, d.n_poor, d.last_started_utc,
+           d.tam_n, d.tam_sx, d.tam_sxx, d.tam_sy, d.tam_sxy, d.arom_n, d.arom_sx, d.arom_sxx, d.arom_sy, d.arom_sxy
+    FROM clinic.session_days d, e WHERE d.day > e.d28
+    UNION ALL
+    SELECT s.patient_id, {_DAY_START}, {_edge("w28", "d28")}, {_edge("w14", "d14")}, {_edge("w7", "d7")}, false,
+           1, (s.quality_warnings > 0)::int, s.started_utc,
+           {_one_session_sums("mean_tam_percent")}, {_one_session_sums("mean_arom_rad")}
+    FROM clinic.sessions s, e WHERE {_edge("w28", "d28")} OR {_edge("w14", "d14")} OR {_edge("w7", "d7")}),
+sums AS (
+    SELECT patient_id,
+           max(last_started_utc) FILTER (WHERE f28) AS last_recent,
+           sum(n) FILTER (WHERE fwk) AS week_sessions,
+           {_shifted("tam")}, {_shifted("arom")},
+           sum(tam_sy) FILTER (WHERE f7) / nullif(sum(tam_n) FILTER (WHERE f7), 0) AS tam_recent,
+           sum(n_poor) FILTER (WHERE f14) AS poor_quality,
+           sum(n) FILTER (WHERE f14) AS n_quality
+    FROM (SELECT pieces.*, extract(epoch FROM t0 - e.now_)::double precision / 604800.0 AS dw
+          FROM pieces, e) q
+    GROUP BY patient_id),
+r AS (
+    SELECT patient_id, last_recent, week_sessions, tam_n AS n_trend, {_slope("tam")} AS tam_slope,
+           {_slope("arom")} AS arom_slope, tam_recent, poor_quality, n_quality
+    FROM sums WHERE last_recent IS NOT NULL)
+SELECT p.code, p.display_name, coalesce(r.last_recent, old.last_started_utc),
+       coalesce(r.week_sessions, 0), coalesce(r.n_trend, 0), r.tam_slope, r.arom_slope, r.tam_recent,
+       coalesce(r.poor_quality, 0), coalesce(r.n_quality, 0), now(), adh.sessions_done, adh.sessions_prescribed
+FROM clinic.patients p
+LEFT JOIN r ON r.patient_id = p.id
+LEFT JOIN LATERAL (
+    SELECT a.sessions_done, a.sessions_prescribed FROM clinic.adherence_weeks a
+    WHERE a.patient_id = p.id AND a.superseded_utc IS NULL AND a.week_start > current_date - 7
+    ORDER BY a.week_start DESC, a.computed_utc DESC LIMIT 1) adh ON true
+LEFT JOIN LATERAL (
+    SELECT d.last_started_utc FROM clinic.session_days d WHERE r.patient_id IS NULL AND d.patient_id = p.id
+    ORDER BY d.day DESC LIMIT 1) old ON true
+ORDER BY p.code
+"""
+
+
 def flags(row: dict) -> list[str]:
     """The flags of one overview row (see the module docstring)."""
     out = []
@@ -78,15 +168,18 @@ def flags(row: dict) -> list[str]:
     return out
 
 
-def overview(conn: psycopg.Connection) -> list[dict]:
+def overview(conn: psycopg.Connection, query: str = OVERVIEW_SQL) -> list[dict]:
     """One dict per patient the connection may read: ``code``, ``name``, ``last_session_utc``,
     ``sessions_this_week``, ``adherence_this_week`` (0-1, None without a program), ``program_sessions_done``,
     ``program_sessions_prescribed``,
     ``trend_sessions``, ``tam_trend_percent_per_week``, ``arom_trend_rad_per_week``, ``tam_recent_percent``,
-    ``poor_quality_sessions``, ``quality_sessions``, ``as_of_utc`` and ``flags``."""
+    ``poor_quality_sessions``, ``quality_sessions``, ``as_of_utc`` and ``flags``.
+
+    ``query``: :data:`OVERVIEW_SQL` (the server's daily aggregates), or :data:`SESSIONS_OVERVIEW_SQL` (every
+    session of the window; the reference the tests compare it with)."""
     rows = []
     for (code, name, last, week, n_trend, tam_slope, arom_slope, tam_recent, poor, n_quality, now, done,
-         prescribed) in conn.execute(OVERVIEW_SQL):
+         prescribed) in conn.execute(query):
         row = {"code": code, "name": name, "last_session_utc": None if last is None else last.isoformat(),
                "sessions_this_week": int(week),
                "adherence_this_week": None if not prescribed else done / prescribed,

@@ -26,7 +26,10 @@ push inserts nothing twice (``ON CONFLICT DO NOTHING``).
 
 from __future__ import annotations
 
-SCHEMA_VERSION = 1
+from assessment.clinic import session_days
+
+# 1: the first schema; 2: clinic.session_days, the daily aggregates the overview reads (:mod:`.session_days`).
+SCHEMA_VERSION = 2
 HOME_GROUP = "clinic_home"
 THERAPIST_GROUP = "clinic_therapist"
 
@@ -198,7 +201,7 @@ DDL = (
         LANGUAGE sql STABLE SECURITY DEFINER SET search_path = pg_catalog, clinic AS $$
         SELECT coalesce(array_agg(patient_id), '{}') FROM clinic.assignments WHERE therapist_role = session_user
     $$""",
-)
+) + session_days.DDL
 
 
 def role_statements() -> list[str]:
@@ -276,4 +279,4 @@ def role_statements() -> list[str]:
         f"CREATE POLICY therapist_reads_assigned ON clinic.adherence_weeks FOR SELECT TO {THERAPIST_GROUP} "
         "USING (patient_id = ANY ((SELECT clinic.my_patients())::uuid[]))",
     ]
-    return out
+    return out + session_days.role_statements(HOME_GROUP, THERAPIST_GROUP)
