@@ -68,24 +68,29 @@ ORDER BY p.code
 # The windows: the trend's (TREND_DAYS), the quality's (14 days), the recent TAM's (7 days), all ending now,
 # and the UTC week. Each window's figures are the sums of the server's daily aggregates (clinic.session_days,
 # :mod:`.session_days`) of the whole UTC days inside it, plus those of the sessions of its first, partial day
-# read one by one (an index range of one day). So the figures are those of SESSIONS_OVERVIEW_SQL: the same
+# read one by one (an index range of one day on the start time: the bounds are written out, not joined from
+# a CTE, so that the planner can use the index). So the figures are those of SESSIONS_OVERVIEW_SQL: the same
 # sessions, with the least-squares slope from its sums. Each piece's sums are over x, weeks after the start
-# of its day; shifted by dw, the weeks from now to that day start (x + dw within [-4, 0.2]), they keep their
-# precision. A slope needs 2 pairs and an x spread (N Sxx - Sx^2 above 1e-13 of N Sxx, sessions over a few
-# seconds apart), as regr_slope returns NULL for one pair or equal start times.
-_WINDOWS = f"""
-b AS (SELECT now() AS now_, now() - interval '{TREND_DAYS} days' AS w28, now() - interval '14 days' AS w14,
-             now() - interval '7 days' AS w7,
-             date_trunc('week', now() AT TIME ZONE 'UTC') AT TIME ZONE 'UTC' AS wk),
-e AS (SELECT b.*, (w28 AT TIME ZONE 'UTC')::date AS d28, (w14 AT TIME ZONE 'UTC')::date AS d14,
-             (w7 AT TIME ZONE 'UTC')::date AS d7, (wk AT TIME ZONE 'UTC')::date AS dwk FROM b)"""
+# of its day; shifted by dw, the weeks from today's UTC date to that day (x + dw within [-4.2, 0.2]; a slope
+# does not change with a shift common to all x), they keep their precision. A slope needs 2 pairs and an x
+# spread (N Sxx - Sx^2 above 1e-13 of N Sxx: sessions over a few seconds apart), as regr_slope returns NULL
+# for one pair or equal start times.
+_WINDOW_DAYS = {"w28": TREND_DAYS, "w14": 14, "w7": 7}
 
 
-def _edge(w: str, d: str) -> str:
-    """The sessions of window ``w``'s first, partial UTC day ``d``."""
-    return f"(s.started_utc >= e.{w} AND s.started_utc < ((e.{d} + 1)::timestamp AT TIME ZONE 'UTC'))"
+# Each bound is a scalar sub-select, evaluated once per query (an init plan), not once per row as a bare
+# stable expression would be.
+def _start(w: str) -> str:
+    return f"(SELECT now() - interval '{_WINDOW_DAYS[w]} days')"
 
 
+def _first_day(w: str) -> str:
+    """The UTC date of window ``w``'s first, partial day."""
+    return f"(SELECT ((now() - interval '{_WINDOW_DAYS[w]} days') AT TIME ZONE 'UTC')::date)"
+
+
+_WEEK_DAY = "(SELECT (date_trunc('week', now() AT TIME ZONE 'UTC'))::date)"
+_TODAY = "(SELECT (now() AT TIME ZONE 'UTC')::date)"
 _DAY_START = "((s.started_utc AT TIME ZONE 'UTC')::date::timestamp AT TIME ZONE 'UTC')"
 _X = f"(extract(epoch FROM s.started_utc - {_DAY_START}) / 604800.0)::double precision"
 
@@ -94,6 +99,16 @@ def _one_session_sums(col: str) -> str:
     has = f"(s.{col} IS NOT NULL)"
     return (f"{has}::int, CASE WHEN {has} THEN {_X} ELSE 0 END, CASE WHEN {has} THEN {_X} * {_X} ELSE 0 END, "
             f"coalesce(s.{col}, 0), coalesce({_X} * s.{col}, 0)")
+
+
+def _edge(w: str) -> str:
+    """The sessions of window ``w``'s first, partial UTC day, one piece each (flags: in that window only)."""
+    flags = ", ".join("true" if k == w else "false" for k in _WINDOW_DAYS)
+    return (f"SELECT s.patient_id, (s.started_utc AT TIME ZONE 'UTC')::date, {flags}, false, 1, "
+            f"(s.quality_warnings > 0)::int, s.started_utc, "
+            f"{_one_session_sums('mean_tam_percent')}, {_one_session_sums('mean_arom_rad')} "
+            f"FROM clinic.sessions s WHERE s.started_utc >= {_start(w)} "
+            f"AND s.started_utc < (({_first_day(w)} + 1)::timestamp AT TIME ZONE 'UTC')")
 
 
 def _slope(p: str) -> str:
@@ -112,17 +127,14 @@ def _shifted(p: str) -> str:
 
 
 OVERVIEW_SQL = f"""
-WITH {_WINDOWS.strip()},
-pieces AS (
-    SELECT d.patient_id, (d.day::timestamp AT TIME ZONE 'UTC') AS t0, true AS f28, d.day > e.d14 AS f14,
-           d.day > e.d7 AS f7, d.day >= e.dwk AS fwk, d.n, d.n_poor, d.last_started_utc,
+WITH pieces AS (
+    SELECT d.patient_id, d.day, true AS f28, d.day > {_first_day("w14")} AS f14,
+           d.day > {_first_day("w7")} AS f7, d.day >= {_WEEK_DAY} AS fwk, d.n, d.n_poor, d.last_started_utc,
            d.tam_n, d.tam_sx, d.tam_sxx, d.tam_sy, d.tam_sxy, d.arom_n, d.arom_sx, d.arom_sxx, d.arom_sy, d.arom_sxy
-    FROM clinic.session_days d, e WHERE d.day > e.d28
-    UNION ALL
-    SELECT s.patient_id, {_DAY_START}, {_edge("w28", "d28")}, {_edge("w14", "d14")}, {_edge("w7", "d7")}, false,
-           1, (s.quality_warnings > 0)::int, s.started_utc,
-           {_one_session_sums("mean_tam_percent")}, {_one_session_sums("mean_arom_rad")}
-    FROM clinic.sessions s, e WHERE {_edge("w28", "d28")} OR {_edge("w14", "d14")} OR {_edge("w7", "d7")}),
+    FROM clinic.session_days d WHERE d.day > {_first_day("w28")}
+    UNION ALL {_edge("w28")}
+    UNION ALL {_edge("w14")}
+    UNION ALL {_edge("w7")}),
 sums AS (
     SELECT patient_id,
            max(last_started_utc) FILTER (WHERE f28) AS last_recent,
@@ -131,8 +143,7 @@ sums AS (
            sum(tam_sy) FILTER (WHERE f7) / nullif(sum(tam_n) FILTER (WHERE f7), 0) AS tam_recent,
            sum(n_poor) FILTER (WHERE f14) AS poor_quality,
            sum(n) FILTER (WHERE f14) AS n_quality
-    FROM (SELECT pieces.*, extract(epoch FROM t0 - e.now_)::double precision / 604800.0 AS dw
-          FROM pieces, e) q
+    FROM (SELECT pieces.*, (day - {_TODAY})::double precision / 7.0 AS dw FROM pieces) q
     GROUP BY patient_id),
 r AS (
     SELECT patient_id, last_recent, week_sessions, tam_n AS n_trend, {_slope("tam")} AS tam_slope,

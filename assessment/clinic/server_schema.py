@@ -14,9 +14,10 @@ The policies are the database's, so they hold whatever client connects with the 
 functions are ``SECURITY DEFINER`` (they read ``homes`` and ``assignments``, which neither group may read)
 with a fixed ``search_path``, and key on ``session_user`` (the login role, which ``SET ROLE`` cannot change).
 A revoked home (``homes.revoked_utc`` set, its role ``NOLOGIN``) matches no patient even on a connection
-opened before the revocation. The policies call them as ``(SELECT f())``: a sub-select is evaluated once per
-statement (an init plan), where a bare call in a policy may run for every row (a therapist of 1,000
-patients would rebuild the array 50,000 times per overview).
+opened before the revocation. The policies call them in a sub-select, evaluated once per statement, where a
+bare call in a policy may run for every row (a therapist of 1,000 patients would rebuild the array 50,000
+times per overview); a therapist's is ``patient_id IN (SELECT unnest(clinic.my_patients()))`` (:data:`ASSIGNED`),
+a hashed set with one probe per row.
 
 Every child row carries its session's ``patient_id`` and a foreign key on ``(session_uuid, patient_id)``, so
 a policy needs no join and a child row can never point at another patient's session. Rows are keyed by the
@@ -32,6 +33,11 @@ from assessment.clinic import session_days
 SCHEMA_VERSION = 2
 HOME_GROUP = "clinic_home"
 THERAPIST_GROUP = "clinic_therapist"
+
+# A therapist's rows: those of the patients assigned. The set is a sub-select evaluated once per statement and
+# hashed, so each row costs one hash probe; ``= ANY (array)`` of the same set scanned the whole array for every
+# row (and every index probe), 1,000 comparisons a row for a therapist of 1,000 patients.
+ASSIGNED = "IN (SELECT unnest(clinic.my_patients()))"
 
 # The data a home pushes: each table's name and key (beside patient_id).
 DATA_TABLES = ("sessions", "repetitions", "metrics", "events", "angle_batches", "frame_batches")
@@ -223,7 +229,7 @@ def role_statements() -> list[str]:
         "USING (id = (SELECT clinic.home_patient()))",
         "DROP POLICY IF EXISTS therapist_reads_assigned ON clinic.patients",
         f"CREATE POLICY therapist_reads_assigned ON clinic.patients FOR SELECT TO {THERAPIST_GROUP} "
-        "USING (id = ANY ((SELECT clinic.my_patients())::uuid[]))",
+        f"USING (id {ASSIGNED})",
         "DROP POLICY IF EXISTS therapist_reads_self ON clinic.therapists",
         f"CREATE POLICY therapist_reads_self ON clinic.therapists FOR SELECT TO {THERAPIST_GROUP} "
         "USING (role_name = session_user)",
@@ -241,7 +247,7 @@ def role_statements() -> list[str]:
             "WITH CHECK (patient_id = (SELECT clinic.home_patient()))",
             f"DROP POLICY IF EXISTS therapist_reads_assigned ON clinic.{table}",
             f"CREATE POLICY therapist_reads_assigned ON clinic.{table} FOR SELECT TO {THERAPIST_GROUP} "
-            "USING (patient_id = ANY ((SELECT clinic.my_patients())::uuid[]))",
+            f"USING (patient_id {ASSIGNED})",
         ]
     out += [
         f"GRANT SELECT ON clinic.programs TO {HOME_GROUP}",
@@ -253,14 +259,14 @@ def role_statements() -> list[str]:
         "USING (patient_id = (SELECT clinic.home_patient()))",
         "DROP POLICY IF EXISTS therapist_reads_assigned ON clinic.programs",
         f"CREATE POLICY therapist_reads_assigned ON clinic.programs FOR SELECT TO {THERAPIST_GROUP} "
-        "USING (patient_id = ANY ((SELECT clinic.my_patients())::uuid[]))",
+        f"USING (patient_id {ASSIGNED})",
         "DROP POLICY IF EXISTS therapist_sets_assigned ON clinic.programs",
         f"CREATE POLICY therapist_sets_assigned ON clinic.programs FOR INSERT TO {THERAPIST_GROUP} "
-        "WITH CHECK (patient_id = ANY ((SELECT clinic.my_patients())::uuid[]))",
+        f"WITH CHECK (patient_id {ASSIGNED})",
         "DROP POLICY IF EXISTS therapist_edits_assigned ON clinic.programs",
         f"CREATE POLICY therapist_edits_assigned ON clinic.programs FOR UPDATE TO {THERAPIST_GROUP} "
-        "USING (patient_id = ANY ((SELECT clinic.my_patients())::uuid[])) "
-        "WITH CHECK (patient_id = ANY ((SELECT clinic.my_patients())::uuid[]))",
+        f"USING (patient_id {ASSIGNED}) "
+        f"WITH CHECK (patient_id {ASSIGNED})",
         f"GRANT SELECT, INSERT ON clinic.adherence_weeks TO {HOME_GROUP}",
         f"GRANT UPDATE (sessions_done, sessions_prescribed, sessions_partial, final, computed_utc, superseded_utc) "
         f"ON clinic.adherence_weeks TO {HOME_GROUP}",
@@ -277,6 +283,6 @@ def role_statements() -> list[str]:
         "USING (patient_id = (SELECT clinic.home_patient())) WITH CHECK (patient_id = (SELECT clinic.home_patient()))",
         "DROP POLICY IF EXISTS therapist_reads_assigned ON clinic.adherence_weeks",
         f"CREATE POLICY therapist_reads_assigned ON clinic.adherence_weeks FOR SELECT TO {THERAPIST_GROUP} "
-        "USING (patient_id = ANY ((SELECT clinic.my_patients())::uuid[]))",
+        f"USING (patient_id {ASSIGNED})",
     ]
-    return out + session_days.role_statements(HOME_GROUP, THERAPIST_GROUP)
+    return out + session_days.role_statements(HOME_GROUP, THERAPIST_GROUP, ASSIGNED)

@@ -129,8 +129,9 @@ DDL = (
 )
 
 
-def role_statements(home_group: str, therapist_group: str) -> list[str]:
-    """Grants and policies of ``clinic.session_days`` (read only; each statement may be run again)."""
+def role_statements(home_group: str, therapist_group: str, assigned: str) -> list[str]:
+    """Grants and policies of ``clinic.session_days`` (read only; each statement may be run again);
+    ``assigned``: the therapist policy's test of a patient id (``server_schema.ASSIGNED``)."""
     return [
         "REVOKE ALL ON FUNCTION clinic.session_days_add() FROM PUBLIC",
         "REVOKE ALL ON FUNCTION clinic.session_days_recompute() FROM PUBLIC",
@@ -142,5 +143,5 @@ def role_statements(home_group: str, therapist_group: str) -> list[str]:
         "USING (patient_id = (SELECT clinic.home_patient()))",
         "DROP POLICY IF EXISTS therapist_reads_assigned ON clinic.session_days",
         f"CREATE POLICY therapist_reads_assigned ON clinic.session_days FOR SELECT TO {therapist_group} "
-        "USING (patient_id = ANY ((SELECT clinic.my_patients())::uuid[]))",
+        f"USING (patient_id {assigned})",
     ]
