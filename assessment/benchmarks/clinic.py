@@ -7,7 +7,8 @@ as a home connects), it measures:
 1. **Overview query p95**: a synthetic clinic of ``--patients`` patients (1,000) with ``--days`` days (90) of
    2 sessions a day, under therapists of 50 patients each; :func:`assessment.clinic.overview.overview` on a
    therapist's own login (the row-level security policies in the path), ``--queries`` times; also on a
-   therapist assigned every patient (the worst case). Target p95 < 200 ms.
+   therapist assigned every patient (the worst case), and for comparison the reference query that reads every
+   session of the window instead of the server's daily aggregates. Target p95 < 200 ms for both therapists.
 2. **One session's upload**: a 10-minute session at 100 Hz (60,000 joint-angle samples of 20 joints with their
    SDs, 2,400 batches, 100 repetitions with their metrics and events, the home's full summary), one sync pass
    from a home's SQLite through TLS as the home's login; median and worst of 5. Target < 2 s.
@@ -161,18 +162,21 @@ def fill_clinic(conn, templates: list[dict], n_patients: int, days: int, seed: i
 # --- measurements ---------------------------------------------------------------------------------------
 
 
-def time_overview(dsn: str, n_queries: int) -> tuple[list[float], int]:
-    """Seconds of each of ``n_queries`` overview queries on one connection, and the patients it returned."""
+def time_overview(dsn: str, n_queries: int, query: str | None = None) -> tuple[list[float], int]:
+    """Seconds of each of ``n_queries`` overview queries on one connection, and the patients it returned
+    (``query``: default :data:`assessment.clinic.overview.OVERVIEW_SQL`)."""
     import psycopg
 
-    from assessment.clinic.overview import overview
+    from assessment.clinic.overview import OVERVIEW_SQL, overview
+
+    query = query or OVERVIEW_SQL
 
     times = []
     with psycopg.connect(dsn, autocommit=True) as conn:
-        rows = overview(conn)  # warm the connection's plan and cache as a therapist's open view would
+        rows = overview(conn, query)  # warm the connection's plan and cache as a therapist's open view would
         for _ in range(n_queries):
             t0 = time.perf_counter()
-            rows = overview(conn)
+            rows = overview(conn, query)
             times.append(time.perf_counter() - t0)
     return times, len(rows)
 
@@ -325,6 +329,7 @@ def run(args: argparse.Namespace) -> int:
     from assessment.clinic import admin
     from assessment.clinic.connect import verified_dsn
     from assessment.clinic.local_server import LocalServer
+    from assessment.clinic.overview import SESSIONS_OVERVIEW_SQL
 
     # A stopped benchmark still stops the server it started (the finally below).
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
@@ -380,7 +385,14 @@ def run(args: argparse.Namespace) -> int:
             times, n_rows = time_overview(login_dsn(everyone), max(10, args.queries // 4))
             figures["overview_all_p95_s"], figures["overview_all_patients"] = p95(times), n_rows
             log(f"overview, therapist of every patient ({n_rows}): p95 {1000 * p95(times):.1f} ms, median "
-                f"{1000 * statistics.median(times):.1f} ms over {len(times)} queries")
+                f"{1000 * statistics.median(times):.1f} ms over {len(times)} queries (target p95 < "
+                f"{1000 * TARGET_OVERVIEW_P95_S:.0f} ms)")
+            # The reference query over every session of the window (what the overview read before the daily
+            # aggregates), on the same login, for comparison.
+            times, _ = time_overview(login_dsn(everyone), 10, SESSIONS_OVERVIEW_SQL)
+            figures["overview_all_reference_p95_s"] = p95(times)
+            log(f"  the same from every session of the window (reference query): p95 {1000 * p95(times):.1f} ms, "
+                f"median {1000 * statistics.median(times):.1f} ms over {len(times)} queries")
             up = time_upload(conn, address, workdir)
             figures["upload_median_s"], figures["upload_max_s"] = statistics.median(up), max(up)
             log(f"upload of one 10-minute session (60,000 samples x 20 joints with SDs, summary, repetitions): "
@@ -394,7 +406,8 @@ def run(args: argparse.Namespace) -> int:
                 f"({together['distinct_on_server']} distinct, {together['homes'] * together['sessions_each']} sent)")
             for e in together["errors"][:5]:
                 log(f"  error: {e}")
-        ok = (figures["overview_p95_s"] < TARGET_OVERVIEW_P95_S and figures["upload_max_s"] < TARGET_UPLOAD_S
+        ok = (max(figures["overview_p95_s"], figures["overview_all_p95_s"]) < TARGET_OVERVIEW_P95_S
+              and figures["upload_max_s"] < TARGET_UPLOAD_S
               and not together["errors"]
               and together["sessions_on_server"] == together["distinct_on_server"] == args.homes * 3)
         figures["targets_met"] = ok
