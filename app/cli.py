@@ -90,6 +90,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if args.command is None:
         return _open_gui(args)
+    if args.command == "clinic" and args.action is None:
+        return _open_clinic_view(args)
     try:
         return int(args.func(args) or 0)
     except KeyboardInterrupt:
@@ -102,6 +104,16 @@ def _open_gui(args: argparse.Namespace) -> int:
     from app.gui import run
 
     return run(db_path=args.db)
+
+
+def _open_clinic_view(args: argparse.Namespace) -> int:
+    if not args.view_dsn:
+        print("glove-rehab clinic: give the therapist's connection with --dsn or $GLOVE_REHAB_CLINIC_DSN",
+              file=sys.stderr)
+        return 2
+    from app.gui import run_clinic_view
+
+    return run_clinic_view(args.view_dsn, args.view_ca)
 
 
 if __name__ == "__main__":

@@ -13,6 +13,47 @@ def prepare_qt() -> None:
     QCoreApplication.setAttribute(Qt.ApplicationAttribute.AA_ShareOpenGLContexts)
 
 
+def _application():
+    from PySide6.QtWidgets import QApplication
+
+    from app.settings import APPLICATION, ORGANIZATION
+    from app.style import apply_style
+    from glove.version import __version__
+
+    if QApplication.instance() is None:
+        prepare_qt()
+    app = QApplication.instance() or QApplication(sys.argv[:1])
+    app.setOrganizationName(ORGANIZATION)
+    app.setApplicationName(APPLICATION)
+    app.setApplicationVersion(__version__)
+    apply_style(app)
+    return app
+
+
+def overview_loader(dsn: str, ca_file: str | None = None):
+    """A function that reads the overview on a new verified connection of ``dsn`` (the therapist's login)."""
+    def load() -> list[dict]:
+        from assessment.clinic.connect import connect_admin
+        from assessment.clinic.overview import overview
+
+        with connect_admin(dsn, ca_file) as conn:  # verify-full TLS; autocommit, read only here
+            return overview(conn)
+
+    return load
+
+
+def run_clinic_view(dsn: str, ca_file: str | None = None) -> int:
+    """The therapist's clinic view in a window of its own (``glove-rehab clinic`` with no action)."""
+    from app.views.clinic_overview import ClinicOverviewView
+
+    app = _application()
+    view = ClinicOverviewView(overview_loader(dsn, ca_file))
+    view.resize(1400, 800)
+    view.show()
+    view.reload()
+    return int(app.exec())
+
+
 def run(db_path: str | None = None, settings_path: str | None = None, sim_speed: str = "1") -> int:
     """Create the Qt application and the main window, run until it closes; the exit code."""
     from PySide6.QtWidgets import QApplication

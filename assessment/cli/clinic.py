@@ -5,7 +5,8 @@ Actions: ``server start|stop|status --dir DIR`` (a PostgreSQL started for the cl
 ``add-patient``, ``add-therapist``, ``assign`` (let a therapist read a patient; ``--remove`` to stop),
 ``set-program`` (a home program set at the clinic, on a therapist's login), ``enrol`` (a login and a
 credential file for one home of one patient), ``revoke`` (a home's login), ``homes`` (the enrolled homes)
-and ``overview`` (a therapist's patients). Every action but ``server`` takes ``--dsn`` (or
+and ``overview`` (a therapist's patients); with no action, the application opens the therapist's clinic
+view (``app/views/clinic_overview.py``) on ``--dsn``. Every action but ``server`` takes ``--dsn`` (or
 ``$GLOVE_REHAB_CLINIC_DSN``), a libpq connection string; TCP connections always verify the server
 (``sslmode=verify-full``) against ``--ca``. Secrets are written to files readable by the user only, never
 printed.
@@ -25,7 +26,12 @@ PROG = "glove-rehab clinic"
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    sub = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    # With no ACTION the application opens the therapist's clinic view (app/cli.py: the window is the app's).
+    p.add_argument("--dsn", dest="view_dsn", default=os.environ.get("GLOVE_REHAB_CLINIC_DSN"),
+                   help="with no ACTION: the therapist's connection for the clinic view (default: "
+                   "$GLOVE_REHAB_CLINIC_DSN)")
+    p.add_argument("--ca", dest="view_ca", default=None, help="with no ACTION: the clinic CA certificate")
+    sub = p.add_subparsers(dest="action", metavar="ACTION")
 
     def action(name: str, help_text: str) -> argparse.ArgumentParser:
         a = sub.add_parser(name, help=help_text, description=help_text)
@@ -79,6 +85,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from assessment.clinic.errors import ClinicError
 
+    if args.action is None:  # the application's command opens the window before this (app/cli.py)
+        print(f"{PROG}: give an ACTION (see {PROG} --help)", file=sys.stderr)
+        return 2
     if args.action == "server":
         try:
             return _server(args)
