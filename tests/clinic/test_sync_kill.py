@@ -114,7 +114,9 @@ def test_kill_9_of_the_sync_command_itself_leaves_no_duplicate_and_loses_nothing
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[2]
-    home = make_enrolled_home(8, seconds=20.0)
+    # Sessions long enough that the pass outlasts the start-up's jitter (with 20 s ones a pass of ~0.3 s on a
+    # quiet machine often ended before the first kill).
+    home = make_enrolled_home(8, seconds=45.0)
     cmd = [sys.executable, "-m", "app.cli", "sync", "--db", str(home.db_path), "--frames"]
     rng = np.random.default_rng(16)
     t0 = time.monotonic()
@@ -123,7 +125,9 @@ def test_kill_9_of_the_sync_command_itself_leaves_no_duplicate_and_loses_nothing
     killed = 0
     for _ in range(3):
         proc = subprocess.Popen(cmd, cwd=root, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        time.sleep(start_up_s + rng.uniform(0.0, 0.6))
+        # Around the end of the start-up (its time varies by a few tenths of a second from run to run): a kill
+        # after the pass ended would leave nothing for the next rounds.
+        time.sleep(start_up_s * rng.uniform(0.8, 1.1))
         proc.send_signal(signal.SIGKILL)
         killed += proc.wait() == -signal.SIGKILL
         with Database.open(home.db_path, recover=False) as db:
