@@ -166,7 +166,7 @@ def test_only_the_assigned_therapist_and_the_own_home_read_the_aggregates_and_no
     assert other.execute("SELECT count(*) FROM clinic.session_days").fetchone() == (0,)
 
 
-def test_clinic_init_upgrades_a_version_1_database_and_fills_the_aggregates(clinic, seeded):
+def test_clinic_init_upgrades_a_version_1_database_and_fills_the_aggregates(clinic, seeded, capsys):
     therapist, pids = seeded
     a = clinic.admin
     # A clinic database of schema version 1: as made before clinic.session_days existed.
@@ -180,7 +180,10 @@ def test_clinic_init_upgrades_a_version_1_database_and_fills_the_aggregates(clin
     with therapist.transaction():
         reference = overview(therapist, SESSIONS_OVERVIEW_SQL)
 
-    assert admin.init_clinic(a) == 1
+    from app.cli import main
+
+    assert main(["clinic", "init", "--dsn", clinic.dsn()]) == 0  # what a clinic runs after the upgrade
+    assert "ready in database" in (out := capsys.readouterr().out) and "(upgraded from version 1)" in out
     assert admin.schema_version(a) == admin.SCHEMA_VERSION == 2
     assert a.execute("SELECT sum(n) FROM clinic.session_days").fetchone()[0] == n_sessions
     assert _table(a) == _recomputed(a)
