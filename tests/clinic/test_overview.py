@@ -197,3 +197,36 @@ def test_clinic_init_upgrades_a_version_1_database_and_fills_the_aggregates(clin
     assert _table(a) == _recomputed(a)
     assert math.isclose(a.execute("SELECT tam_sy FROM clinic.session_days WHERE patient_id = %s",
                                   (pids["P-8"],)).fetchone()[0], 33.0)
+
+
+def test_two_computers_of_one_patient_uploading_at_once_both_count(clinic):
+    """Two homes of one patient insert sessions of the same day in overlapping transactions: the second
+    waits on the day's aggregate row and adds to it, so neither upload is lost from the overview."""
+    import threading
+
+    pid = admin.add_patient(clinic.admin, "P-A", "Ann Example")
+    creds = [admin.enrol_home(clinic.admin, "P-A", clinic.address) for _ in range(2)]
+    first, second = (psycopg.connect(clinic.dsn(c.user, c.password)) for c in creds)  # not autocommit
+    # Two starts on one UTC day: its first hours (one aggregate row).
+    t = clinic.admin.execute("SELECT date_trunc('day', now() AT TIME ZONE 'UTC') AT TIME ZONE 'UTC'").fetchone()[0]
+    try:
+        first.execute(INSERT, (str(uuid.uuid4()), pid, t + timedelta(minutes=30), 50.0, 0.5, 0))
+        done = threading.Event()
+
+        def upload():
+            second.execute(INSERT, (str(uuid.uuid4()), pid, t + timedelta(minutes=90), 60.0, 0.6, 1))
+            second.commit()
+            done.set()
+
+        worker = threading.Thread(target=upload)
+        worker.start()
+        assert not done.wait(0.5)  # held by the first upload's row lock on the day's aggregates
+        first.commit()
+        worker.join(10)
+        assert done.is_set()
+    finally:
+        first.close()
+        second.close()
+    assert _table(clinic.admin) == _recomputed(clinic.admin)
+    row = clinic.admin.execute("SELECT n, n_poor, tam_sy FROM clinic.session_days").fetchall()
+    assert row == [(2, 1, 110.0)]
