@@ -74,7 +74,9 @@ ORDER BY p.code
 # of its day; shifted by dw, the weeks from today's UTC date to that day (x + dw within [-4.2, 0.2]; a slope
 # does not change with a shift common to all x), they keep their precision. A slope needs 2 pairs and an x
 # spread (N Sxx - Sx^2 above 1e-13 of N Sxx: sessions over a few seconds apart), as regr_slope returns NULL
-# for one pair or equal start times.
+# for one pair or equal start times. For sessions started within seconds of each other (never a real series:
+# a session lasts minutes) the sums cannot resolve the spread; regr_slope then gives an arbitrary figure
+# (millions of % a week) where this says no slope.
 _WINDOW_DAYS = {"w28": TREND_DAYS, "w14": 14, "w7": 7}
 
 

@@ -230,3 +230,28 @@ def test_two_computers_of_one_patient_uploading_at_once_both_count(clinic):
     assert _table(clinic.admin) == _recomputed(clinic.admin)
     row = clinic.admin.execute("SELECT n, n_poor, tam_sy FROM clinic.session_days").fetchall()
     assert row == [(2, 1, 110.0)]
+
+
+def test_a_homes_sync_keeps_its_patients_aggregates_and_the_overview(clinic, make_enrolled_home):
+    """The real upload path (``sync``), as the home's login: the aggregates follow, the therapist's overview
+    from them equals the reference query's."""
+    from assessment.clinic.sync import sync
+    from assessment.storage import Database
+
+    home = make_enrolled_home(3)
+    with Database.open(home.db_path) as db:
+        assert len(sync(db, home.credential, home.credential_file).uploaded) == 3
+    assert _table(clinic.admin) == _recomputed(clinic.admin)
+    assert clinic.admin.execute("SELECT sum(n) FROM clinic.session_days").fetchone() == (3,)
+    pw = admin.add_therapist(clinic.admin, "t_sync", "Dr Sync")
+    admin.assign(clinic.admin, "t_sync", "P-A")
+    t = clinic.connect("t_sync", pw)
+    with t.transaction():
+        fast, reference = overview(t), overview(t, SESSIONS_OVERVIEW_SQL)
+    # The one known difference: the seeded sessions were recorded milliseconds apart, where the reference's
+    # regr_slope is an arbitrary figure (millions of % a week) and the aggregates' spread test says "no slope"
+    # (overview.py). Every other figure is the same.
+    for key in ("tam_trend_percent_per_week", "arom_trend_rad_per_week"):
+        assert fast[0][key] is None and (reference[0][key] is None or abs(reference[0][key]) > 1e3)
+        fast[0][key] = reference[0][key] = None
+    _same(fast, reference)
