@@ -73,10 +73,11 @@ ORDER BY p.code
 # sessions, with the least-squares slope from its sums. Each piece's sums are over x, weeks after the start
 # of its day; shifted by dw, the weeks from today's UTC date to that day (x + dw within [-4.2, 0.2]; a slope
 # does not change with a shift common to all x), they keep their precision. A slope needs 2 pairs and an x
-# spread (N Sxx - Sx^2 above 1e-13 of N Sxx: sessions over a few seconds apart), as regr_slope returns NULL
-# for one pair or equal start times. For sessions started within seconds of each other (never a real series:
-# a session lasts minutes) the sums cannot resolve the spread; regr_slope then gives an arbitrary figure
-# (millions of % a week) where this says no slope.
+# spread: start times with an SD of at least MIN_START_SD_WEEKS (one minute; the variance from these sums is
+# good to ~1e-14 week^2, far below), as regr_slope returns NULL for one pair or equal start times. Sessions
+# started within a minute of each other are never a real series (a session lasts minutes): regr_slope gives
+# an arbitrary figure for them (millions of % a week), this no slope.
+MIN_START_SD_WEEKS = 60.0 / 604800.0
 _WINDOW_DAYS = {"w28": TREND_DAYS, "w14": 14, "w7": 7}
 
 
@@ -115,7 +116,7 @@ def _edge(w: str) -> str:
 
 def _slope(p: str) -> str:
     n, sx, sxx, sy, sxy = (f"{p}_{k}" for k in ("n", "sx", "sxx", "sy", "sxy"))
-    return (f"CASE WHEN {n} >= 2 AND {n} * {sxx} - {sx} * {sx} > 1e-13 * {n} * {sxx} "
+    return (f"CASE WHEN {n} >= 2 AND {n} * {sxx} - {sx} * {sx} >= {MIN_START_SD_WEEKS ** 2!r} * {n} * {n} "
             f"THEN ({n} * {sxy} - {sx} * {sy}) / ({n} * {sxx} - {sx} * {sx}) END")
 
 

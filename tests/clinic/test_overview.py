@@ -249,9 +249,9 @@ def test_a_homes_sync_keeps_its_patients_aggregates_and_the_overview(clinic, mak
     with t.transaction():
         fast, reference = overview(t), overview(t, SESSIONS_OVERVIEW_SQL)
     # The one known difference: the seeded sessions were recorded milliseconds apart, where the reference's
-    # regr_slope is an arbitrary figure (millions of % a week) and the aggregates' spread test says "no slope"
-    # (overview.py). Every other figure is the same.
+    # regr_slope is an arbitrary figure (millions of % a week) and the overview says no slope (start times
+    # with an SD under a minute, overview.py). Every other figure is the same.
     for key in ("tam_trend_percent_per_week", "arom_trend_rad_per_week"):
-        assert fast[0][key] is None and (reference[0][key] is None or abs(reference[0][key]) > 1e3)
-        fast[0][key] = reference[0][key] = None
+        assert fast[0][key] is None and reference[0][key] is not None and abs(reference[0][key]) > 1e3
+        reference[0][key] = None
     _same(fast, reference)
