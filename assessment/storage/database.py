@@ -15,7 +15,8 @@ from __future__ import annotations
 import json
 import os
 import sqlite3
-from contextlib import contextmanager
+import threading
+from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass
 from datetime import datetime, timedelta, timezone
 from pathlib import Path
@@ -84,6 +85,17 @@ class SessionInfo:
     """That hand relative to the stroke: ``affected``, ``unaffected`` or ``unknown``."""
 
 
+_CREATION_LOCK = threading.Lock()
+
+
+def _may_be_in_creation(path: Path) -> bool:
+    """Whether ``path`` is absent or empty: a database another thread of this process may be making."""
+    try:
+        return path.stat().st_size == 0
+    except OSError:
+        return True
+
+
 def _pid_alive(pid: int | None) -> bool:
     """Whether process ``pid`` still runs on this machine (a dead or absent recorder means: recover)."""
     if not pid or pid <= 0:
@@ -130,6 +142,15 @@ class Database:
         ``schema_version`` below the latest is for tests of the migrations only.
         """
         db_path, is_default = resolve_db_path(path, env)
+        # A new database is made by one thread of this process at a time, and a thread that finds the file
+        # still empty waits for the one making it: the window opens the database from several threads at
+        # once, and each must see one whole schema, never a half-made file.
+        with _CREATION_LOCK if _may_be_in_creation(db_path) else nullcontext():
+            return cls._open(db_path, is_default, schema_version, recover, create)
+
+    @classmethod
+    def _open(cls, db_path: Path, is_default: bool, schema_version: int, recover: bool,
+              create: bool) -> "Database":
         existed = db_path.exists()
         if not existed and not create:
             raise StorageError(f"no session database at {db_path}: nothing has been recorded there yet")

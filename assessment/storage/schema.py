@@ -300,6 +300,11 @@ def migrate(conn: sqlite3.Connection, target: int = LATEST_VERSION) -> list[int]
     for version in range(current + 1, target + 1):
         conn.execute("BEGIN IMMEDIATE")
         try:
+            # Another connection (the window opens the database from several threads) may have applied this
+            # step between our reading the version and taking the write lock: read it again under the lock.
+            if user_version(conn) >= version:
+                conn.execute("COMMIT")
+                continue
             for statement in MIGRATIONS[version]:
                 conn.execute(statement)
             conn.execute(f"PRAGMA user_version = {version:d}")

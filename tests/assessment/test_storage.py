@@ -531,3 +531,33 @@ def test_v6_marks_old_sessions_as_right_hand_with_the_role_the_patient_says(tmp_
             db.start_session(pid, old.glove, "fist_clench", hand_role="other")
         with pytest.raises(sqlite3.IntegrityError):
             db.conn.execute("UPDATE sessions SET hand = 'middle' WHERE id = ?", (sid,))
+
+
+def test_a_new_database_opened_by_several_threads_at_once_is_created_once(tmp_path):
+    """The window opens a new database from several background threads at once (the patient list, today's
+    plan, the hand choice): each must see one schema, never "table ... already exists"."""
+    import threading
+
+    path = tmp_path / "new.sqlite3"
+    barrier = threading.Barrier(6)
+    errors: list[BaseException] = []
+
+    def open_it() -> None:
+        barrier.wait()
+        try:
+            with Database.open(path) as db:
+                assert db.schema_version == LATEST_VERSION
+        except BaseException as exc:  # noqa: BLE001 - collected and reported below
+            errors.append(exc)
+
+    for _round in range(5):
+        path.unlink(missing_ok=True)
+        threads = [threading.Thread(target=open_it) for _ in range(6)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        barrier.reset()
+    assert errors == []
+    with Database.open(path) as db:
+        assert db.integrity_check() == []
