@@ -14,6 +14,7 @@ def prepare_qt() -> None:
 
 
 def _application():
+    """The one QApplication (made if there is none yet), named and styled for Glove Rehab."""
     from PySide6.QtWidgets import QApplication
 
     from app.settings import APPLICATION, ORGANIZATION
@@ -56,21 +57,11 @@ def run_clinic_view(dsn: str, ca_file: str | None = None) -> int:
 
 def run(db_path: str | None = None, settings_path: str | None = None, sim_speed: str = "1") -> int:
     """Create the Qt application and the main window, run until it closes; the exit code."""
-    from PySide6.QtWidgets import QApplication
-
     from app.context import AppContext
     from app.main_window import MainWindow
-    from app.settings import APPLICATION, ORGANIZATION, open_settings
-    from app.style import apply_style
-    from glove.version import __version__
+    from app.settings import open_settings
 
-    if QApplication.instance() is None:
-        prepare_qt()
-    app = QApplication.instance() or QApplication(sys.argv[:1])
-    app.setOrganizationName(ORGANIZATION)
-    app.setApplicationName(APPLICATION)
-    app.setApplicationVersion(__version__)
-    apply_style(app)
+    app = _application()
     ctx = AppContext(open_settings(settings_path), db_path, sim_speed)
     window = MainWindow(ctx)
     window.show()

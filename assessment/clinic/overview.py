@@ -29,6 +29,20 @@ MIN_TREND_SESSIONS = 4
 DECLINE_PERCENT_PER_WEEK = -2.0
 MISSED_DAYS = 3
 
+# What both overview queries select after the code, the name and the last session, and the adherence week
+# they read it from (the home's stored weeks: the latest not superseded, of this week or the last).
+_FIGURE_COLUMNS = """\
+       coalesce(r.week_sessions, 0), coalesce(r.n_trend, 0), r.tam_slope, r.arom_slope, r.tam_recent,
+       coalesce(r.poor_quality, 0), coalesce(r.n_quality, 0), now(), adh.sessions_done, adh.sessions_prescribed
+"""
+_ADHERENCE_JOIN = """\
+LEFT JOIN LATERAL (
+    SELECT a.sessions_done, a.sessions_prescribed FROM clinic.adherence_weeks a
+    WHERE a.patient_id = p.id AND a.superseded_utc IS NULL AND a.week_start > current_date - 7
+    ORDER BY a.week_start DESC, a.computed_utc DESC LIMIT 1) adh ON true
+"""
+
+
 # The reference form: one pass over every session of the last TREND_DAYS days (an index on the start time),
 # grouped by patient; the last session of a patient with none in that window comes from the patient's index.
 # Its cost grows with the sessions read (366 ms p95 for a therapist of 1,000 patients, ``bench clinic``); the
@@ -50,15 +64,9 @@ WITH r AS (
     WHERE s.started_utc >= now() - interval '{TREND_DAYS} days'
     GROUP BY s.patient_id)
 SELECT p.code, p.display_name, coalesce(r.last_recent, old.started_utc),
-       coalesce(r.week_sessions, 0), coalesce(r.n_trend, 0), r.tam_slope, r.arom_slope, r.tam_recent,
-       coalesce(r.poor_quality, 0), coalesce(r.n_quality, 0), now(), adh.sessions_done, adh.sessions_prescribed
-FROM clinic.patients p
+{_FIGURE_COLUMNS}FROM clinic.patients p
 LEFT JOIN r ON r.patient_id = p.id
-LEFT JOIN LATERAL (
-    SELECT a.sessions_done, a.sessions_prescribed FROM clinic.adherence_weeks a
-    WHERE a.patient_id = p.id AND a.superseded_utc IS NULL AND a.week_start > current_date - 7
-    ORDER BY a.week_start DESC, a.computed_utc DESC LIMIT 1) adh ON true
-LEFT JOIN LATERAL (
+{_ADHERENCE_JOIN}LEFT JOIN LATERAL (
     SELECT s.started_utc FROM clinic.sessions s WHERE r.patient_id IS NULL AND s.patient_id = p.id
     ORDER BY s.started_utc DESC LIMIT 1) old ON true
 ORDER BY p.code
@@ -153,15 +161,9 @@ r AS (
            {_slope("arom")} AS arom_slope, tam_recent, poor_quality, n_quality
     FROM sums WHERE last_recent IS NOT NULL)
 SELECT p.code, p.display_name, coalesce(r.last_recent, old.last_started_utc),
-       coalesce(r.week_sessions, 0), coalesce(r.n_trend, 0), r.tam_slope, r.arom_slope, r.tam_recent,
-       coalesce(r.poor_quality, 0), coalesce(r.n_quality, 0), now(), adh.sessions_done, adh.sessions_prescribed
-FROM clinic.patients p
+{_FIGURE_COLUMNS}FROM clinic.patients p
 LEFT JOIN r ON r.patient_id = p.id
-LEFT JOIN LATERAL (
-    SELECT a.sessions_done, a.sessions_prescribed FROM clinic.adherence_weeks a
-    WHERE a.patient_id = p.id AND a.superseded_utc IS NULL AND a.week_start > current_date - 7
-    ORDER BY a.week_start DESC, a.computed_utc DESC LIMIT 1) adh ON true
-LEFT JOIN LATERAL (
+{_ADHERENCE_JOIN}LEFT JOIN LATERAL (
     SELECT d.last_started_utc FROM clinic.session_days d WHERE r.patient_id IS NULL AND d.patient_id = p.id
     ORDER BY d.day DESC LIMIT 1) old ON true
 ORDER BY p.code
