@@ -44,10 +44,18 @@ LIVE_JOINTS = Setting("live/joints", tuple,
                       "the joints plotted in the live view")
 WINDOW_VIEW = Setting("window/view", int, 0, "the view shown last (its index)")
 WINDOW_GEOMETRY = Setting("window/geometry", bytes, None, "the window's geometry (QWidget.saveGeometry)")
+SPEECH_ENABLED = Setting("speech/enabled", int, 1, "whether cues are spoken aloud: 1 yes, 0 no")
+SPEECH_VOLUME = Setting("speech/volume", int, 80, "the spoken cues' volume, percent (0-100)")
+SPEECH_RATE = Setting("speech/rate", int, 0, "the spoken cues' rate, -10 (slow) to 10 (fast); 0 the voice's own")
+UI_LANGUAGE = Setting("ui/language", str, "", "the language of the window: a code such as en, de, es; empty for "
+                      "the system's")
+UI_HIGH_CONTRAST = Setting("ui/high_contrast", int, 0, "the high-contrast look: 1 on, 0 off")
+UI_TEXT_SCALE = Setting("ui/text_scale", int, 100, "the size of the window's text, percent of normal (100-200)")
 
 #: Every key the app remembers.
 SETTINGS = (PATIENT_LAST, GLOVE_KIND, GLOVE_PORT, GLOVE_SIM_LAYOUT, GLOVE_SIM_GLOVE_SEED, GLOVE_SIM_SEED,
-            SESSION_PROTOCOL, SESSION_REPS, LIVE_JOINTS, WINDOW_VIEW, WINDOW_GEOMETRY)
+            SESSION_PROTOCOL, SESSION_REPS, LIVE_JOINTS, WINDOW_VIEW, WINDOW_GEOMETRY, SPEECH_ENABLED, SPEECH_VOLUME,
+            SPEECH_RATE, UI_LANGUAGE, UI_HIGH_CONTRAST, UI_TEXT_SCALE)
 
 
 def open_settings(path: str | os.PathLike | None = None) -> QSettings:
