@@ -43,12 +43,41 @@ def overview_loader(dsn: str, ca_file: str | None = None):
     return load
 
 
+def patient_opener(dsn: str, ca_file: str | None = None, windows: list | None = None):
+    """A function that opens an overview row's patient in a :class:`ClinicPatientWindow` on ``dsn`` (the
+    therapist's login); the windows opened are kept in ``windows`` (Qt must not lose the last reference)."""
+    windows = [] if windows is None else windows
+
+    def connect():
+        from assessment.clinic.connect import connect_admin
+
+        return connect_admin(dsn, ca_file)
+
+    def open_patient(row: dict):
+        from app.views.clinic_patient import ClinicPatientWindow
+
+        window = ClinicPatientWindow(connect, row["code"], row["name"])
+        windows[:] = [w for w in windows if _alive(w)] + [window]
+        window.resize(1400, 900)
+        window.show()
+        return window
+
+    return open_patient
+
+
+def _alive(widget) -> bool:
+    import shiboken6
+
+    return shiboken6.isValid(widget)
+
+
 def run_clinic_view(dsn: str, ca_file: str | None = None) -> int:
-    """The therapist's clinic view in a window of its own (``glove-rehab clinic`` with no action)."""
+    """The therapist's clinic view in a window of its own (``glove-rehab clinic`` with no action); a patient
+    opens in a window of their own."""
     from app.views.clinic_overview import ClinicOverviewView
 
     app = _application()
-    view = ClinicOverviewView(overview_loader(dsn, ca_file))
+    view = ClinicOverviewView(overview_loader(dsn, ca_file), open_patient=patient_opener(dsn, ca_file))
     view.resize(1400, 800)
     view.show()
     view.reload()

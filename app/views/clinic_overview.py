@@ -5,8 +5,9 @@ security decides what is shown).
 
 Everything is said in words (the trend as "falling 3.1 % of norm a week", the flags as "declining",
 "missed sessions", "data quality"), never by colour alone; the table is read with the keyboard (arrows move
-between patients, F5 or Alt+R reloads) and its text is large. Loading runs in the background, so the window
-never waits on the network; a refused or unreachable server is said in the status line.
+between patients, Enter or Alt+O opens the chosen patient, F5 or Alt+R reloads) and its text is large.
+Loading runs in the background, so the window never waits on the network; a refused or unreachable server
+is said in the status line.
 """
 
 from __future__ import annotations
@@ -82,11 +83,16 @@ class ClinicOverviewView(QWidget):
     load : callable
         Returns the overview rows (:func:`assessment.clinic.overview.overview`); run in a worker thread, so
         it opens its own connection. An exception's message is shown in the status line.
+    open_patient : callable, optional
+        Opens a patient's row (its dict from ``load``): the patient's own window
+        (:class:`app.views.clinic_patient.ClinicPatientWindow`). None: the view only lists.
     """
 
-    def __init__(self, load: Callable[[], list[dict]], parent: QWidget | None = None):
+    def __init__(self, load: Callable[[], list[dict]], parent: QWidget | None = None, *,
+                 open_patient: Callable[[dict], None] | None = None):
         super().__init__(parent)
         self.load = load
+        self.open_patient = open_patient
         self.rows: list[dict] = []
         self.setWindowTitle("Glove Rehab: clinic overview")
         heading = QLabel("Your patients")
@@ -103,6 +109,13 @@ class ClinicOverviewView(QWidget):
         self.table.verticalHeader().setVisible(False)
         self.table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
         self.table.horizontalHeader().setStretchLastSection(True)
+        self.open_button = QPushButton("&Open the patient")
+        self.open_button.setToolTip("The chosen patient's progress, report and home program (Enter)")
+        self.open_button.setEnabled(False)
+        self.open_button.setVisible(open_patient is not None)
+        self.open_button.clicked.connect(self.open_selected)
+        # Enter on a row, or a double click: the item view's own "activated".
+        self.table.activated.connect(lambda _index: self.open_selected())
         self.reload_button = QPushButton("&Reload")
         self.reload_button.setToolTip("Read the patients again from the clinic server (F5)")
         self.reload_button.clicked.connect(self.reload)
@@ -111,12 +124,14 @@ class ClinicOverviewView(QWidget):
                   context=Qt.ShortcutContext.WidgetWithChildrenShortcut)
         top = QHBoxLayout()
         top.addWidget(heading, 1)
+        top.addWidget(self.open_button)
         top.addWidget(self.reload_button)
         layout = QVBoxLayout(self)
         layout.addLayout(top)
         layout.addWidget(self.status)
         layout.addWidget(self.table, 1)
-        self.setTabOrder(self.table, self.reload_button)
+        self.setTabOrder(self.table, self.open_button)
+        self.setTabOrder(self.open_button, self.reload_button)
 
     def reload(self) -> None:
         """Read the overview again (in the background)."""
@@ -138,9 +153,16 @@ class ClinicOverviewView(QWidget):
         self.status.setText(f"{len(self.rows)} patient{'s' if len(self.rows) != 1 else ''}, "
                             f"{attention} needing attention; as of {as_of}." if self.rows else
                             "No patients are assigned to you on this clinic server.")
+        self.open_button.setEnabled(bool(self.rows))
         if self.rows:
             self.table.selectRow(0)
             self.table.setFocus()
+
+    def open_selected(self) -> None:
+        """Open the chosen patient (nothing when the view only lists, or no row is chosen)."""
+        row = self.table.currentRow()
+        if self.open_patient is not None and 0 <= row < len(self.rows):
+            self.open_patient(self.rows[row])
 
     def show_error(self, message: str) -> None:
         self.reload_button.setEnabled(True)

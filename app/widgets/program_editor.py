@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from datetime import date
+from typing import Callable
 
 from PySide6.QtCore import QDate
 from PySide6.QtWidgets import (
@@ -116,9 +117,13 @@ class ExerciseRow:
 class ProgramEditor(QDialog):
     """Set the home program of the context's patient (see the module docstring)."""
 
-    def __init__(self, ctx: AppContext, state: ProgramState | None = None, parent: QWidget | None = None):
+    def __init__(self, ctx: AppContext, state: ProgramState | None = None, parent: QWidget | None = None, *,
+                 store: Callable[[Program], None] | None = None):
         super().__init__(parent)
         self.ctx = ctx
+        # Where a saved program goes (called in a worker thread): the context's database, or the clinic server
+        # and the clinic's copy (app.views.clinic_patient).
+        self.store = store or (lambda program: save_program(ctx.db_path, self.patient_id, program))
         self.patient_id = ctx.patient_id
         self.state: ProgramState | None = None
         self.setWindowTitle(f"Home program: {ctx.patient_name}")
@@ -249,5 +254,4 @@ class ProgramEditor(QDialog):
             self.save_button.setEnabled(True)
             self.message.setText(f"✖ The program was not saved: {message}")
 
-        run_in_background(lambda: save_program(self.ctx.db_path, self.patient_id, program), done, failed,
-                          context=self)
+        run_in_background(lambda: self.store(program), done, failed, context=self)

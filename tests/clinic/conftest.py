@@ -21,9 +21,14 @@ import psycopg
 import psycopg.sql
 import pytest
 
+from app.gui import prepare_qt
 from assessment.clinic import admin
 from assessment.clinic.credentials import HomeCredential
 from assessment.clinic.local_server import LocalServer, ServerNotInstalled
+
+# The clinic's patient window shows the 3D hand: OpenGL contexts shared, as in the application, set before
+# pytest-qt makes the QApplication (also when these tests run alone).
+prepare_qt()
 
 
 @pytest.fixture(scope="session")
