@@ -65,9 +65,16 @@ def init_clinic(conn: psycopg.Connection) -> int | None:
     Upgrading a database of schema version 1 (before ``clinic.session_days``) creates the daily aggregates and
     their triggers and fills them from the sessions already there, in the same transaction, with uploads held
     back by a lock until it commits (so no session is counted twice or missed). Data is never changed.
+
+    A database of a newer schema than this program's is refused with :class:`ClinicError` and left as it is:
+    this program would write its older version number over the newer one and drop what it does not know of
+    the newer policies.
     """
     with conn.transaction():
         before = schema_version(conn)
+        if before is not None and before > SCHEMA_VERSION:
+            raise ClinicError(f"this clinic database has schema version {before}, newer than this program's "
+                              f"{SCHEMA_VERSION}: update Glove Rehab on this computer before running `clinic init`")
         if before is not None and before < 2:
             # Sessions arriving during the upgrade wait: the triggers that count them are not there yet.
             conn.execute("LOCK TABLE clinic.sessions IN SHARE ROW EXCLUSIVE MODE")

@@ -255,3 +255,18 @@ def test_a_homes_sync_keeps_its_patients_aggregates_and_the_overview(clinic, mak
         assert fast[0][key] is None and reference[0][key] is not None and abs(reference[0][key]) > 1e3
         reference[0][key] = None
     _same(fast, reference)
+
+
+def test_clinic_init_refuses_a_newer_schema_and_leaves_it_as_it_is(clinic, capsys):
+    from app.cli import main
+
+    a = clinic.admin
+    newer = admin.SCHEMA_VERSION + 1
+    a.execute("UPDATE clinic.meta SET value = %s WHERE key = 'schema_version'", (str(newer),))
+    policies = a.execute("SELECT count(*) FROM pg_policies WHERE schemaname = 'clinic'").fetchone()
+    assert main(["clinic", "init", "--dsn", clinic.dsn()]) != 0
+    err = capsys.readouterr().err
+    assert f"schema version {newer}, newer than this program's {admin.SCHEMA_VERSION}" in err
+    assert "Traceback" not in err
+    assert admin.schema_version(a) == newer
+    assert a.execute("SELECT count(*) FROM pg_policies WHERE schemaname = 'clinic'").fetchone() == policies
