@@ -13,7 +13,7 @@ as a home connects), it measures:
    SDs, 2,400 batches, 100 repetitions with their metrics and events, the home's full summary), one sync pass
    from a home's SQLite through TLS as the home's login; median and worst of 5. Target < 2 s.
 3. **20 homes at once**: 20 homes (each its own login, patient and session database with 3 sessions of 60 s)
-   start a sync pass at the same moment, each in a thread of its own; errors, the slowest pass, and a check
+   start a sync pass at the same moment, each in a process of its own; errors, the slowest pass, and a check
    that the server holds every session exactly once. Target: no error.
 
 Where the synthetic clinic comes from: ``--templates`` cue-following simulated patients
@@ -32,10 +32,10 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import multiprocessing
 import shutil
 import statistics
 import tempfile
-import threading
 import time
 import uuid
 from pathlib import Path
@@ -261,11 +261,31 @@ def time_upload(conn, address, workdir: Path, repeats: int = 5) -> list[float]:
     return times
 
 
+def _home_pass(db_path: str, credential_file: str, sessions: int, go, results) -> None:
+    """One home's sync pass in a process of its own (:func:`homes_at_once`): puts ``(seconds, error)`` on
+    ``results``, the error None when all ``sessions`` went up."""
+    try:
+        from assessment.clinic import credentials
+        from assessment.clinic.sync import sync
+        from assessment.storage import Database
+
+        cred = credentials.load(credential_file)
+        with Database.open(db_path) as db:
+            go.wait(timeout=300)
+            t0 = time.perf_counter()
+            result = sync(db, cred, credential_file)
+            dt = time.perf_counter() - t0
+        error = result.error or (None if len(result.uploaded) == sessions else
+                                 f"{len(result.uploaded)} of {sessions} sessions sent")
+        results.put((dt, error))
+    except Exception as exc:  # noqa: BLE001 - every failure is a figure of this benchmark
+        results.put((None, f"{type(exc).__name__}: {exc}"))
+
+
 def homes_at_once(conn, address, workdir: Path, n_homes: int, sessions: int = 3) -> dict:
-    """``n_homes`` homes start a sync pass together, each in its own thread with its own login, patient and
+    """``n_homes`` homes start a sync pass together, each in a process of its own with its own login, patient and
     database (copies of one with ``sessions`` sessions of 60 s, given new session UUIDs); their errors, the
     slowest pass, and whether the server then holds each home's sessions exactly once."""
-    from assessment.clinic.sync import sync
     from assessment.storage import Database
 
     template = workdir / "home-template.sqlite3"
@@ -281,33 +301,23 @@ def homes_at_once(conn, address, workdir: Path, n_homes: int, sessions: int = 3)
                     c.execute("UPDATE sessions SET uuid = ? WHERE id = ?", (str(uuid.uuid4()), sid))
         cred, path = _enrol(conn, f"HOME{h:02d}", f"Home Patient {h}", address, db_path, "Home Patient")
         homes.append((db_path, cred, path))
-    errors: list[str] = []
-    times: list[float] = []
-    lock = threading.Lock()
-    go = threading.Barrier(n_homes)
-
-    def one(db_path, cred, path):
-        try:
-            with Database.open(db_path) as db:
-                go.wait()
-                t0 = time.perf_counter()
-                result = sync(db, cred, path)
-                dt = time.perf_counter() - t0
-            with lock:
-                times.append(dt)
-                if result.error or len(result.uploaded) != sessions:
-                    errors.append(result.error or f"{len(result.uploaded)} of {sessions} sessions sent")
-        except Exception as exc:  # noqa: BLE001 - every failure is a figure of this benchmark
-            with lock:
-                errors.append(f"{type(exc).__name__}: {exc}")
-
-    threads = [threading.Thread(target=one, args=h) for h in homes]
+    # Real processes, as 20 homes are 20 computers: each its own interpreter (no shared GIL), its own SQLite
+    # and server connections; they open their databases, then start their passes together at a barrier.
+    ctx = multiprocessing.get_context("spawn")
+    go = ctx.Barrier(n_homes)
+    results = ctx.Queue()
+    procs = [ctx.Process(target=_home_pass, args=(str(db_path), str(path), sessions, go, results),
+                         name=f"home{h:02d}") for h, (db_path, _cred, path) in enumerate(homes)]
     t0 = time.perf_counter()
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
+    for p in procs:
+        p.start()
+    outcomes = [results.get(timeout=600) for _ in procs]
+    for p in procs:
+        p.join(60)
     wall = time.perf_counter() - t0
+    errors = [e for _dt, e in outcomes if e] + [f"home process {p.name} ended with exit code {p.exitcode}"
+                                                for p in procs if p.exitcode not in (0, None)]
+    times = [dt for dt, _e in outcomes if dt is not None]
     on_server = conn.execute("SELECT count(*), count(DISTINCT uuid) FROM clinic.sessions s JOIN clinic.patients p "
                              "ON p.id = s.patient_id WHERE p.code LIKE %s", ("HOME%",)).fetchone()
     return {"homes": n_homes, "sessions_each": sessions, "errors": errors, "wall_s": wall,
