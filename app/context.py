@@ -30,6 +30,8 @@ class AppContext(QObject):
     hand_changed = Signal(str)  # the hand the exercise is for, 'left' or 'right': the 3D hand redraws
     source_changed = Signal()
     data_changed = Signal()  # sessions or calibrations were written: views reload
+    # Today's plan asks for an exercise (protocol, repetitions of a set, sets): the exercise page is set to it.
+    exercise_requested = Signal(str, int, int)
 
     def __init__(self, settings: QSettings, db_path: str | Path | None = None, sim_speed: str = "1",
                  parent: QObject | None = None):

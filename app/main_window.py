@@ -89,6 +89,7 @@ class MainWindow(QMainWindow):
         ctx.data_changed.connect(self.sync_status.wake)
 
         self.start_view.go_session.connect(lambda: self.show_view(2))
+        ctx.exercise_requested.connect(self._exercise_requested)
         self.start_view.go_calibration.connect(lambda: self.show_view(1))
         ctx.patient_changed.connect(self._patient_changed)
         ctx.engine.failed.connect(lambda m: self.message.setText(f"✖ {m}"))
@@ -127,8 +128,13 @@ class MainWindow(QMainWindow):
             self.about_dialog = AboutDialog(self.ctx.db_path, self.ctx.settings.fileName(), self)
         self.about_dialog.open()
 
+    def _exercise_requested(self, protocol: str, reps: int, sets: int) -> None:
+        """Today's plan chose an exercise: the exercise page, set to it."""
+        self.session_view.prepare(protocol, reps, sets)
+        self.show_view(self.views.index(self.session_view))
+
     def current_view(self) -> QWidget:
-        return self.stack.currentWidget()
+        return self.views[self.stack.currentIndex()]
 
     def _patient_changed(self, _pid, name: str) -> None:
         self.patient_label.setText(f"Patient:\n{name}" if name else "No patient chosen")

@@ -51,11 +51,12 @@ UI_LANGUAGE = Setting("ui/language", str, "", "the language of the window: a cod
                       "the system's")
 UI_HIGH_CONTRAST = Setting("ui/high_contrast", int, 0, "the high-contrast look: 1 on, 0 off")
 UI_TEXT_SCALE = Setting("ui/text_scale", int, 100, "the size of the window's text, percent of normal (100-200)")
+SESSION_SETS = Setting("session/sets", int, 1, "the sets chosen last (each of SESSION_REPS repetitions)")
 
 #: Every key the app remembers.
 SETTINGS = (PATIENT_LAST, GLOVE_KIND, GLOVE_PORT, GLOVE_SIM_LAYOUT, GLOVE_SIM_GLOVE_SEED, GLOVE_SIM_SEED,
             SESSION_PROTOCOL, SESSION_REPS, LIVE_JOINTS, WINDOW_VIEW, WINDOW_GEOMETRY, SPEECH_ENABLED, SPEECH_VOLUME,
-            SPEECH_RATE, UI_LANGUAGE, UI_HIGH_CONTRAST, UI_TEXT_SCALE)
+            SPEECH_RATE, UI_LANGUAGE, UI_HIGH_CONTRAST, UI_TEXT_SCALE, SESSION_SETS)
 
 
 def open_settings(path: str | os.PathLike | None = None) -> QSettings:

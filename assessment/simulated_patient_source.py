@@ -225,7 +225,7 @@ class CuedPatient:
 def longest_duration_s(protocol: Protocol) -> float:
     """Longest a protocol can last from its first sample: every calibration attempt, settle, repetitions, s."""
     cal = protocol.calibration
-    return cal.duration_s * cal.max_attempts + protocol.settle_s + protocol.reps * protocol.timing.repetition_s + TAIL_S
+    return cal.duration_s * cal.max_attempts + protocol.settle_s + protocol.repetitions_s + TAIL_S
 
 
 def predicted_go_times_s(protocol: Protocol, t0_s: float = 0.0) -> list[float]:
@@ -233,9 +233,9 @@ def predicted_go_times_s(protocol: Protocol, t0_s: float = 0.0) -> list[float]:
     tm = protocol.timing
     t = t0_s + protocol.calibration.duration_s + protocol.settle_s
     out = []
-    for _ in range(protocol.reps):
+    for k in range(protocol.reps):
         out.append(t)
-        t = t + tm.move_s + tm.hold_s + tm.release_s + tm.rest_s
+        t = t + tm.move_s + tm.hold_s + tm.release_s + protocol.rest_after_s(k)
     return out
 
 

@@ -45,7 +45,8 @@ class GuidedSessionTask(EngineTask):
     db_path : the session database.
     patient_id : whose session it is.
     protocol : a protocol name (:func:`assessment.protocols.protocol_names`).
-    reps : repetitions.
+    reps : repetitions (of each set).
+    sets : sets of ``reps`` repetitions, with the protocol's rest between two (1: one run).
     source_url : stored with the session.
     hand : the hand the exercise is for (``left``, ``right``); None: the glove's own.
     worn_hand : the hand the user said wears a glove that cannot say which hand it is for (None: not asked).
@@ -55,10 +56,13 @@ class GuidedSessionTask(EngineTask):
     name = "session"
 
     def __init__(self, db_path: str | Path, patient_id: int, protocol: str, reps: int | None, source_url: str,
-                 hand: str | None = None, worn_hand: str | None = None, affected_hand: str | None = None):
+                 hand: str | None = None, worn_hand: str | None = None, affected_hand: str | None = None,
+                 sets: int = 1):
         self.db_path = Path(db_path)
         self.patient_id = patient_id
         self.protocol = load_protocol(protocol, reps)
+        if sets > 1:
+            self.protocol = self.protocol.with_sets(sets, self.protocol.reps)
         self.source_url = source_url
         self.hand = hand
         self.worn_hand = worn_hand

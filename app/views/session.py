@@ -30,7 +30,9 @@ from app.engine.guided_task import GuidedSessionTask
 from app.views.cues import SOUNDED_STEPS, headline, summary_lines
 from app.widgets.hand3d import Hand3DView
 from app.widgets.which_hand import WhichHand
+from assessment.programs.model import MAX_SESSION_REPS, SETS_RANGE
 from assessment.protocols import CalibrationFailed, CalibrationRestarted, Cue, load_protocol, protocol_names
+from assessment.protocols.definitions import SET_REST_S
 from assessment.session import session_hand
 from assessment.session.sides import WrongGlove, session_side
 from glove.joints import FINGERS, JOINT_INDEX, THUMB_JOINTS
@@ -62,8 +64,13 @@ class SessionView(QWidget):
             self.protocol_combo.addItem(load_protocol(name).title, name)
         i = self.protocol_combo.findData(keys.read(ctx.settings, keys.SESSION_PROTOCOL))
         self.protocol_combo.setCurrentIndex(max(i, 0))
+        self.sets_spin = QSpinBox()
+        self.sets_spin.setRange(*SETS_RANGE)
+        self.sets_spin.setValue(keys.read(ctx.settings, keys.SESSION_SETS))
+        self.sets_spin.setAccessibleName("sets")
+        self.sets_spin.setToolTip(f"Sets of repetitions, with {SET_REST_S:.0f} s of rest between two")
         self.reps_spin = QSpinBox()
-        self.reps_spin.setRange(1, 30)
+        self.reps_spin.setRange(1, MAX_SESSION_REPS)
         self.reps_spin.setValue(keys.read(ctx.settings, keys.SESSION_REPS))
         self.reps_spin.setAccessibleName("repetitions")
         self.start_button = QPushButton("Start  ▶")
@@ -75,7 +82,8 @@ class SessionView(QWidget):
         self.stop_button.setEnabled(False)
         QShortcut(QKeySequence(Qt.Key.Key_Escape), self, self.stop_session)
         top = QHBoxLayout()
-        for w in (QLabel("Exercise:"), self.protocol_combo, QLabel("Repetitions:"), self.reps_spin):
+        for w in (QLabel("Exercise:"), self.protocol_combo, QLabel("Sets:"), self.sets_spin, QLabel("Repetitions:"),
+                  self.reps_spin):
             top.addWidget(w)
         top.addStretch(1)
         top.addWidget(self.start_button)
@@ -181,20 +189,21 @@ class SessionView(QWidget):
         if self.running:
             return
         protocol = str(self.protocol_combo.currentData())
-        reps = int(self.reps_spin.value())
+        reps, sets = int(self.reps_spin.value()), int(self.sets_spin.value())
         keys.write(self.ctx.settings, keys.SESSION_PROTOCOL, protocol)
         keys.write(self.ctx.settings, keys.SESSION_REPS, reps)
+        keys.write(self.ctx.settings, keys.SESSION_SETS, sets)
         engine = self.ctx.engine
         if engine.running:
             engine.stop()
         url = self.ctx.session_url()
         side = self.ctx.exercise_hand
         task = GuidedSessionTask(self.ctx.db_path, self.ctx.patient_id, protocol, reps, url, hand=side,
-                                 worn_hand=worn_hand, affected_hand=self.ctx.affected_hand)
+                                 worn_hand=worn_hand, affected_hand=self.ctx.affected_hand, sets=sets)
         self._task = task
         self.which_hand.setVisible(False)
         self.summary, self.cue, self.session_id = None, None, None
-        self.reps_done, self.reps_total = 0, reps
+        self.reps_done, self.reps_total = 0, task.protocol.reps
         self.summary_label.setVisible(False)
         self.shape_label.setText("◌")
         self.cue_label.setText("Connecting to the glove…")
@@ -209,6 +218,17 @@ class SessionView(QWidget):
         engine.start(EngineConfig(url, hand=hand), task)
         self._update_buttons()
 
+    def prepare(self, protocol: str, reps: int, sets: int = 1) -> None:
+        """Set the page to an exercise (today's plan's next one): ``sets`` sets of ``reps`` repetitions; not
+        while a session runs."""
+        if self.running:
+            return
+        i = self.protocol_combo.findData(protocol)
+        if i >= 0:
+            self.protocol_combo.setCurrentIndex(i)
+        self.sets_spin.setValue(sets)
+        self.reps_spin.setValue(reps)
+
     def stop_session(self) -> None:
         if self.running:
             self.ctx.engine.stop()
@@ -218,6 +238,7 @@ class SessionView(QWidget):
         self.start_button.setEnabled(not running and self.ctx.patient_id is not None)
         self.stop_button.setEnabled(running)
         self.protocol_combo.setEnabled(not running)
+        self.sets_spin.setEnabled(not running)
         self.reps_spin.setEnabled(not running)
 
     # --- engine events ---------------------------------------------------------------------------------

@@ -1,6 +1,7 @@
 """Today's plan on the patient's start view: each exercise of their home program with what is done today
-("Fist clench 2 x 10: 1 of 2 done"), this week's sessions, the therapist's notes, and the button that opens
-the program editor (:mod:`app.widgets.program_editor`).
+("Fist clench 2 x 10: 1 of 2 done"), this week's sessions, the therapist's notes, a button that sets the
+exercise page to the next exercise to do (its sets and repetitions: the session then counts), and the button
+that opens the program editor (:mod:`app.widgets.program_editor`).
 
 Marks are a shape and words (✔ done, ○ to do), never a colour alone; the text is the patient's size (the
 start view's style). The plan is read in a background job whenever the patient changes, sessions are
@@ -10,7 +11,7 @@ written, or the patient's day changes at midnight.
 from __future__ import annotations
 
 from PySide6.QtCore import Qt, QTimer
-from PySide6.QtWidgets import QGroupBox, QHBoxLayout, QLabel, QPushButton, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QGroupBox, QHBoxLayout, QLabel, QPushButton, QSizePolicy, QVBoxLayout, QWidget
 
 from app.background import run_in_background
 from app.context import AppContext
@@ -27,24 +28,34 @@ class TodaysPlan(QGroupBox):
         self.items = QLabel("")
         self.items.setWordWrap(True)
         self.items.setAccessibleName("today's plan")
-        self.hint = QLabel("")  # what to choose on the exercise page for a session to count
-        self.hint.setWordWrap(True)
         self.week = QLabel("")
+        self.week.setWordWrap(True)
         self.week.setAccessibleName("this week")
         self.notes = QLabel("")
         self.notes.setWordWrap(True)
+        self.next_button = QPushButton("")
+        self.next_button.setObjectName("primary")
+        self.next_button.setToolTip("Opens the exercise page with this exercise, its sets and repetitions set (Alt+N)")
+        self.next_button.clicked.connect(self.start_next)
+        self.next_button.setVisible(False)
+        # Its words are what to do: never squeezed (the week beside it wraps instead).
+        self.next_button.setSizePolicy(QSizePolicy.Policy.Minimum, QSizePolicy.Policy.Fixed)
         self.edit_button = QPushButton("Set the home pro&gram…")
         self.edit_button.setToolTip("For the therapist: the exercises, how often, from when")
         self.edit_button.clicked.connect(self.open_editor)
         self.editor = None
+        self.next_item = None  # the first exercise of today's plan still to do (its PlanItem)
         # The plan beside its button, the details under it: one band across the start page.
         layout = QVBoxLayout(self)
         row = QHBoxLayout()
         row.addWidget(self.items, 1)
         row.addWidget(self.edit_button, 0, Qt.AlignmentFlag.AlignTop)
         layout.addLayout(row)
-        layout.addWidget(self.hint)
-        layout.addWidget(self.week)
+        # The next exercise (its dose in words: what makes the session count) beside the week so far.
+        below = QHBoxLayout()
+        below.addWidget(self.next_button)
+        below.addWidget(self.week, 1)
+        layout.addLayout(below)
         layout.addWidget(self.notes)
         ctx.patient_changed.connect(lambda *_: self.reload())
         ctx.data_changed.connect(self.reload)
@@ -80,9 +91,10 @@ class TodaysPlan(QGroupBox):
         else:
             self.items.setText("\n".join(("✔ " if item.complete else "○ ") + item.text() for item in plan.items))
         todo = [] if plan is None else [i for i in plan.items if not i.complete]
-        self.hint.setText("A session: " + "; ".join(f"{i.title}, {i.exercise.required_repetitions} repetitions"
-                                                    for i in todo) + "." if todo else "")
-        self.hint.setVisible(bool(todo))
+        self.next_item = todo[0] if todo else None
+        if self.next_item is not None:
+            self.next_button.setText(f"&Next: {self.next_item.title}, {_dose_words(self.next_item.exercise)}  ▶")
+        self.next_button.setVisible(self.next_item is not None)
         week = None if plan is None else plan.week
         self.week.setText(f"This week: {week.sessions_done} of {week.sessions_prescribed} sessions done"
                           if week is not None and week.sessions_prescribed else "")
@@ -90,6 +102,12 @@ class TodaysPlan(QGroupBox):
         self.notes.setText(f"Note from your therapist: {notes}" if notes else "")
         self.week.setVisible(bool(self.week.text()))
         self.notes.setVisible(bool(notes))
+
+    def start_next(self) -> None:
+        """Set the exercise page to the next exercise to do and show it (``AppContext.exercise_requested``)."""
+        if self.next_item is not None:
+            e = self.next_item.exercise
+            self.ctx.exercise_requested.emit(e.protocol, e.repetitions, e.sets)
 
     def open_editor(self) -> None:
         """The program editor for the chosen patient (modal; saving reloads every view)."""
@@ -99,3 +117,9 @@ class TodaysPlan(QGroupBox):
             return
         self.editor = ProgramEditor(self.ctx, self.state, self.window())
         self.editor.open()
+
+
+def _dose_words(e) -> str:
+    """A session's dose in words: "20 repetitions", or "2 sets of 10 repetitions"."""
+    reps = f"{e.repetitions} repetition{'s' if e.repetitions != 1 else ''}"
+    return f"{e.sets} sets of {reps}" if e.sets > 1 else reps

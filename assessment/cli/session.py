@@ -1,7 +1,7 @@
 """``glove-rehab session --headless``: a whole guided session in the terminal, stored, with its results.
 
-    glove-rehab session --headless --patient NAME --protocol PROTOCOL [--reps N] [--source URL] [--db PATH] [--json]
-                        [--hand left|right] [--affected-hand left|right|unknown]
+    glove-rehab session --headless --patient NAME --protocol PROTOCOL [--reps N] [--sets N] [--source URL]
+                        [--db PATH] [--json] [--hand left|right] [--affected-hand left|right|unknown]
 
 The glove is read from ``--source`` (``serial://auto`` by default; ``sim://...`` gives a simulated patient
 who follows the cues, see :mod:`assessment.simulated_patient_source`). The session is the one the window
@@ -34,6 +34,11 @@ from assessment.cli import open_database
 from glove.cli.options import bounded_int
 from glove.ranges import REPS_RANGE
 
+# As a home program's (assessment.programs.model.SETS_RANGE), and the runner's rest between sets; plain numbers
+# here so that `--help` needs no import of the protocols.
+SETS_RANGE = (1, 10)
+SET_REST_S = 30.0
+
 CHUNK_FRAMES = 25  # frames handed to the pipeline at once at most (250 ms at 100 Hz)
 
 
@@ -42,7 +47,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--patient", required=True, help="the patient's name (added if new)")
     p.add_argument("--protocol", required=True, help="protocol name: index_point, fist_clench, range_of_motion")
     p.add_argument("--reps", type=bounded_int(*REPS_RANGE), default=None,
-                   help=f"repetitions, {REPS_RANGE[0]}-{REPS_RANGE[1]} (default: the protocol's own)")
+                   help=f"repetitions (of each set, with --sets), {REPS_RANGE[0]}-{REPS_RANGE[1]} (default: the "
+                        "protocol's own)")
+    p.add_argument("--sets", type=bounded_int(*SETS_RANGE), default=1,
+                   help=f"sets of --reps repetitions, {SETS_RANGE[0]}-{SETS_RANGE[1]}, with "
+                        f"{SET_REST_S:.0f} s of rest between two (default 1: one run)")
     p.add_argument("--source", default="serial://auto",
                    help="glove source URL (default: serial://auto; e.g. sim://?impairment=0.4&errors=0.1&speed=max)")
     p.add_argument("--db", default=argparse.SUPPRESS,
@@ -87,6 +96,8 @@ def run(args: argparse.Namespace) -> int:
         return 2
     try:
         protocol = load_protocol(args.protocol, args.reps)
+        if args.sets > 1:
+            protocol = protocol.with_sets(args.sets, protocol.reps)
     except ValueError as exc:
         print(f"glove-rehab session: {exc}", file=sys.stderr)
         return 2

@@ -20,9 +20,10 @@ SETS_RANGE = (1, 10)
 PER_DAY_RANGE = (1, 6)
 """Sessions a day: more than six guided sessions of one exercise a day is not a home program."""
 DAYS_PER_WEEK_RANGE = (1, 7)
-MAX_SESSION_REPS = 30
+MAX_SESSION_REPS = 100
 """Repetitions × sets of one session at most: the most the window's exercise page runs in one session (its
-repetitions box goes to 30), so that every program can be done from the window."""
+sets and repetitions boxes allow it), so that every program can be done from the window; 100 fist clenches
+take about 18 minutes with their rests, the long end of a home session."""
 TAM_TARGET_RANGE_DEG = (1.0, 1100.0)
 """A target Total Active Motion per finger, degrees (a finger's TAM norm is about 260 deg; 1100 leaves room
 for the thumb and any norm)."""

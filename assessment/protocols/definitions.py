@@ -5,6 +5,10 @@ posture), then blocks of repetitions. A block ``{"gestures": [a, b], "reps": n}`
 n times each (the range-of-motion test alternates opening and closing). Every repetition follows the same
 timing: "go" cue, ``move_s`` to get there, "hold" for ``hold_s``, "release" and ``release_s`` to relax,
 then ``rest_s`` of rest before the next "go".
+
+A home program asks for sets (``2 x 10``: two sets of ten repetitions, :mod:`assessment.programs`):
+:meth:`Protocol.with_sets` splits the repetitions into sets with :data:`SET_REST_S` of rest between them
+(the last rest of each set but the last lasts that long instead of ``rest_s``).
 """
 
 from __future__ import annotations
@@ -18,6 +22,12 @@ import resources
 from assessment.metrics import OnsetSettings, RepetitionTask, SuccessCriteria
 from glove.joints import FINGERS, JOINT_NAMES, indices
 from glove.motion import GESTURES, target_posture_rad
+
+SET_REST_S = 30.0
+"""Rest between two sets, s: a modelling choice, three ordinary rests and more, for a tired hand to recover
+before the next set, short enough for a home session; the window counts it down like every step."""
+SET_REST_TEXT = "Rest for a moment. Set {next} of {sets} starts soon."
+"""The cue of a rest between sets (``next``: the set to come, ``sets``: their number)."""
 
 
 @dataclass(frozen=True)
@@ -64,6 +74,8 @@ class Protocol:
         TAM is read from the holds of the first (its extension end from the holds of the second, or from
         the rest before each cue when there is none) and graded only when both are asked for. No TAM when
         ``tam_flexion`` is empty.
+    sets, set_rest_s : the repetitions in ``sets`` equal sets, with ``set_rest_s`` seconds of rest between
+        two sets (:meth:`with_sets`; one set by default).
     """
 
     name: str
@@ -79,6 +91,8 @@ class Protocol:
     success: SuccessCriteria = field(default_factory=SuccessCriteria)
     tam_flexion: tuple[str, ...] = ()
     tam_extension: tuple[str, ...] = ()
+    sets: int = 1
+    set_rest_s: float = SET_REST_S
 
     @property
     def tam_graded(self) -> bool:
@@ -94,7 +108,35 @@ class Protocol:
         if reps < 1:
             raise ValueError(f"a protocol needs at least one repetition, got {reps}")
         cycle = _cycle(self.gestures)
-        return replace(self, gestures=tuple(cycle[i % len(cycle)] for i in range(reps)))
+        return replace(self, gestures=tuple(cycle[i % len(cycle)] for i in range(reps)), sets=1)
+
+    def with_sets(self, sets: int, repetitions: int, rest_s: float = SET_REST_S) -> "Protocol":
+        """``sets`` sets of ``repetitions`` repetitions each (a program's ``2 x 10``), ``rest_s`` s of rest
+        between two sets."""
+        if int(sets) != sets or sets < 1:
+            raise ValueError(f"a protocol needs at least one set, got {sets}")
+        if not rest_s > 0:
+            raise ValueError(f"the rest between sets must be positive, got {rest_s} s")
+        return replace(self.with_reps(int(sets) * int(repetitions)), sets=int(sets), set_rest_s=float(rest_s))
+
+    @property
+    def set_size(self) -> int:
+        """Repetitions in one set."""
+        return self.reps // self.sets
+
+    def ends_a_set(self, repetition: int) -> bool:
+        """Repetition ``repetition`` (0-based) is the last of a set that another set follows."""
+        return self.sets > 1 and (repetition + 1) % self.set_size == 0 and repetition + 1 < self.reps
+
+    def rest_after_s(self, repetition: int) -> float:
+        """The rest after repetition ``repetition`` (0-based), s: the rest between sets after the last of a set."""
+        return self.set_rest_s if self.ends_a_set(repetition) else self.timing.rest_s
+
+    @property
+    def repetitions_s(self) -> float:
+        """From the first "go" to the end of the last rest, s."""
+        tm = self.timing
+        return sum(tm.move_s + tm.hold_s + tm.release_s + self.rest_after_s(k) for k in range(self.reps))
 
     def task(self, gesture: str, onset: OnsetSettings = OnsetSettings()) -> RepetitionTask:
         """What a repetition of ``gesture`` asks for, for :func:`~assessment.metrics.analyse_repetition`."""

@@ -33,7 +33,7 @@ import numpy as np
 from assessment.metrics import analyse_repetition, success_rate
 from assessment.metrics.range_of_motion import TamNorm, range_from_postures, tam_from_ranges
 from assessment.metrics.speed import angular_velocity, movement_speed
-from assessment.protocols.definitions import Protocol
+from assessment.protocols.definitions import SET_REST_TEXT, Protocol
 from assessment.protocols.events import (
     Calibrated,
     CalibrationFailed,
@@ -173,7 +173,7 @@ class ProtocolRunner:
         if step.name == "hold":
             return [self._enter(_Step("release", end, end + tm.release_s, step.repetition))]
         if step.name == "release":
-            return [self._enter(_Step("rest", end, end + tm.rest_s, step.repetition))]
+            return [self._enter(_Step("rest", end, end + p.rest_after_s(step.repetition), step.repetition))]
         if step.name == "rest":
             if step.repetition + 1 < p.reps:
                 return [self._go(step.repetition + 1, end)]
@@ -185,6 +185,8 @@ class ProtocolRunner:
         p = self.protocol
         text = {"calibrate": p.calibration.instruction, "settle": p.settle_instruction}.get(step.name)
         gesture = p.gestures[step.repetition] if step.repetition >= 0 else ""
+        if text is None and step.name == "rest" and p.ends_a_set(step.repetition):
+            text = SET_REST_TEXT.format(next=(step.repetition + 1) // p.set_size + 1, sets=p.sets)
         if text is None:
             text = p.instructions[gesture] if step.name == "go" else p.instructions[step.name]
         release_due = step.start_s + p.timing.move_s + p.timing.hold_s if step.name == "go" else float("nan")

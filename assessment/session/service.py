@@ -176,7 +176,8 @@ class GuidedSession:
                                                 hand=self.side, hand_role=self.hand_role)
         self.recorder = SessionRecorder(self.db, self.session_id)
         self.recorder.add_event(0.0, NORMS_EVENT, self.norms.to_event())  # which norm, said with the session
-        self.log(f"session {self.session_id}: {self.protocol.title}, {self.protocol.reps} repetitions, patient "
+        sets = f" in {self.protocol.sets} sets" if self.protocol.sets > 1 else ""
+        self.log(f"session {self.session_id}: {self.protocol.title}, {self.protocol.reps} repetitions{sets}, patient "
                  f"{self._patient_name()}, {describe_hand(self.side, self.hand_role)}, glove "
                  f"{glove.serial_number} ({glove.layout}, {glove.n_imus} IMUs), from {self.source_url}")
         self.log(f"norm: {self.norms.source}")
@@ -326,7 +327,8 @@ class GuidedSession:
         glove = self.glove
         out = {
             "session_id": self.session_id, "patient": self._patient_name(), "protocol": self.protocol.name,
-            "title": self.protocol.title, "reps_planned": self.protocol.reps, "status": self.status,
+            "title": self.protocol.title, "reps_planned": self.protocol.reps, "sets": self.protocol.sets,
+            "status": self.status,
             "message": self.message, "source": self.source_url, "hand": self.side, "hand_role": self.hand_role,
             "norm": self.norms.source,
             "glove": {"serial_number": glove.serial_number, "layout": glove.layout, "n_imus": glove.n_imus},
@@ -360,8 +362,8 @@ class GuidedSession:
         fin = self.finished_event
         return {
             "session_id": self.session_id, "reason": reason, "protocol": self.protocol.name,
-            "title": self.protocol.title, "reps_planned": self.protocol.reps, "hand": self.side,
-            "hand_role": self.hand_role, "norm": self.norms.source,
+            "title": self.protocol.title, "reps_planned": self.protocol.reps, "sets": self.protocol.sets,
+            "hand": self.side, "hand_role": self.hand_role, "norm": self.norms.source,
             "complete": bool(fin is not None and fin.complete), "repetitions": list(self.summaries),
             "successes": 0 if fin is None or fin.success is None else fin.success.successes,
             "tam_percent": {} if fin is None else {f: float(t.percent_of_normal) for f, t in fin.tam.items()},

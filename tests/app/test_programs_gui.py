@@ -71,8 +71,15 @@ def test_a_therapist_sets_the_program_with_the_keyboard_and_the_plan_shows_it(ma
     assert (p.sessions_per_day, p.days_per_week, p.notes, p.author) == (3, 6, "Slowly, and breathe.", "T. Therapist")
     qtbot.waitUntil(lambda: "Fist clench 2 x 12: 0 of 3 done" in plan.items.text(), timeout=5000)
     assert plan.items.text().startswith("○ ")
-    assert plan.hint.text() == "A session: Fist clench, 24 repetitions."  # what to choose on the exercise page
     assert window.session_view.reps_spin.maximum() >= MAX_SESSION_REPS  # every program can be done there
+    # "Next" (Alt+N) opens the exercise page set to the plan's next exercise: its sets and repetitions.
+    assert plan.next_button.isVisible() and plan.next_button.text() == "&Next: Fist clench, 2 sets of 12 repetitions  ▶"
+    window.session_view.prepare("index_point", 3, 1)
+    plan.next_button.click()
+    view = window.session_view
+    assert window.current_view() is view
+    assert (view.protocol_combo.currentData(), view.sets_spin.value(), view.reps_spin.value()) == ("fist_clench", 2, 12)
+    window.show_view(0)
     assert plan.notes.text() == "Note from your therapist: Slowly, and breathe."
     screenshot(window, "1-start-todays-plan")
 
@@ -115,7 +122,7 @@ def test_the_plan_counts_the_sessions_done_today_and_the_therapist_sees_the_week
     window.ctx.data_changed.emit()  # what a finished session does
     plan = window.start_view.todays_plan
     qtbot.waitUntil(lambda: plan.items.text() == "✔ Fist clench 2 x 5: 2 of 2 done, 1 stopped early", timeout=5000)
-    assert plan.week.text().startswith("This week: 2 of ") and not plan.hint.isVisible()  # nothing left today
+    assert plan.week.text().startswith("This week: 2 of ") and not plan.next_button.isVisible()  # nothing left today
     # At midnight the plan turns to the new day (here: the plan shown was yesterday's).
     import dataclasses
     from datetime import timedelta

@@ -192,7 +192,7 @@ def test_a_program_that_makes_no_sense_is_refused_plainly(kwargs, message):
     ({"protocol": "juggling"}, "unknown exercise"),
     ({"repetitions": 0}, "repetitions must be"),
     ({"sets": 11}, "sets must be"),
-    ({"repetitions": 16, "sets": 2}, "32 repetitions in one session; at most 30"),
+    ({"repetitions": 60, "sets": 2}, "120 repetitions in one session; at most 100"),
     ({"target_tam_rad": -1.0}, "TAM target"),
     ({"target_success_rate": 1.5}, "success-rate target"),
 ])

@@ -241,3 +241,30 @@ def test_the_unaffected_hand_is_the_norm_of_the_affected_one(tmp_path, capsys):
         assert tam["percent_of_normal"] == pytest.approx(100.0 * tam["tam_deg"] / tam["norm_deg"], abs=0.1)
     code, out, _ = run_cli(capsys, "history", "--patient", "Lefty", "--db", str(path))
     assert code == 0 and f"left hand (affected): 1 session(s); norm: {own}" in out
+
+
+def test_a_session_in_sets_rests_between_them_and_counts_for_the_program(tmp_path, capsys):
+    """``--sets 2 --reps 2``: four repetitions measured, the rest between the sets said, and the session is one
+    done session of a program of 2 x 2."""
+    from datetime import date
+
+    from assessment.programs import Exercise, Program, plan_for_today, save_program
+    from assessment.programs.calendar import local_zone_name
+
+    db = tmp_path / "s.db"
+    with Database.open(db) as d:
+        pid = d.add_patient("Sam Sets")
+        save_program(d, pid, Program((Exercise("fist_clench", 2, 2),), sessions_per_day=1, days_per_week=7,
+                                     start=date.today()), zone_name=local_zone_name())
+    code, out, err = run_cli(capsys, "session", "--headless", "--patient", "Sam Sets", "--protocol", "fist_clench",
+                             "--reps", "2", "--sets", "2", "--source", SIM + "&hand=right", "--db", str(db),
+                             "--json")
+    assert code == 0, err
+    result = json.loads(out)
+    assert result["sets"] == 2 and result["reps_planned"] == 4 and len(result["repetitions"]) == 4
+    assert "4 repetitions in 2 sets" in err and "Set 2 of 2 starts soon" in err
+    with Database.open(db) as d:
+        (info,) = d.sessions(pid)
+        assert info.status == "complete"
+        (item,) = plan_for_today(d, pid).items
+        assert item.complete

@@ -218,3 +218,36 @@ def test_a_session_replayed_from_the_database_gives_the_same_repetitions(tmp_pat
         # float32 storage moves angles by < 1e-7 rad: the same samples are found.
         assert r1.onset_s == pytest.approx(r0.onset_s, abs=0.011) and r1.success == r0.success
         assert r1.sparc == pytest.approx(r0.sparc, abs=0.01)
+
+
+def test_sets_rest_between_them_and_every_repetition_is_still_measured():
+    """Two sets of two: the rest after the second repetition lasts the set rest and says which set comes; the
+    repetitions of both sets are segmented and measured from what the hand did, as without sets."""
+    from assessment.protocols.definitions import SET_REST_S
+
+    p = load_protocol("fist_clench").with_sets(2, 2)
+    assert p.reps == 4 and p.sets == 2 and p.set_size == 2 and p.set_rest_s == SET_REST_S
+    events, patient, runner, *_ = run_closed_loop(p, 0.0, 3)
+    cues = [e for e in events if isinstance(e, Cue)]
+    assert [c.step for c in cues] == ["calibrate", "settle"] + ["go", "hold", "release", "rest"] * 4
+    tm = p.timing
+    gos = [c.t_s for c in cues if c.step == "go"]
+    gaps = np.diff(gos)
+    np.testing.assert_allclose(gaps, [tm.repetition_s, tm.repetition_s - tm.rest_s + SET_REST_S, tm.repetition_s])
+    rests = [c for c in cues if c.step == "rest"]
+    assert rests[1].text == "Rest for a moment. Set 2 of 2 starts soon."
+    assert rests[1].until_s - rests[1].t_s == pytest.approx(SET_REST_S)
+    assert [r.text for i, r in enumerate(rests) if i != 1] == [p.instructions["rest"]] * 3
+    assert len(runner.results) == 4 and all(r.detected and r.success for r in runner.results)
+    for truth, r in zip(patient.repetitions, runner.results):
+        assert r.onset_s == pytest.approx(truth.onset_s, abs=0.03)
+    assert events[-1].complete and events[-1].success.n == 4
+
+
+def test_sets_are_checked():
+    p = load_protocol("fist_clench")
+    with pytest.raises(ValueError, match="at least one set"):
+        p.with_sets(0, 5)
+    with pytest.raises(ValueError, match="must be positive"):
+        p.with_sets(2, 5, rest_s=0.0)
+    assert p.with_sets(3, 4).with_reps(5).sets == 1  # a new count of repetitions is one set again
