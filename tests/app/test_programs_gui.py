@@ -142,3 +142,23 @@ def test_the_plan_counts_the_sessions_done_today_and_the_therapist_sees_the_week
     # The target beside what was measured: 5 + 5 + 2 successful of 23 repetitions with a movement.
     assert f"Fist clench, {day} to {day} (3 session(s)): success 12 of 23 repetitions with a movement (52 %), " \
         "target 50 %." in adherence.summary.text()
+
+
+def test_a_session_in_sets_runs_from_the_exercise_page_with_the_rest_between_sets(make_window, qtbot, db_path):
+    window = make_window(sim_speed="10")
+    pid = add_patient(window, qtbot, "Dee Example")
+    view = window.session_view
+    window.show_view(window.views.index(view))
+    view.prepare("fist_clench", 1, 2)  # two sets of one repetition
+    view.start_session()
+    assert view.reps_total == 2 and not view.sets_spin.isEnabled()
+    # The rest between the sets is a cue of its own, shown like every other.
+    qtbot.waitUntil(lambda: view.cue is not None and "Set 2 of 2" in view.cue.text, timeout=60_000)
+    with qtbot.waitSignal(view.session_finished, timeout=60_000) as finished:
+        pass
+    assert finished.args[0]["complete"] and finished.args[0]["sets"] == 2 and len(finished.args[0]["repetitions"]) == 2
+    qtbot.waitUntil(lambda: not window.ctx.engine.running, timeout=10_000)
+    with Database.open(db_path) as db:
+        (info,) = db.sessions(pid)
+        rests = [p["text"] for _t, kind, p in db.events(info.id) if kind == "cue" and p.get("step") == "rest"]
+    assert "Rest for a moment. Set 2 of 2 starts soon." in rests
