@@ -92,6 +92,30 @@ class ProtocolRunner:
         self._go_s: list[float] = []
         self._segmented = 0
         self.tam_norms = dict(tam_norms or {})
+        self._held = False  # a paused game: the step before the next "go" does not end
+
+    # --- pausing -------------------------------------------------------------------------------------
+
+    @property
+    def held(self) -> bool:
+        """Whether the next "go" is held back (:meth:`hold`)."""
+        return self._held
+
+    def hold(self, held: bool, resume_after_s: float = 1.0) -> None:
+        """Hold back (``held`` True) or let come (False) the next "go" cue: a paused game.
+
+        While held, a ``settle`` or ``rest`` step does not end, so no new repetition begins; a repetition
+        under way runs to its end, and its window still closes on time (a window ends before the next "go"
+        anyway). On release the waiting step ends ``resume_after_s`` after the last sample fed, or at its own
+        end if that is later, so the patient has a moment before the next cue. Times stay the stream's.
+        """
+        if held == self._held:
+            return
+        self._held = held
+        step = self._step
+        if not held and step is not None and step.name in ("settle", "rest") and self._t.size:
+            self._step = _Step(step.name, step.start_s, max(step.end_s, float(self._t[-1]) + resume_after_s),
+                               step.repetition)
 
     # --- public state --------------------------------------------------------------------------------
 
@@ -107,7 +131,13 @@ class ProtocolRunner:
             return -np.inf
         if self.finished:
             return np.inf
+        if self._waiting():
+            return self._segment_due_s()
         return min(self._step.end_s, self._segment_due_s())
+
+    def _waiting(self) -> bool:
+        """Held before the next "go" (:meth:`hold`): the current step does not end."""
+        return self._held and self._step is not None and self._step.name in ("settle", "rest")
 
     # --- feeding -------------------------------------------------------------------------------------
 
@@ -160,7 +190,7 @@ class ProtocolRunner:
     def _advance(self) -> list[Event]:
         """Handle the earliest due thing: a repetition window closing, or the current step ending."""
         due_segment = self._segment_due_s()
-        if due_segment <= self._step.end_s:
+        if due_segment <= self._step.end_s or self._waiting():
             return [self._segment(self._segmented, due_segment)]
         step, end = self._step, self._step.end_s
         p, tm = self.protocol, self.protocol.timing
@@ -266,6 +296,8 @@ class ProtocolRunner:
         keep_from = self._step.start_s if self._step is not None else -np.inf
         if self._segmented < len(self._go_s):
             keep_from = min(keep_from, self._go_s[self._segmented] - PRE_CUE_S)
+        elif self._waiting() and self._t.size:
+            keep_from = float(self._t[-1]) - PRE_CUE_S  # held: the next "go" comes after the newest sample
         elif self._step is not None and self._step.name in ("rest", "settle"):
             keep_from = min(keep_from, self._step.end_s - PRE_CUE_S)  # the next window's baseline
         cut = int(np.searchsorted(self._t, keep_from - 0.05))
