@@ -53,9 +53,10 @@ class Target:
 
 @dataclass(frozen=True)
 class TargetJudged(Event):
-    """A target was judged (at ``t_s``): its ``grade`` (one of :data:`GRADES`), the ``points`` it earned and
-    the running ``score``, the run of hits ``combo``, the greatest closing reached (``peak_closing_rad``) of
-    ``required_rad``, and when the required flexion was first reached (``caught_s``, nan: never)."""
+    """A target was judged (at ``t_s``): its ``grade`` (one of :data:`GRADES`), the ``points`` it earned
+    and the running ``score``, the run of hits ``combo``, the greatest closing reached (``peak_closing_rad``,
+    rad; for a hit, up to the moment it was caught) of ``required_rad``, and when the required flexion was
+    first reached (``caught_s``, s; nan: never)."""
 
     index: int = -1
     grade: str = "miss"
@@ -161,6 +162,8 @@ class HitJudge:
         last = float(t[-1]) if t.size else -np.inf
         peak = float(np.max(rise[on])) if on.any() else float("nan")
         if np.isfinite(caught_s) and caught_s <= target.due_s:
+            # Judged the moment it is caught: its peak is the greatest closing up to then, whatever came after.
+            peak = float(np.max(rise[on & (t <= caught_s + SUSTAIN_S + 1e-9)]))
             return self._result(target, "hit", peak, caught_s, caught_s + SUSTAIN_S)
         if last < target.closes_s and not final:
             return None  # it may still be caught
