@@ -208,6 +208,16 @@ class SessionSummary:
         values = [f.tam for f in self.fingers.values()] + [j.arom for j in self.joints.values()]
         return any(v.estimated for v in values)
 
+    @property
+    def game(self) -> dict | None:
+        """A game's score (``assessment.games``): ``score`` (points), ``caught`` (notes caught in time or late),
+        ``hits`` (in time) and ``targets``; None for a session that is not a game."""
+        m = self.metrics
+        if "game_score" not in m:
+            return None
+        return {k: int(round(m[f"game_{k}"].value)) if f"game_{k}" in m else None
+                for k in ("score", "caught", "hits", "targets")}
+
     def to_dict(self) -> dict:
         """A JSON-able dict (SI units, ``None`` for what is absent), as ``history --json`` prints it."""
         info = self.info
@@ -241,6 +251,7 @@ class SessionSummary:
                                     "failure_reason": r.failure_reason} for r in self.failed],
             "lost_frames": info.lost_frames, "reconnections": info.reconnections,
             "quality": asdict(self.quality),
+            "game": self.game,
         })
 
 
@@ -490,6 +501,14 @@ def describe_hand(side: str, role: str) -> str:
     if side not in ("left", "right"):
         return "hand not recorded"
     return f"{side} hand" + (f" ({role})" if role in ("affected", "unaffected") else "")
+
+
+def describe_game(r: SessionSummary) -> str:
+    """A game's score in words, ``"score 640, 6 of 10 notes caught"`` ('' for a session that is not a game)."""
+    g = r.game
+    if g is None:
+        return ""
+    return f"score {g['score']}, {g['caught']} of {g['targets']} notes caught"
 
 
 def describe_angle(v: Value | None, digits: int = 0) -> str:

@@ -7,7 +7,8 @@ block's says so on its line). One line per session, oldest first: id, date, prot
 successful repetitions of those with a movement and the 95 % Wilson interval of the rate, repetitions with no
 movement detected, repetitions recognised as the gesture cued, mean reaction time, mean peak speed, the mean
 Total Active Motion of the four fingers (percent of each finger's norm, ``~`` when any is estimated) and
-data-quality warnings. ``--json`` gives every figure of :class:`assessment.summaries.SessionSummary` as one object
+data-quality warnings, and for a game (``game_notes``) its score ("game: score 640, 6 of 10 notes caught").
+``--json`` gives every figure of :class:`assessment.summaries.SessionSummary` as one object
 (SI units). The figures come from :mod:`assessment.summaries`, as the report's and the progress view's do.
 A patient with a home program also gets the adherence per week (``docs/programs.md``; ``--json``:
 ``adherence``, the stored weeks, and ``program``, the one in force today).
@@ -25,7 +26,7 @@ from assessment.cli import open_database
 from assessment.cli.program import print_adherence
 from assessment.programs import patient_adherence
 from assessment.storage import StorageError
-from assessment.summaries import hands_of, patient_history
+from assessment.summaries import describe_game, hands_of, patient_history
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -87,4 +88,5 @@ def _print_hand(args, rows) -> None:
               f"{r.recognised_as_cued:>5} {_f(r.rep_means.get('reaction_time_s'), '{:.2f}'):>7} "
               f"{_f(None if peak is None else np.degrees(peak), '{:.0f}'):>10} {tam:>6}  "
               f"{'; '.join(r.quality.warnings) or 'good'}"
-              + (f"; norm: {r.norm}" if r.fingers and r.norm != latest else ""))
+              + (f"; norm: {r.norm}" if r.fingers and r.norm != latest else "")
+              + (f"; game: {describe_game(r)}" if r.game is not None else ""))

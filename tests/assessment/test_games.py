@@ -227,3 +227,21 @@ def test_the_next_games_difficulty_follows_the_stored_sessions(db):
     # ... and is what the stored figures give.
     assert d_severe == difficulty_for(recent_hand(patient_sessions(db, severe), "right"))
     assert patient_difficulty(db, severe, "left") == DEFAULT  # the other hand has no session
+
+
+@pytest.mark.slow
+def test_a_game_shows_in_history_with_its_score(db, capsys):
+    import json
+
+    from app.cli import main
+
+    pid = db.add_patient("Gamer")
+    game = play(db, pid, SIM + "&impairment=0.2&seed=3", targets=3)
+    score = int(stored_game(db, game.session_id)["game_score"])
+    assert main(["history", "--patient", "Gamer", "--db", str(db.path), "--json"]) == 0
+    row = json.loads(capsys.readouterr().out)["sessions"][0]
+    assert row["protocol"] == "game_notes" and row["repetitions"] == 3 and row["mean_peak_speed_rad_s"] > 0
+    assert row["game"]["score"] == score and row["game"]["targets"] == 3
+    assert main(["history", "--patient", "Gamer", "--db", str(db.path)]) == 0
+    out = capsys.readouterr().out
+    assert f"game: score {score}, {row['game']['caught']} of 3 notes caught" in out
