@@ -23,6 +23,7 @@ from app import settings as keys
 from app.background import wait_for_background
 from app.context import AppContext
 from app.views.calibration import CalibrationView
+from app.views.game import GameView
 from app.views.live_joints import LiveJointsView
 from app.views.progress import ProgressView
 from app.views.session import SessionView
@@ -50,6 +51,7 @@ class MainWindow(QMainWindow):
         self.live_view = LiveJointsView(ctx)
         self.progress_view = ProgressView(ctx)
         self.views = [self.start_view, self.calibration_view, self.session_view, self.live_view, self.progress_view]
+        self.game_view = GameView(ctx); self.views.append(self.game_view)  # noqa: E702 - the notes game (issue 17)
 
         self.stack = QStackedWidget()
         nav = QVBoxLayout()

@@ -53,6 +53,7 @@ from assessment.summaries import (
     TRENDS,
     SessionSummary,
     describe_angle,
+    describe_game,
     describe_grade,
     describe_outcome,
     describe_success,
@@ -321,7 +322,8 @@ class ProgressView(QWidget):
                 reached += f"\n{s.no_movement} no movement"
             q = r.quality.warnings
             cells = (str(i + 1), r.info.started_utc[:16].replace("T", "\n"),
-                     f"{r.info.protocol.replace('_', ' ')}\n" + (f"{r.hand_words}\n" if r.hand != "unknown" else "")
+                     f"{r.info.protocol.replace('_', ' ')}\n" + (f"★ {describe_game(r)}\n" if r.game else "")
+                     + (f"{r.hand_words}\n" if r.hand != "unknown" else "")
                      + f"{r.layout} glove",
                      STATUS_MARKS.get(r.info.status, r.info.status), reached, tam,
                      ("⚠ " + "; ".join(q)) if q else "✔ good")
@@ -502,7 +504,8 @@ class ProgressView(QWidget):
         self.detail_label.setText(
             f"Session {info.id}, {info.started_utc[:16].replace('T', ' ')} UTC: {info.protocol.replace('_', ' ')}, "
             f"{summary.hand_words}, {info.layout} glove ({info.glove.n_imus} IMUs), {duration}. "
-            + (f"Norm: {summary.norm}. " if summary.fingers else "") +
+            + (f"Norm: {summary.norm}. " if summary.fingers else "")
+            + (f"Game: {describe_game(summary)}. " if summary.game else "") +
             f"Success: {describe_success(summary.success)}. "
             f"Data: {q.lost_frames} frames lost, {q.reconnections} reconnections, {q.magnetic_disturbance_s:.0f} s "
             "magnetic disturbance " + ("⚠ " + "; ".join(warn) if warn else "✔ good"))

@@ -27,6 +27,7 @@ from app.engine import EngineConfig, StatusSnapshot
 from app.widgets.hand_choice import HandChoice
 from app.widgets.link_badge import LinkBadge
 from app.widgets.todays_plan import TodaysPlan
+from app.widgets.weekly_goal import WeeklyGoal
 from assessment.storage import HAND_LENGTH_RANGE_MM, check_hand_length_mm
 
 
@@ -177,7 +178,8 @@ class StartView(QWidget):
         right.addWidget(self.hand_choice)
         cols.addLayout(right, 3)
         layout = QVBoxLayout(self)
-        layout.addWidget(heading)
+        top = QHBoxLayout()  # the heading, and beside it the weekly goal and streak (issue 17)
+        top.addWidget(heading, 1); top.addWidget(WeeklyGoal(ctx)); layout.addLayout(top)  # noqa: E702
         layout.addWidget(self.todays_plan)
         layout.addLayout(cols, 1)
         layout.addLayout(nav)

@@ -11,7 +11,8 @@ with the game's protocol (:func:`~assessment.games.notes.game_protocol`), plus:
 - at the end the score is stored as session metrics: ``game_score`` (points), ``game_caught`` (notes caught,
   in time or late), ``game_hits`` (in time), ``game_targets`` (notes judged), ``game_required_flexion_rad``
   and ``game_move_s``;
-- :meth:`pause` holds the next note back (the runner's :meth:`~assessment.protocols.ProtocolRunner.hold`).
+- :meth:`pause` holds the next note back (the runner's :meth:`~assessment.protocols.ProtocolRunner.hold`);
+  the simulated glove's stream has room for :data:`PAUSE_ROOM_TARGETS` notes of pauses.
 
 Nothing here decides a hit from a cue: cues only open a note's window.
 """
@@ -32,6 +33,9 @@ from glove.joints import FINGERS
 from glove.pipeline import Pipeline, PipelineOutput
 
 GAME_EVENT = "game"
+PAUSE_ROOM_TARGETS = 10
+"""The simulated glove is made for this many notes more than the game has: room for pauses (about a minute
+at the default tempo); a longer pause runs out of simulated stream and the game ends there, incomplete."""
 
 
 class GameSession(GuidedSession):
@@ -49,6 +53,15 @@ class GameSession(GuidedSession):
         self.judge = HitJudge(difficulty.required_flexion_rad, judged_joints(self.fingers))
         self._new_targets: list[Target] = []
         self._scored = False
+
+    def open_source(self):
+        """As a guided session's; a simulated patient's stream is made longer, for pauses."""
+        from assessment.simulated_patient_source import follows_cues, open_protocol_source
+
+        self.source = open_protocol_source(self.source_url,
+                                           self.protocol.with_reps(self.protocol.reps + PAUSE_ROOM_TARGETS))
+        self.cued = follows_cues(self.source)
+        return self.source
 
     def begin(self, pipeline: Pipeline) -> None:
         super().begin(pipeline)

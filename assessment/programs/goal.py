@@ -57,8 +57,8 @@ class WeekGoal:
 @dataclass(frozen=True)
 class GoalStatus:
     """The goal and streaks on ``today``: ``week`` (this week), ``week_streak`` (weeks met in a row up to
-    this one), ``day_streak`` (days met in a row up to today), ``today_met``, and ``sessions_per_day``
-    of the program in force today (1 without one)."""
+    this one), ``day_streak`` (days met in a row up to today), ``today_met``, ``sessions_per_day``
+    of the program in force today (1 without one), and the calendar's ``zone_name``."""
 
     today: date
     week: WeekGoal
@@ -66,6 +66,17 @@ class GoalStatus:
     day_streak: int
     today_met: bool
     sessions_per_day: int
+    zone_name: str = "UTC"
+
+    def short_line(self) -> str:
+        """The same in one short line, for beside the start view's heading: ``"This week 3 of 5 days (✔Mo ✔Tu
+        ✔Th) · streak 2 days, 1 week"`` (the days met, each a mark and its name)."""
+        w = self.week
+        met = " ".join("✔" + d for m, d in zip(w.met_days, ("Mo", "Tu", "We", "Th", "Fr", "Sa", "Su")) if m)
+        days, weeks = self.day_streak, self.week_streak
+        return (f"This week {w.met} of {w.goal} days" + (f" ({met})" if met else "")
+                + (" ✔ goal reached" if w.reached else "")
+                + f" · streak {days} day{'s' if days != 1 else ''}, {weeks} week{'s' if weeks != 1 else ''}")
 
     def lines(self) -> list[str]:
         """The goal in words and numbers, shapes for the days (✔ met, ○ not), never colour alone."""
@@ -136,7 +147,7 @@ def goal_status(programs: list[Program], sessions: list[SessionRecord], zone_nam
         days += 1
         day -= timedelta(days=1)
     p = program_on(programs, today)
-    return GoalStatus(today, this, streak, days, today_met, 1 if p is None else p.sessions_per_day)
+    return GoalStatus(today, this, streak, days, today_met, 1 if p is None else p.sessions_per_day, zone_name)
 
 
 def patient_goal(db, patient_id: int, now_utc: datetime | None = None) -> GoalStatus:

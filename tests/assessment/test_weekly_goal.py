@@ -35,6 +35,7 @@ def test_the_default_goal_counts_any_exercise_or_game_done_per_day():
     assert lines[0] == "Goal: 5 days a week (a default goal)"
     assert lines[1].startswith("This week: 2 of 5 days done") and "✔Mo ✔Tu ○We" in lines[1]
     assert "0 weeks in a row" in lines[2] and "0 days in a row" in lines[2]
+    assert g.short_line() == "This week 2 of 5 days (✔Mo ✔Tu) · streak 0 days, 0 weeks"
 
 
 def test_a_late_evening_session_counts_on_its_local_day_and_a_utc_sunday_can_be_a_local_monday():

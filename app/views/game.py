@@ -1,0 +1,460 @@
+"""The notes game, for the patient: notes come along a track and the patient closes the hand to catch each.
+
+The game itself is Qt-free (:mod:`assessment.games`): it runs in the engine as a guided session
+(:class:`app.engine.game_task.GameTask`), which judges every note from the measured angles and stores the
+game as a session with its score. This view only shows it: the track (time runs right to left through the
+"now" line; each note a box at the closing it asks for, from its cue to the "hold" cue; the hand's own
+closing drawn as a thick curve and a large dot), the judged notes in shapes and words ("✔ caught",
+"◐ late", "◔ almost", "✖ missed"; colour is only a third cue), the score, and what the targets were set
+from ("Targets set from your last 5 sessions").
+
+Keys for one hand: Space starts the game, then pauses it (the note on the track plays out; no new one
+comes until Space again), Esc stops it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6.QtCore import Qt, Signal
+from PySide6.QtGui import QKeySequence, QShortcut
+from PySide6.QtWidgets import QFrame, QHBoxLayout, QLabel, QPushButton, QSpinBox, QVBoxLayout, QWidget
+
+from app.background import run_in_background
+from app.context import AppContext
+from app.engine import EngineConfig, StatusSnapshot
+from app.engine.events import RecordingStopped, SessionEnded, SessionStarted
+from app.engine.game_task import GameTask
+from assessment.games import Difficulty, TargetJudged, judged_joints
+from assessment.games.notes import DEFAULT_TARGETS
+from assessment.protocols import CalibrationFailed, CalibrationRestarted, Cue
+from assessment.session import session_hand
+from glove.joints import JOINT_INDEX
+
+PAST_S = 4.0  # of the hand's closing shown behind the "now" line, s
+AHEAD_S = 8.0  # of the track shown ahead of it, s
+NOTE_HEIGHT_DEG = 18.0  # a note box from the closing it asks for upwards: room to close more
+JUDGED_COLS = [JOINT_INDEX[j] for j in judged_joints()]
+# A judged note: its mark, its word, and a colour as a third cue only.
+GRADE_MARKS = {"hit": ("✔", "caught", "#1b7f3b"), "late": ("◐", "late", "#a15c00"),
+               "close": ("◔", "almost", "#555555"), "miss": ("✖", "missed", "#b00020")}
+WAITING_MARK = ("♪", "", "#1f5fbf")
+
+
+def load_difficulty(db_path: Path, patient_id: int, hand: str) -> Difficulty:
+    """The next game's difficulty for the patient's ``hand`` (a background job: its own connection)."""
+    from assessment.games import patient_difficulty
+    from assessment.storage import Database
+
+    with Database.open(db_path) as db:
+        return patient_difficulty(db, patient_id, hand)
+
+
+def describe_difficulty(d: Difficulty) -> str:
+    """The difficulty in words: ``"Targets set from your last 5 sessions: close your hand by 35° ..."``."""
+    return (f"{d.basis}: close your hand by {np.degrees(d.required_flexion_rad):.0f}° "
+            f"within {d.move_s:.1f} s of each note.")
+
+
+@dataclass
+class _Note:
+    """A note on the track: its window (s, stream clock), and once judged, its grade; its drawn items."""
+
+    index: int
+    cue_s: float
+    due_s: float
+    closes_s: float
+    grade: str = ""
+    box: object = None
+    label: object = None
+
+
+class GameView(QWidget):
+    """The notes game. ``game_finished(summary)`` when one ends (the progress view reloads)."""
+
+    game_finished = Signal(dict)
+    title = "Game"
+
+    def __init__(self, ctx: AppContext, parent: QWidget | None = None):
+        super().__init__(parent)
+        self.ctx = ctx
+        self.setObjectName("patient")
+        heading = QLabel("Catch the notes")
+        heading.setObjectName("heading")
+        self.targets_spin = QSpinBox()
+        self.targets_spin.setRange(3, 30)
+        self.targets_spin.setValue(DEFAULT_TARGETS)
+        self.targets_spin.setAccessibleName("notes")
+        # Space is the game's key: the box takes it only when clicked into.
+        self.targets_spin.setFocusPolicy(Qt.FocusPolicy.ClickFocus)
+        self.start_button = QPushButton("Start  ▶   (Space)")
+        self.start_button.setObjectName("primary")
+        self.start_button.clicked.connect(lambda _checked=False: self.space())
+        self.stop_button = QPushButton("Stop  ■   (Esc)")
+        self.stop_button.setObjectName("primary")
+        self.stop_button.clicked.connect(self.stop_game)
+        QShortcut(QKeySequence(Qt.Key.Key_Space), self, self.space)
+        QShortcut(QKeySequence(Qt.Key.Key_Escape), self, self.stop_game)
+        top = QHBoxLayout()
+        top.addWidget(heading)
+        top.addSpacing(20)
+        top.addWidget(QLabel("Notes:"))
+        top.addWidget(self.targets_spin)
+        top.addStretch(1)
+        top.addWidget(self.start_button)
+        top.addWidget(self.stop_button)
+
+        self.basis_label = QLabel("")
+        self.basis_label.setWordWrap(True)
+        self.basis_label.setAccessibleName("difficulty")
+        self.feedback_label = QLabel("Press Space to start")
+        self.feedback_label.setObjectName("cue")
+        self.feedback_label.setAccessibleName("feedback")
+        self.cue_label = QLabel("Sit comfortably with your forearm on the table and the glove on.")
+        self.cue_label.setWordWrap(True)
+        self.cue_label.setAccessibleName("instruction")
+        self.score_label = QLabel("")
+        self.score_label.setObjectName("countdown")
+        self.score_label.setAccessibleName("score")
+        self.caught_label = QLabel("")
+        self.caught_label.setAccessibleName("notes caught")
+        self.summary_label = QLabel("")
+        self.summary_label.setWordWrap(True)
+        self.summary_label.setAccessibleName("summary")
+        self.summary_label.setVisible(False)
+        # --- the track ---
+        self.track = pg.PlotWidget()
+        self.track.setBackground("w")
+        self.track.setMouseEnabled(x=False, y=False)
+        self.track.enableAutoRange(x=False, y=False)
+        self.track.setYRange(-10, 100, padding=0)
+        self.track.setLabel("left", "closing of your fingers", units="°")
+        self.track.setMinimumHeight(260)
+        self.track.setLabel("bottom", "time", units="s")
+        self.track.showGrid(y=True, alpha=0.2)
+        self.now_line = pg.InfiniteLine(angle=90, pen=pg.mkPen("#222222", width=3))
+        self.track.addItem(self.now_line)
+        self.now_text = pg.TextItem("now", color="#222222", anchor=(0.5, 0))
+        self.track.addItem(self.now_text)
+        self.required_line = pg.InfiniteLine(angle=0, pen=pg.mkPen("#1f5fbf", width=2))
+        self.track.addItem(self.required_line)
+        self.required_text = pg.TextItem("close to here", color="#1f5fbf", anchor=(1, 1))
+        self.track.addItem(self.required_text)
+        self.hand_curve = self.track.plot(pen=pg.mkPen("#1f5fbf", width=6))
+        self.hand_curve.setClipToView(True)
+        self.hand_dot = self.track.plot(pen=None, symbol="o", symbolSize=34, symbolBrush="#1f5fbf",
+                                        symbolPen=pg.mkPen("#ffffff", width=3))
+        self.next_box = self.track.plot(pen=pg.mkPen("#1f5fbf", width=3))
+        self.next_text = pg.TextItem("♪ next", color="#1f5fbf", anchor=(0, 1))
+        self.track.addItem(self.next_text)
+
+        # The track the width of the page, under what just happened and the score; the summary under it.
+        status = QHBoxLayout()
+        status.addWidget(self.feedback_label, 1)
+        score = QVBoxLayout()
+        score.addWidget(self.score_label, 0, Qt.AlignmentFlag.AlignRight)
+        score.addWidget(self.caught_label, 0, Qt.AlignmentFlag.AlignRight)
+        status.addLayout(score)
+        box = QFrame()
+        box.setFrameShape(QFrame.Shape.StyledPanel)
+        bl = QVBoxLayout(box)
+        bl.addLayout(status)
+        bl.addWidget(self.cue_label)
+        bl.addWidget(self.track, 1)
+        bl.addWidget(self.summary_label)
+        layout = QVBoxLayout(self)
+        layout.addLayout(top)
+        layout.addWidget(self.basis_label)
+        layout.addWidget(box, 1)
+
+        self.difficulty: Difficulty | None = None
+        self.notes: list[_Note] = []
+        self.cue: Cue | None = None
+        self.score = 0
+        self.session_id: int | None = None
+        self.summary: dict | None = None
+        self.paused = False
+        self._ours = False
+        self._task: GameTask | None = None
+        self._baseline_deg = 0.0
+        self._baseline_for = -1  # the note whose rest the baseline was taken from
+        self._last_written = -1
+        ctx.engine.task_event.connect(self._on_event)
+        ctx.engine.stopped.connect(self._on_stopped)
+        ctx.engine.failed.connect(self._on_failed)
+        ctx.patient_changed.connect(lambda *_: self.reload())
+        ctx.hand_changed.connect(lambda *_: self.reload())
+        ctx.data_changed.connect(self.reload)
+        self._update_buttons()
+        self.reload()
+
+    # --- the difficulty --------------------------------------------------------------------------------
+
+    def reload(self) -> None:
+        """Read the next game's difficulty from the stored sessions (in the background)."""
+        pid = self.ctx.patient_id
+        if pid is None:
+            self.difficulty = None
+            self.basis_label.setText("Choose a patient on the Start page first.")
+            self._update_buttons()
+            return
+        if self.running:
+            return  # the game under way keeps its own targets
+        run_in_background(lambda: load_difficulty(self.ctx.db_path, pid, self.ctx.exercise_hand),
+                          self._show_difficulty,
+                          lambda m: self.basis_label.setText(f"✖ Cannot read your sessions: {m}"), context=self)
+
+    def _show_difficulty(self, d: Difficulty) -> None:
+        if self.running:
+            return
+        self.difficulty = d
+        self.basis_label.setText(describe_difficulty(d))
+        self._show_required(d)
+        self._update_buttons()
+
+    def _show_required(self, d: Difficulty) -> None:
+        y = float(np.degrees(d.required_flexion_rad))
+        self.required_line.setPos(y)
+
+    def shown(self) -> None:
+        self.setFocus()
+        self.reload()
+
+    # --- control ---------------------------------------------------------------------------------------
+
+    @property
+    def running(self) -> bool:
+        return self._ours and self.ctx.engine.running
+
+    def space(self) -> None:
+        """Space: start a game, or pause / go on with the one under way."""
+        if self.running:
+            self.set_paused(not self.paused)
+        else:
+            self.start_game()
+
+    def start_game(self) -> None:
+        if self.ctx.patient_id is None:
+            self.feedback_label.setText("Choose a patient first")
+            return
+        if self.running or self.difficulty is None:
+            return
+        engine = self.ctx.engine
+        if engine.running:
+            engine.stop()
+        url = self.ctx.session_url()
+        side = self.ctx.exercise_hand
+        targets = int(self.targets_spin.value())
+        task = GameTask(self.ctx.db_path, self.ctx.patient_id, self.difficulty, url, targets=targets, hand=side,
+                        affected_hand=self.ctx.affected_hand)
+        self._task = task
+        for n in self.notes:
+            self._remove(n)
+        self.notes, self.cue, self.score, self.session_id, self.summary = [], None, 0, None, None
+        self.paused = False
+        self._baseline_for = -1
+        self.summary_label.setVisible(False)
+        self.feedback_label.setText("◌ Connecting…")
+        self.cue_label.setText(f"Lay your {side} hand flat on the table and keep it still.")
+        self._show_score()
+        self._ours = True
+        hand, _ = session_hand(self.ctx.hand_length_mm, url, side=side)
+        engine.start(EngineConfig(url, hand=hand), task)
+        self._update_buttons()
+
+    def set_paused(self, paused: bool) -> None:
+        if not self.running or self._task is None:
+            return
+        self.paused = paused
+        self._task.paused = paused
+        if paused:
+            self.feedback_label.setText("❚❚ Paused")
+            self.cue_label.setText("No new note comes until you press Space again.")
+        else:
+            self.feedback_label.setText("▶ Here we go")
+            self.cue_label.setText("")
+        self._update_buttons()
+
+    def stop_game(self) -> None:
+        if self.running:
+            self.ctx.engine.stop()
+
+    def _update_buttons(self) -> None:
+        running = self.running
+        self.start_button.setEnabled(self.ctx.patient_id is not None and (running or self.difficulty is not None))
+        self.start_button.setText(("Go on  ▶   (Space)" if self.paused else "Pause  ❚❚   (Space)") if running
+                                  else "Start  ▶   (Space)")
+        self.stop_button.setEnabled(running)
+        self.targets_spin.setEnabled(not running)
+
+    # --- engine events ---------------------------------------------------------------------------------
+
+    def _on_event(self, event: object) -> None:
+        if not self._ours:
+            return
+        match event:
+            case SessionStarted():
+                self.session_id = event.session_id
+            case Cue():
+                self.cue = event
+                if event.step == "go":
+                    tm = self._task.protocol.timing
+                    note = _Note(event.repetition, float(event.t_s), float(event.t_s) + tm.move_s,
+                                 float(event.t_s) + tm.move_s + tm.hold_s)
+                    self._draw_note(note)
+                    self.notes.append(note)
+                    self.feedback_label.setText("♪ A note!")
+                elif not self.paused:
+                    self.feedback_label.setText({"calibrate": "◌ Keep still", "settle": "○ Relax",
+                                                 "hold": "■ Hold", "release": "○ Open your hand",
+                                                 "rest": "○ Get ready"}.get(event.step, self.feedback_label.text()))
+                self.cue_label.setText(event.text if not self.paused else self.cue_label.text())
+            case TargetJudged():
+                self._judged(event)
+            case CalibrationRestarted():
+                self.cue_label.setText("The hand moved. Let's try again: flat and still.")
+            case CalibrationFailed():
+                self.feedback_label.setText("✖ The hand did not stay still")
+                self.cue_label.setText("Rest your forearm on the table, relax, and press Space again.")
+            case RecordingStopped():
+                self.cue_label.setText(event.message)
+            case SessionEnded():
+                if event.summary.get("session_id") is not None:
+                    self._show_summary(event.summary)
+
+    def _judged(self, j: TargetJudged) -> None:
+        mark, word, colour = GRADE_MARKS[j.grade]
+        self.score = j.score
+        for n in self.notes:
+            if n.index == j.index:
+                n.grade = j.grade
+                self._style_note(n)
+        extra = f"  (run of {j.combo})" if j.combo > 1 else ""
+        self.feedback_label.setText(f"{mark} {word.capitalize()}! +{j.points}" if j.points else f"{mark} {word}")
+        self.cue_label.setText(f"Note {j.index + 1}: {word}{extra}.")
+        self._show_score()
+
+    def _show_score(self) -> None:
+        total = self.targets_spin.value() if self._task is None else self._task.targets
+        caught = sum(1 for n in self.notes if n.grade in ("hit", "late"))
+        self.score_label.setText(f"Score {self.score}")
+        self.caught_label.setText(f"{caught} of {total} notes caught")
+
+    def _on_failed(self, message: str) -> None:
+        if not self._ours:
+            return
+        self.feedback_label.setText("✖ Something went wrong")
+        self.cue_label.setText(message)
+
+    def _on_stopped(self, _reason: str) -> None:
+        if not self._ours:
+            return
+        self._ours = False
+        self.paused = False
+        self._update_buttons()
+        self.reload()  # the next game's targets follow this one
+
+    def _show_summary(self, summary: dict) -> None:
+        self.summary = summary
+        game = summary.get("game") or {}
+        lines = [game.get("words", "")]
+        if game.get("best_combo", 0) > 1:
+            lines.append(f"Best run: {game['best_combo']} notes in a row.")
+        if not summary.get("complete"):
+            lines.append("The game stopped before the end. What you did is saved.")
+        reps = [r for r in summary.get("repetitions", []) if r.get("reaction_time_s") is not None]
+        if reps:
+            lines.append(f"You started closing {np.mean([r['reaction_time_s'] for r in reps]):.1f} s after each "
+                         "note, on average.")
+        lines.append("Your next game's targets follow from this one. Your therapist sees it under Progress.")
+        self.feedback_label.setText("✔ Finished" if summary.get("complete") else "■ Stopped")
+        self.cue_label.setText("")
+        self.summary_label.setText("\n".join(f"• {line}" for line in lines if line))
+        self.summary_label.setVisible(True)
+        self.game_finished.emit(summary)
+        self.ctx.data_changed.emit()
+
+    # --- the track -------------------------------------------------------------------------------------
+
+    def _note_xy(self, n: _Note) -> tuple[list[float], list[float]]:
+        lo = float(np.degrees(self._task.difficulty.required_flexion_rad))
+        hi = lo + NOTE_HEIGHT_DEG
+        return [n.cue_s, n.due_s, n.due_s, n.cue_s, n.cue_s], [lo, lo, hi, hi, lo]
+
+    def _draw_note(self, n: _Note) -> None:
+        x, y = self._note_xy(n)
+        n.box = self.track.plot(x, y, pen=pg.mkPen("#1f5fbf", width=4), fillLevel=y[0],
+                                brush=pg.mkBrush(31, 95, 191, 60))
+        n.label = pg.TextItem("♪", color="#1f5fbf", anchor=(0.5, 1))
+        n.label.setPos(0.5 * (n.cue_s + n.due_s), y[2])
+        self.track.addItem(n.label)
+
+    def _style_note(self, n: _Note) -> None:
+        mark, word, colour = GRADE_MARKS.get(n.grade, WAITING_MARK)
+        # Caught notes are filled, missed ones only outlined: the shape and the word carry it, not the colour.
+        filled = n.grade in ("hit", "late")
+        n.box.setPen(pg.mkPen(colour, width=4))
+        n.box.setBrush(pg.mkBrush(colour) if filled else None)
+        n.label.setText(f"{mark} {word}")
+        n.label.setColor(colour)
+
+    def _remove(self, n: _Note) -> None:
+        for item in (n.box, n.label):
+            if item is not None:
+                self.track.removeItem(item)
+
+    def refresh(self, snap: StatusSnapshot) -> None:
+        buf = self.ctx.engine.angles
+        if buf.written == self._last_written or not self._ours:
+            return
+        self._last_written = buf.written
+        t, a = buf.latest(int((PAST_S + 1.0) * 100))
+        if t.size == 0:
+            return
+        closing = np.degrees(a[:, JUDGED_COLS].mean(axis=1))
+        now = float(t[-1])
+        self._update_baseline(t, closing)
+        y = closing - self._baseline_deg
+        show = t >= now - PAST_S
+        finite = bool(np.isfinite(y).all())
+        self.hand_curve.setData(t[show], y[show], skipFiniteCheck=finite)
+        self.hand_dot.setData([now], [float(np.clip(y[-1], -8.0, 98.0))])
+        self.now_line.setPos(now)
+        self.now_text.setPos(now, 98.0)
+        self.track.setXRange(now - PAST_S, now + AHEAD_S, padding=0)
+        d = self._task.difficulty if self._task is not None else None
+        if d is not None:
+            req = float(np.degrees(d.required_flexion_rad))
+            self.required_line.setPos(req)
+            self.required_text.setPos(now + AHEAD_S, req)
+            self._show_next(now, d)
+
+    def _show_next(self, now: float, d: Difficulty) -> None:
+        """The next note, drawn hollow where it will come (none while paused or after the last)."""
+        if self.paused or not self.notes or len(self.notes) >= self._task.targets:
+            self.next_box.setData([], [])
+            self.next_text.setText("")
+            return
+        last = self.notes[-1]
+        cue = last.cue_s + d.target_s
+        n = _Note(-1, cue, cue + d.move_s, cue + d.move_s + d.hold_s)
+        x, y = self._note_xy(n)
+        self.next_box.setData(x, y)
+        self.next_text.setText("♪ next")
+        self.next_text.setPos(cue, y[2])
+
+    def _update_baseline(self, t: np.ndarray, closing: np.ndarray) -> None:
+        """The hand's rest before the newest note (as the judge takes it), so the curve shows the rise."""
+        if not self.notes:
+            self._baseline_deg = float(np.median(closing[t >= t[-1] - 1.0]))
+            return
+        n = self.notes[-1]
+        if self._baseline_for == n.index:
+            return
+        base = closing[(t >= n.cue_s - 0.5) & (t < n.cue_s)]
+        if base.size:
+            self._baseline_deg = float(np.median(base))
+            self._baseline_for = n.index
