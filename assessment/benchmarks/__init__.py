@@ -6,4 +6,5 @@ BENCHMARKS: dict[str, tuple[str, str]] = {
     "metrics": ("assessment.benchmarks.metrics", "onset, TAM and movement-end errors of the metrics under noise"),
     "kill": ("assessment.benchmarks.kill_probe", "seconds of a guided session lost to kill -9, integrity after it"),
     "clinic": ("assessment.benchmarks.clinic", "clinic server: overview p95, one upload, 20 homes at once"),
+    "game": ("assessment.benchmarks.game", "the notes game's difficulty, cross-validated on simulated patients"),
 }

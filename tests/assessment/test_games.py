@@ -7,7 +7,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from assessment.cli.session import _read_chunk, _stack
 from assessment.games import (
     DEFAULT,
     GameSession,
@@ -22,13 +21,11 @@ from assessment.games import (
 )
 from assessment.games.difficulty import MOVE_RANGE_S, REACH_FRACTION, REQUIRED_RANGE_RAD, RecentHand
 from assessment.games.judge import SUSTAIN_S
+from assessment.games.play import play as play_game
 from assessment.protocols import Cue, ProtocolRunner
-from assessment.session import session_hand
 from assessment.storage import Database
 from assessment.summaries import patient_sessions
 from glove.joints import JOINT_INDEX, JOINT_NAMES
-from glove.pipeline import Pipeline
-from glove.solver import make_solver
 
 RATE_HZ = 100.0
 SIM = "sim://?layout=reduced&glove_seed=12&speed=max&hand=right"
@@ -162,26 +159,11 @@ def db(tmp_path_factory):
 def play(db: Database, patient_id: int, url: str, targets: int = 4, still: bool = False) -> GameSession:
     session = GameSession(db, patient_id, patient_difficulty(db, patient_id, "right"), url, targets=targets,
                           hand="right")
-    source = session.open_source()
-    if still:
+
+    def hold_still(source):
         source.patient.follow = lambda cue: None  # hears every cue, never moves
-    glove = source.read_hello()
-    hand, _ = session_hand(None, url, side="right")
-    pipeline = Pipeline(glove, hand, session.calibration(glove), solver=make_solver(hand, glove.sensor_segments))
-    session.begin(pipeline)
-    try:
-        while not session.done:
-            chunk = _read_chunk(source)
-            if not chunk:
-                assert not source.finished
-                continue
-            c = _stack(chunk)
-            session.feed(c["ts"], c["seq"], c["gyr"], c["acc"], c["mag"], c["status"],
-                         pipeline.feed(c["gyr"], c["acc"], c["mag"], c["status"], c["ts"]))
-        session.finish("done")
-    finally:
-        source.close()
-    return session
+
+    return play_game(session, prepare=hold_still if still else None)
 
 
 def stored_game(db: Database, session_id: int) -> dict:
@@ -245,3 +227,20 @@ def test_a_game_shows_in_history_with_its_score(db, capsys):
     assert main(["history", "--patient", "Gamer", "--db", str(db.path)]) == 0
     out = capsys.readouterr().out
     assert f"game: score {score}, {row['game']['caught']} of 3 notes caught" in out
+
+
+@pytest.mark.slow
+def test_bench_game_cross_validates_over_held_out_patients():
+    from assessment.benchmarks.game import measure
+
+    grid = [(0.6, 1.5), (1.0, 0.7)]
+    r = measure(3, 3, grid=grid)
+    rates = np.array(r["rates"])
+    assert rates.shape == (3, 2) and np.all((rates >= 0) & (rates <= 1))
+    assert len(r["folds"]) == 3 and all(tuple(f["choice"]) in grid for f in r["folds"])
+    # Each held-out figure is the held-out patient's own rate at the choice made without it.
+    for f in r["folds"]:
+        assert f["rate"] == rates[f["held_out"], grid.index(tuple(f["choice"]))]
+    assert r["held_out_rate_min"] <= r["held_out_rate_mean"] <= r["held_out_rate_max"]
+    # The easier setting catches at least as many notes as the harder one, for every patient.
+    assert np.all(rates[:, 0] >= rates[:, 1])
