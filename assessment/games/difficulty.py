@@ -29,7 +29,7 @@ from glove.joints import FINGERS
 RECENT_SESSIONS = 5
 REACH_FRACTION = 0.6
 """Share of the recent range a target asks for (chosen by ``bench game``'s cross-validation)."""
-TEMPO_SLACK = 1.5
+TEMPO_SLACK = 0.7
 """Time allowed to close, in units of a minimum-jerk closing at the recent peak speed (``bench game``)."""
 MIN_JERK_PEAK = 1.875
 """Peak speed of a minimum-jerk movement of amplitude A and duration T, in units of A / T."""

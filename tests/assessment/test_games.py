@@ -205,7 +205,7 @@ def test_the_next_games_difficulty_follows_the_stored_sessions(db):
     d_mild, d_severe = patient_difficulty(db, mild, "right"), patient_difficulty(db, severe, "right")
     assert d_mild.sessions and d_mild.basis == "Targets set from your last 1 session"
     assert d_mild.required_flexion_rad > d_severe.required_flexion_rad
-    assert d_mild.move_s < d_severe.move_s
+    assert d_mild.move_s <= d_severe.move_s  # both may be at the 1.2 s floor (test_the_difficulty_follows_...)
     # ... and is what the stored figures give.
     assert d_severe == difficulty_for(recent_hand(patient_sessions(db, severe), "right"))
     assert patient_difficulty(db, severe, "left") == DEFAULT  # the other hand has no session
