@@ -1,4 +1,4 @@
-"""Headless commands of the assessment layer: ``session``, ``history``, ``report``, ``program``,
+"""Headless commands of the assessment layer: ``session``, ``game``, ``history``, ``report``, ``program``,
 ``train-gestures``, ``recover``, ``clinic``, ``sync``.
 
 Each module listed in :data:`COMMANDS` exposes ``add_arguments(parser)`` and ``run(args) -> int``, as in
@@ -13,6 +13,7 @@ import sys
 # name -> (module of the command, one-line help)
 COMMANDS: dict[str, tuple[str, str]] = {
     "session": ("assessment.cli.session", "run a guided session (--headless: in the terminal) and store it"),
+    "game": ("assessment.cli.game", "play the notes game (the window's Game view) in the terminal and store it"),
     "history": ("assessment.cli.history", "list a patient's sessions with their key metrics"),
     "report": ("assessment.cli.report", "write a patient's progress report (PDF: tables and plots over sessions)"),
     "train-gestures": ("assessment.cli.train_gestures", "train the gesture recogniser on simulated patients"),

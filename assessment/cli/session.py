@@ -112,12 +112,14 @@ def run(args: argparse.Namespace) -> int:
 
 
 def run_session(db, patient: str, protocol, source_url: str, hand_length_mm: float | None = None, log=print,
-                hand: str | None = None, affected_hand: str | None = None) -> dict:
+                hand: str | None = None, affected_hand: str | None = None, make_session=None) -> dict:
     """Run one guided session into ``db`` and return its results (the ``--json`` object).
 
     The session itself is :class:`assessment.session.GuidedSession` (what the window runs too); this only
     reads the source in chunks and feeds the pipeline. ``hand``: the hand wearing the glove (None: the
-    glove's own); ``affected_hand``: recorded on the patient when given.
+    glove's own); ``affected_hand``: recorded on the patient when given. ``make_session(patient_id,
+    **kwargs)``, when given, makes the session instead (``glove-rehab game``: a
+    :class:`~assessment.games.GameSession`; ``protocol`` is then unused).
     """
     from assessment.session import GuidedSession, SessionError, patient_hand_length, session_hand
     from assessment.session.sides import GloveSideUnknown, WrongGlove
@@ -132,8 +134,9 @@ def run_session(db, patient: str, protocol, source_url: str, hand_length_mm: flo
     if affected_hand is not None and affected_hand != db.affected_hand(patient_id):
         db.set_affected_hand(patient_id, affected_hand)
         log(f"{patient}: the hand the stroke affected is recorded as {affected_hand}")
-    session = GuidedSession(db, patient_id, protocol, source_url, log=log, hand=hand, worn_hand=hand,
-                            ask="say which hand wears it with --hand left or --hand right")
+    options = dict(log=log, hand=hand, worn_hand=hand, ask="say which hand wears it with --hand left or --hand right")
+    session = (GuidedSession(db, patient_id, protocol, source_url, **options) if make_session is None
+               else make_session(patient_id, **options))
     try:
         source = session.open_source()
         glove = source.read_hello()

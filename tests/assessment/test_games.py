@@ -244,3 +244,25 @@ def test_bench_game_cross_validates_over_held_out_patients():
     assert r["held_out_rate_min"] <= r["held_out_rate_mean"] <= r["held_out_rate_max"]
     # The easier setting catches at least as many notes as the harder one, for every patient.
     assert np.all(rates[:, 0] >= rates[:, 1])
+
+
+@pytest.mark.slow
+def test_the_game_command_plays_and_stores_a_game(tmp_path, capsys):
+    import json
+
+    from app.cli import main
+
+    path = str(tmp_path / "db.sqlite3")
+    args = ["game", "--patient", "Cli", "--targets", "3", "--source", SIM + "&impairment=0.2&seed=4", "--db", path]
+    assert main(args + ["--json"]) == 0
+    captured = capsys.readouterr()
+    result = json.loads(captured.out)
+    assert result["protocol"] == "game_notes" and result["status"] == "complete"
+    assert result["game"]["targets"] == 3 and result["game"]["difficulty"]["sessions"] == []
+    assert "Targets set for a first game" in captured.err
+    assert main(args) == 0  # the second game is set from the first
+    out = capsys.readouterr().out
+    assert "Targets set from your last 1 session" in out and "notes caught" in out
+    with pytest.raises(SystemExit) as bad:  # 3-30 notes
+        main(["game", "--patient", "Cli", "--targets", "2", "--db", path])
+    assert bad.value.code == 2 and "from 3 to 30" in capsys.readouterr().err
