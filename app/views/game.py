@@ -332,9 +332,14 @@ class GameView(QWidget):
             if n.index == j.index:
                 n.grade = j.grade
                 self._style_note(n)
-        extra = f"  (run of {j.combo})" if j.combo > 1 else ""
-        self.feedback_label.setText(f"{mark} {word.capitalize()}! +{j.points}" if j.points else f"{mark} {word}")
-        self.cue_label.setText(f"Note {j.index + 1}: {word}{extra}.")
+        extra = f" (run of {j.combo})" if j.combo > 1 else ""
+        if self.paused:  # the pause stays said; the note that played out is said under it
+            self.cue_label.setText(f"Note {j.index + 1}: {word}, +{j.points}{extra}. No new note comes until you "
+                                   "press Space again.")
+        else:
+            self.feedback_label.setText(f"{mark} {word.capitalize()}! +{j.points}" if j.points
+                                        else f"{mark} {word.capitalize()}")
+            self.cue_label.setText(f"Note {j.index + 1}: {word}{extra}.")
         self._show_score()
 
     def _show_score(self) -> None:

@@ -74,7 +74,7 @@ def test_a_short_game_plays_with_the_simulated_glove_and_is_stored_with_its_scor
 
 
 @pytest.mark.slow
-def test_space_pauses_the_game_and_esc_stops_it(make_window, qtbot, db_path):
+def test_space_pauses_the_game_and_esc_stops_it(make_window, qtbot, db_path, screenshot):
     window = make_window(sim_speed="4")
     pid = add_patient(window, qtbot, "Pat Pause")
     view = game_view(window)
@@ -88,6 +88,8 @@ def test_space_pauses_the_game_and_esc_stops_it(make_window, qtbot, db_path):
     # While paused no new note comes (the simulated glove streams on at 4x).
     qtbot.wait(4000)
     assert len(view.notes) == 1
+    assert "Paused" in view.feedback_label.text()  # the note that played out meanwhile did not hide it
+    screenshot(window, "6-game-paused")
     view.space()
     assert not view.paused
     qtbot.waitUntil(lambda: len(view.notes) == 2, timeout=20000)

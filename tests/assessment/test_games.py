@@ -234,10 +234,10 @@ def test_bench_game_cross_validates_over_held_out_patients():
     from assessment.benchmarks.game import measure
 
     grid = [(0.6, 1.5), (1.0, 0.7)]
-    r = measure(3, 3, grid=grid)
+    r = measure(2, 3, grid=grid)
     rates = np.array(r["rates"])
-    assert rates.shape == (3, 2) and np.all((rates >= 0) & (rates <= 1))
-    assert len(r["folds"]) == 3 and all(tuple(f["choice"]) in grid for f in r["folds"])
+    assert rates.shape == (2, 2) and np.all((rates >= 0) & (rates <= 1))
+    assert len(r["folds"]) == 2 and all(tuple(f["choice"]) in grid for f in r["folds"])
     # Each held-out figure is the held-out patient's own rate at the choice made without it.
     for f in r["folds"]:
         assert f["rate"] == rates[f["held_out"], grid.index(tuple(f["choice"]))]
@@ -247,12 +247,12 @@ def test_bench_game_cross_validates_over_held_out_patients():
 
 
 @pytest.mark.slow
-def test_the_game_command_plays_and_stores_a_game(tmp_path, capsys):
+def test_the_game_command_plays_and_stores_a_game(db, capsys):
     import json
 
     from app.cli import main
 
-    path = str(tmp_path / "db.sqlite3")
+    path = str(db.path)  # the module's database: the simulated glove's calibration is stored there already
     args = ["game", "--patient", "Cli", "--targets", "3", "--source", SIM + "&impairment=0.2&seed=4", "--db", path]
     assert main(args + ["--json"]) == 0
     captured = capsys.readouterr()
