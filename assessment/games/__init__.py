@@ -9,10 +9,10 @@ game run and stored as a guided session, with its score). ``docs/games.md`` says
 from assessment.games.difficulty import DEFAULT, Difficulty, difficulty_for, patient_difficulty, recent_hand
 from assessment.games.judge import GameScore, HitJudge, Target, TargetJudged
 from assessment.games.notes import GAME_PREFIX, NAME, TITLE, game_protocol, is_game, judged_joints
-from assessment.games.session import GameSession
+from assessment.games.session import GameSession, rejudge
 
 __all__ = [
     "DEFAULT", "GAME_PREFIX", "NAME", "TITLE", "Difficulty", "GameScore", "GameSession", "HitJudge", "Target",
     "TargetJudged", "difficulty_for", "game_protocol", "is_game", "judged_joints", "patient_difficulty",
-    "recent_hand",
+    "recent_hand", "rejudge",
 ]

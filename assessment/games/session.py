@@ -157,3 +157,23 @@ class GameSession(GuidedSession):
         out["game"] = {"score": s.points, "caught": s.caught, "targets": s.targets, "counts": s.counts,
                        "best_combo": s.best_combo, "words": s.words(), "basis": self.difficulty.basis}
         return out
+
+
+def rejudge(db: Database, session_id: int) -> list[TargetJudged]:
+    """The notes of a stored game judged again from its stored joint angles and "go" cues (batch).
+
+    The stored ``target_judged`` events were judged live, chunk by chunk; this judges the whole stored
+    recording at once, as a check that the score reads what the stored hand did (angles are stored as
+    32-bit floats, so a closing that touched the line to within ~1e-7 rad could judge otherwise).
+    """
+    events = db.events(session_id)
+    setup = next((p for _t, kind, p in events if kind == GAME_EVENT), None)
+    if setup is None:
+        raise ValueError(f"session {session_id} is not a game")
+    t, angles, names = db.angles(session_id)
+    judge = HitJudge(float(setup["required_flexion_rad"]), judged_joints(tuple(setup["fingers"])), names)
+    for t_s, kind, p in events:
+        if kind == "cue" and p.get("step") == "go":
+            move, hold = float(setup["move_s"]), float(setup["hold_s"])
+            judge.add_target(Target(int(p["repetition"]), float(t_s), float(t_s) + move, float(t_s) + move + hold))
+    return judge.feed(t, angles) + judge.finish()

@@ -18,6 +18,7 @@ from assessment.games import (
     judged_joints,
     patient_difficulty,
     recent_hand,
+    rejudge,
 )
 from assessment.games.difficulty import MOVE_RANGE_S, REACH_FRACTION, REQUIRED_RANGE_RAD, RecentHand
 from assessment.games.judge import SUSTAIN_S
@@ -187,6 +188,14 @@ def test_a_simulated_patient_who_follows_scores_and_one_who_stays_still_does_not
     assert any(k.startswith("tam_rad") for k in (f"{x['name']}" for x in db.metrics(game.session_id)))
     judged = [p for _t, kind, p in db.events(game.session_id) if kind == "target_judged"]
     assert len(judged) == 4 and judged[-1]["score"] == m["game_score"]
+    # Live == batch: the stored angles judged at once give the same notes as the live judge did.
+    again = rejudge(db, game.session_id)
+    assert [j.grade for j in again] == [p["grade"] for p in judged]
+    assert [j.score for j in again] == [p["score"] for p in judged]
+    for j, p in zip(again, judged):
+        if p["caught_s"] is not None:
+            assert j.caught_s == pytest.approx(p["caught_s"], abs=1e-6)
+        assert j.peak_closing_rad == pytest.approx(p["peak_closing_rad"], abs=1e-5)
 
     still = db.add_patient("Still")
     game = play(db, still, SIM + "&impairment=0.3&seed=11", still=True)
@@ -194,6 +203,7 @@ def test_a_simulated_patient_who_follows_scores_and_one_who_stays_still_does_not
     assert m["game_targets"] == 4 and m["game_caught"] == 0 and m["game_score"] == 0
     cues = [p for _t, kind, p in db.events(game.session_id) if kind == "cue" and p["step"] == "go"]
     assert len(cues) == 4  # the notes came; the hand did not answer them
+    assert [j.grade for j in rejudge(db, game.session_id)] == ["miss"] * 4
 
 
 @pytest.mark.slow
