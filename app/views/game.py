@@ -113,6 +113,7 @@ class GameView(QWidget):
         self.feedback_label = QLabel("Press Space to start")
         self.feedback_label.setObjectName("cue")
         self.feedback_label.setAccessibleName("feedback")
+        self.feedback_label.setWordWrap(True)  # never cut by the score beside it (long words, large text)
         self.cue_label = QLabel("Sit comfortably with your forearm on the table and the glove on.")
         self.cue_label.setWordWrap(True)
         self.cue_label.setAccessibleName("instruction")
