@@ -10,7 +10,7 @@ from PySide6.QtCore import QObject, QSettings, Signal
 from app import settings as keys
 from app.engine import Engine
 from assessment.storage import resolve_db_path
-from glove.hand import Hand, default_hand, hand_from_size
+from glove.hand_model.hand import Hand, default_hand, hand_from_size
 
 SOURCE_KINDS = ("auto", "port", "sim")
 LEFT_GLOVE_SEED_OFFSET = 1_000_000  # the simulated left glove's seed beside the right one's

@@ -51,8 +51,8 @@ from assessment.summaries import (
     hands_of,
     patient_history,
 )
-from glove.joints import DIGITS, FINGERS, JOINT_NAMES
-from glove.private_files import write_private
+from glove.files.private_files import write_private
+from glove.hand_model.joints import DIGITS, FINGERS, JOINT_NAMES
 
 A4_IN = (8.27, 11.69)
 MARGIN_IN = 0.55

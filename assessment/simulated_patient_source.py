@@ -52,10 +52,10 @@ import numpy as np
 from assessment.protocols import Cue, Event, ProtocolFinished, ProtocolRunner
 from assessment.protocols.definitions import Protocol
 from glove import quaternion as quat
-from glove.joints import JOINT_NAMES
+from glove.files.recording import GroundTruth, Recording
+from glove.hand_model.joints import JOINT_NAMES
 from glove.motion import GESTURES, SimulatedPatient
 from glove.protocol import DataFrame
-from glove.recording import GroundTruth, Recording
 from glove.simulator import SimulationConfig, simulate
 from glove.simulator.scenario import CueOptions, GloveOptions, check_options, parse_sim_options, simulation_config
 from glove.simulator.simulate import GloveSimulation, simulated_serial

@@ -39,7 +39,7 @@ import numpy as np
 
 from assessment.metrics import OUTCOMES, PUBLISHED_NORM, TAM_NORM_RAD, assh_grade, success_rate
 from assessment.metrics.norms import JointNorm, PatientNorms, joint_norms, norm_words, stored_norms
-from glove.joints import DIGIT_JOINTS, DIGITS, FINGERS, JOINT_NAMES
+from glove.hand_model.joints import DIGIT_JOINTS, DIGITS, FINGERS, JOINT_NAMES
 
 PUBLISHED_NORM_SOURCE = PUBLISHED_NORM.source  # what sessions before the norm was stored were graded against
 NOT_RECORDED = "not recorded"
@@ -433,7 +433,7 @@ def trend_series(rows: list[SessionSummary], trend: str, joint: str | None = Non
     """``{label: values (len(rows),)}`` of one trend over the sessions, as shown (degrees, percent; ``nan``
     where a session lacks it).
 
-    ``joint``: for ``'arom'``, one of the 20 joints (:data:`glove.joints.JOINT_NAMES`), in degrees; None for
+    ``joint``: for ``'arom'``, one of the 20 joints (:data:`glove.hand_model.joints.JOINT_NAMES`), in degrees; None for
     each digit's mean over its flexion joints. ``'success'`` is the percent of repetitions with movement.
     ``hand``: only that hand's sessions (``left``, ``right``, ``unknown``); the others' values are ``nan``, so
     every hand's series shares the sessions' time axis. None: every session (one hand's patient).

@@ -13,7 +13,7 @@ REPS_RANGE = (1, MAX_REPS)
 SEED_RANGE = (0, 2**32 - 1)
 """numpy's seeds."""
 HAND_LENGTH_RANGE_MM = (100.0, 260.0)
-"""Wrist crease to middle fingertip: the hand model's range (``glove.hand.hand_from_size``)."""
+"""Wrist crease to middle fingertip: the hand model's range (``glove.hand_model.hand.hand_from_size``)."""
 HAND_BREADTH_RANGE_MM = (40.0, 140.0)
 """Across the knuckles: the hand model's range."""
 IMPAIRMENT_RANGE = (0.0, 1.0)

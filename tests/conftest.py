@@ -1,7 +1,7 @@
 """Test tiers for the whole suite: one skip for the shared reference data, and the ``slow`` marker.
 
 - ``@pytest.mark.shared_data``: the test reads ``../shared/data`` (BROAD trials, CyberGlove recordings,
-  located by :func:`glove.shared_data.shared_data_dir`). When the folder is absent every such test is skipped
+  located by :func:`glove.datasets.shared_data.shared_data_dir`). When the folder is absent every such test is skipped
   with one reason, and nothing at collection needs it (``GLOVE_REHAB_SHARED_DATA=/nonexistent pytest
   --collect-only`` collects the whole suite). The ``shared_data`` fixture gives the folder.
 - ``@pytest.mark.slow``: the test takes over about 10 s on one core; ``-m "not slow"`` leaves those out.
@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from glove.shared_data import SHARED_DATA_ENV, expected_shared_data_dir, shared_data_dir
+from glove.datasets.shared_data import SHARED_DATA_ENV, expected_shared_data_dir, shared_data_dir
 
 
 def _shared_data_reason() -> str:

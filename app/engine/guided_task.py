@@ -31,7 +31,7 @@ from assessment.protocols import (
 from assessment.session import GuidedSession, Update
 from assessment.session.sides import GloveSideUnknown
 from assessment.storage import Database
-from glove.device import GloveInfo
+from glove.hardware.device import GloveInfo
 from glove.pipeline import Pipeline, PipelineOutput
 
 log = logging.getLogger(__name__)

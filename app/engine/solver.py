@@ -10,8 +10,8 @@ import importlib
 import importlib.util
 import logging
 
-from glove.device import GloveInfo
-from glove.hand import Hand
+from glove.hand_model.hand import Hand
+from glove.hardware.device import GloveInfo
 
 log = logging.getLogger(__name__)
 

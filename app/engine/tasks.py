@@ -11,7 +11,7 @@ from __future__ import annotations
 from app.engine.chunks import FrameChunk
 from app.engine.events import EngineEvent
 from app.engine.status import EngineStatus
-from glove.device import GloveInfo
+from glove.hardware.device import GloveInfo
 from glove.pipeline import Pipeline, PipelineOutput
 
 

@@ -22,7 +22,7 @@ from app.engine.solver import make_solver
 from app.engine.status import EngineStatus
 from app.engine.tasks import EngineTask
 from app.ring_buffer import RingBuffer
-from glove.hand import Hand, default_hand
+from glove.hand_model.hand import Hand, default_hand
 from glove.pipeline import Pipeline, PipelineError
 from glove.sources import LinkState, SourceError
 
@@ -58,7 +58,7 @@ class EngineWorker(QObject):
 
     link_changed = Signal(object)  # a glove.sources.LinkState
     glove_ready = Signal(object)  # GloveInfo
-    aligned = Signal(object)  # glove.alignment.AlignmentQuality of the reference pose
+    aligned = Signal(object)  # glove.pipeline.alignment.AlignmentQuality of the reference pose
     task_event = Signal(object)  # EngineEvent
     failed = Signal(str)  # a message for the user
     finished = Signal(str)  # why it ended: done, ended, stopped, error

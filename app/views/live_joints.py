@@ -33,7 +33,7 @@ from PySide6.QtWidgets import (
 from app import settings as keys
 from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
-from glove.joints import DIGIT_JOINTS, DIGITS, JOINT_INDEX, JOINT_NAMES
+from glove.hand_model.joints import DIGIT_JOINTS, DIGITS, JOINT_INDEX, JOINT_NAMES
 from glove.solver.uncertainty import is_estimated
 
 WINDOWS_S = (5.0, 10.0, 30.0, 60.0)

@@ -59,7 +59,7 @@ from assessment.summaries import (
     hands_of,
     trend_series,
 )
-from glove.joints import FINGERS, JOINT_NAMES
+from glove.hand_model.joints import FINGERS, JOINT_NAMES
 
 STATUS_MARKS = {"complete": "✔ complete", "incomplete": "■ incomplete", "failed": "✖ failed",
                 "recording": "● recording"}
@@ -475,7 +475,7 @@ class ProgressView(QWidget):
             return {joint: np.array([bool(r.joints[joint].arom.estimated) if joint in r.joints else False
                                      for r in rows])}
         if key == "arom":
-            from glove.joints import DIGIT_JOINTS
+            from glove.hand_model.joints import DIGIT_JOINTS
 
             return {d: np.array([any(r.joints[j].arom.estimated for j in DIGIT_JOINTS[d] if j.endswith("_flex")
                                      and j in r.joints) for r in rows]) for d in DIGIT_JOINTS}

@@ -33,7 +33,7 @@ from app.widgets.which_hand import WhichHand
 from assessment.protocols import CalibrationFailed, CalibrationRestarted, Cue, load_protocol, protocol_names
 from assessment.session import session_hand
 from assessment.session.sides import WrongGlove, session_side
-from glove.joints import FINGERS, JOINT_INDEX, THUMB_JOINTS
+from glove.hand_model.joints import FINGERS, JOINT_INDEX, THUMB_JOINTS
 
 CURVE_WINDOW_S = 12.0
 FINGER_FLEX = [JOINT_INDEX[f"{f}_{j}_flex"] for f in FINGERS for j in ("mcp", "pip", "dip")]

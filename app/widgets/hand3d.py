@@ -1,11 +1,11 @@
-"""A live 3D hand: the hand model's bones drawn from joint angles with :func:`glove.kinematics.forward`.
+"""A live 3D hand: the hand model's bones drawn from joint angles with :func:`glove.hand_model.kinematics.forward`.
 
 Bones are thick line segments from each segment's proximal joint to the next one (or the fingertip), joints
 are dots, and the palm is a filled plate from the wrist through the knuckles, so the back of the hand reads as
 a surface and a fist as fingers folded under it. Only the angles come from the engine; the geometry is the
 patient's hand model, so a bigger hand looks bigger, and the camera is fitted to it.
 
-The hand drawn is the hand measured, as its owner sees it. :func:`glove.kinematics.forward` gives a left
+The hand drawn is the hand measured, as its owner sees it. :func:`glove.hand_model.kinematics.forward` gives a left
 hand as the mirror image of the right one (the thumb on the palm frame's -y side, ``docs/hands.md``), and
 the camera is mirrored with it (:func:`camera_azimuth_deg`: the same angle on the other side of the palm's
 x-z plane): looking over the back of their own hand, palm down, fingers away, a patient sees a right hand
@@ -28,9 +28,9 @@ from PySide6.QtCore import QPointF, Qt
 from PySide6.QtGui import QColor, QGuiApplication, QPainter, QPen, QPolygonF, QSurfaceFormat
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
-from glove.hand import Hand, default_hand
-from glove.joints import DIGIT_SEGMENTS, DIGITS, SEGMENT_INDEX
-from glove.kinematics import forward
+from glove.hand_model.hand import Hand, default_hand
+from glove.hand_model.joints import DIGIT_SEGMENTS, DIGITS, SEGMENT_INDEX
+from glove.hand_model.kinematics import forward
 
 BONE_RGBA = (0.86, 0.62, 0.45, 1.0)  # skin, a shade darker than the palm so the fingers stand out on it
 PALM_RGBA = (0.96, 0.82, 0.68, 0.75)  # see-through enough that fingers folded under it (a fist) show
@@ -77,7 +77,7 @@ def palm_faces(n_outline: int) -> np.ndarray:
 
 def camera_for(hand: Hand) -> tuple[np.ndarray, float]:
     """(centre (3,) mm, distance mm) that frame ``hand`` flat and in a fist, with :data:`FIT_MARGIN`."""
-    from glove.joints import JOINT_INDEX
+    from glove.hand_model.joints import JOINT_INDEX
 
     flat = np.vstack(hand_lines(hand, np.zeros(20))[::2])
     fist = np.zeros(20)

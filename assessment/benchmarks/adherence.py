@@ -26,8 +26,8 @@ EXERCISES = ("fist_clench", "index_point")
 def _store(db, pid: int, days: int, start: datetime) -> int:
     """Store the sessions (through the storage API); returns how many."""
     from assessment.metrics import RepetitionResult
-    from glove.device import GloveInfo
-    from glove.layouts import layout_segments
+    from glove.hardware.device import GloveInfo
+    from glove.hardware.layouts import layout_segments
 
     glove = GloveInfo("BENCH", "bench", "full", layout_segments("full"), 100.0)
     n = 0

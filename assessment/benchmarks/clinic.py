@@ -189,9 +189,9 @@ def make_home_db(db_path: Path, patient: str, *, sessions: int = 1, minutes: flo
     """A home database with ``sessions`` sessions of ``minutes`` at 100 Hz each (angles with SDs, a repetition
     every 6 s with its metrics and cue event, TAM and AROM metrics); returns the patient's local id."""
     from assessment.storage import Database, SessionRecorder
-    from glove.device import GloveInfo
-    from glove.joints import JOINT_NAMES
-    from glove.layouts import layout_segments
+    from glove.hand_model.joints import JOINT_NAMES
+    from glove.hardware.device import GloveInfo
+    from glove.hardware.layouts import layout_segments
 
     class Rep:
         def __init__(self, k):

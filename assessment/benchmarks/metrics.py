@@ -22,14 +22,14 @@ RATE_HZ = 100.0
 
 
 def _finger_flex():
-    from glove.joints import JOINT_NAMES
+    from glove.hand_model.joints import JOINT_NAMES
 
     return tuple(n for n in JOINT_NAMES if n.endswith("_flex") and not n.startswith("thumb"))
 
 
 def _task(gesture: str, refine: bool = True):
     from assessment.metrics import OnsetSettings, RepetitionTask
-    from glove.joints import indices
+    from glove.hand_model.joints import indices
     from glove.motion import target_posture_rad
 
     ff = _finger_flex()
@@ -41,7 +41,7 @@ def _task(gesture: str, refine: bool = True):
 def slow_small_onsets(seeds=range(10, 20), refine: bool = True) -> np.ndarray:
     """Onset errors (s) of 20° over 2 s on every finger flexion joint, 0.5° of white noise, 100 Hz."""
     from assessment.metrics import analyse_repetition
-    from glove.joints import indices
+    from glove.hand_model.joints import indices
     from glove.motion import min_jerk
 
     out = []
@@ -99,7 +99,7 @@ def tam_under_noise(impairment: float, noise_deg: float, seeds=(1, 2, 3)) -> dic
     """TAM errors (rad) per finger and seed: held postures vs the noise-free session and the plan; raw extremes."""
     from assessment.metrics import range_from_postures, tam_all_fingers, tam_from_ranges
     from assessment.protocols import ProtocolFinished, ProtocolRunner, load_protocol
-    from glove.joints import FINGERS
+    from glove.hand_model.joints import FINGERS
 
     p = load_protocol("range_of_motion", reps=6)
     out = {"vs_clean": [], "vs_plan": [], "raw_vs_plan": []}
@@ -125,7 +125,7 @@ def never_reopening(impairment: float, seeds=range(4)) -> tuple[np.ndarray, np.n
     """(movement end error s, SPARC error) of fists held past the window's end, against the true movement."""
     from assessment.metrics import analyse_repetition, sparc
     from assessment.metrics.speed import movement_speed
-    from glove.joints import indices
+    from glove.hand_model.joints import indices
     from glove.motion import SimulatedPatient
 
     cols = indices(_finger_flex())

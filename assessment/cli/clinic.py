@@ -142,7 +142,7 @@ def _server(args: argparse.Namespace) -> int:
             c.execute("CREATE DATABASE clinic")
         with psycopg.connect(dsn, autocommit=True) as c:
             admin.init_clinic(c)
-    from glove.private_files import write_private
+    from glove.files.private_files import write_private
 
     write_private(root / "admin.dsn", lambda f: f.write((dsn + "\n").encode()))
     print(f"clinic server running in {root} on port {server.port}; CA certificate {server.ca_file}; "
@@ -157,7 +157,7 @@ def _run(args: argparse.Namespace) -> int:
     from assessment.clinic import admin, credentials
     from assessment.clinic.connect import connect_admin, verified_dsn
     from assessment.clinic.errors import ClinicError
-    from glove.private_files import write_private
+    from glove.files.private_files import write_private
 
     with connect_admin(args.dsn, args.ca) as conn:
         try:

@@ -2,7 +2,7 @@
 
 The clinic writes it at enrolment (``glove-rehab clinic enrol --out FILE``) and the home keeps it beside its
 session database (``<database>.clinic.json`` and ``<database>.clinic-ca.crt``), both readable by the user
-only (0600, written atomically through :func:`glove.private_files.write_private`). The OS keyring is not
+only (0600, written atomically through :func:`glove.files.private_files.write_private`). The OS keyring is not
 used: the program has no keyring dependency, and a file with the database's own protection keeps the
 credential exactly as private as the health data it unlocks.
 
@@ -18,7 +18,7 @@ import os
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from glove.private_files import write_private
+from glove.files.private_files import write_private
 
 FORMAT = "glove-rehab clinic credential 1"
 

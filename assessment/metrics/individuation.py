@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from glove.joints import FINGERS, JOINT_INDEX
+from glove.hand_model.joints import FINGERS, JOINT_INDEX
 
 _KINDS = ("mcp_flex", "pip_flex", "dip_flex")
 
@@ -46,7 +46,7 @@ def individuation_index(angles_rad: np.ndarray, moving: tuple[str, ...], still: 
     angles_rad
         Joint angles from the onset (first row) to the start of the release (last row), rad.
     moving, still
-        Fingers the gesture moves, and fingers that should stay (names of :data:`glove.joints.FINGERS`).
+        Fingers the gesture moves, and fingers that should stay (names of :data:`glove.hand_model.joints.FINGERS`).
     joint_names
         Column names of ``angles_rad``; the 20 model joints when ``None``.
 

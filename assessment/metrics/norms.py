@@ -5,7 +5,7 @@ average normal active range of a joint, as its extension end ``min`` and flexion
 hyperextension), or only its arc where the source gives a total motion whose zero is not the model's (the
 thumb's trapeziometacarpal joint, Cooney et al. 1981). A joint without a checked published norm (finger
 abduction) has none, and its active range is shown without a normal. These are averages, not limits: the
-model's joint limits (``joint_limits_deg``, :func:`glove.hand.joint_limits_rad`) are wider.
+model's joint limits (``joint_limits_deg``, :func:`glove.hand_model.hand.joint_limits_rad`) are wider.
 
 Where the patient's unaffected hand has been measured, its ranges are that patient's own norm
 (:func:`unaffected_joint_norms`; which session, :func:`assessment.session.norms.patient_norms`).
@@ -20,7 +20,7 @@ import numpy as np
 
 import resources
 from assessment.metrics.range_of_motion import PUBLISHED_NORM, TamNorm
-from glove.joints import JOINT_NAMES
+from glove.hand_model.joints import JOINT_NAMES
 
 
 @dataclass(frozen=True)

@@ -50,7 +50,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from assessment.metrics.estimated import ESTIMATED_SD_RAD, is_estimated
-from glove.joints import FINGERS, JOINT_NAMES
+from glove.hand_model.joints import FINGERS, JOINT_NAMES
 from glove.synergy.dip import DIP_COUPLING_SD_RAD
 
 TAM_NORM_DEG = 260.0
@@ -102,7 +102,7 @@ class FingerTAM:
 
     Attributes
     ----------
-    finger : one of :data:`glove.joints.FINGERS`.
+    finger : one of :data:`glove.hand_model.joints.FINGERS`.
     flexion_rad : active flexion summed over MCP, PIP and DIP, rad.
     extension_deficit_rad : extension deficits summed over the three joints, rad.
     tam_rad : flexion minus deficits, rad.
@@ -165,7 +165,7 @@ def total_active_motion(ranges: dict[str, JointRange], finger: str, norm_rad: fl
         Per joint ranges (:func:`range_from_postures` or :func:`active_range`); must hold the finger's three
         flexion joints. Their ``max`` is the flexion end, their ``min`` the extension end.
     finger
-        One of :data:`glove.joints.FINGERS` (the thumb has its own norms and is not graded by TAM here).
+        One of :data:`glove.hand_model.joints.FINGERS` (the thumb has its own norms and is not graded by TAM here).
     norm_rad
         Normal TAM: a :class:`TamNorm`, or a number in rad (then of unnamed source, "given norm").
     graded

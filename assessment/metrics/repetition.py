@@ -64,7 +64,7 @@ from assessment.metrics.timing import (
     onset_sd_s,
     refine_onset,
 )  # fmt: skip
-from glove.joints import JOINT_NAMES
+from glove.hand_model.joints import JOINT_NAMES
 
 RELEASE_FRACTION = 1.0 / 3.0  # a detected movement that undoes this much of the excursion is the release
 OUTCOMES = ("success", "not_successful", "no_movement")

@@ -16,7 +16,7 @@ import numpy as np
 
 import resources
 from assessment.metrics import OnsetSettings, RepetitionTask, SuccessCriteria
-from glove.joints import FINGERS, JOINT_NAMES, indices
+from glove.hand_model.joints import FINGERS, JOINT_NAMES, indices
 from glove.motion import GESTURES, target_posture_rad
 
 

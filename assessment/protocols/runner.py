@@ -43,7 +43,7 @@ from assessment.protocols.events import (
     ProtocolFinished,
     RepetitionSegmented,
 )
-from glove.joints import JOINT_NAMES
+from glove.hand_model.joints import JOINT_NAMES
 
 PRE_CUE_S = 0.5  # rest before each "go" kept in its repetition's window (the noise baseline)
 # Low-pass corner of the speed the calibration's stillness is judged on, Hz. A hand that moves during the

@@ -1,7 +1,7 @@
 """Labelled repetitions from simulated guided sessions, from raw IMU counts through the whole pipeline.
 
 One call (:func:`simulated_repetitions`) runs what a real session runs, in batch: the glove's calibration
-session simulated and calibrated (:func:`glove.calibration_session.calibrate_session`), the patient
+session simulated and calibrated (:func:`glove.calibration.session.calibrate_session`), the patient
 cued by the protocol (:func:`~assessment.simulated_patient_source.simulate_guided_session`), the
 pipeline with the layout's joint solver from the raw int16 counts, the protocol runner's segmentation,
 and the postures the recogniser reads (:mod:`.features`). Training (:mod:`.training`) and the benchmark
@@ -74,7 +74,7 @@ def mixed_protocol(gestures: tuple[str, ...], reps_each: int, seed: int, base: s
 @lru_cache(maxsize=32)
 def glove_calibration(layout: str, glove_seed: int, rate_hz: float = 100.0, hand: str = "right"):
     """The calibration of simulated glove ``glove_seed`` (made for ``hand``) from its own calibration session."""
-    from glove.calibration_session import calibrate_session
+    from glove.calibration.session import calibrate_session
 
     settings = PatientSettings(layout=layout, glove_seed=glove_seed, rate_hz=rate_hz, hand=hand)
     return calibrate_session(calibration_recording(settings)).calibration
@@ -90,7 +90,7 @@ def simulated_repetitions(protocol: Protocol, settings: PatientSettings, *, solv
     The pipeline processes the hand the patient wears the glove on (``settings.hand``; a glove that does not
     say is worn on the right hand).
     """
-    from glove.hand import hand_from_size
+    from glove.hand_model.hand import hand_from_size
     from glove.pipeline import reconstruct
     from glove.solver import make_solver
 

@@ -28,7 +28,7 @@ import numpy as np
 from assessment.metrics import RepetitionResult
 from assessment.protocols.definitions import Protocol
 from assessment.protocols.runner import PRE_CUE_S
-from glove.joints import JOINT_NAMES
+from glove.hand_model.joints import JOINT_NAMES
 
 MIN_HOLD_S = 0.5  # shortest hold of the runner's used as it is, and the length of the searched window, s
 SEARCH_AFTER_RELEASE_S = 0.5  # the searched window may end this long after the cued release, s

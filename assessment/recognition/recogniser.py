@@ -19,7 +19,7 @@ from assessment.protocols.definitions import Protocol
 from assessment.protocols.runner import PRE_CUE_S
 from assessment.recognition.features import RepetitionPostures, gesture_features, repetition_postures
 from assessment.recognition.model import GestureModel, Recognition, load_gesture_model
-from glove.joints import JOINT_NAMES
+from glove.hand_model.joints import JOINT_NAMES
 
 
 @dataclass(frozen=True)

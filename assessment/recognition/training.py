@@ -23,7 +23,7 @@ import numpy as np
 from assessment.recognition.dataset import LabelledRepetition, SimulatedPatientSpec, cohort, patient_repetitions
 from assessment.recognition.features import FEATURE_NAMES, gesture_features
 from assessment.recognition.model import GestureModel, LdaClassifier, fit_temperature
-from glove.layouts import layout_segments
+from glove.hardware.layouts import layout_segments
 from glove.motion import GESTURES
 from glove.version import __version__
 

@@ -15,7 +15,7 @@ from typing import Callable
 
 from assessment.storage import Database
 from glove.calibration import GloveCalibration
-from glove.device import GloveInfo
+from glove.hardware.device import GloveInfo
 
 CALIBRATION_KIND = "imu"  # as the calibration wizard and ``glove-rehab calibrate`` store it
 
@@ -59,7 +59,7 @@ def glove_calibration(db: Database, source, glove: GloveInfo, log: Callable[[str
     if calibration is not None:
         return glove_id, cal_id, calibration
     if isinstance(source, CuedSimulatedGlove):
-        from glove.calibration_session import calibrate_session
+        from glove.calibration.session import calibrate_session
 
         log(f"glove {glove.serial_number} has no calibration: running its calibration session "
             "(still, six poses, figure-eight)")

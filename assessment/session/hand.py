@@ -8,7 +8,7 @@ never over one already stored.
 from __future__ import annotations
 
 from assessment.storage import Database, check_hand_length_mm
-from glove.hand import Hand, default_hand, hand_from_size
+from glove.hand_model.hand import Hand, default_hand, hand_from_size
 
 
 def patient_hand_length(db: Database, patient: str, hand_length_mm: float | None = None

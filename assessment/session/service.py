@@ -46,7 +46,7 @@ from assessment.simulated_patient_source import CuedSimulatedGlove, follows_cues
 from assessment.storage import Database, RecordingStopped, SessionRecorder
 from assessment.summaries import describe_hand
 from glove.calibration import GloveCalibration
-from glove.device import GloveInfo
+from glove.hardware.device import GloveInfo
 from glove.pipeline import Pipeline, PipelineError, PipelineOutput
 
 # Why a session ended (the adapters' words) -> the message stored with an incomplete session.

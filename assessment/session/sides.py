@@ -4,7 +4,7 @@ Three things name a hand in a session:
 
 - the **exercise's hand**: the hand the therapist or the patient chose for today (``--hand`` of
   ``session --headless``, "Which hand exercises today?" on the start view);
-- the **glove's hand**: what the glove says in its hello (:attr:`glove.device.GloveInfo.hand`: ``left``,
+- the **glove's hand**: what the glove says in its hello (:attr:`glove.hardware.device.GloveInfo.hand`: ``left``,
   ``right``, or ``unknown`` for a glove that cannot say: wire protocol v1, old recordings);
 - the **patient's affected side**: the hand the stroke affected (``patients.affected_hand``).
 
@@ -17,7 +17,7 @@ when the affected side was never recorded.
 
 from __future__ import annotations
 
-from glove.handedness import SIDES, check_side, wrong_glove_message
+from glove.hand_model.handedness import SIDES, check_side, wrong_glove_message
 
 __all__ = ["SIDES", "GloveSideUnknown", "WrongGlove", "check_side", "hand_role", "other_side", "session_side",
            "wrong_glove_message"]

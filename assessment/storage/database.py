@@ -30,9 +30,9 @@ from assessment.storage.active import active_sessions
 from assessment.storage.errors import DamagedDatabaseError, SchemaError, StorageError
 from assessment.storage.paths import ensure_private_file, resolve_db_path
 from assessment.storage.schema import HAND_ROLES, HANDS, LATEST_VERSION, OUTCOMES, migrate, user_version
-from glove.device import GloveInfo
-from glove.joints import JOINT_NAMES
-from glove.recording import Recording
+from glove.files.recording import Recording
+from glove.hand_model.joints import JOINT_NAMES
+from glove.hardware.device import GloveInfo
 
 STATUSES = ("recording", "complete", "incomplete", "failed")
 BUSY_TIMEOUT_S = 5.0  # another process (the GUI and a CLI command) may hold the write lock briefly
@@ -43,7 +43,7 @@ def utc_now() -> str:
     return datetime.now(timezone.utc).isoformat(timespec="milliseconds")
 
 
-HAND_LENGTH_RANGE_MM = (100.0, 260.0)  # the hand model's range (glove.hand.hand_from_size)
+HAND_LENGTH_RANGE_MM = (100.0, 260.0)  # the hand model's range (glove.hand_model.hand.hand_from_size)
 
 
 def check_hand_length_mm(hand_length_mm: float | None) -> float | None:
@@ -512,7 +512,7 @@ class Database:
                                      (session_id,)).fetchone()[0])
 
     def recording(self, session_id: int) -> Recording:
-        """The session's raw frames as a :class:`glove.recording.Recording` (no ground truth)."""
+        """The session's raw frames as a :class:`glove.files.recording.Recording` (no ground truth)."""
         info = self.session(session_id)
         s = info.glove.n_imus
         cols = ("device_timestamp_us", "seq", "raw_gyr", "raw_acc", "raw_mag", "imu_status")

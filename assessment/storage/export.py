@@ -6,8 +6,8 @@
   degrees because these files are read by people (DESIGN.md: degrees at the edges);
 - ``session-n-metrics.csv``: ``repetition, gesture, name, subject, value, unit``, with angles and angular
   speeds converted to degrees (``deg``, ``deg/s``) and every other value as stored;
-- ``session-n-raw.npz``: the raw frames as a :mod:`glove.recording` file, readable by ``glove.recording.load``
-  and replayable.
+- ``session-n-raw.npz``: the raw frames as a :mod:`glove.files.recording` file, readable by
+  ``glove.files.recording.load`` and replayable.
 
 :func:`backup` copies the database with SQLite's online backup API, which gives a consistent snapshot even
 while a recording is writing. Every file is written beside its destination, flushed, made 0600 and renamed
@@ -26,8 +26,8 @@ from pathlib import Path
 import numpy as np
 
 from assessment.storage.database import Database
-from glove import recording as recording_io
-from glove.private_files import make_private_dirs, write_private
+from glove.files import recording as recording_io
+from glove.files.private_files import make_private_dirs, write_private
 
 _TO_DEGREES = {"rad": "deg", "rad/s": "deg/s"}
 

@@ -19,7 +19,7 @@ import sys
 from pathlib import Path
 from typing import Mapping
 
-from glove.private_files import make_private_dirs
+from glove.files.private_files import make_private_dirs
 
 ENV_VAR = "GLOVE_REHAB_DB"
 DB_FILENAME = "glove-rehab.sqlite3"

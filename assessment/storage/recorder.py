@@ -99,7 +99,7 @@ class SessionRecorder:
     # --- feeding -------------------------------------------------------------------------------------
 
     def add_frames(self, device_timestamp_us, seq, raw_gyr, raw_acc, raw_mag, imu_status) -> None:
-        """A chunk of ``N`` raw frames (the arrays of :class:`glove.recording.Recording`, ``(N, ...)``)."""
+        """A chunk of ``N`` raw frames (the arrays of :class:`glove.files.recording.Recording`, ``(N, ...)``)."""
         self._check_running()
         ts = np.asarray(device_timestamp_us, dtype=np.int64).reshape(-1)
         n, s = ts.size, self.n_imus

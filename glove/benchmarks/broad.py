@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from glove.orientation.errors import ErrorRmse, rmse_deg
+from glove.orientation.accuracy import ErrorRmse, rmse_deg
 
 #: BROAD is recorded at 285.71 Hz; a glove streams at about 100 Hz. Every third sample gives 95.2 Hz.
 DEFAULT_DECIMATION = 3

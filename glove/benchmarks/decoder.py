@@ -30,8 +30,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def _stream(layout: str, n: int, corrupt_rate: float, seed: int = 0) -> tuple[bytes, int]:
-    from glove.device import GloveInfo
-    from glove.layouts import layout_segments
+    from glove.hardware.device import GloveInfo
+    from glove.hardware.layouts import layout_segments
     from glove.protocol import DataFrame, Hello, encode_data, encode_hello, frame
 
     segments = layout_segments(layout)

@@ -32,7 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from glove.cli.options import bounded_float, bounded_int
-from glove.joints import JOINT_NAMES
+from glove.hand_model.joints import JOINT_NAMES
 
 CONDITIONS: dict[str, dict] = {
     "clean": {},
@@ -81,8 +81,8 @@ def measure(folder: Path, repetitions: int, layouts: tuple[str, ...], constraint
     """The figures of ``bench disturbance``; ``constraints`` a
     :class:`~glove.solver.heading_constraints.HeadingConstraintSettings` or None (off)."""
     from glove.benchmarks.reconstruction import _calibrate, _trials
-    from glove.cyberglove import read_repetitions
-    from glove.hand import hand_from_size
+    from glove.datasets.cyberglove import read_repetitions
+    from glove.hand_model.hand import hand_from_size
     from glove.pipeline import PipelineSettings, reconstruct
     from glove.simulator.scenario import Scenario, run_scenario
     from glove.solver import make_solver

@@ -22,8 +22,8 @@ import numpy as np
 
 from glove.benchmarks import broad, crossval, reference_filters
 from glove.cli.options import bounded_int
+from glove.datasets.shared_data import expected_shared_data_dir
 from glove.orientation import DEFAULT_SETTINGS, OrientationSettings, estimate
-from glove.shared_data import expected_shared_data_dir
 
 OURS = "ours"
 

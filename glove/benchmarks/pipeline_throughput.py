@@ -82,7 +82,7 @@ def _summary_ms(lat: list[float]) -> dict:
 
 
 def _session(layout: str, minutes: float, rate_hz: float):
-    from glove.calibration_session import calibrate_session
+    from glove.calibration.session import calibrate_session
     from glove.simulator.scenario import Scenario, run_scenario
 
     cal = calibrate_session(run_scenario(Scenario(motion="calibration", layout=layout, seed=1,
@@ -94,7 +94,7 @@ def _session(layout: str, minutes: float, rate_hz: float):
 
 def measure_pipeline(minutes: float = 10.0, live_seconds: float = 30.0, rate_hz: float = 100.0) -> dict:
     """Reprocessing time and live latency for both layouts (see the module docstring)."""
-    from glove.hand import hand_from_size
+    from glove.hand_model.hand import hand_from_size
     from glove.pipeline import reconstruct
     from glove.solver import make_solver
 

@@ -5,7 +5,7 @@ prints, per fold (each CyberGlove training subject s1-s3 left out in turn, the g
 other two) and per candidate prior, the median RMSE of the 16 non-DIP joints on the left-out subject's
 reach-and-grasp trials, and the median and worst-finger median of the peak flexion-sum error on validation
 patients (seeds in the training range but not fitted on, impairment 0-0.85). Orientations come from the truth
-with 2 deg RMS of slowly varying error per IMU (``glove.layout_optimisation.noisy_relative_rotations``); the
+with 2 deg RMS of slowly varying error per IMU (``glove.design.layout_optimisation.noisy_relative_rotations``); the
 whole pipeline is ``bench reconstruction`` / ``bench rehab-postures``'s. Results: ``resources/layout_optimisation.md``.
 """
 
@@ -16,11 +16,11 @@ import argparse
 import numpy as np
 
 from glove.cli.options import bounded_int
-from glove.hand import hand_from_size
-from glove.joints import FINGERS, SEGMENT_INDEX, indices
-from glove.kinematics import forward
-from glove.layout_optimisation import noisy_relative_rotations
-from glove.layouts import layout_segments
+from glove.design.layout_optimisation import noisy_relative_rotations
+from glove.hand_model.hand import hand_from_size
+from glove.hand_model.joints import FINGERS, SEGMENT_INDEX, indices
+from glove.hand_model.kinematics import forward
+from glove.hardware.layouts import layout_segments
 from glove.motion import MotionSpec, scripted_motion
 from glove.synergy.data import load_motion_data
 from glove.synergy.fit import fit_synergy_arrays
@@ -78,8 +78,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from glove.solver.ik import SynergySolver
     from glove.solver.mixture import MixtureSolver
+    from glove.solver.synergy_solver import SynergySolver
 
     segs = layout_segments("reduced")
     hand = hand_from_size(180.0)

@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from glove.cli.options import bounded_int
-from glove.joints import JOINT_NAMES
+from glove.hand_model.joints import JOINT_NAMES
 
 TARGETS_DEG = {"full": (3.0, 6.0), "reduced": (8.0, 16.0)}  # (median, worst joint), issue 4
 HANDS = ("right", "left")
@@ -78,7 +78,7 @@ def _trials(folder: Path, subjects: list[str]) -> list[Path]:
 
 
 def _calibrate(layout: str, glove_seed: int, side: str = "right"):
-    from glove.calibration_session import calibrate_session
+    from glove.calibration.session import calibrate_session
     from glove.simulator.scenario import Scenario, run_scenario
 
     rec = run_scenario(Scenario(motion="calibration", layout=layout, seed=10_000 + glove_seed, glove_seed=glove_seed,
@@ -87,8 +87,8 @@ def _calibrate(layout: str, glove_seed: int, side: str = "right"):
 
 
 def run(args: argparse.Namespace) -> int:
-    from glove.cyberglove import read_repetitions
-    from glove.hand import hand_from_size
+    from glove.datasets.cyberglove import read_repetitions
+    from glove.hand_model.hand import hand_from_size
     from glove.pipeline import reconstruct
     from glove.simulator.scenario import Scenario, run_scenario
     from glove.solver import make_solver

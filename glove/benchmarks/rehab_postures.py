@@ -27,7 +27,7 @@ import time
 import numpy as np
 
 from glove.cli.options import bounded_int
-from glove.joints import FINGERS, JOINT_NAMES
+from glove.hand_model.joints import FINGERS, JOINT_NAMES
 from glove.ranges import SEED_RANGE
 
 TARGET_MEDIAN_DEG = 10.0
@@ -120,7 +120,7 @@ def evaluated_patients(n: int, first_seed: int = 1) -> list[tuple[int, float, fl
 def run_pipeline(layout: str, patients, reps: int, gloves: int):
     """Peak errors per digit (rad) and the SD coverage over movement frames, through the whole pipeline."""
     from glove.benchmarks.reconstruction import _calibrate
-    from glove.hand import hand_from_size
+    from glove.hand_model.hand import hand_from_size
     from glove.pipeline import reconstruct
     from glove.simulator.scenario import Scenario, run_scenario
     from glove.solver import make_solver
@@ -154,8 +154,8 @@ def coverage(z: np.ndarray, layout: str = "reduced") -> dict:
     """Fractions of |error| / SD below 1 and 2: pooled, over the joints the IMUs determine one by one, over
     the others (decided by the prior; their SD is bounded from below, :mod:`glove.solver.mixture`), and per
     joint."""
-    from glove.hand import default_hand
-    from glove.layouts import layout_segments
+    from glove.hand_model.hand import default_hand
+    from glove.hardware.layouts import layout_segments
     from glove.solver.mixture import undetermined_joints
 
     un = undetermined_joints(default_hand(), layout_segments(layout))
@@ -172,14 +172,14 @@ def coverage(z: np.ndarray, layout: str = "reduced") -> dict:
 def cue_conditioned(patients, noise_deg: float = 2.0) -> dict:
     """What a prior chosen from the cue (fist) reads on patients who close only half way, beside the shipped
     prior: median peak flexion sum per finger (deg), true and read, orientations simulated from the truth."""
-    from glove.hand import hand_from_size
-    from glove.joints import SEGMENT_INDEX
-    from glove.kinematics import forward
-    from glove.layout_optimisation import noisy_relative_rotations
-    from glove.layouts import layout_segments
+    from glove.design.layout_optimisation import noisy_relative_rotations
+    from glove.hand_model.hand import hand_from_size
+    from glove.hand_model.joints import SEGMENT_INDEX
+    from glove.hand_model.kinematics import forward
+    from glove.hardware.layouts import layout_segments
     from glove.motion import MotionSpec, scripted_motion
     from glove.solver import make_solver
-    from glove.solver.ik import SynergySolver
+    from glove.solver.synergy_solver import SynergySolver
     from glove.synergy.fit import fit_synergy_arrays
     from glove.synergy.rehab import rehab_postures
 

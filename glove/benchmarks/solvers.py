@@ -15,11 +15,11 @@ import sys
 
 import numpy as np
 
-from glove.hand import hand_from_size, joint_limits_rad
-from glove.joints import JOINT_NAMES, SEGMENT_INDEX
-from glove.kinematics import forward
-from glove.layout_optimisation import DEFAULT_HAND_LENGTHS_MM, noisy_relative_rotations, observation_matrix
-from glove.layouts import layout_segments
+from glove.design.layout_optimisation import DEFAULT_HAND_LENGTHS_MM, noisy_relative_rotations, observation_matrix
+from glove.hand_model.hand import hand_from_size, joint_limits_rad
+from glove.hand_model.joints import JOINT_NAMES, SEGMENT_INDEX
+from glove.hand_model.kinematics import forward
+from glove.hardware.layouts import layout_segments
 from glove.solver import make_solver
 from glove.synergy.model import SynergyModel, load_synergy_model
 
@@ -28,7 +28,7 @@ PAPER_LAYOUT = ("palm", "thumb_distal", "index_middle", "middle_middle", "ring_m
 
 def _gaussian_baseline(model: SynergyModel, segments, noise_deg: float, clip: bool):
     """A solver-like callable: the static Gaussian conditional of the linear observations (no IK)."""
-    from glove.solver.ik import SynergySolver
+    from glove.solver.synergy_solver import SynergySolver
 
     ik = SynergySolver(hand_from_size(180.0), segments, model=model, noise_deg=noise_deg)
     lim = joint_limits_rad()

@@ -42,7 +42,7 @@ from pathlib import Path
 import numpy as np
 
 from glove.cli.options import bounded_int
-from glove.joints import FINGERS, JOINT_NAMES
+from glove.hand_model.joints import FINGERS, JOINT_NAMES
 from glove.ranges import SEED_RANGE
 
 TARGET_1SD = (0.68, 0.05)
@@ -116,8 +116,8 @@ def _report(err: np.ndarray, sd: np.ndarray, groups: dict | None = None) -> dict
 
 def reduced_groups() -> dict[str, list[int]]:
     """The shipped reduced layout's joints by SD group (:data:`glove.solver.mixture.SD_GROUPS`), non-empty."""
-    from glove.hand import hand_from_size
-    from glove.layouts import layout_segments
+    from glove.hand_model.hand import hand_from_size
+    from glove.hardware.layouts import layout_segments
     from glove.solver.mixture import SD_GROUPS, sd_groups
 
     g = sd_groups(hand_from_size(180.0), layout_segments("reduced"))
@@ -192,7 +192,7 @@ def _calibrate(layout: str, glove_seed: int):
 
 def _jobs(args):
     """(kind, fold, scenario kwargs) of every session to run."""
-    from glove.cyberglove import read_repetitions
+    from glove.datasets.cyberglove import read_repetitions
 
     subjects = args.subjects.split(",")
     reps = args.repetitions_per_subject
@@ -225,8 +225,8 @@ def _left_out_solver(hand, segments, subject: str, subjects, motion_data: str, c
     subjects the shipped grasp prior was fitted on): on as many subjects as the shipped one, ``subject``
     replaced by the first other subject of ``subjects``, so that its errors are those of a prior of the shipped
     size on a new hand. Every joint group's SD factor 1 (the bench fits them)."""
-    from glove.solver.ik import DEFAULT_NOISE_DEG
     from glove.solver.mixture import SD_SCALES, MixtureSolver
+    from glove.solver.synergy_solver import DEFAULT_NOISE_DEG
     from glove.synergy.data import load_motion_data
     from glove.synergy.fit import fit_synergy_arrays
     from glove.synergy.model import load_rehab_model, load_synergy_model
@@ -254,7 +254,7 @@ def collect(args: argparse.Namespace, layouts=("full", "reduced")):
     its real motion of a subject that trained the shipped grasp prior is solved under a grasp prior refitted
     without that subject (:func:`_left_out_solver`).
     """
-    from glove.hand import hand_from_size
+    from glove.hand_model.hand import hand_from_size
     from glove.pipeline import reconstruct
     from glove.simulator.scenario import Scenario, run_scenario
     from glove.solver import make_solver
@@ -291,8 +291,8 @@ def collect(args: argparse.Namespace, layouts=("full", "reduced")):
 
 
 def run(args: argparse.Namespace) -> int:
-    from glove.hand import hand_from_size
-    from glove.layouts import layout_segments
+    from glove.hand_model.hand import hand_from_size
+    from glove.hardware.layouts import layout_segments
     from glove.solver.mixture import GROUP_SD_SCALES, GROUP_SD_SCALES_FIT_DATA, group_sd_factors, sd_groups
     from glove.solver.uncertainty import FULL_LAYOUT_FIT_DATA, FULL_LAYOUT_IMU_ERROR
 

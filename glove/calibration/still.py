@@ -4,7 +4,7 @@ Still detection (model choices): in a :data:`STILL_WINDOW_S` window every IMU's 
 :data:`STILL_GYR_RAD_S` (rms about its window mean, so an unknown bias does not count) and its specific force
 by less than :data:`STILL_ACC_M_S2`. A slow smooth turn also varies little within a window, so once the first
 still period has given each gyroscope's bias, later periods must also turn slower than
-:data:`STILL_RATE_RAD_S`. One copy of these figures: :mod:`glove.calibration_session` finds the steps in a
+:data:`STILL_RATE_RAD_S`. One copy of these figures: :mod:`glove.calibration.session` finds the steps in a
 whole recording with them, :mod:`glove.calibration.wizard_steps` follows the same steps live.
 """
 

@@ -10,10 +10,10 @@ The steps (:data:`~glove.calibration.problems.STEPS`, the order of :mod:`glove.s
    :data:`MIN_FIELD_UT` from the samples' centre count: a hand held still covers nothing);
 4. ``reference``: flat and still again, for :data:`REFERENCE_TARGET_S`.
 
-Still means what :mod:`glove.calibration_session` means (the thresholds of :mod:`glove.calibration.still`),
+Still means what :mod:`glove.calibration.session` means (the thresholds of :mod:`glove.calibration.still`),
 judged on a window ending at each sample instead of a centred one, cheaply: running figures, a coverage check
 twice a second. The calibration itself is computed afterwards from the whole recording
-(:func:`glove.calibration_session.calibrate_session`).
+(:func:`glove.calibration.session.calibrate_session`).
 """
 
 from __future__ import annotations

@@ -14,8 +14,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from glove.calibration_session import calibrate_session, save_calibration
-    from glove.recording import RecordingError, load
+    from glove.calibration.session import calibrate_session, save_calibration
+    from glove.files.recording import RecordingError, load
 
     try:
         rec = load(args.inp)

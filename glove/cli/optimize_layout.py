@@ -8,8 +8,8 @@ import sys
 
 from glove.cli.fit_synergy import subject_list
 from glove.cli.options import bounded_float, bounded_int
-from glove.joints import JOINT_NAMES
-from glove.layout_optimisation import CRITERIA, DEFAULT_HAND_LENGTHS_MM
+from glove.design.layout_optimisation import CRITERIA, DEFAULT_HAND_LENGTHS_MM
+from glove.hand_model.joints import JOINT_NAMES
 
 
 def _floats(text: str) -> tuple[float, ...]:
@@ -49,7 +49,7 @@ def _row(rank: int, res) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from glove.layout_optimisation import optimise_layout
+    from glove.design.layout_optimisation import optimise_layout
     from glove.synergy.data import load_motion_data
     from glove.synergy.fit import fit_synergy
 

@@ -28,12 +28,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from glove.calibration_session import load_calibration
-    from glove.hand import hand_from_size
-    from glove.joints import JOINT_NAMES
+    from glove.calibration.session import load_calibration
+    from glove.files.private_files import write_private
+    from glove.files.recording import RecordingError, load
+    from glove.hand_model.hand import hand_from_size
+    from glove.hand_model.joints import JOINT_NAMES
     from glove.pipeline import PipelineError, reconstruct
-    from glove.private_files import write_private
-    from glove.recording import RecordingError, load
     from glove.solver import make_solver
 
     try:

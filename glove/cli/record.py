@@ -32,8 +32,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def frames_to_recording(glove, frames: list[DataFrame], source: str):
-    """A :class:`glove.recording.Recording` of ``frames`` (in arrival order) from ``glove``."""
-    from glove.recording import Recording
+    """A :class:`glove.files.recording.Recording` of ``frames`` (in arrival order) from ``glove``."""
+    from glove.files.recording import Recording
 
     s = glove.n_imus
     n = len(frames)
@@ -86,7 +86,7 @@ def record(source, seconds: float, timeout_s: float):
 
 
 def run(args: argparse.Namespace) -> int:
-    from glove.recording import save
+    from glove.files.recording import save
     from glove.sources import LinkState, SourceError, open_source
 
     if not args.seconds > 0:

@@ -7,6 +7,7 @@ import shlex
 import sys
 
 from glove.cli.options import bounded_float, bounded_int
+from glove.files.recording import save
 from glove.motion import GESTURES
 from glove.ranges import (
     FRAME_DROP_RANGE,
@@ -21,7 +22,6 @@ from glove.ranges import (
     SEED_RANGE,
     SOURCE_DISTANCE_RANGE_CM,
 )  # fmt: skip
-from glove.recording import save
 from glove.simulator.scenario import CALIBRATION_MOTION
 
 MOTION_CHOICES = GESTURES + (CALIBRATION_MOTION,)

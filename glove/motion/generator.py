@@ -16,8 +16,8 @@ from typing import Callable
 
 import numpy as np
 
-from glove.hand import joint_limits_rad
-from glove.joints import DIGITS, JOINT_NAMES, N_JOINTS, digit_of
+from glove.hand_model.hand import joint_limits_rad
+from glove.hand_model.joints import DIGITS, JOINT_NAMES, N_JOINTS, digit_of
 from glove.motion.gestures import (
     GESTURES,
     REFERENCE_LABEL,

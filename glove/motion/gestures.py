@@ -1,6 +1,6 @@
 """Protocol gestures, the calibration reference pose and the rest posture (``resources/gestures.json``).
 
-Postures are the intended postures of a healthy hand, in radians, :data:`glove.joints.JOINT_NAMES` order;
+Postures are the intended postures of a healthy hand, in radians, :data:`glove.hand_model.joints.JOINT_NAMES` order;
 wrist postures are ``(flexion, radial deviation)`` in radians. What an impaired hand actually reaches is
 decided by :mod:`glove.motion.impairment`.
 """
@@ -12,8 +12,8 @@ from functools import lru_cache
 import numpy as np
 
 import resources
-from glove.hand import joint_limits_rad
-from glove.joints import JOINT_NAMES
+from glove.hand_model.hand import joint_limits_rad
+from glove.hand_model.joints import JOINT_NAMES
 
 GESTURES: tuple[str, ...] = ("rest", "index_point", "fist_clench", "open_hand", "pinch", "thumbs_up")
 

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from glove.joints import FINGERS, JOINT_NAMES, indices
+from glove.hand_model.joints import FINGERS, JOINT_NAMES, indices
 
 # Enslaving ("follower" row, "leader" column, order FINGERS): the fraction of a leader finger's commanded
 # flexion that a follower finger makes along with it. Healthy: neighbours couple most, middle-ring most of

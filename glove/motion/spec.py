@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from glove.joints import JOINT_NAMES, N_JOINTS
+from glove.hand_model.joints import JOINT_NAMES, N_JOINTS
 from glove.motion.gestures import GESTURES, REFERENCE_LABEL, REST_LABEL
 from glove.motion.profiles import Submovement, submovement_profile
 
@@ -130,7 +130,7 @@ class Motion:
             raise ValueError("t_s must be finite, increasing and uniformly sampled")
         n = t.size
         if tuple(self.joint_names) != JOINT_NAMES:
-            raise ValueError("joint_names must be glove.joints.JOINT_NAMES")
+            raise ValueError("joint_names must be glove.hand_model.joints.JOINT_NAMES")
         for name, shape in (("angles_rad", (n, N_JOINTS)), ("wrist_rad", (n, 2)), ("gesture_labels", (n,)),
                             ("phase_labels", (n,)), ("rep_index", (n,))):
             if np.shape(getattr(self, name)) != shape:

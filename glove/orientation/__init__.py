@@ -4,12 +4,12 @@
 glove frame by frame (``update()``) or in blocks (``run()``) with the same numbers. Quaternions are wxyz, Hamilton,
 rotating sensor-frame vectors into the ENU earth frame. The default model is an error-state quaternion EKF with
 the gyroscope bias in the state and the accelerometer low-passed in the estimated earth frame before it observes
-gravity (:mod:`glove.orientation.mekf`); the paper's Euler-angle form is :mod:`glove.orientation.euler_ekf`
+gravity (:mod:`glove.orientation.vector_ekf`); the paper's Euler-angle form is :mod:`glove.orientation.euler_ekf`
 (``OrientationSettings(observation="euler")``). Its settings are chosen by cross-validation on BROAD, where it
 measures below VQF on the held-out figure (``glove-rehab bench orientation``, :mod:`glove.benchmarks.crossval`).
 
 The default model's per-frame loop runs compiled by numba (:mod:`glove.orientation.kernel_numba`) when numba is
-installed, else in numpy (:mod:`glove.orientation.mekf`, the readable reference); both give the same numbers to
+installed, else in numpy (:mod:`glove.orientation.vector_ekf`, the readable reference); both give the same numbers to
 rounding. Choose with ``backend=`` (``"auto"``, ``"numba"``, ``"numpy"``) or the environment variable
 ``GLOVE_ORIENTATION_BACKEND``.
 """

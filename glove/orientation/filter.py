@@ -12,9 +12,9 @@ from glove.orientation import frames as frames_mod
 from glove.orientation.euler_ekf import EulerEkf
 from glove.orientation.initial import from_acc_mag
 from glove.orientation.inputs import Status, check_rate, prepare
-from glove.orientation.mekf import VectorEkf
 from glove.orientation.rest import RestDetector
 from glove.orientation.settings import DEFAULT_SETTINGS, OrientationSettings
+from glove.orientation.vector_ekf import VectorEkf
 
 _NOT_INITIALISED = np.uint16(Status.NOT_INITIALISED)
 _REST = np.uint16(Status.REST)

@@ -1,14 +1,14 @@
-"""The default model's per-frame loop (:class:`~glove.orientation.mekf.VectorEkf`) compiled with numba.
+"""The default model's per-frame loop (:class:`~glove.orientation.vector_ekf.VectorEkf`) compiled with numba.
 
 The EKF is sequential in time: frame ``k`` needs the state left by frame ``k - 1``, so the loop cannot be
 vectorised over the N frames of a recording, only over the S sensors of a frame. With S = 12 each numpy call of
-:meth:`VectorEkf.step <glove.orientation.mekf.VectorEkf.step>` handles a dozen numbers, and the ~100 calls per
+:meth:`VectorEkf.step <glove.orientation.vector_ekf.VectorEkf.step>` handles a dozen numbers, and the ~100 calls per
 frame cost far more in call overhead than in arithmetic. :func:`run_frames` runs the same equations as one compiled
 loop over sensors and frames, on the same state arrays, so it can take over from the numpy step at any frame.
 
 It is written to reproduce the numpy step term by term (same formulas, same order of operations where the numpy
 code fixes one); the two agree to rounding (about 1e-15 per frame; BLAS may fuse or reorder the small matrix
-products), well inside the 1e-9 the tests check. :mod:`glove.orientation.mekf` stays the readable reference: the
+products), well inside the 1e-9 the tests check. :mod:`glove.orientation.vector_ekf` stays the readable reference: the
 comments there explain the equations, this file only follows them.
 
 What runs here, per sensor and frame:
@@ -39,7 +39,7 @@ from numba import njit
 
 from glove.orientation.frames import Frames
 from glove.orientation.inputs import Status
-from glove.orientation.mekf import VectorEkf
+from glove.orientation.vector_ekf import VectorEkf
 
 _MAG_DISTURBED = int(Status.MAG_DISTURBED)
 _NEW_FIELD = int(Status.MAG_NEW_FIELD)

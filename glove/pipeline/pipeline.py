@@ -8,7 +8,7 @@ give the same numbers. The stages:
 2. the still reference pose at the start (:mod:`glove.pipeline.reference`): frames are held back until it
    has been found; its mean rate refines each gyroscope's bias;
 3. orientation of every IMU (:mod:`glove.orientation`), from the first frame on;
-4. alignment (:mod:`glove.alignment`): mountings from the reference pose, then, once the fingers have
+4. alignment (:mod:`glove.pipeline.alignment`): mountings from the reference pose, then, once the fingers have
    flexed enough, the palm IMU's yaw from their flexion axes, used from the next frame on;
 5. optionally (``PipelineSettings.heading_constraints``), each segment's heading relative to its parent
    corrected by the joints' kinematic constraints (:mod:`glove.solver.heading_constraints`);
@@ -16,7 +16,7 @@ give the same numbers. The stages:
 
 Both hands: stages 4-6 work in the canonical hand model, the right hand's. For a left hand the orientations
 of stage 3 (earth <- sensor, measured on the left hand) are mirrored into it, ``q -> (w, -x, y, -z)``
-(:mod:`glove.handedness`, ``docs/hands.md``), before alignment; the joint angles that come out keep their one
+(:mod:`glove.hand_model.handedness`, ``docs/hands.md``), before alignment; the joint angles that come out keep their one
 sign convention. ``sensor_quat_wxyz`` of the output stays the measured (physical) orientation.
 
 Frames come out in order, each exactly once, with their device time; the ones held back during the
@@ -29,12 +29,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from glove.alignment import Alignment, reference_alignment, refine_palm_yaw
 from glove.calibration import GloveCalibration
-from glove.device import STATUS_MISSING, GloveInfo
 from glove.hand import Hand
-from glove.handedness import mirror_quaternions, wrong_glove_message
+from glove.hand_model.handedness import mirror_quaternions, wrong_glove_message
+from glove.hardware.device import STATUS_MISSING, GloveInfo
 from glove.orientation import OrientationFilter, OrientationSettings, Status
+from glove.pipeline.alignment import Alignment, reference_alignment, refine_palm_yaw
 from glove.pipeline.reference import ReferenceSettings, causal_still, find_reference
 from glove.quaternion import to_matrix
 from glove.solver.heading_constraints import HeadingConstraints, HeadingConstraintSettings

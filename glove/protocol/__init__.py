@@ -1,6 +1,6 @@
 """The glove's wire protocol: COBS framing, messages with CRC-32, and a streaming decoder.
 
-Specified in ``docs/wire-protocol.md``; the reference firmware's C encoder (``glove/firmware/src``) produces
+Specified in ``docs/wire-protocol.md``; the reference firmware's C encoder (``firmware/src``) produces
 the same bytes, which ``tests/glove/test_firmware_encoder.py`` checks.
 """
 

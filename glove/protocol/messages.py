@@ -26,8 +26,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from glove.device import GloveInfo
-from glove.joints import SEGMENT_INDEX, SEGMENT_NAMES
+from glove.hand_model.joints import SEGMENT_INDEX, SEGMENT_NAMES
+from glove.hardware.device import GloveInfo
 from glove.protocol import cobs
 
 PROTOCOL_MAJOR = 1
@@ -130,7 +130,7 @@ class DataFrame:
     ----------
     seq : 0..65535, increments by one per frame sampled (gaps are lost frames).
     device_timestamp_us : device clock at the start of sampling, microseconds.
-    imu_status : (S,) uint8 status bits of :mod:`glove.device`.
+    imu_status : (S,) uint8 status bits of :mod:`glove.hardware.device`.
     raw_gyr, raw_acc, raw_mag : (S, 3) int16 counts in each IMU's axes.
     """
 

@@ -14,7 +14,7 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 
 from glove import quaternion as quat
-from glove.handedness import F
+from glove.hand_model.handedness import F
 
 # The left arm's mirror plane in the room: the vertical plane through north (keeps gravity and the field).
 _EARTH_MIRROR = np.diag([-1.0, 1.0, 1.0])
@@ -50,7 +50,7 @@ class ArmMotion:
     side : ``'right'`` or ``'left'``, the hand's side. A left arm moves as the mirror image of the right
         arm of the same random draws across the vertical plane through north (earth x -> -x, which keeps
         gravity and the earth's field), with the palm frame of a left hand (x distal, y ulnar, z dorsal,
-        ``glove.handedness``): ``R_left = F_e R_right F``. Its wrist flexes about +y as the right's does and
+        ``glove.hand_model.handedness``): ``R_left = F_e R_right F``. Its wrist flexes about +y as the right's does and
         deviates radially about -z. A random heading is mirrored with it (``pi - heading``); a given
         ``heading_rad`` is where the left forearm points.
     """

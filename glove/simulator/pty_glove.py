@@ -30,9 +30,9 @@ import tty
 
 import numpy as np
 
+from glove.files.recording import Recording
 from glove.protocol import DataFrame, Hello, RequestHello, StreamDecoder, encode_data, encode_hello, frame
 from glove.protocol.messages import hello_minor
-from glove.recording import Recording
 
 BACKLOG_S = 0.5  # bytes the reader has not taken, in seconds of stream, beyond which frames are dropped
 

@@ -16,8 +16,9 @@ from pathlib import Path
 import numpy as np
 from scipy.interpolate import CubicSpline
 
-from glove.device import GLOVE_HANDS
-from glove.hand import joint_limits_rad
+from glove.files.recording import Recording
+from glove.hand_model.hand import joint_limits_rad
+from glove.hardware.device import GLOVE_HANDS
 from glove.motion import GESTURES
 from glove.motion.profiles import min_jerk
 from glove.ranges import (
@@ -35,7 +36,6 @@ from glove.ranges import (
     SEED_RANGE,
     SOURCE_DISTANCE_RANGE_CM,
 )  # fmt: skip
-from glove.recording import Recording
 from glove.simulator.arm import ArmMotionSettings
 from glove.simulator.field_sources import SourcePlacement, SteelTable
 from glove.simulator.simulate import SimulationConfig, simulate, simulated_serial
@@ -348,7 +348,7 @@ def scenario_motion(s: Scenario) -> LabelledMotion:
     if s.motion == CALIBRATION_MOTION:
         return calibration_motion(s.rate_hz)
     if s.is_csv():
-        from glove.cyberglove import read_trial, resample
+        from glove.datasets.cyberglove import read_trial, resample
 
         path = Path(s.motion)
         if not path.is_file():

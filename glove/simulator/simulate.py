@@ -12,13 +12,13 @@ Physics, per IMU at each sample time t:
   (and its image in the table) at the IMU's own position ``p`` (:mod:`glove.simulator.field_sources`);
 
 A left hand is simulated as a left hand, not as a mirrored right hand's output: its segment poses come
-from :func:`~glove.kinematics.forward` of the left hand (the mirror image of the right hand's, with the same
+from :func:`~glove.hand_model.kinematics.forward` of the left hand (the mirror image of the right hand's, with the same
 joint angles), its arm moves as the mirror image of a right arm (:class:`~glove.simulator.arm.ArmMotion`),
 its glove is the mirror image of the same seed's right glove (:meth:`ImuErrors.mirrored`), and every reading
 is computed from those poses in the one real world (gravity, the earth's field, dipoles at their world
 positions), so the pipeline's mirror of a left glove is checked by an independent path (``docs/hands.md``).
 
-then the MPU9250 error model (:mod:`glove.imu_model`), int16 quantisation and saturation, and optionally
+then the MPU9250 error model (:mod:`glove.simulator.imu_model`), int16 quantisation and saturation, and optionally
 frames lost on the way. The joint trajectory is interpolated with a cubic spline (C2: continuous
 acceleration), so rates and accelerations are defined between its samples too. Every random draw comes
 from the seed through independent streams, so the same seed gives the same recording.
@@ -33,16 +33,22 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 
 from glove import quaternion as quat
-from glove.device import STATUS_ACC_SATURATED, STATUS_GYR_SATURATED, STATUS_MAG_OVERFLOW, STATUS_MISSING, GloveInfo
-from glove.hand import Hand, hand_from_size
-from glove.handedness import check_side
-from glove.imu_model import ImuErrors, Mpu9250ErrorModel, apply_errors, draw_errors, draw_noise, quantise
-from glove.joints import JOINT_NAMES, N_JOINTS, SEGMENT_INDEX
-from glove.kinematics import forward, sensor_offset_m
-from glove.layouts import layout_segments
-from glove.recording import GroundTruth, Recording
+from glove.files.recording import GroundTruth, Recording
+from glove.hand_model.hand import Hand, hand_from_size
+from glove.hand_model.handedness import check_side
+from glove.hand_model.joints import JOINT_NAMES, N_JOINTS, SEGMENT_INDEX
+from glove.hand_model.kinematics import forward, sensor_offset_m
+from glove.hardware.device import (
+    STATUS_ACC_SATURATED,
+    STATUS_GYR_SATURATED,
+    STATUS_MAG_OVERFLOW,
+    STATUS_MISSING,
+    GloveInfo,
+)
+from glove.hardware.layouts import layout_segments
 from glove.simulator.arm import ArmMotion, ArmMotionSettings
 from glove.simulator.field_sources import DipoleSource, LocalField, SourcePlacement, SteelTable, placed_source
+from glove.simulator.imu_model import ImuErrors, Mpu9250ErrorModel, apply_errors, draw_errors, draw_noise, quantise
 from glove.simulator.magnetic import MagneticDisturbance, earth_field_enu, random_disturbance
 from glove.version import __version__
 

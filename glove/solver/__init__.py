@@ -10,10 +10,10 @@ same numbers, and ``reset()``; ``solve_with_sd``/``step_with_sd`` also give each
 
 from __future__ import annotations
 
-from glove.hand import Hand
+from glove.hand_model.hand import Hand
 from glove.solver.full import FullLayoutSolver, covers_all_joints
-from glove.solver.ik import DEFAULT_NOISE_DEG, SynergySolver
 from glove.solver.mixture import SD_SCALES, MixtureSolver
+from glove.solver.synergy_solver import DEFAULT_NOISE_DEG, SynergySolver
 from glove.synergy.model import SynergyModel
 
 

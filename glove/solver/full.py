@@ -19,9 +19,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from glove.hand import Hand
-from glove.joints import DIGIT_SEGMENTS, FINGERS, JOINT_NAMES, N_JOINTS, indices
-from glove.layouts import validate_segments
+from glove.hand_model.hand import Hand
+from glove.hand_model.joints import DIGIT_SEGMENTS, FINGERS, JOINT_NAMES, N_JOINTS, indices
+from glove.hardware.layouts import validate_segments
 from glove.solver.geometry import abduction_and_flexion, digit_geometry, flexion_between
 from glove.solver.uncertainty import FULL_LAYOUT_IMU_ERROR, IMU_CLASSES, ImuErrorModel, full_layout_sd, imu_class
 from glove.synergy.dip import DIP_COUPLING, dip_from_pip, dip_sd_rad

@@ -1,13 +1,14 @@
 """The hand's rotation structure, digit by digit, for fast forward kinematics and per-joint decomposition.
 
-Every digit of the model (glove.kinematics) is ``palm <- segment_k = B · Rz(abd) · X · Rz(f_1 + ... + f_k) · D``:
+Every digit of the model (:mod:`glove.hand_model.kinematics`) is
+``palm <- segment_k = B · Rz(abd) · X · Rz(f_1 + ... + f_k) · D``:
 a fixed base rotation ``B`` (the digit's rest direction), the root abduction about the base's z axis, a fixed
 quarter-turn twist ``X = Rx(alpha_1)``, then flexions about parallel axes (so a segment sees only the *sum* of
 the flexions up to it), and a fixed change ``D`` from the DH frame to the segment frame. One IMU on a digit
 therefore observes two numbers: the abduction and a flexion sum. Lengths play no part in orientations.
 
-:func:`digit_geometry` reads ``B``, ``X`` and ``D`` off :mod:`glove.kinematics` so that the two never disagree
-(a test holds :func:`segment_rotations` to :func:`glove.kinematics.forward`).
+:func:`digit_geometry` reads ``B``, ``X`` and ``D`` off :mod:`glove.hand_model.kinematics` so that the two never
+disagree (a test holds :func:`segment_rotations` to :func:`glove.hand_model.kinematics.forward`).
 """
 
 from __future__ import annotations
@@ -17,9 +18,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from glove import quaternion as quat
-from glove.hand import Hand
-from glove.joints import DIGIT_SEGMENTS, DIGITS, JOINT_INDEX, N_JOINTS, SEGMENT_INDEX
-from glove.kinematics import CHAIN_JOINTS, digit_chain, forward
+from glove.hand_model.hand import Hand
+from glove.hand_model.joints import DIGIT_SEGMENTS, DIGITS, JOINT_INDEX, N_JOINTS, SEGMENT_INDEX
+from glove.hand_model.kinematics import CHAIN_JOINTS, digit_chain, forward
 
 
 @dataclass(frozen=True)

@@ -35,7 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.signal import lfilter
 
-from glove.hand import Hand
+from glove.hand_model.hand import Hand
 from glove.solver.geometry import digit_geometry
 
 HINGE, TWO_DOF = "hinge", "2dof"

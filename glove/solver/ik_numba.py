@@ -1,6 +1,6 @@
 """The reduced layout's per-frame Levenberg-Marquardt and Laplace posterior compiled with numba.
 
-:meth:`glove.solver.ik.SynergySolver._refine` runs LM on all frames at once in numpy, but each frame is a
+:meth:`glove.solver.synergy_solver.SynergySolver._refine` runs LM on all frames at once in numpy, but each frame is a
 problem of a few dozen numbers (K <= 20 subspace coordinates, 3 S' residuals): the ~150 numpy calls per
 iteration cost far more in call overhead, temporaries and fancy indexing than in arithmetic, and a live frame
 (N = 1) pays all of that overhead for one frame. :func:`refine_and_posterior` runs the same iteration frame by
@@ -14,7 +14,7 @@ except that the damped LM system and the log-determinant go through a Cholesky f
 angles and SDs, 3e-11 in the negative log evidence, whose differences between components decide the choice);
 each frame is independent, so live (one frame) and batch give identical numbers. :func:`abduction_and_raw_flexion`
 compiles the observation (:func:`glove.solver.geometry.abduction_and_flexion`) for the same reason.
-:mod:`glove.solver.ik` stays the readable reference; this file only follows it. It covers the solver's
+:mod:`glove.solver.synergy_solver` stays the readable reference; this file only follows it. It covers the solver's
 default, ``dip='coupling'`` without warm start (the DIP rows of ``dtheta/du`` are then constant); the other
 options run the numpy path. Held to the numpy path and to the outputs before the kernel existed by
 ``tests/glove/test_solver_reference.py``.

@@ -3,7 +3,7 @@
 One Gaussian prior cannot hold both the reach-and-grasp postures of the CyberGlove recordings and the
 rehabilitation postures (a full fist, a full extension): fitted on the first it pulls a fist towards its mean,
 fitted on both it blurs the grasp correlations (measured in ``resources/layout_optimisation.md``). A mixture
-keeps each: every frame is solved under each component (:class:`~glove.solver.ik.SynergySolver`), and the
+keeps each: every frame is solved under each component (:class:`~glove.solver.synergy_solver.SynergySolver`), and the
 component with the largest posterior weight, ``pi_c p(y | c)`` with the Laplace evidence ``p(y | c)``, gives
 the angles. The SD is that of the whole mixture posterior about the angles given: each component's Laplace
 variance plus its squared distance from the chosen angles, weighted by the components' posterior weights,
@@ -31,10 +31,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from glove.hand import Hand
-from glove.joints import JOINT_NAMES, N_JOINTS
+from glove.hand_model.hand import Hand
+from glove.hand_model.joints import JOINT_NAMES, N_JOINTS
 from glove.solver.geometry import digit_geometry, segment_position
-from glove.solver.ik import SynergySolver
+from glove.solver.synergy_solver import SynergySolver
 from glove.synergy.model import SynergyModel
 
 SD_SCALES = (1.4, 0.65)
@@ -111,14 +111,14 @@ class MixtureSolver:
     Parameters
     ----------
     hand, sensor_segments
-        As :class:`~glove.solver.ik.SynergySolver`.
+        As :class:`~glove.solver.synergy_solver.SynergySolver`.
     models
         One :class:`~glove.synergy.model.SynergyModel` per component.
     weights
         Prior weight of each component (normalised here).
     sd_scales
-        Factor on each component's Laplace SD (``sd_scale`` of :class:`~glove.solver.ik.SynergySolver`); None
-        leaves each at its default.
+        Factor on each component's Laplace SD (``sd_scale`` of
+        :class:`~glove.solver.synergy_solver.SynergySolver`); None leaves each at its default.
     real
         Index of the component fitted on real hands, whose posterior bounds the SD of unobserved joints
         from below (None: no bound).
@@ -129,7 +129,7 @@ class MixtureSolver:
     determined_scale_power
         :data:`DETERMINED_SCALE_POWER` when None (1: each component's own factor, as before the groups).
     **kwargs
-        Passed to each component's :class:`~glove.solver.ik.SynergySolver` (``noise_deg``, ``dip``, ...).
+        Passed to each component's :class:`~glove.solver.synergy_solver.SynergySolver` (``noise_deg``, ``dip``, ...).
     """
 
     def __init__(self, hand: Hand, sensor_segments, models, weights, sd_scales=None, real: int | None = 0,

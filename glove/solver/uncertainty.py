@@ -38,7 +38,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from glove.joints import FINGERS, JOINT_NAMES, N_JOINTS, indices
+from glove.hand_model.joints import FINGERS, JOINT_NAMES, N_JOINTS, indices
 from glove.solver.geometry import DigitGeometry, segment_axes, segment_rotations
 from glove.synergy.dip import DIP_COUPLING, dip_sd_rad
 
@@ -204,7 +204,7 @@ def full_layout_sd(
 
 
 def synergy_laplace_sd(solver, theta: np.ndarray) -> np.ndarray:
-    """First-version 1-SD (N, 20) rad of a :class:`glove.solver.ik.SynergySolver`'s MAP postures ``theta``.
+    """First-version 1-SD (N, 20) rad of a :class:`glove.solver.synergy_solver.SynergySolver`'s MAP postures ``theta``.
 
     The Laplace approximation of the MAP problem at its optimum: ``Cov_u = (w^2 J_s^T J_s + I)^-1`` in the
     whitened subspace (``J_s``: the subspace Jacobian, ``w``: the orientation weight), mapped to the joints

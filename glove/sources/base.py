@@ -13,7 +13,7 @@ from abc import ABC, abstractmethod
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
-from glove.device import GloveInfo
+from glove.hardware.device import GloveInfo
 from glove.protocol import DataFrame, DecoderCounters
 
 log = logging.getLogger(__name__)

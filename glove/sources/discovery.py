@@ -1,6 +1,6 @@
 """Finding the glove among the serial ports: by its USB serial number, or by USB vendor and product id.
 
-The reference firmware (``glove/firmware``) runs on a Teensy 4.0 in "Serial" USB mode, which enumerates as
+The reference firmware (``firmware``) runs on a Teensy 4.0 in "Serial" USB mode, which enumerates as
 VID 0x16C0 / PID 0x0483 (the ids PJRC assigns to every Teensy USB-serial device) with the product string
 "Glove Rehab IMU glove". The USB serial number is the Teensy's own (derived from its chip id), and the
 firmware sends the same string as the glove serial number in its hello, so a glove seen once is found again

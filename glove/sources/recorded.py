@@ -11,9 +11,9 @@ import math
 import threading
 import time
 
-from glove.device import GloveInfo
+from glove.files.recording import Recording
+from glove.hardware.device import GloveInfo
 from glove.protocol import DataFrame, SequenceTracker
-from glove.recording import Recording
 from glove.sources.base import LinkCounters, LinkState, Source
 
 

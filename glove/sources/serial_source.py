@@ -17,7 +17,7 @@ from collections import deque
 
 import serial
 
-from glove.device import GloveInfo
+from glove.hardware.device import GloveInfo
 from glove.protocol import DataFrame, Hello, StreamDecoder, VersionError, encode_request_hello, frame
 from glove.sources import discovery
 from glove.sources.base import GloveChangedError, LinkCounters, LinkState, Source, SourceError

@@ -75,7 +75,7 @@ def _open_serial(url: str, target: str, options: dict[str, str]) -> Source:
 
 
 def _open_replay(url: str, target: str, options: dict[str, str]) -> Source:
-    from glove.recording import load
+    from glove.files.recording import load
 
     _take(options, ("speed",), url)
     if not target:

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from glove.cyberglove import read_postures, read_repetitions, resample
+from glove.datasets.cyberglove import read_postures, read_repetitions, resample
 
 DEFAULT_TRAIN_SUBJECTS: tuple[int, ...] = (1, 2, 3)
 DEFAULT_HELD_OUT_SUBJECTS: tuple[int, ...] = (4, 5)
@@ -51,7 +51,7 @@ def subject_files(motion_dir: str | os.PathLike, subject: int) -> tuple[list[Pat
 
 @dataclass(frozen=True)
 class MotionData:
-    """Joint angles of some subjects, radians, :data:`glove.joints.JOINT_NAMES` order.
+    """Joint angles of some subjects, radians, :data:`glove.hand_model.joints.JOINT_NAMES` order.
 
     Attributes
     ----------

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from glove.joints import FINGERS
+from glove.hand_model.joints import FINGERS
 
 DIP_COUPLING = 2.0 / 3.0
 """The coupling of active motion theta_DIP = 2/3 theta_PIP (Rijpkema & Girard 1991; the paper's eq. 29)."""

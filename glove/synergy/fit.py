@@ -7,8 +7,8 @@ import os
 
 import numpy as np
 
-from glove.hand import joint_limits_rad
-from glove.joints import FINGERS, JOINT_NAMES, indices
+from glove.hand_model.hand import joint_limits_rad
+from glove.hand_model.joints import FINGERS, JOINT_NAMES, indices
 from glove.synergy.data import (
     DEFAULT_HELD_OUT_SUBJECTS,
     DEFAULT_RATE_HZ,
@@ -129,7 +129,8 @@ def fit_synergy(
     evr_model = fit_synergy_arrays(samples, n_components)
     cum = np.cumsum(evr_model.explained_variance_ratio)
     provenance = {
-        "source": "West & Hogan CyberGlove recordings, doi:10.5281/zenodo.14532969 (mapped by glove.cyberglove)",
+        "source": ("West & Hogan CyberGlove recordings, doi:10.5281/zenodo.14532969 "
+                   "(mapped by glove.datasets.cyberglove)"),
         "training_subjects": [f"s{s}" for s in d.subjects],
         "held_out_subjects": [f"s{s}" for s in held_out],
         "files": [{"name": p.name, "sha256": file_digest(p)} for p in d.files],

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 import resources
-from glove.joints import JOINT_NAMES, N_JOINTS, indices
+from glove.hand_model.joints import JOINT_NAMES, N_JOINTS, indices
 from glove.synergy.dip import DipCurve
 
 MODEL_RESOURCE = "synergy_model.json"
@@ -30,7 +30,7 @@ FORMAT = "glove-rehab synergy model 1"
 
 @dataclass(frozen=True)
 class SynergyModel:
-    """PCA of hand postures over the 20 joints of :data:`glove.joints.JOINT_NAMES` (radians).
+    """PCA of hand postures over the 20 joints of :data:`glove.hand_model.joints.JOINT_NAMES` (radians).
 
     Attributes
     ----------
@@ -145,7 +145,7 @@ class SynergyModel:
         if d.get("format") != FORMAT:
             raise ValueError(f"not a synergy model file (format {d.get('format')!r}, expected {FORMAT!r})")
         if tuple(d["joint_names"]) != JOINT_NAMES:
-            raise ValueError("synergy model joint_names differ from glove.joints.JOINT_NAMES")
+            raise ValueError("synergy model joint_names differ from glove.hand_model.joints.JOINT_NAMES")
         return SynergyModel(
             mean_rad=np.asarray(d["mean_rad"], dtype=float),
             components=np.asarray(d["components"], dtype=float),

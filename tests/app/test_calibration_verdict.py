@@ -6,9 +6,9 @@ import pytest
 from app.engine.calibration_task import hand_parts, reference_verdict
 from app.engine.events import CalibrationDone
 from glove.calibration.problems import ProblemCode
-from glove.calibration_session import calibrate_session
-from glove.hand import default_hand
-from glove.joints import JOINT_INDEX
+from glove.calibration.session import calibrate_session
+from glove.hand_model.hand import default_hand
+from glove.hand_model.joints import JOINT_INDEX
 from glove.motion.profiles import min_jerk
 from glove.simulator import simulate
 from glove.simulator.calibration_motion import CalibrationTiming

@@ -62,7 +62,7 @@ def thumb_right_of_little(view) -> bool:
     """Whether the drawn hand's thumb tip is right of its little fingertip on the screen (the camera the
     3D hand uses, on the posture it shows): a left hand, palm down, seen by its owner."""
     from app.widgets.hand3d import project_to_screen
-    from glove.kinematics import forward
+    from glove.hand_model.kinematics import forward
 
     tips = forward(view.hand, view._last).fingertip_m[0] * 1000.0  # thumb, index, middle, ring, little
     x = project_to_screen(tips, view.hand)[:, 0]
@@ -89,7 +89,7 @@ def test_the_hand3d_draws_a_left_hand_as_its_owner_sees_it(qtbot):
     """An open left hand's thumb is right of its little finger on the screen, a right hand's left of it, and
     the two pictures are mirror images (looked at: out/screenshots/hand3d-left-open.png, -right-)."""
     from app.widgets.hand3d import Hand3DView
-    from glove.hand import default_hand
+    from glove.hand_model.hand import default_hand
 
     view = Hand3DView(default_hand(side="left"))
     qtbot.addWidget(view)

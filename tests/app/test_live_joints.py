@@ -7,7 +7,7 @@ import pytest
 from PySide6.QtCore import Qt
 
 from app.views.live_joints import BAND_POINTS
-from glove.joints import JOINT_INDEX
+from glove.hand_model.joints import JOINT_INDEX
 from glove.solver.uncertainty import ESTIMATED_SD_RAD
 
 JOINTS = ("index_pip_flex", "index_dip_flex")

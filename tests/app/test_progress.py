@@ -6,9 +6,9 @@ import numpy as np
 import pyqtgraph as pg
 
 from assessment.storage import Database
-from glove.device import GloveInfo
-from glove.joints import DIGIT_JOINTS, JOINT_NAMES
-from glove.layouts import layout_segments
+from glove.hand_model.joints import DIGIT_JOINTS, JOINT_NAMES
+from glove.hardware.device import GloveInfo
+from glove.hardware.layouts import layout_segments
 
 # Three sessions whose active range grows: joint j of session s has (10 + j + 5 s) degrees.
 N_SESSIONS = 3

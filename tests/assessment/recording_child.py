@@ -12,9 +12,9 @@ import time
 
 import numpy as np
 
-from glove.device import GloveInfo
-from glove.joints import N_JOINTS
-from glove.layouts import layout_segments
+from glove.hand_model.joints import N_JOINTS
+from glove.hardware.device import GloveInfo
+from glove.hardware.layouts import layout_segments
 
 RATE_HZ = 100.0
 LIMIT_S = 30.0  # never outlive a test that forgot to kill us

@@ -18,9 +18,9 @@ import numpy as np
 
 from assessment.storage import Database, SessionRecorder
 from assessment.storage import database as storage_database
-from glove.device import GloveInfo
-from glove.joints import JOINT_NAMES
-from glove.layouts import layout_segments
+from glove.hand_model.joints import JOINT_NAMES
+from glove.hardware.device import GloveInfo
+from glove.hardware.layouts import layout_segments
 
 PATIENT = "Seed Patient"
 START = datetime(2026, 10, 5, 9, 30, tzinfo=timezone.utc)

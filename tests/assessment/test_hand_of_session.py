@@ -15,9 +15,9 @@ from assessment.session.norms import patient_norms
 from assessment.session.sides import GloveSideUnknown, WrongGlove, hand_role, session_side
 from assessment.storage import Database, SessionRecorder
 from assessment.summaries import hands_of, patient_history, trend_series
-from glove.device import GloveInfo
-from glove.joints import FINGERS, JOINT_NAMES
-from glove.layouts import layout_segments
+from glove.hand_model.joints import FINGERS, JOINT_NAMES
+from glove.hardware.device import GloveInfo
+from glove.hardware.layouts import layout_segments
 
 from .report_seed import storage_clock
 

@@ -25,7 +25,7 @@ from assessment.metrics import (
     tam_all_fingers,
 )
 from assessment.metrics.sparc import AMPLITUDE_THRESHOLD, MAX_CUTOFF_HZ
-from glove.joints import FINGERS, JOINT_INDEX, JOINT_NAMES, N_JOINTS, indices
+from glove.hand_model.joints import FINGERS, JOINT_INDEX, JOINT_NAMES, N_JOINTS, indices
 from glove.motion import MotionSpec, min_jerk, min_jerk_velocity, scripted_motion, target_posture_rad
 
 DEG = np.pi / 180.0

@@ -22,7 +22,7 @@ from assessment.protocols import (
 )
 from assessment.protocols.definitions import parse_protocol
 from assessment.storage import Database, SessionRecorder
-from glove.joints import FINGERS, N_JOINTS
+from glove.hand_model.joints import FINGERS, N_JOINTS
 from glove.motion import SimulatedPatient
 from tests.assessment import recording_child as child
 

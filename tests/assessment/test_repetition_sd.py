@@ -130,8 +130,8 @@ def test_no_sds_without_frame_sds():
 
 def test_the_sds_and_estimates_are_stored_with_the_repetitions_metrics(tmp_path):
     from assessment.storage import Database
-    from glove.device import GloveInfo
-    from glove.layouts import layout_segments
+    from glove.hardware.device import GloveInfo
+    from glove.hardware.layouts import layout_segments
 
     t, truth = _repetition(reached=0.6)
     sd = np.full(truth.shape, np.radians(15.0))

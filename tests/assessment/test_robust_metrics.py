@@ -26,7 +26,7 @@ from assessment.metrics import (
 )
 from assessment.metrics.speed import movement_speed
 from assessment.protocols import ProtocolFinished, ProtocolRunner, load_protocol
-from glove.joints import FINGERS, JOINT_INDEX, JOINT_NAMES, N_JOINTS, indices
+from glove.hand_model.joints import FINGERS, JOINT_INDEX, JOINT_NAMES, N_JOINTS, indices
 from glove.motion import SimulatedPatient, min_jerk, target_posture_rad
 from tests.assessment.test_protocols import run_closed_loop
 
@@ -291,7 +291,7 @@ def test_failure_reasons_are_plain_words():
 
 def test_joint_norms_are_the_published_ones_and_the_limits_contain_them():
     from assessment.metrics.norms import joint_norms
-    from glove.hand import joint_limits_rad
+    from glove.hand_model.hand import joint_limits_rad
 
     norms = joint_norms()
     deg = {n: (np.degrees(v.min_rad), np.degrees(v.max_rad), np.degrees(v.arc_rad)) for n, v in norms.items()}

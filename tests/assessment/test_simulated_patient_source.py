@@ -20,7 +20,7 @@ from assessment.simulated_patient_source import (
     predicted_go_times_s,
     simulate_guided_session,
 )
-from glove.hand import hand_from_size
+from glove.hand_model.hand import hand_from_size
 from glove.motion import GESTURES
 from glove.pipeline import Pipeline
 from glove.solver import make_solver

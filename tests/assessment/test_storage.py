@@ -31,8 +31,8 @@ from assessment.storage import (
 )
 from assessment.storage.paths import default_data_dir
 from assessment.storage.schema import MIGRATIONS, migrate
-from glove import recording as recording_io
-from glove.joints import JOINT_NAMES
+from glove.files import recording as recording_io
+from glove.hand_model.joints import JOINT_NAMES
 from tests.assessment import recording_child as child
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -18,7 +18,7 @@ from assessment.summaries import (
     patients,
     trend_series,
 )
-from glove.joints import JOINT_NAMES
+from glove.hand_model.joints import JOINT_NAMES
 from tests.assessment import report_seed as seed
 
 

@@ -12,9 +12,9 @@ from pathlib import Path
 import numpy as np
 
 from assessment.storage import Database, SessionRecorder
-from glove.device import GloveInfo
-from glove.joints import JOINT_NAMES
-from glove.layouts import layout_segments
+from glove.hand_model.joints import JOINT_NAMES
+from glove.hardware.device import GloveInfo
+from glove.hardware.layouts import layout_segments
 
 PATIENT = "Ann Example"
 

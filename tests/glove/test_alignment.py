@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 
 from glove import quaternion as quat
-from glove.alignment import mean_quaternion, reference_alignment, refine_palm_yaw
-from glove.hand import hand_from_size
-from glove.handedness import mirror_quaternions
-from glove.joints import JOINT_INDEX, SEGMENT_INDEX
-from glove.kinematics import forward
+from glove.hand_model.hand import hand_from_size
+from glove.hand_model.handedness import mirror_quaternions
+from glove.hand_model.joints import JOINT_INDEX, SEGMENT_INDEX
+from glove.hand_model.kinematics import forward
+from glove.pipeline.alignment import mean_quaternion, reference_alignment, refine_palm_yaw
 from glove.simulator import SimulationConfig, simulate
 from glove.simulator.scenario import Scenario, run_scenario
 

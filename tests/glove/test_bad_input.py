@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from app.cli import main
-from glove.recording import Recording, RecordingError, load, save
+from glove.files.recording import Recording, RecordingError, load, save
 from glove.simulator.scenario import Scenario, run_scenario
 from tests.glove.test_sources_serial import first_line
 

@@ -16,7 +16,7 @@ from glove.calibration import (
     gyro_bias,
 )
 from glove.orientation import estimate
-from glove.orientation.errors import rmse_deg
+from glove.orientation.accuracy import rmse_deg
 from glove.orientation.synthetic import FIELD_ENU_UT, integrate, random_orientations, smooth_rates
 
 RNG = np.random.default_rng(2024)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from glove.calibration_session import calibrate_session, still_periods
+from glove.calibration.session import calibrate_session, still_periods
 from glove.simulator import imu_errors_of
 from glove.simulator.scenario import Scenario, run_scenario
 
@@ -65,8 +65,8 @@ def test_still_periods_respects_a_known_bias():
 
 def test_calibrate_command_writes_a_private_file_that_reads_back(session, tmp_path):
     from app.cli import main
-    from glove.calibration_session import load_calibration
-    from glove.recording import save
+    from glove.calibration.session import load_calibration
+    from glove.files.recording import save
 
     rec_path = save(session, tmp_path / "cal.npz")
     out = tmp_path / "glove.json"

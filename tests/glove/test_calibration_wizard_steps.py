@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
-from glove import calibration_session
+from glove.calibration import session as calibration_session
 from glove.calibration import still
 from glove.calibration.problems import STEPS, CalibrationError, ProblemCode
+from glove.calibration.session import calibrate_session
 from glove.calibration.wizard_steps import WizardSteps
-from glove.calibration_session import calibrate_session
 from glove.simulator.calibration_motion import CalibrationTiming
 from glove.simulator.scenario import Scenario, run_scenario
 

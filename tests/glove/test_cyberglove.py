@@ -1,4 +1,4 @@
-"""Tests of glove.cyberglove: reading, mapping, deduplication and resampling of the CyberGlove recordings.
+"""Tests of glove.datasets.cyberglove: reading, mapping, deduplication and resampling of the CyberGlove recordings.
 
 The core tests use synthetic files and ``tests/glove/data/cyberglove_slice.csv``: 450 rows of
 ``reach_grasp_s3_zip_tie.csv`` from West & Hogan, "Kinematic Hand Synergies Differ Between Reach-and-Grasp
@@ -14,10 +14,10 @@ import numpy as np
 import pytest
 
 import resources
-from glove import cyberglove as cg
-from glove.hand import joint_limits_rad
-from glove.joints import FINGERS, JOINT_INDEX, JOINT_NAMES
-from glove.shared_data import SHARED_DATA_ENV, expected_shared_data_dir, shared_data_dir
+from glove.datasets import cyberglove as cg
+from glove.datasets.shared_data import SHARED_DATA_ENV, expected_shared_data_dir, shared_data_dir
+from glove.hand_model.hand import joint_limits_rad
+from glove.hand_model.joints import FINGERS, JOINT_INDEX, JOINT_NAMES
 
 SLICE = Path(__file__).parent / "data" / "cyberglove_slice.csv"
 HEADER = ",".join(("time_s",) + cg.CYBERGLOVE_COLUMNS)

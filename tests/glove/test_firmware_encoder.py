@@ -1,8 +1,8 @@
 """The firmware's C encoder against the Python one: the same messages give the same bytes.
 
-The C sources (glove/firmware/src/glove_protocol.c) are compiled with gcc on the host, with warnings as
+The C sources (firmware/src/glove_protocol.c) are compiled with gcc on the host, with warnings as
 errors and, when the compiler has them, the address and undefined-behaviour sanitizers; a small harness
-(glove/firmware/test/host_vectors.c) encodes test vectors made here and the bytes are compared.
+(firmware/test/host_vectors.c) encodes test vectors made here and the bytes are compared.
 """
 
 import shutil
@@ -14,14 +14,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from glove.device import ACC_FULL_SCALES_G, GYR_FULL_SCALES_DPS, LAYOUT_NAMES, MAG_LSB_UT, GloveInfo
-from glove.joints import SEGMENT_INDEX, SEGMENT_NAMES
+from glove.hand_model.joints import SEGMENT_INDEX, SEGMENT_NAMES
+from glove.hardware.device import ACC_FULL_SCALES_G, GYR_FULL_SCALES_DPS, LAYOUT_NAMES, MAG_LSB_UT, GloveInfo
 from glove.protocol import DataFrame, Hello, encode_data, encode_hello, encode_request_hello, frame
 from glove.protocol.messages import MSG_DATA, MSG_HELLO, MSG_REQUEST_HELLO
 from tests.glove.test_protocol_messages import repack
 
 ROOT = Path(__file__).resolve().parents[2]
-FIRMWARE = ROOT / "glove" / "firmware"
+FIRMWARE = ROOT / "firmware"
 RX_ERR = {"cobs": -1, "crc": -2, "version": -3, "type": -4, "overrun": -5, "layout": -6}
 
 
@@ -171,7 +171,7 @@ def test_firmware_layout_tables_match_the_shipped_layouts(layout):
     """The firmware's wire order of segments is the layout the program reconstructs with."""
     import re
 
-    from glove.layouts import layout_segments
+    from glove.hardware.layouts import layout_segments
 
     text = (FIRMWARE / "src" / "glove_config.h").read_text()
     block = re.search(rf'#(?:el)?if defined\(GLOVE_LAYOUT_{layout.upper()}\)(.*?)#(?:elif|else)', text, re.S).group(1)

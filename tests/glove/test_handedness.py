@@ -6,11 +6,18 @@ import numpy as np
 import pytest
 
 from glove import quaternion as quat
-from glove.hand import Hand, default_hand, hand_from_size, joint_limits_rad
-from glove.handedness import F, mirror_axial, mirror_points, mirror_quaternions, mirror_readings, mirror_rotations
-from glove.imu_model import Mpu9250ErrorModel
-from glove.joints import FINGERTIPS, JOINT_INDEX, JOINT_NAMES, SEGMENT_INDEX
-from glove.kinematics import forward, jacobians
+from glove.hand_model.hand import Hand, default_hand, hand_from_size, joint_limits_rad
+from glove.hand_model.handedness import (
+    F,
+    mirror_axial,
+    mirror_points,
+    mirror_quaternions,
+    mirror_readings,
+    mirror_rotations,
+)
+from glove.hand_model.joints import FINGERTIPS, JOINT_INDEX, JOINT_NAMES, SEGMENT_INDEX
+from glove.hand_model.kinematics import forward, jacobians
+from glove.simulator.imu_model import Mpu9250ErrorModel
 from glove.simulator.scenario import Scenario, run_scenario
 
 
@@ -120,7 +127,7 @@ def mirrored_pair():
 
 def test_the_simulated_left_hand_reads_what_the_mirror_relations_say(mirrored_pair):
     """The simulator computes a left hand's readings from its own poses in the real world (gravity, the
-    earth's field); for the mirror-image motion they obey the relations of ``glove.handedness``: a check of
+    earth's field); for the mirror-image motion they obey the relations of ``glove.hand_model.handedness``: a check of
     those relations by an independent path."""
     right, left = mirrored_pair
     assert left.glove.hand == "left" and right.glove.hand == "right"

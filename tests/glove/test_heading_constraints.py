@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 
 from glove import quaternion as quat
-from glove.calibration_session import calibrate_session
-from glove.hand import hand_from_size
-from glove.joints import JOINT_INDEX, SEGMENT_INDEX
-from glove.kinematics import forward
-from glove.layouts import layout_segments
+from glove.calibration.session import calibrate_session
+from glove.hand_model.hand import hand_from_size
+from glove.hand_model.joints import JOINT_INDEX, SEGMENT_INDEX
+from glove.hand_model.kinematics import forward
+from glove.hardware.layouts import layout_segments
 from glove.pipeline import Pipeline, PipelineOutput, PipelineSettings, reconstruct
 from glove.simulator.scenario import Scenario, run_scenario
 from glove.solver import FullLayoutSolver

@@ -1,7 +1,7 @@
 """Forward kinematics against hand-computed poses, Jacobians against finite differences and paper eq. 25.
 
 Every test runs for a right and a left hand: the left hand's pose is the right's mirrored across the palm's
-x-z plane (``glove.handedness``), so its radial side is -y; hand-computed positions are mirrored with
+x-z plane (``glove.hand_model.handedness``), so its radial side is -y; hand-computed positions are mirrored with
 ``radial``, the sign of the palm's y along the radial side.
 """
 
@@ -11,9 +11,9 @@ import numpy as np
 import pytest
 
 from glove import quaternion as quat
-from glove.hand import default_hand, hand_from_size, joint_limits_rad
-from glove.joints import FINGERTIPS, JOINT_INDEX, JOINT_NAMES, SEGMENT_INDEX, SEGMENT_NAMES
-from glove.kinematics import forward, jacobians, sensor_offset_m
+from glove.hand_model.hand import default_hand, hand_from_size, joint_limits_rad
+from glove.hand_model.joints import FINGERTIPS, JOINT_INDEX, JOINT_NAMES, SEGMENT_INDEX, SEGMENT_NAMES
+from glove.hand_model.kinematics import forward, jacobians, sensor_offset_m
 
 
 @pytest.fixture(scope="module", params=["right", "left"])

@@ -7,10 +7,8 @@ import numpy as np
 import pytest
 
 import resources
-from glove.hand import default_hand
-from glove.joints import SEGMENT_INDEX
-from glove.kinematics import forward
-from glove.layout_optimisation import (
+from glove.datasets.shared_data import shared_data_dir
+from glove.design.layout_optimisation import (
     candidate_layouts,
     evaluate_layout,
     linear_rmse_deg,
@@ -18,8 +16,10 @@ from glove.layout_optimisation import (
     score,
     screen_layouts,
 )  # fmt: skip
-from glove.layouts import layout_segments
-from glove.shared_data import shared_data_dir
+from glove.hand_model.hand import default_hand
+from glove.hand_model.joints import SEGMENT_INDEX
+from glove.hand_model.kinematics import forward
+from glove.hardware.layouts import layout_segments
 from glove.solver.geometry import rotation_log
 from glove.synergy import load_synergy_model
 
@@ -111,4 +111,5 @@ def test_optimize_layout_command_prints_ranked_layouts(capsys):
     assert out["setup"]["candidates"] == comb(15, 2)
     ranked = out["measured"]
     assert len(ranked) == 2 and ranked[0]["score"] <= ranked[1]["score"]
-    assert set(ranked[0]["rmse_deg"]) == set(__import__("glove.joints", fromlist=["JOINT_NAMES"]).JOINT_NAMES)
+    joints = __import__("glove.hand_model.joints", fromlist=["JOINT_NAMES"]).JOINT_NAMES
+    assert set(ranked[0]["rmse_deg"]) == set(joints)

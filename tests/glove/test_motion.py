@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 from scipy.signal import find_peaks
 
-from glove.hand import default_hand, joint_limits_rad
-from glove.joints import FINGERS, JOINT_INDEX, JOINT_NAMES, SEGMENT_INDEX, indices
-from glove.kinematics import forward
+from glove.hand_model.hand import default_hand, joint_limits_rad
+from glove.hand_model.joints import FINGERS, JOINT_INDEX, JOINT_NAMES, SEGMENT_INDEX, indices
+from glove.hand_model.kinematics import forward
 from glove.motion import (
     GESTURES,
     PHASES,

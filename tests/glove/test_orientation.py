@@ -10,7 +10,7 @@ import pytest
 
 from glove import quaternion as quat
 from glove.orientation import OrientationFilter, OrientationSettings, Status, estimate
-from glove.orientation.errors import earth_errors_rad, rmse_deg
+from glove.orientation.accuracy import earth_errors_rad, rmse_deg
 from glove.orientation.initial import from_acc_mag
 from glove.orientation.synthetic import FIELD_ENU_UT, integrate, random_orientations, sense, smooth_rates
 

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from glove.benchmarks import broad, orientation, throughput
+from glove.datasets.shared_data import expected_shared_data_dir
 from glove.orientation import OrientationFilter
-from glove.shared_data import expected_shared_data_dir
 
 # Where the trials are looked for; the tests that read them are marked shared_data (skipped when absent).
 BROAD_DIR = expected_shared_data_dir() / "broad"

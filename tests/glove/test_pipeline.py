@@ -11,10 +11,10 @@ import numpy as np
 import pytest
 
 from glove import quaternion as quat
-from glove.calibration_session import calibrate_session
-from glove.hand import hand_from_size
-from glove.joints import JOINT_NAMES, SEGMENT_INDEX
-from glove.kinematics import forward
+from glove.calibration.session import calibrate_session
+from glove.hand_model.hand import hand_from_size
+from glove.hand_model.joints import JOINT_NAMES, SEGMENT_INDEX
+from glove.hand_model.kinematics import forward
 from glove.pipeline import Pipeline, PipelineError, PipelineOutput, reconstruct
 from glove.pipeline.reference import ReferenceSettings, causal_still, find_reference
 from glove.simulator.scenario import Scenario, run_scenario

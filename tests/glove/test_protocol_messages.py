@@ -9,8 +9,15 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from glove.device import ACC_FULL_SCALES_G, GLOVE_HANDS, GYR_FULL_SCALES_DPS, LAYOUT_NAMES, MAG_LSB_UT, GloveInfo
-from glove.joints import SEGMENT_NAMES
+from glove.hand_model.joints import SEGMENT_NAMES
+from glove.hardware.device import (
+    ACC_FULL_SCALES_G,
+    GLOVE_HANDS,
+    GYR_FULL_SCALES_DPS,
+    LAYOUT_NAMES,
+    MAG_LSB_UT,
+    GloveInfo,
+)
 from glove.protocol import (
     PROTOCOL_MAJOR,
     PROTOCOL_MINOR,

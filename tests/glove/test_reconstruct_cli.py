@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from app.cli import main
-from glove.joints import JOINT_NAMES, indices
-from glove.recording import load
+from glove.files.recording import load
+from glove.hand_model.joints import JOINT_NAMES, indices
 
 
 @pytest.fixture(scope="module", params=["right", "left"])

@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 
 from glove.benchmarks.rehab_postures import DIGIT_FLEXION, peak_errors, summarise
-from glove.hand import default_hand, hand_from_size
-from glove.joints import FINGERS, JOINT_NAMES, SEGMENT_INDEX, indices
-from glove.kinematics import forward
-from glove.layout_optimisation import noisy_relative_rotations
-from glove.layouts import layout_segments
+from glove.design.layout_optimisation import noisy_relative_rotations
+from glove.hand_model.hand import default_hand, hand_from_size
+from glove.hand_model.joints import FINGERS, JOINT_NAMES, SEGMENT_INDEX, indices
+from glove.hand_model.kinematics import forward
+from glove.hardware.layouts import layout_segments
 from glove.motion import MotionSpec, scripted_motion
 from glove.solver import MixtureSolver, SynergySolver, make_solver
 from glove.solver.mixture import undetermined_joints, unobserved_joints

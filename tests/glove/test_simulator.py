@@ -9,13 +9,13 @@ import numpy as np
 import pytest
 
 from glove import quaternion as quat
-from glove.device import STATUS_GYR_SATURATED, STATUS_MISSING
-from glove.imu_model import Mpu9250ErrorModel, draw_errors, quantise
-from glove.joints import JOINT_INDEX
-from glove.kinematics import sensor_offset_m
-from glove.recording import load, save
+from glove.files.recording import load, save
+from glove.hand_model.joints import JOINT_INDEX
+from glove.hand_model.kinematics import sensor_offset_m
+from glove.hardware.device import STATUS_GYR_SATURATED, STATUS_MISSING
 from glove.simulator import MagneticDisturbance, SimulationConfig, earth_field_enu, imu_errors_of, simulate
 from glove.simulator.arm import ArmMotionSettings
+from glove.simulator.imu_model import Mpu9250ErrorModel, draw_errors, quantise
 
 RATE = 100.0
 SIDES = ("right", "left")

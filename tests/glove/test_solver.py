@@ -9,13 +9,13 @@ import numpy as np
 import pytest
 from scipy.optimize import least_squares
 
-from glove.hand import default_hand, hand_from_size, joint_limits_rad
-from glove.handedness import F, mirror_rotations
-from glove.joints import FINGERS, JOINT_INDEX, JOINT_NAMES, SEGMENT_INDEX, SEGMENT_NAMES, indices
-from glove.kinematics import forward, jacobians
-from glove.layout_optimisation import noisy_relative_rotations, per_joint_rmse_deg
-from glove.layouts import layout_segments
-from glove.shared_data import shared_data_dir
+from glove.datasets.shared_data import shared_data_dir
+from glove.design.layout_optimisation import noisy_relative_rotations, per_joint_rmse_deg
+from glove.hand_model.hand import default_hand, hand_from_size, joint_limits_rad
+from glove.hand_model.handedness import F, mirror_rotations
+from glove.hand_model.joints import FINGERS, JOINT_INDEX, JOINT_NAMES, SEGMENT_INDEX, SEGMENT_NAMES, indices
+from glove.hand_model.kinematics import forward, jacobians
+from glove.hardware.layouts import layout_segments
 from glove.solver import FullLayoutSolver, MixtureSolver, SynergySolver, make_solver
 from glove.solver.geometry import digit_geometry, rotation_log, segment_jacobians, segment_rotations
 from glove.synergy import DIP_COUPLING, load_synergy_model

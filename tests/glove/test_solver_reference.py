@@ -20,11 +20,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from glove.hand import hand_from_size, joint_limits_rad
-from glove.joints import SEGMENT_INDEX
-from glove.kinematics import forward
-from glove.layout_optimisation import noisy_relative_rotations
-from glove.layouts import layout_segments
+from glove.design.layout_optimisation import noisy_relative_rotations
+from glove.hand_model.hand import hand_from_size, joint_limits_rad
+from glove.hand_model.joints import SEGMENT_INDEX
+from glove.hand_model.kinematics import forward
+from glove.hardware.layouts import layout_segments
 from glove.solver import SynergySolver, make_solver
 from glove.synergy.model import load_rehab_model, load_synergy_model
 

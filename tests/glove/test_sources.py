@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from app.cli import main
-from glove.recording import load, save
+from glove.files.recording import load, save
 from glove.simulator.scenario import Scenario, run_scenario
 from glove.sources import LinkState, SourceError, open_source, split_url
 

@@ -5,8 +5,8 @@ import json
 import numpy as np
 import pytest
 
-from glove.joints import FINGERS, JOINT_NAMES, indices
-from glove.shared_data import shared_data_dir
+from glove.datasets.shared_data import shared_data_dir
+from glove.hand_model.joints import FINGERS, JOINT_NAMES, indices
 from glove.synergy import DIP_COUPLING, SynergyModel, fit_dip_curve, fit_synergy, fit_synergy_arrays, load_synergy_model
 from glove.synergy.model import read_synergy_model
 
@@ -103,7 +103,7 @@ def test_shipped_model_has_its_provenance():
     assert 0.85 < p["variance_explained"]["6"] < 0.95
     assert p["components_for_90_percent"] <= 6
     # The solver's range contains the published one.
-    from glove.hand import joint_limits_rad
+    from glove.hand_model.hand import joint_limits_rad
 
     pub = joint_limits_rad()
     assert np.all(m.limits_rad[:, 0] <= pub[:, 0]) and np.all(m.limits_rad[:, 1] >= pub[:, 1])

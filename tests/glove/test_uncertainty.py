@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 
 from glove import quaternion as quat
-from glove.hand import hand_from_size
-from glove.joints import FINGERS, JOINT_NAMES, SEGMENT_INDEX, indices
-from glove.kinematics import forward
-from glove.layouts import layout_segments
-from glove.shared_data import shared_data_dir
+from glove.datasets.shared_data import shared_data_dir
+from glove.hand_model.hand import hand_from_size
+from glove.hand_model.joints import FINGERS, JOINT_NAMES, SEGMENT_INDEX, indices
+from glove.hand_model.kinematics import forward
+from glove.hardware.layouts import layout_segments
 from glove.solver import FullLayoutSolver, SynergySolver
 from glove.solver.geometry import digit_geometry
 from glove.solver.uncertainty import (

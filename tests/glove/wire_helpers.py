@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from glove.device import GloveInfo
-from glove.layouts import layout_segments
+from glove.hardware.device import GloveInfo
+from glove.hardware.layouts import layout_segments
 from glove.protocol import DataFrame, Hello, encode_data, encode_hello, frame
 
 

@@ -8,7 +8,7 @@ Two stages:
    per-joint mean squared error over the held-out frames is exactly
    ``diag((I - G H) S (I - G H)^T + sigma^2 G G^T)``, with ``S`` the second moment of ``theta_true - mu``.
 2. **Measurement** (:func:`evaluate_layout`): the best screened layouts are run through the real solver on
-   orientations simulated from the held-out CyberGlove trajectories with :func:`glove.kinematics.forward`,
+   orientations simulated from the held-out CyberGlove trajectories with :func:`glove.hand_model.kinematics.forward`,
    for several hand sizes, with slowly varying orientation errors of ``noise_deg`` RMS per IMU and a few
    seeds; the per-joint RMSE pools every frame.
 
@@ -25,9 +25,9 @@ import numpy as np
 from scipy.ndimage import gaussian_filter1d
 
 from glove import quaternion as quat
-from glove.hand import hand_from_size
-from glove.joints import JOINT_NAMES, N_JOINTS, SEGMENT_INDEX, SEGMENT_NAMES
-from glove.kinematics import forward
+from glove.hand_model.hand import hand_from_size
+from glove.hand_model.joints import JOINT_NAMES, N_JOINTS, SEGMENT_INDEX, SEGMENT_NAMES
+from glove.hand_model.kinematics import forward
 from glove.solver import make_solver
 from glove.solver.geometry import digit_geometry, segment_position
 from glove.synergy.model import SynergyModel

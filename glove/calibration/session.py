@@ -31,9 +31,9 @@ from glove.calibration.still import (  # the still thresholds, shared with the w
     STILL_RATE_RAD_S,
     STILL_WINDOW_S,
 )
-from glove.device import STATUS_MISSING, GloveInfo
-from glove.private_files import write_private
-from glove.recording import Recording
+from glove.files.private_files import write_private
+from glove.files.recording import Recording
+from glove.hardware.device import STATUS_MISSING, GloveInfo
 
 
 @dataclass(frozen=True)

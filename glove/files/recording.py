@@ -16,9 +16,9 @@ from pathlib import Path
 
 import numpy as np
 
-from glove.device import GloveInfo
-from glove.joints import JOINT_NAMES
-from glove.private_files import write_private
+from glove.files.private_files import write_private
+from glove.hand_model.joints import JOINT_NAMES
+from glove.hardware.device import GloveInfo
 
 FORMAT = "glove-rehab-recording"
 FORMAT_VERSION = 1
@@ -67,7 +67,7 @@ class Recording:
     device_timestamp_us : (N,) int64, the device clock of each frame; time comes from here, never from arrival.
     seq : (N,) uint16, the frame sequence number (wraps at 65536); gaps are lost frames.
     raw_gyr, raw_acc, raw_mag : (N, S, 3) int16 counts in each IMU's axes.
-    imu_status : (N, S) uint8, status bits of :mod:`glove.device`.
+    imu_status : (N, S) uint8, status bits of :mod:`glove.hardware.device`.
     truth : the ground truth, for simulated recordings only.
     source : where the recording came from (a URL or a command line).
     """

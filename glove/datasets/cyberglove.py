@@ -6,7 +6,7 @@ previous one. This module
 
 - reads a reach-and-grasp CSV (:func:`read_trial`, :func:`read_repetitions`) or a posture database
   (:func:`read_postures`) and checks it strictly,
-- maps the 23 columns onto :data:`glove.joints.JOINT_NAMES` plus two wrist angles with the table in
+- maps the 23 columns onto :data:`glove.hand_model.joints.JOINT_NAMES` plus two wrist angles with the table in
   ``resources/cyberglove_mapping.json`` (:func:`map_columns`; reasons in ``docs/cyberglove-mapping.md``),
 - drops the repeated rows, keeping the first row of each run (and the last row of a repetition, which
   records how long the final posture was held),
@@ -32,8 +32,8 @@ import numpy as np
 from scipy.ndimage import gaussian_filter1d
 
 import resources
-from glove.hand import joint_limits_rad
-from glove.joints import JOINT_NAMES, N_JOINTS
+from glove.hand_model.hand import joint_limits_rad
+from glove.hand_model.joints import JOINT_NAMES, N_JOINTS
 
 CYBERGLOVE_COLUMNS: tuple[str, ...] = (
     "thumb_rot", "thumb_mcp", "thumb_ip", "thumb_abd",
@@ -74,7 +74,7 @@ class JointTrajectory:
         Joint angles in radians, columns in ``joint_names`` order (flexion positive, abduction away from the
         middle finger positive; DESIGN.md).
     joint_names : tuple of str, length 20
-        :data:`glove.joints.JOINT_NAMES`.
+        :data:`glove.hand_model.joints.JOINT_NAMES`.
     wrist_rad : np.ndarray, shape (N, 2)
         Wrist angles in radians, :data:`WRIST_NAMES`: ``[:, 0]`` flexion (palmar flexion positive) =
         ``-wrist_pitch``; ``[:, 1]`` radial deviation (positive towards the thumb) = ``+wrist_yaw``.
@@ -94,7 +94,7 @@ class JointTrajectory:
         w = np.asarray(self.wrist_rad, dtype=float)
         names = tuple(self.joint_names)
         if names != JOINT_NAMES:
-            raise ValueError("joint_names must be glove.joints.JOINT_NAMES (the 20 model joints, in order)")
+            raise ValueError("joint_names must be glove.hand_model.joints.JOINT_NAMES (the 20 model joints, in order)")
         if t.ndim != 1:
             raise ValueError(f"t_s must be 1-D (N,), got shape {t.shape}")
         n = t.shape[0]
@@ -174,7 +174,7 @@ def map_columns(raw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     Returns
     -------
     angles : np.ndarray, shape (N, 20) (or (20,))
-        ``sign * scale * column + offset`` per joint of :data:`glove.joints.JOINT_NAMES`, radians.
+        ``sign * scale * column + offset`` per joint of :data:`glove.hand_model.joints.JOINT_NAMES`, radians.
     wrist : np.ndarray, shape (N, 2) (or (2,))
         Wrist flexion and radial deviation (:data:`WRIST_NAMES`), radians.
     """
@@ -316,7 +316,7 @@ def read_postures(path: str | os.PathLike) -> np.ndarray:
     Returns
     -------
     np.ndarray, shape (N, 20)
-        Joint angles in radians, :data:`glove.joints.JOINT_NAMES` order. Rows are independent postures, kept
+        Joint angles in radians, :data:`glove.hand_model.joints.JOINT_NAMES` order. Rows are independent postures, kept
         as they are (no deduplication: a repeated posture is data, not a logging artefact).
     """
     angles, _ = map_columns(_read_numeric(Path(path), CYBERGLOVE_COLUMNS))
@@ -410,12 +410,12 @@ def resample(
 
 
 def outside_limits_fraction(angles: np.ndarray) -> np.ndarray:
-    """Fraction of samples outside :func:`glove.hand.joint_limits_rad` per joint.
+    """Fraction of samples outside :func:`glove.hand_model.hand.joint_limits_rad` per joint.
 
     Parameters
     ----------
     angles : np.ndarray, shape (N, 20)
-        Joint angles in radians, :data:`glove.joints.JOINT_NAMES` order.
+        Joint angles in radians, :data:`glove.hand_model.joints.JOINT_NAMES` order.
 
     Returns
     -------

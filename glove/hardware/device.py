@@ -11,7 +11,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from glove.layouts import validate_segments
+from glove.hardware.layouts import validate_segments
 
 STANDARD_GRAVITY_M_S2 = 9.80665  # the MPU9250's "g" (datasheet sensitivities are per standard g)
 INT16_MIN, INT16_MAX = -32768, 32767

@@ -37,7 +37,7 @@ extern "C" {
 /* Longest frame on the wire: COBS adds one byte per 254, plus the two delimiters. */
 #define GP_MAX_FRAME (GP_MAX_PACKET + GP_MAX_PACKET / 254 + 1 + 2)
 
-/* Per-IMU status bits (glove/device.py). */
+/* Per-IMU status bits (glove/hardware/device.py). */
 #define GP_STATUS_MISSING 0x01
 #define GP_STATUS_GYR_SATURATED 0x02
 #define GP_STATUS_ACC_SATURATED 0x04

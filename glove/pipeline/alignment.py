@@ -16,7 +16,7 @@ flexion axes) lie along the palm's y axis in the model.
 Orientations are wxyz quaternions earth (ENU) <- sensor; rotations are 3x3 matrices.
 
 Both hands: alignment works in the canonical (right-hand) model. A left glove's orientations are first
-mirrored into it (``glove.handedness.mirror_quaternions``; the pipeline does this) and aligned with the
+mirrored into it (``glove.hand_model.handedness.mirror_quaternions``; the pipeline does this) and aligned with the
 right hand of the same size; a left ``Hand`` is refused here rather than aligned with the wrong geometry.
 """
 
@@ -27,9 +27,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from glove import quaternion as quat
-from glove.hand import Hand
-from glove.joints import FINGERS, N_JOINTS, SEGMENT_INDEX
-from glove.kinematics import forward
+from glove.hand_model.hand import Hand
+from glove.hand_model.joints import FINGERS, N_JOINTS, SEGMENT_INDEX
+from glove.hand_model.kinematics import forward
 
 # Quality limits of the reference pose (model choices, loose enough for real hands, tight enough to catch
 # a hand that moved or was not laid flat).
@@ -103,7 +103,7 @@ def mean_quaternion(q: np.ndarray) -> np.ndarray:
 def _canonical(hand: Hand) -> Hand:
     if hand.side != "right":
         raise ValueError("alignment works in the canonical right-hand model: mirror a left glove's orientations "
-                         "(glove.handedness.mirror_quaternions) and align with hand.with_side('right')")
+                         "(glove.hand_model.handedness.mirror_quaternions) and align with hand.with_side('right')")
     return hand
 
 

@@ -30,9 +30,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from glove.hand import Hand
-from glove.joints import FINGERS, N_JOINTS, indices
-from glove.layouts import validate_segments
+from glove.hand_model.hand import Hand
+from glove.hand_model.joints import FINGERS, N_JOINTS, indices
+from glove.hardware.layouts import validate_segments
 from glove.solver.geometry import (
     abduction_and_flexion,
     digit_geometry,

@@ -5,7 +5,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 import resources
-from glove.joints import SEGMENT_NAMES
+from glove.hand_model.joints import SEGMENT_NAMES
 
 
 @lru_cache(maxsize=1)

@@ -16,12 +16,12 @@ nail side).
 
 Both hands: the DH chains describe the right hand (the canonical model). :func:`forward` of a left hand
 (``hand.side == 'left'``) is the right hand's pose mirrored across the palm's x-z plane
-(:mod:`glove.handedness`): positions ``F p``, frames ``F R F`` (right-handed: x distal, y ulnar, z dorsal),
+(:mod:`glove.hand_model.handedness`): positions ``F p``, frames ``F R F`` (right-handed: x distal, y ulnar, z dorsal),
 joint axes ``-F a``, for the same joint angles. :func:`jacobians` follow from that pose, and
 :func:`sensor_offset_m` is the same in each hand's own segment frame.
 
 All functions are vectorised over postures: angles ``(20,)`` or ``(N, 20)`` in radians, in
-:data:`glove.joints.JOINT_NAMES` order.
+:data:`glove.hand_model.joints.JOINT_NAMES` order.
 """
 
 from __future__ import annotations
@@ -31,9 +31,9 @@ from functools import lru_cache
 
 import numpy as np
 
-from glove.hand import Hand
-from glove.handedness import mirror_axial, mirror_points, mirror_rotations
-from glove.joints import (
+from glove.hand_model.hand import Hand
+from glove.hand_model.handedness import mirror_axial, mirror_points, mirror_rotations
+from glove.hand_model.joints import (
     DIGIT_SEGMENTS,
     DIGITS,
     FINGERS,

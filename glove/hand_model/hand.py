@@ -3,7 +3,7 @@
 Every function of the hand model takes a :class:`Hand`; :func:`default_hand` gives an adult hand and
 :func:`hand_from_size` scales the published ratios (``resources/hand_model.json``) to one person.
 A hand has a side: the numbers describe the right hand (the canonical model); a left hand is its mirror
-image (:mod:`glove.handedness`, ``docs/hands.md``), with the same joint angles meaning the same posture.
+image (:mod:`glove.hand_model.handedness`, ``docs/hands.md``), with the same joint angles meaning the same posture.
 Lengths in metres, angles in radians.
 """
 
@@ -16,8 +16,8 @@ from functools import lru_cache
 import numpy as np
 
 import resources
-from glove.handedness import check_side
-from glove.joints import DIGITS, FINGERS, JOINT_NAMES
+from glove.hand_model.handedness import check_side
+from glove.hand_model.joints import DIGITS, FINGERS, JOINT_NAMES
 
 _MM = 1e-3
 
@@ -32,9 +32,9 @@ class Hand:
     """One person's hand for the kinematic model.
 
     The geometry is given for the right hand, in its palm frame (x distal, y radial, z dorsal); ``side``
-    says which hand this is. A left hand's poses (:func:`glove.kinematics.forward`) are the mirror image of
+    says which hand this is. A left hand's poses (:func:`glove.hand_model.kinematics.forward`) are the mirror image of
     the right hand's across the palm's x-z plane, its palm frame x distal, y ulnar, z dorsal
-    (:mod:`glove.handedness`).
+    (:mod:`glove.hand_model.handedness`).
 
     Attributes
     ----------

@@ -13,7 +13,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from glove import quaternion as quat
-from glove.handedness import mirror_axial, mirror_points, mirror_quaternions, mirror_rotations
+from glove.hand_model.handedness import mirror_axial, mirror_points, mirror_quaternions, mirror_rotations
 
 
 @dataclass(frozen=True)
@@ -89,7 +89,7 @@ class ImuErrors:
         return ImuErrors(**{k: np.asarray(v, dtype=float) for k, v in d.items()})
 
     def mirrored(self) -> "ImuErrors":
-        """The same imperfections on the mirror-image glove (``glove.handedness``): matrices ``F A F``, the
+        """The same imperfections on the mirror-image glove (``glove.hand_model.handedness``): matrices ``F A F``, the
         gyroscope bias (an angular rate) ``-F b``, the other offsets ``F b``, the mounting ``F M F``.
 
         A left glove of a glove seed is the mirror image of that seed's right glove, so that the same seeds

@@ -17,7 +17,7 @@ SHARED_DATA_ENV = "GLOVE_REHAB_SHARED_DATA"
 def expected_shared_data_dir() -> Path:
     """Where the shared data folder is looked for, whether or not it is there."""
     env = os.environ.get(SHARED_DATA_ENV)
-    return Path(env) if env else Path(__file__).resolve().parents[2] / "shared" / "data"
+    return Path(env) if env else Path(__file__).resolve().parents[3] / "shared" / "data"
 
 
 def shared_data_dir() -> Path | None:
