@@ -26,8 +26,8 @@ What runs here, per sensor and frame:
 Sensor start-up (the first valid accelerometer sample) stays in numpy: it happens once per sensor.
 
 Compilation: ``cache=True`` keeps the machine code in ``__pycache__`` beside this file, so only the first run on
-a machine (or after this file changes) compiles, about 2.5 s of CPU; later processes load it from the cache, about
-0.3 s for the first call including numba's own import. Measured with ``glove-rehab bench throughput``.
+a machine (or after this file changes) compiles; later processes load it from the cache (times in
+``docs/orientation.md``, measured with ``glove-rehab bench throughput``).
 """
 
 from __future__ import annotations

@@ -6,15 +6,9 @@ how fast the filter trusts gravity and the magnetic field over the gyroscope; in
 constant of the inclination is about ``acc_noise_rad_sqrt_s / gyr_noise_rad_s_sqrt_hz`` seconds and that of the
 heading about ``mag_noise_rad_sqrt_s / gyr_noise_rad_s_sqrt_hz`` seconds.
 
-The defaults (:data:`DEFAULT_SETTINGS`) are the published ones, chosen by a procedure whose result on unseen trials
-is measured: every candidate of :data:`glove.benchmarks.crossval.EKF_GRID` (72 combinations of the accelerometer
-low-pass, the gravity and heading noise densities and the magnetic norm tolerance; the gyroscope's density stays at
-its physical value, see there) is scored on the 12 shared BROAD trials at 95 Hz, the defaults are the candidate
-best on all of them (2.07 deg mean total RMSE there), and the procedure's held-out figure (settings chosen on 11
-trials, scored on the 12th) is what ``glove-rehab bench orientation`` reports: 2.29 deg leave-one-trial-out and
-2.21 deg leave-one-group-out, against 2.92 for VQF tuned the same way and 3.05 for VQF's defaults. The previous
-defaults (no low-pass, acc 0.03, mag 0.1, tolerance 0.1) measured 2.78 deg on the trials they had been checked
-on.
+The defaults (:data:`DEFAULT_SETTINGS`) are chosen by cross-validation over the BROAD trials: every candidate of
+:data:`glove.benchmarks.crossval.EKF_GRID` is scored, and ``glove-rehab bench orientation`` reports the procedure's
+held-out figure. The measured figures behind each choice are in ``docs/orientation.md``.
 """
 
 from __future__ import annotations
@@ -59,23 +53,17 @@ class OrientationSettings:
         (Laidig & Seel 2023, "VQF: Highly accurate IMU orientation estimation with bias estimation and magnetic
         disturbance rejection"): in an almost inertial frame the accelerations of a moving hand change sign
         within a second or two and average out, while gravity stays; the filter's memory is turned with each
-        correction of the frame. On BROAD's fast translation it takes the inclination error from 3.0 to about 0.6 deg.
-        The ``"vector"`` model only (the paper's ``"euler"`` model observes the raw accelerometer). On the
-        simulated glove (full layout, 4 held-out CyberGlove repetitions, calibrated) it costs 0.15 deg of median
-        joint RMSE on clean motion (0.85 to 1.00 deg) and gains under local magnetic sources (steel table: worst
-        joint 19.5 to 11.2 deg; phone at 10 cm: 11.3 to 9.5 deg), measured with the previous defaults as the
-        baseline.
+        correction of the frame. The ``"vector"`` model only (the paper's ``"euler"`` model observes the raw
+        accelerometer). What it gains on BROAD and costs on the simulated glove: ``docs/orientation.md``.
     acc_rejection_m_s2
         Scale of the down-weighting during linear acceleration: the gravity observation variance is multiplied
         by ``1 + (| |a| - g | / acc_rejection_m_s2)**2``; ``math.inf`` turns it off.
     acc_gate_m_s2
         The gravity observation is skipped altogether when ``| |a| - g |`` exceeds this, m/s^2.
 
-        Both are off by default, on measurement: because the gravity observation is linear in the acceleration,
-        a moving hand's accelerations average out (in the low-pass and over the correction time constant)
-        instead of tilting the estimate, and on BROAD (95 Hz, previous defaults) down-weighting at 3 m/s^2 raised
-        the mean total error from 2.8 to 5.0 deg, and a 2 g gate to 3.0 deg: what is rejected is information.
-        They are there for sensors that report impacts as huge spikes.
+        Both are off by default, on measurement (``docs/orientation.md``): the gravity observation is linear in
+        the acceleration, so a moving hand's accelerations average out instead of tilting the estimate, and what
+        is rejected is information. They are there for sensors that report impacts as huge spikes.
     mag_noise_rad_sqrt_s
         Density of the magnetic heading observation, rad*sqrt(s).
     mag_norm_tolerance

@@ -1,6 +1,6 @@
 """Joint solvers: joint angles (N, 20) from IMU segment orientations relative to the palm.
 
-:func:`make_solver` picks :class:`FullLayoutSolver` when every joint but the DIPs lies between two IMUs
+:func:`solver_for_layout` picks :class:`FullLayoutSolver` when every joint but the DIPs lies between two IMUs
 (decomposition of relative orientations) and otherwise MAP inverse kinematics in the synergy subspace: under
 the shipped mixture of a grasp and a rehabilitation prior (:class:`MixtureSolver`), or :class:`SynergySolver`
 under one given model. All expose ``solve((N, S, 3, 3)) -> (N, 20)``, ``step((S, 3, 3)) -> (20,)`` with the
@@ -17,7 +17,7 @@ from glove.solver.synergy_solver import DEFAULT_NOISE_DEG, SynergySolver
 from glove.synergy.model import SynergyModel
 
 
-def make_solver(
+def solver_for_layout(
     hand: Hand, sensor_segments, model: SynergyModel | None = None, noise_deg: float = DEFAULT_NOISE_DEG, **kwargs
 ):
     """The joint solver for a layout: full decomposition when possible, else synergy-subspace IK.
@@ -43,15 +43,16 @@ def make_solver(
 def load_compiled_code(hand: Hand, sensor_segments) -> None:
     """Load the compiled kernels the layout's solver runs on, before a live session needs them.
 
-    numba loads a kernel from its cache at the kernel's first call: 0.3-0.9 s on this machine for the reduced
-    layout's solver, paid on the first frame solved. In a live session that first frame comes when the
-    reference pose is found, with seconds of frames waiting behind it, which then reach the recorder that much
-    later (and are lost if the process is killed meanwhile). Solving one posture with a throwaway solver of the
-    same kind moves that cost before the session starts; the session's own solver keeps its state untouched.
+    numba loads a kernel from its cache at the kernel's first call (up to about a second for the reduced layout's
+    solver, ``docs/orientation.md``), paid on the first frame solved. In a live session that first frame comes
+    when the reference pose is found, with seconds of frames waiting behind it, which then reach the recorder
+    that much later (and are lost if the process is killed meanwhile). Solving one posture with a throwaway
+    solver of the same kind moves that cost before the session starts; the session's own solver keeps its state
+    untouched.
     """
     import numpy as np
 
-    solver = make_solver(hand, sensor_segments)
+    solver = solver_for_layout(hand, sensor_segments)
     rotations = np.broadcast_to(np.eye(3), (1, len(tuple(sensor_segments)), 3, 3)).copy()
     if hasattr(solver, "solve_with_sd"):
         solver.solve_with_sd(rotations)
@@ -59,5 +60,5 @@ def load_compiled_code(hand: Hand, sensor_segments) -> None:
         solver.solve(rotations)
 
 
-__all__ = ["FullLayoutSolver", "MixtureSolver", "SynergySolver", "make_solver", "covers_all_joints",
+__all__ = ["FullLayoutSolver", "MixtureSolver", "SynergySolver", "solver_for_layout", "covers_all_joints",
            "load_compiled_code", "DEFAULT_NOISE_DEG"]

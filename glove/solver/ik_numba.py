@@ -19,8 +19,8 @@ default, ``dip='coupling'`` without warm start (the DIP rows of ``dtheta/du`` ar
 options run the numpy path. Held to the numpy path and to the outputs before the kernel existed by
 ``tests/glove/test_solver_reference.py``.
 
-Compilation: ``cache=True`` keeps the machine code in ``__pycache__`` beside this file (a few seconds of CPU
-the first time on a machine, then loaded from the cache).
+Compilation: ``cache=True`` keeps the machine code in ``__pycache__`` beside this file (compiled the
+first time on a machine, then loaded from the cache; times in ``docs/orientation.md``).
 """
 
 from __future__ import annotations
