@@ -126,7 +126,8 @@ class AppContext(QObject):
         # and the sessions, so a calibration the wizard stores is found again by the sessions. The wizard's
         # scripted calibration motion runs with the glove's seed as its own seed (a scenario's glove_seed
         # defaults to its seed, so the URL stays what it was when scripted streams had no glove_seed); a
-        # session's patient gets a new seed and names the glove by glove_seed.
+        # session's patient gets a new seed and names the glove by glove_seed. Any other scripted motion (the
+        # live view's) gets a new seed and no glove_seed: another simulated glove each time.
         glove_seed = keys.read(self.settings, keys.GLOVE_SIM_GLOVE_SEED)
         hand = self.sim_hand or self.exercise_hand
         if hand == "left":

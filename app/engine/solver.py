@@ -24,7 +24,7 @@ def make_solver(glove: GloveInfo, hand: Hand):
         module = importlib.import_module("glove.solver")
     except ImportError:
         return None
-    factory = getattr(module, "make_solver", None)
+    factory = getattr(module, "solver_for_layout", None)
     if factory is None:
         return None
     solver = factory(hand, glove.sensor_segments)

@@ -122,7 +122,7 @@ def run_session(db, patient: str, protocol, source_url: str, hand_length_mm: flo
     from assessment.session import GuidedSession, SessionError, patient_hand_length, session_hand
     from assessment.session.sides import GloveSideUnknown, WrongGlove
     from glove.pipeline import Pipeline, PipelineError
-    from glove.solver import load_compiled_code, make_solver
+    from glove.solver import load_compiled_code, solver_for_layout
     from glove.sources import SourceError
 
     try:
@@ -145,7 +145,7 @@ def run_session(db, patient: str, protocol, source_url: str, hand_length_mm: flo
             hand_model, hand_from = session_hand(hand_length_mm, source_url, hand_from, side=session.side)
             log(f"hand model: {session.side} hand, {hand_model.hand_length_m * 1000:.0f} mm long ({hand_from})")
             pipeline = Pipeline(glove, hand_model, calibration,
-                                solver=make_solver(hand_model, glove.sensor_segments))
+                                solver=solver_for_layout(hand_model, glove.sensor_segments))
             load_compiled_code(hand_model, glove.sensor_segments)  # not on the first frame solved: frames would wait
             session.begin(pipeline)
         except (WrongGlove, GloveSideUnknown) as exc:  # the message is the whole story

@@ -1,7 +1,8 @@
 """Whether a repetition succeeded, and the success rate over a session.
 
-Until the gesture recogniser exists, a repetition is judged by what the glove measured against what was
-asked, with three conditions, all required:
+A repetition is judged by what the glove measured against the posture that was asked, with the conditions
+below, all required. The gesture recogniser (:mod:`assessment.recognition`) judges separately which gesture the
+hand made; its verdict is stored beside this one and does not enter it:
 
 1. a movement started within ``max_reaction_s`` of the "go" cue (timing, :mod:`~assessment.metrics.timing`);
 2. attainment >= ``min_attainment``: the fraction of the asked-for excursion that was reached,

@@ -84,7 +84,7 @@ def simulated_repetitions(protocol: Protocol, settings: PatientSettings, *, solv
                           hand_model_mm: float | None = None) -> list[LabelledRepetition]:
     """Every repetition of one simulated guided session, processed like a real one (see the module docstring).
 
-    ``solver``: a joint solver (default: :func:`glove.solver.make_solver` for the layout and hand).
+    ``solver``: a joint solver (default: :func:`glove.solver.solver_for_layout` for the layout and hand).
     ``keep_samples``: keep each repetition's samples (from ``PRE_CUE_S`` before its cue to the next cue).
     ``hand_model_mm``: the hand length the pipeline assumes (default: the patient's own, as measured).
     The pipeline processes the hand the patient wears the glove on (``settings.hand``; a glove that does not
@@ -92,7 +92,7 @@ def simulated_repetitions(protocol: Protocol, settings: PatientSettings, *, solv
     """
     from glove.hand_model.hand import hand_from_size
     from glove.pipeline import reconstruct
-    from glove.solver import make_solver
+    from glove.solver import solver_for_layout
 
     calibration = glove_calibration(settings.layout, settings.glove_seed, settings.rate_hz, settings.hand)
     side = "left" if settings.hand == "left" else "right"
@@ -104,7 +104,7 @@ def simulated_repetitions(protocol: Protocol, settings: PatientSettings, *, solv
     for _ in range(3):
         sim = simulate_guided_session(protocol, settings, go)
         rec = sim.recording
-        out = reconstruct(rec, hand, calibration, solver=solver or make_solver(hand, rec.glove.sensor_segments))
+        out = reconstruct(rec, hand, calibration, solver=solver or solver_for_layout(hand, rec.glove.sensor_segments))
         t = out.device_timestamp_us * 1e-6
         runner = ProtocolRunner(protocol)
         events = runner.feed(t, out.angles_rad)

@@ -61,18 +61,30 @@ class SessionError(RuntimeError):
 
 @dataclass(frozen=True)
 class Update:
-    """Something the session did that an adapter shows.
+    """Something the session did that an adapter shows: one of the runner's events, or the recording's stop.
 
-    ``kind``: ``event`` (a runner event; a segmented repetition carries its ``recognition`` and its
-    ``row``/``summary`` as the terminal and the window show it) or ``recording_stopped`` (``message``).
+    The type says which (no kind string to compare): ``event`` is the runner's own dataclass
+    (:class:`~assessment.protocols.Cue`, :class:`~assessment.protocols.RepetitionSegmented`, ...), or None when the
+    recording stopped (a write failed; ``message`` says why) and the session with it.
+
+    Attributes
+    ----------
+    event : the runner's event, or None: the recording stopped.
+    recognition : for a segmented repetition, what the recogniser made of it.
+    row, summary : for a segmented repetition, the repetition as the terminal (``--json``) and the window show it.
+    message : why the recording stopped ("" for an event).
     """
 
-    kind: str
     event: Event | None = None
     recognition: object | None = None
     row: dict = field(default_factory=dict)
     summary: dict = field(default_factory=dict)
     message: str = ""
+
+    @property
+    def recording_stopped(self) -> bool:
+        """The recording stopped (and the session with it): the update carries no event, only ``message``."""
+        return self.event is None
 
 
 class GuidedSession:
@@ -187,7 +199,8 @@ class GuidedSession:
              out: PipelineOutput) -> list[Update]:
         """A chunk of raw frames and what the pipeline made of it; returns what to show.
 
-        A failure to write (full disk) ends the session: it returns a ``recording_stopped`` update.
+        A failure to write (full disk) ends the session: it returns an update whose ``recording_stopped`` is
+        true.
         """
         if self.done or self.recorder is None or self.recorder.stopped is not None:
             return []
@@ -245,7 +258,7 @@ class GuidedSession:
 
     def _stopped(self, exc: RecordingStopped) -> Update:
         self.status, self.message, self.done = "failed", str(exc), True
-        return Update("recording_stopped", message=str(exc))
+        return Update(message=str(exc))
 
     def _handle(self, events: list[Event]) -> list[Update]:
         """Store the runner's events, repetitions and metrics; what to show of them."""
@@ -267,7 +280,7 @@ class GuidedSession:
                 self.summaries.append(summary)
                 self.log(f"{e.t_s:7.1f} s  repetition {r.index + 1}/{self.protocol.reps}: cued {r.gesture}, recognised "
                          f"{rec.label} ({100 * rec.confidence:.0f} %), {'success' if r.success else 'not successful'}")
-                updates.append(Update("event", e, recognition=rec, row=row, summary=summary))
+                updates.append(Update(e, recognition=rec, row=row, summary=summary))
                 continue
             if isinstance(e, Cue):
                 label = f"[{e.repetition + 1}/{self.protocol.reps}] " if e.repetition >= 0 else ""
@@ -282,7 +295,7 @@ class GuidedSession:
                 self.log(f"{e.t_s:7.1f} s  {e.kind.replace('_', ' ')}")
                 if isinstance(e, CalibrationFailed):
                     self.done = True
-            updates.append(Update("event", e))
+            updates.append(Update(e))
         return updates
 
     # --- ending --------------------------------------------------------------------------------------

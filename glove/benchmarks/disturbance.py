@@ -85,7 +85,7 @@ def measure(folder: Path, repetitions: int, layouts: tuple[str, ...], constraint
     from glove.hand_model.hand import hand_from_size
     from glove.pipeline import PipelineSettings, reconstruct
     from glove.simulator.scenario import Scenario, run_scenario
-    from glove.solver import make_solver
+    from glove.solver import solver_for_layout
     from glove.synergy.model import load_synergy_model
 
     if subjects is None:
@@ -113,7 +113,7 @@ def measure(folder: Path, repetitions: int, layouts: tuple[str, ...], constraint
                 rec = run_scenario(Scenario(motion=str(path), layout=layout, seed=i, glove_seed=glove,
                                             hand_length_mm=length, repetition=rep, **options))
                 cal = None if name == "uncalibrated" else cals[glove]
-                solver = make_solver(hand, rec.glove.sensor_segments)
+                solver = solver_for_layout(hand, rec.glove.sensor_segments)
                 est = reconstruct(rec, hand, cal, settings, solver=solver).angles_rad
                 scored = rec.truth.phase_labels == "motion"
                 d = est[scored] - rec.truth.angles_rad[scored]

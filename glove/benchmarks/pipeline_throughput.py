@@ -61,9 +61,9 @@ class OtherCoreLoad:
 def _live_latency(rec, hand, cal, n_live: int) -> tuple[list[float], float]:
     """Seconds of each one-frame ``Pipeline.feed`` after the reference, and the reference's catch-up."""
     from glove.pipeline import Pipeline
-    from glove.solver import make_solver
+    from glove.solver import solver_for_layout
 
-    p = Pipeline(rec.glove, hand, cal, solver=make_solver(hand, rec.glove.sensor_segments))
+    p = Pipeline(rec.glove, hand, cal, solver=solver_for_layout(hand, rec.glove.sensor_segments))
     lat, catch_up = [], 0.0
     for k in range(n_live):
         t0 = time.perf_counter()
@@ -96,14 +96,14 @@ def measure_pipeline(minutes: float = 10.0, live_seconds: float = 30.0, rate_hz:
     """Reprocessing time and live latency for both layouts (see the module docstring)."""
     from glove.hand_model.hand import hand_from_size
     from glove.pipeline import reconstruct
-    from glove.solver import make_solver
+    from glove.solver import solver_for_layout
 
     hand = hand_from_size(180.0)
     out = {}
     for layout in ("reduced", "full"):
         rec, cal = _session(layout, minutes, rate_hz)
         t0 = time.perf_counter()
-        res = reconstruct(rec, hand, cal, solver=make_solver(hand, rec.glove.sensor_segments))
+        res = reconstruct(rec, hand, cal, solver=solver_for_layout(hand, rec.glove.sensor_segments))
         batch_s = time.perf_counter() - t0
         assert res.angles_rad.shape[0] == rec.n_frames
         n_live = min(rec.n_frames, int(live_seconds * rate_hz))

@@ -91,7 +91,7 @@ def run(args: argparse.Namespace) -> int:
     from glove.hand_model.hand import hand_from_size
     from glove.pipeline import reconstruct
     from glove.simulator.scenario import Scenario, run_scenario
-    from glove.solver import make_solver
+    from glove.solver import solver_for_layout
     from glove.synergy.model import load_synergy_model
 
     model = load_synergy_model()
@@ -129,7 +129,7 @@ def run(args: argparse.Namespace) -> int:
                              repetition=rep, hand=side)
                 rec = run_scenario(s)
                 out = reconstruct(rec, hand, cals[(lay, glove, side)],
-                                  solver=make_solver(hand, rec.glove.sensor_segments))
+                                  solver=solver_for_layout(hand, rec.glove.sensor_segments))
                 scored = rec.truth.phase_labels == "motion"
                 truth = rec.truth.angles_rad[scored]
                 est = out.angles_rad[scored]

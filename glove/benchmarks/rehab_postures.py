@@ -123,7 +123,7 @@ def run_pipeline(layout: str, patients, reps: int, gloves: int):
     from glove.hand_model.hand import hand_from_size
     from glove.pipeline import reconstruct
     from glove.simulator.scenario import Scenario, run_scenario
-    from glove.solver import make_solver
+    from glove.solver import solver_for_layout
     from glove.synergy.rehab import REHAB_GESTURES
 
     cals = {g: _calibrate(layout, g) for g in range(gloves)}
@@ -136,7 +136,7 @@ def run_pipeline(layout: str, patients, reps: int, gloves: int):
             s = Scenario(motion=gesture, layout=layout, reps=reps, seed=seed * 10 + g, glove_seed=i % gloves,
                          hand_length_mm=length, impairment=imp)
             rec = run_scenario(s)
-            solver = RecordingSD(make_solver(hand, rec.glove.sensor_segments))
+            solver = RecordingSD(solver_for_layout(hand, rec.glove.sensor_segments))
             out = reconstruct(rec, hand, cals[i % gloves], solver=solver)
             t = rec.truth
             for d, v in peak_errors(gesture, t.angles_rad, out.angles_rad, t.rep_index).items():
@@ -178,7 +178,7 @@ def cue_conditioned(patients, noise_deg: float = 2.0) -> dict:
     from glove.hand_model.kinematics import forward
     from glove.hardware.layouts import layout_segments
     from glove.motion import MotionSpec, scripted_motion
-    from glove.solver import make_solver
+    from glove.solver import solver_for_layout
     from glove.solver.synergy_solver import SynergySolver
     from glove.synergy.fit import fit_synergy_arrays
     from glove.synergy.rehab import rehab_postures
@@ -195,7 +195,7 @@ def cue_conditioned(patients, noise_deg: float = 2.0) -> dict:
     cue_holds = fit_synergy_arrays(np.concatenate(holds))
     solvers = {"cue prior, fist sessions": SynergySolver(hand_from_size(180.0), segs, model=cue_sessions),
                "cue prior, fist holds": SynergySolver(hand_from_size(180.0), segs, model=cue_holds),
-               "shipped": make_solver(hand_from_size(180.0), segs)}
+               "shipped": solver_for_layout(hand_from_size(180.0), segs)}
     peaks = {"true": {f: [] for f in FINGERS}, **{k: {f: [] for f in FINGERS} for k in solvers}}
     rng = np.random.default_rng(0)
     for seed, imp, length in patients:

@@ -20,7 +20,7 @@ from glove.hand_model.hand import hand_from_size, joint_limits_rad
 from glove.hand_model.joints import JOINT_NAMES, SEGMENT_INDEX
 from glove.hand_model.kinematics import forward
 from glove.hardware.layouts import layout_segments
-from glove.solver import make_solver
+from glove.solver import solver_for_layout
 from glove.synergy.model import SynergyModel, load_synergy_model
 
 PAPER_LAYOUT = ("palm", "thumb_distal", "index_middle", "middle_middle", "ring_middle", "little_middle")
@@ -74,7 +74,7 @@ def run_cases(model: SynergyModel, trajectories, noise_deg: float, hand_lengths_
             if kw == "gauss-clip":
                 ik, solve = _gaussian_baseline(model, segs, noise_deg, True)
             elif kw != "mean":
-                solver = make_solver(hand_from_size(180.0), segs, model=model, noise_deg=noise_deg, **kw)
+                solver = solver_for_layout(hand_from_size(180.0), segs, model=model, noise_deg=noise_deg, **kw)
             for t, rot in zip(trajectories, pose_cache):
                 r = noisy_relative_rotations(rot[:, cols], noise_deg, 100.0, rng)
                 if kw == "mean":

@@ -26,7 +26,7 @@ from glove.benchmarks.pipeline_throughput import measure_pipeline, print_pipelin
 from glove.cli.options import bounded_float, bounded_int
 from glove.orientation import OrientationFilter, estimate
 from glove.orientation.filter import numba_available
-from glove.orientation.synthetic import Recording, glove_recording
+from glove.orientation.synthetic import SyntheticRecording, glove_recording
 from glove.ranges import RATE_RANGE_HZ
 
 
@@ -46,7 +46,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-pipeline", action="store_true", help="measure the orientation filter only")
 
 
-def _per_frame(rec: Recording, backend: str, latencies: list[float]) -> None:
+def _per_frame(rec: SyntheticRecording, backend: str, latencies: list[float]) -> None:
     n, s = rec.gyr_rad_s.shape[:2]
     f = OrientationFilter(s, rec.rate_hz, backend=backend)
     clock = time.perf_counter
@@ -57,13 +57,13 @@ def _per_frame(rec: Recording, backend: str, latencies: list[float]) -> None:
         latencies.append(clock() - t0)
 
 
-def _batch_numpy_inputs(rec: Recording) -> None:
+def _batch_numpy_inputs(rec: SyntheticRecording) -> None:
     f = OrientationFilter(rec.gyr_rad_s.shape[1], rec.rate_hz, backend="numba")
     f.compiled_inputs = False
     f.run(rec.gyr_rad_s, rec.acc_m_s2, rec.mag_uT)
 
 
-def _imufusion(rec: Recording) -> None:
+def _imufusion(rec: SyntheticRecording) -> None:
     import imufusion
 
     n, s = rec.gyr_rad_s.shape[:2]
@@ -84,7 +84,7 @@ def _imufusion(rec: Recording) -> None:
             ahrs.get_quaternion()
 
 
-def _numba_first_call_s(rec: Recording) -> float:
+def _numba_first_call_s(rec: SyntheticRecording) -> float:
     """Seconds from nothing numba-related loaded to the first two-frame run done (import, cache load or compile)."""
     t0 = time.perf_counter()
     OrientationFilter(rec.gyr_rad_s.shape[1], rec.rate_hz, backend="numba").run(

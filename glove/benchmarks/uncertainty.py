@@ -257,7 +257,7 @@ def collect(args: argparse.Namespace, layouts=("full", "reduced")):
     from glove.hand_model.hand import hand_from_size
     from glove.pipeline import reconstruct
     from glove.simulator.scenario import Scenario, run_scenario
-    from glove.solver import make_solver
+    from glove.solver import solver_for_layout
     from glove.synergy.model import load_synergy_model
 
     subjects, jobs = _jobs(args)
@@ -275,11 +275,11 @@ def collect(args: argparse.Namespace, layouts=("full", "reduced")):
             rec = run_scenario(Scenario(layout=lay, seed=seed, glove_seed=glove, hand_length_mm=length, **kw))
             segs = rec.glove.sensor_segments
             if lay == "full":
-                solver = make_solver(hand, segs)
+                solver = solver_for_layout(hand, segs)
             elif kind == "real" and fold in trained:
                 solver = _left_out_solver(hand, segs, fold, ALL_SUBJECTS, args.motion_data, priors)
             else:
-                solver = make_solver(hand, segs, group_sd_scales={})
+                solver = solver_for_layout(hand, segs, group_sd_scales={})
             out = reconstruct(rec, hand, cals[(lay, glove)], solver=solver)
             labels = rec.truth.phase_labels
             moving = (labels == "motion") if kind == "real" else ~np.isin(labels, ("reference", "transition"))

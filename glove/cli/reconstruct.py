@@ -34,7 +34,7 @@ def run(args: argparse.Namespace) -> int:
     from glove.hand_model.hand import hand_from_size
     from glove.hand_model.joints import JOINT_NAMES
     from glove.pipeline import PipelineError, reconstruct
-    from glove.solver import make_solver
+    from glove.solver import solver_for_layout
 
     try:
         rec = load(args.inp)
@@ -51,7 +51,7 @@ def run(args: argparse.Namespace) -> int:
                   file=sys.stderr)
         side = args.hand or (rec.glove.hand if rec.glove.hand in ("left", "right") else "right")
         hand = hand_from_size(args.hand_length_mm, args.hand_breadth_mm, side=side)
-        out = reconstruct(rec, hand, calibration, solver=make_solver(hand, rec.glove.sensor_segments))
+        out = reconstruct(rec, hand, calibration, solver=solver_for_layout(hand, rec.glove.sensor_segments))
     except (RecordingError, ValueError, PipelineError) as exc:
         print(f"glove-rehab reconstruct: {exc}", file=sys.stderr)
         return 2

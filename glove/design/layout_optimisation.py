@@ -28,7 +28,7 @@ from glove import quaternion as quat
 from glove.hand_model.hand import hand_from_size
 from glove.hand_model.joints import JOINT_NAMES, N_JOINTS, SEGMENT_INDEX, SEGMENT_NAMES
 from glove.hand_model.kinematics import forward
-from glove.solver import make_solver
+from glove.solver import solver_for_layout
 from glove.solver.geometry import digit_geometry, segment_position
 from glove.synergy.model import SynergyModel
 
@@ -161,7 +161,7 @@ def evaluate_layout(
     default hand (orientations do not depend on size)."""
     segs = tuple(sensor_segments)
     cols = [SEGMENT_INDEX[s] for s in segs]
-    solver = make_solver(hand_from_size(180.0), segs, model=model, noise_deg=max(noise_deg, 0.0),
+    solver = solver_for_layout(hand_from_size(180.0), segs, model=model, noise_deg=max(noise_deg, 0.0),
                          **(solver_kwargs or {}))
     sq = np.zeros(N_JOINTS)
     count = 0

@@ -14,8 +14,9 @@ GRAVITY_M_S2 = 9.81
 
 
 @dataclass(frozen=True)
-class Recording:
-    """Simulated IMU recording with its truth.
+class SyntheticRecording:
+    """Simulated IMU samples with their true orientations (SI units, no glove description: not a file
+    :class:`glove.files.recording.Recording`).
 
     Attributes
     ----------
@@ -77,7 +78,7 @@ def sense(
     mag_disturbance_enu_uT: np.ndarray | None = None,
     field_enu_uT: np.ndarray = FIELD_ENU_UT,
     seed: int = 1,
-) -> Recording:
+) -> SyntheticRecording:
     """Measured samples of an orientation trajectory.
 
     Parameters
@@ -101,7 +102,7 @@ def sense(
     field = np.broadcast_to(np.asarray(field_enu_uT, float), shape)
     if mag_disturbance_enu_uT is not None:
         field = field + mag_disturbance_enu_uT
-    return Recording(
+    return SyntheticRecording(
         rate_hz=rate_hz,
         q_true=q_true,
         gyr_rad_s=omega_rad_s + gyr_bias_rad_s + rng.normal(0.0, gyr_noise_rad_s, shape),
@@ -116,7 +117,7 @@ def random_orientations(n: int, seed: int = 0) -> np.ndarray:
     return quat.normalize(rng.normal(size=(n, 4)))
 
 
-def glove_recording(n_frames: int, n_sensors: int = 12, rate_hz: float = 100.0, seed: int = 0) -> Recording:
+def glove_recording(n_frames: int, n_sensors: int = 12, rate_hz: float = 100.0, seed: int = 0) -> SyntheticRecording:
     """A glove in use: S sensors turning smoothly (1 rad/s rms per axis) in a clean field, with small biases."""
     omega = smooth_rates(n_frames, n_sensors, rate_hz, 1.0, seed=seed)
     q = integrate(random_orientations(n_sensors, seed), omega, rate_hz)

@@ -13,7 +13,7 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
-from assessment.protocols import load_protocol
+from assessment.protocols import Cue, load_protocol
 from assessment.recognition import SessionRecogniser, recognise_postures
 from assessment.recognition.dataset import SimulatedPatientSpec, patient_repetitions
 from glove.motion import GESTURES
@@ -96,7 +96,7 @@ def test_session_recogniser_follows_the_runner_events():
         rec.feed(t, joints)
         events = runner.feed(t, joints)
         for e in events:
-            if e.kind == "cue" and e.step == "go":
+            if isinstance(e, Cue) and e.step == "go":
                 patient.cue(e.gesture, e.t_s, hold_s=max(0.5, e.release_due_s - e.t_s - 0.9))
         answered += rec.events(events)
         assert rec._t.size <= (p.timing.repetition_s + 3.0) * 100 + 20

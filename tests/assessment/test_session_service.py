@@ -11,7 +11,7 @@ from assessment.protocols import load_protocol
 from assessment.session import GuidedSession, session_hand
 from assessment.storage import Database
 from glove.pipeline import Pipeline
-from glove.solver import make_solver
+from glove.solver import solver_for_layout
 
 SIM = "sim://?layout=reduced&impairment=0.2&seed=11&glove_seed=12&speed=max"
 
@@ -21,7 +21,7 @@ def start(db: Database, reps: int = 2, side: str = "right") -> tuple[GuidedSessi
     session = GuidedSession(db, db.add_patient("P"), load_protocol("fist_clench", reps), sim, hand=side)
     glove = session.open_source().read_hello()
     hand, _ = session_hand(None, sim, side=side)
-    pipeline = Pipeline(glove, hand, session.calibration(glove), solver=make_solver(hand, glove.sensor_segments))
+    pipeline = Pipeline(glove, hand, session.calibration(glove), solver=solver_for_layout(hand, glove.sensor_segments))
     session.begin(pipeline)
     return session, pipeline
 
@@ -52,7 +52,7 @@ def test_a_full_disk_mid_session_fails_the_session_cleanly(tmp_path):
             session.finish("done")
         finally:
             session.source.close()
-        stopped = [u for u in updates if u.kind == "recording_stopped"]
+        stopped = [u for u in updates if u.recording_stopped]
         assert len(stopped) == 1 and "disk is full" in stopped[0].message
         assert session.done and session.status == "failed"
         info = db.session(session.session_id)

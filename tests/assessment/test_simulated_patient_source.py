@@ -23,7 +23,7 @@ from assessment.simulated_patient_source import (
 from glove.hand_model.hand import hand_from_size
 from glove.motion import GESTURES
 from glove.pipeline import Pipeline
-from glove.solver import make_solver
+from glove.solver import solver_for_layout
 from glove.sources import SourceError, open_source
 from glove.sources.recorded import RecordingSource
 
@@ -145,7 +145,7 @@ def test_the_patient_follows_the_cues_and_the_stream_is_one_simulation_of_them()
     src = CuedSimulatedGlove("sim://", p, settings)
     glove = src.read_hello()
     hand = hand_from_size(settings.hand_length_mm)
-    pipe = Pipeline(glove, hand, None, solver=make_solver(hand, glove.sensor_segments))
+    pipe = Pipeline(glove, hand, None, solver=solver_for_layout(hand, glove.sensor_segments))
     runner = ProtocolRunner(p)
     src.attach(runner)
     frames, go = [], []

@@ -140,7 +140,7 @@ def test_reference_detection_is_causal():
 @pytest.mark.parametrize("hand_side", ["right", "left"])
 @pytest.mark.parametrize("layout", ["full", "reduced"])
 def test_joint_angles_and_their_sd_live_equal_batch(layout, hand_side):
-    from glove.solver import make_solver
+    from glove.solver import solver_for_layout
 
     rec = run_scenario(Scenario(motion="fist_clench", layout=layout, reps=1, seed=SEED, impairment=0.2, hand=hand_side))
     n = min(rec.n_frames, 700)
@@ -149,8 +149,8 @@ def test_joint_angles_and_their_sd_live_equal_batch(layout, hand_side):
         raw_acc=rec.raw_acc[:n], raw_mag=rec.raw_mag[:n], imu_status=rec.imu_status[:n],
     )  # fmt: skip
     hand = hand_from_size(180.0, side=hand_side)
-    batch = reconstruct(part, hand, None, solver=make_solver(hand, rec.glove.sensor_segments))
-    p = Pipeline(rec.glove, hand, None, solver=make_solver(hand, rec.glove.sensor_segments))
+    batch = reconstruct(part, hand, None, solver=solver_for_layout(hand, rec.glove.sensor_segments))
+    p = Pipeline(rec.glove, hand, None, solver=solver_for_layout(hand, rec.glove.sensor_segments))
     pieces, k, rng = [], 0, np.random.default_rng(1)
     while k < n:
         sl = slice(k, min(n, k + int(rng.integers(1, 30))))
@@ -167,7 +167,7 @@ def test_joint_angles_and_their_sd_live_equal_batch(layout, hand_side):
 @pytest.fixture(scope="module")
 def mirrored_sessions():
     """The same motion on a right and a left hand (same seeds), each with its glove's own calibration."""
-    from glove.solver import make_solver
+    from glove.solver import solver_for_layout
 
     out = {}
     for layout in ("full", "reduced"):
@@ -177,7 +177,7 @@ def mirrored_sessions():
             rec = run_scenario(Scenario(motion="fist_clench", layout=layout, reps=2, seed=3, impairment=0.2,
                                         hand=hand_side))
             hand = hand_from_size(180.0, side=hand_side)
-            solver = make_solver(hand, rec.glove.sensor_segments)
+            solver = solver_for_layout(hand, rec.glove.sensor_segments)
             out[layout, hand_side] = rec, reconstruct(rec, hand, cal, solver=solver)
     return out
 

@@ -14,7 +14,7 @@ from glove.hand_model.joints import FINGERS, JOINT_NAMES, SEGMENT_INDEX, indices
 from glove.hand_model.kinematics import forward
 from glove.hardware.layouts import layout_segments
 from glove.motion import MotionSpec, scripted_motion
-from glove.solver import MixtureSolver, SynergySolver, make_solver
+from glove.solver import MixtureSolver, SynergySolver, solver_for_layout
 from glove.solver.mixture import undetermined_joints, unobserved_joints
 from glove.synergy import load_synergy_model
 from glove.synergy.dip import DIP_COUPLING_SD_RAD
@@ -41,7 +41,8 @@ def hand():
 def test_solve_with_sd_gives_solves_angles_and_live_equals_batch(hand, kind):
     _, rot = measured("fist_clench", seed=7, impairment=0.3)
     rot = rot[::4][:120]
-    solver = make_solver(hand, REDUCED, model=load_synergy_model()) if kind == "single" else make_solver(hand, REDUCED)
+    model = load_synergy_model() if kind == "single" else None
+    solver = solver_for_layout(hand, REDUCED, model=model)
     th, sd = solver.solve_with_sd(rot)
     solver.reset()
     np.testing.assert_array_equal(solver.solve(rot), th)
@@ -91,7 +92,7 @@ def test_joints_the_prior_decides_say_they_are_estimated(hand):
         "middle_pip_flex", "middle_dip_flex", "ring_pip_flex", "ring_dip_flex", "little_mcp_flex",
         "little_mcp_abd", "little_pip_flex", "little_dip_flex"]  # fmt: skip
     m, rot = measured("fist_clench", seed=11, impairment=0.0)
-    th, sd = make_solver(hand, REDUCED).solve_with_sd(rot)
+    th, sd = solver_for_layout(hand, REDUCED).solve_with_sd(rot)
     hold = m.phase_labels == "hold"
     sd_deg = np.degrees(np.median(sd[hold], axis=0))
     for name in ("little_mcp_flex", "little_pip_flex", "ring_pip_flex", "index_mcp_flex", "middle_pip_flex"):
@@ -119,9 +120,9 @@ def test_rehab_postures_of_held_out_patients_reach_their_peaks(hand):
     # Issue 11 targets: median <= 10 deg, worst finger <= 20. Measured here: median 5.5, worst finger 16.3
     # (the little finger, 5 repetitions); the grasp prior alone reads the little finger 104 deg short.
     assert all(10 * s < TRAIN_SEED_BASE for _, s, _, _ in CASES)
-    shipped = _peak_summary(make_solver(hand, REDUCED), CASES)
+    shipped = _peak_summary(solver_for_layout(hand, REDUCED), CASES)
     assert shipped["median_deg"] <= 10.0 and shipped["worst_finger_deg"] <= 20.0, shipped
-    grasp = _peak_summary(make_solver(hand, REDUCED, model=load_synergy_model()), CASES)
+    grasp = _peak_summary(solver_for_layout(hand, REDUCED, model=load_synergy_model()), CASES)
     assert grasp["per_digit"]["little"]["median_abs_deg"] > 40.0, grasp
 
 
@@ -133,7 +134,7 @@ def test_a_hand_that_closes_half_way_is_read_half_closed(hand):
     half = rest + 0.5 * (m.angles_rad - rest)
     rot = forward(hand, half).segment_rotation[:, [SEGMENT_INDEX[s] for s in REDUCED]]
     rot = noisy_relative_rotations(rot, 2.0, 100.0, np.random.default_rng(31))
-    est = make_solver(hand, REDUCED).solve(rot)
+    est = solver_for_layout(hand, REDUCED).solve(rot)
     for f in FINGERS:
         idx = DIGIT_FLEXION[f]
         true_peak, read = np.degrees(half[:, idx].sum(1).max()), np.degrees(est[:, idx].sum(1).max())
@@ -157,7 +158,7 @@ def test_shipped_rehab_component_and_its_provenance():
     assert 0.0 < prov["mixture_weight"] < 0.5
     assert prov["n_patients"] >= 10 and prov["fitted_by"] == "glove.synergy.fit.fit_rehab_model"
     assert str(TRAIN_SEED_BASE) in prov["patient_seeds"]
-    solver = make_solver(default_hand(), REDUCED)
+    solver = solver_for_layout(default_hand(), REDUCED)
     assert isinstance(solver, MixtureSolver) and len(solver.components) == 2
     np.testing.assert_allclose(solver.weights, [1 - prov["mixture_weight"], prov["mixture_weight"]])
 

@@ -16,7 +16,7 @@ from glove.hand_model.handedness import F, mirror_rotations
 from glove.hand_model.joints import FINGERS, JOINT_INDEX, JOINT_NAMES, SEGMENT_INDEX, SEGMENT_NAMES, indices
 from glove.hand_model.kinematics import forward, jacobians
 from glove.hardware.layouts import layout_segments
-from glove.solver import FullLayoutSolver, MixtureSolver, SynergySolver, make_solver
+from glove.solver import FullLayoutSolver, MixtureSolver, SynergySolver, solver_for_layout
 from glove.solver.geometry import digit_geometry, rotation_log, segment_jacobians, segment_rotations
 from glove.synergy import DIP_COUPLING, load_synergy_model
 
@@ -112,9 +112,9 @@ def test_full_layout_sensor_order_does_not_matter(hand):
 def test_full_layout_solver_refuses_a_reduced_layout(hand):
     with pytest.raises(ValueError, match="SynergySolver"):
         FullLayoutSolver(hand, REDUCED)
-    assert isinstance(make_solver(hand, FULL), FullLayoutSolver)
-    assert isinstance(make_solver(hand, REDUCED), MixtureSolver)
-    assert isinstance(make_solver(hand, REDUCED, model=load_synergy_model()), SynergySolver)
+    assert isinstance(solver_for_layout(hand, FULL), FullLayoutSolver)
+    assert isinstance(solver_for_layout(hand, REDUCED), MixtureSolver)
+    assert isinstance(solver_for_layout(hand, REDUCED, model=load_synergy_model()), SynergySolver)
 
 
 def test_full_layout_noise_gives_errors_of_the_noise_size(hand):
@@ -258,7 +258,7 @@ def held_out():
 
 
 def _held_out_rmse(hand, trajectories, segments, noise_deg, **kwargs):
-    solver = make_solver(hand, segments, noise_deg=max(noise_deg, 0.0), **kwargs)
+    solver = solver_for_layout(hand, segments, noise_deg=max(noise_deg, 0.0), **kwargs)
     rng = np.random.default_rng(0)
     est, truth = [], []
     for t in trajectories:

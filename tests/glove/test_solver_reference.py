@@ -25,7 +25,7 @@ from glove.hand_model.hand import hand_from_size, joint_limits_rad
 from glove.hand_model.joints import SEGMENT_INDEX
 from glove.hand_model.kinematics import forward
 from glove.hardware.layouts import layout_segments
-from glove.solver import SynergySolver, make_solver
+from glove.solver import SynergySolver, solver_for_layout
 from glove.synergy.model import load_rehab_model, load_synergy_model
 
 REFERENCE = Path(__file__).parent / "data" / "solver_reference.npz"
@@ -58,14 +58,14 @@ def _outputs(**backend) -> dict:
     out = {}
     r = _inputs("reduced")
     segs = layout_segments("reduced")
-    out["reduced_angles"], out["reduced_sd"] = make_solver(hand, segs, **backend).solve_with_sd(r)
-    plain = make_solver(hand, segs, group_sd_scales={}, determined_scale_power=1.0, **backend)
+    out["reduced_angles"], out["reduced_sd"] = solver_for_layout(hand, segs, **backend).solve_with_sd(r)
+    plain = solver_for_layout(hand, segs, group_sd_scales={}, determined_scale_power=1.0, **backend)
     out["reduced_sd_before_group_factors"] = plain.solve_with_sd(r)[1]
-    live = make_solver(hand, segs, **backend)
+    live = solver_for_layout(hand, segs, **backend)
     out["reduced_live_angles"], out["reduced_live_sd"] = (np.array(x) for x in zip(*(live.step_with_sd(f) for f in r)))
     warm = SynergySolver(hand, segs, model=load_rehab_model(), warm_start=True, dip="curve")
     out["warm_angles"], out["warm_sd"] = warm.solve_with_sd(r)
-    full = make_solver(hand, layout_segments("full"))
+    full = solver_for_layout(hand, layout_segments("full"))
     out["full_angles"], out["full_sd"] = full.solve_with_sd(_inputs("full"))
     return out
 
@@ -97,8 +97,8 @@ if __name__ == "__main__":
 def test_full_layout_numpy_observation_gives_the_same_numbers():
     hand = hand_from_size(180.0)
     r = _inputs("full")
-    compiled = make_solver(hand, layout_segments("full"))
-    plain = make_solver(hand, layout_segments("full"))
+    compiled = solver_for_layout(hand, layout_segments("full"))
+    plain = solver_for_layout(hand, layout_segments("full"))
     plain._nb_observe = plain._nb_sd = None  # what runs without numba
     assert compiled._nb_observe is not None and compiled._nb_sd is not None
     for a, b in zip(compiled.solve_with_sd(r), plain.solve_with_sd(r)):
@@ -110,10 +110,10 @@ def test_full_layout_compiled_sd_follows_a_replaced_error_model():
 
     hand = hand_from_size(180.0)
     r = _inputs("full")[:20]
-    solver = make_solver(hand, layout_segments("full"))
+    solver = solver_for_layout(hand, layout_segments("full"))
     before = solver.solve_with_sd(r)[1]
     solver.imu_error = ImuErrorModel({c: (2.0, 2.0, 2.0) for c in ("palm", "thumb", "proximal", "middle")})
-    plain = make_solver(hand, layout_segments("full"), imu_error=solver.imu_error)
+    plain = solver_for_layout(hand, layout_segments("full"), imu_error=solver.imu_error)
     plain._nb_observe = plain._nb_sd = None
     after = solver.solve_with_sd(r)[1]
     assert np.max(np.abs(after - before)) > 1e-3

@@ -150,14 +150,14 @@ def test_fit_group_scale_recovers_a_known_factor():
 
 
 def test_group_factors_scale_the_reduced_layouts_sd_per_group():
-    from glove.solver import make_solver
+    from glove.solver import solver_for_layout
     from glove.solver.mixture import GROUP_SD_SCALES, sd_groups
 
     hand = hand_from_size(180.0)
     theta = np.radians(np.array([10, 20, 30, 20] + [40, 5, 50, 30] * 4, dtype=float))
     rot = forward(hand, theta).segment_rotation[:, [SEGMENT_INDEX[s] for s in REDUCED]]
-    a0, sd0 = make_solver(hand, REDUCED, group_sd_scales={}).solve_with_sd(rot)
-    a1, sd1 = make_solver(hand, REDUCED).solve_with_sd(rot)
+    a0, sd0 = solver_for_layout(hand, REDUCED, group_sd_scales={}).solve_with_sd(rot)
+    a1, sd1 = solver_for_layout(hand, REDUCED).solve_with_sd(rot)
     np.testing.assert_array_equal(a0, a1)  # the factors change SDs, never angles
     groups = sd_groups(hand, REDUCED)
     for j, g in enumerate(groups):
