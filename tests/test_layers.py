@@ -100,3 +100,34 @@ def test_each_layer_lists_only_its_own_commands_and_benchmarks():
             module, name = table.split(":")
             for command, (target, _help) in getattr(importlib.import_module(module), name).items():
                 assert target.startswith(f"{layer}."), f"{table} lists {command} from {target}"
+
+
+# -- the layout of glove/ (issue 12): a package a stage, only what every stage shares at the top --------------
+
+# The loose modules the top of glove/ may hold: each is used by several stages (or by pyproject's version).
+GLOVE_TOP_MODULES = {"__init__.py", "lazy_exports.py", "quaternion.py", "ranges.py", "version.py"}
+COMMAND_PACKAGES = {"cli", "benchmarks"}  # commands sit on top of the libraries
+
+
+def _glove_packages() -> set[str]:
+    return {p.name for p in (ROOT / "glove").iterdir() if (p / "__init__.py").is_file()}
+
+
+def test_the_top_of_glove_holds_packages_and_the_shared_modules_only():
+    loose = {p.name for p in (ROOT / "glove").glob("*.py")}
+    assert loose == GLOVE_TOP_MODULES, f"put it in the package of its stage: {sorted(loose - GLOVE_TOP_MODULES)}"
+    strays = sorted(p.name for p in (ROOT / "glove").iterdir()
+                    if p.is_dir() and p.name != "__pycache__" and not (p / "__init__.py").is_file())
+    assert not strays, f"folders of glove/ that are not Python packages: {strays} (C firmware lives in firmware/)"
+    assert (ROOT / "firmware" / "src" / "glove_protocol.c").is_file()
+
+
+def test_every_library_package_of_glove_is_held_to_the_no_command_contract():
+    """A new package of glove/ joins the contract that no library code imports a command (else it is not checked)."""
+    import configparser
+
+    config = configparser.ConfigParser()
+    config.read(ROOT / ".importlinter")
+    sources = set(config["importlinter:contract:no-library-imports-a-command"]["source_modules"].split())
+    missing = sorted(f"glove.{p}" for p in _glove_packages() - COMMAND_PACKAGES if f"glove.{p}" not in sources)
+    assert not missing, f"add to .importlinter's no-library-imports-a-command: {missing}"
