@@ -1,7 +1,8 @@
 """The field of many still dipoles at many points, compiled: a steel table's patches at every IMU and sample.
 
-A table top of 144 patches seen by 12 IMUs over a minute at 100 Hz is 10 million dipole evaluations: about 8 s
-in numpy (temporaries of (M, S, chunk, 3) for each chunk of patches), about 0.1 s as one compiled loop. Same
+A table top of 144 patches seen by 12 IMUs over a minute at 100 Hz is 10 million dipole evaluations: numpy
+needs temporaries of (M, S, chunk, 3) for each chunk of patches, one compiled loop none (times in
+``docs/simulator-disturbance.md``). Same
 formula as :func:`glove.simulator.field_sources.dipole_field_uT`, term by term; the tests hold the two to 1e-9
 µT. Without numba (or where it cannot load) the numpy path runs.
 """

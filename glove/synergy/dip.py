@@ -19,9 +19,9 @@ from a model. Two live here:
 - :class:`DipCurve`, the synergy model's DIP(PIP) curve learnt from the CyberGlove recordings. Those
   recordings do not measure the DIPs: the glove's software writes each ``<finger>_dip`` column as a fixed
   non-linear function of the same finger's PIP (about 0 below 30 deg of PIP, 22 deg at 80 deg;
-  ``docs/cyberglove-mapping.md``). The curve recovers that law (0.2-0.3 deg RMSE on held-out subjects, where
-  2/3 PIP is off by 23-28 deg on the same data), so it says only what that glove's software assumed, not
-  how fingers move; the solvers no longer use it by default.
+  ``docs/cyberglove-mapping.md``). The curve recovers that law (far closer than 2/3 PIP does on held-out
+  subjects: figures in ``docs/cyberglove-mapping.md``), so it says only what that glove's software assumed,
+  not how fingers move; the solvers no longer use it by default.
 """
 
 from __future__ import annotations
