@@ -4,7 +4,7 @@ A thin adapter: the steps are followed live by :class:`glove.calibration.wizard_
 beside the rest of calibration; its docstring says what each step is and when it counts), this task feeds it
 each chunk in SI units and publishes its progress in ``status.progress``.
 
-At the end the whole recording goes to :func:`glove.calibration.session.calibrate_session`, the final still to
+At the end the whole recording goes to :func:`glove.calibration_session.calibrate_session`, the final still to
 the pipeline's reference-pose check (:func:`reference_verdict`), and a calibration without hard failures is
 stored for the glove. Each problem's step comes from its code (:class:`glove.calibration.problems.ProblemCode`),
 never from its words. Verdicts are in plain words for the patient: a sensor is named by where it sits on the
@@ -137,7 +137,7 @@ def hand_parts(segments) -> str:
 
 
 def plain_calibration_problem(problem: CalibrationProblem) -> str:
-    """A problem of :func:`glove.calibration.session.calibrate_session` ("index_middle magnetometer: ...") with
+    """A problem of :func:`glove.calibration_session.calibrate_session` ("index_middle magnetometer: ...") with
     the sensor named by where it sits on the hand."""
     if not problem.segment:
         return problem.text
@@ -146,8 +146,8 @@ def plain_calibration_problem(problem: CalibrationProblem) -> str:
 
 
 def reference_problems(quality, segments) -> list[str]:
-    """The reference pose's verdict (:class:`glove.pipeline.alignment.AlignmentQuality`) in plain words for the patient,
-    from the same figures and thresholds as :func:`glove.pipeline.alignment.reference_alignment`."""
+    """The reference pose's verdict (:class:`glove.alignment.AlignmentQuality`) in plain words for the patient,
+    from the same figures and thresholds as :func:`glove.alignment.reference_alignment`."""
     from glove.pipeline.alignment import (
         MAX_PALM_TILT_DEG,
         MAX_REFERENCE_SPREAD_DEG,
@@ -174,7 +174,7 @@ def reference_problems(quality, segments) -> list[str]:
 
 
 def reference_verdict(rec, hand: Hand, calibration, start_frame: int | None) -> list[CalibrationProblem]:
-    """The reference-pose verdict of :mod:`glove.pipeline.alignment` on the wizard's final still step: its problems,
+    """The reference-pose verdict of :mod:`glove.alignment` on the wizard's final still step: its problems,
     each with its code and its plain words.
 
     The pipeline is fed from ``start_frame``, where the final flat-and-still step began, so that it judges

@@ -58,7 +58,7 @@ class EngineWorker(QObject):
 
     link_changed = Signal(object)  # a glove.sources.LinkState
     glove_ready = Signal(object)  # GloveInfo
-    aligned = Signal(object)  # glove.pipeline.alignment.AlignmentQuality of the reference pose
+    aligned = Signal(object)  # glove.alignment.AlignmentQuality of the reference pose
     task_event = Signal(object)  # EngineEvent
     failed = Signal(str)  # a message for the user
     finished = Signal(str)  # why it ended: done, ended, stopped, error

@@ -1,11 +1,11 @@
-"""A live 3D hand: the hand model's bones drawn from joint angles with :func:`glove.hand_model.kinematics.forward`.
+"""A live 3D hand: the hand model's bones drawn from joint angles with :func:`glove.kinematics.forward`.
 
 Bones are thick line segments from each segment's proximal joint to the next one (or the fingertip), joints
 are dots, and the palm is a filled plate from the wrist through the knuckles, so the back of the hand reads as
 a surface and a fist as fingers folded under it. Only the angles come from the engine; the geometry is the
 patient's hand model, so a bigger hand looks bigger, and the camera is fitted to it.
 
-The hand drawn is the hand measured, as its owner sees it. :func:`glove.hand_model.kinematics.forward` gives a left
+The hand drawn is the hand measured, as its owner sees it. :func:`glove.kinematics.forward` gives a left
 hand as the mirror image of the right one (the thumb on the palm frame's -y side, ``docs/hands.md``), and
 the camera is mirrored with it (:func:`camera_azimuth_deg`: the same angle on the other side of the palm's
 x-z plane): looking over the back of their own hand, palm down, fingers away, a patient sees a right hand
