@@ -22,10 +22,10 @@ from app.engine.tasks import EngineTask
 from assessment.session import CALIBRATION_KIND
 from assessment.storage import Database
 from glove.calibration.problems import STEPS, CalibrationError, CalibrationProblem, ProblemCode
+from glove.calibration.session import calibrate_session
 from glove.calibration.wizard_steps import WizardSteps
-from glove.calibration_session import calibrate_session
-from glove.device import GloveInfo
-from glove.hand import Hand, default_hand
+from glove.hand_model.hand import Hand, default_hand
+from glove.hardware.device import GloveInfo
 from glove.pipeline import Pipeline, PipelineError
 
 NOT_HELD_AT_END = "the hand was not held flat and still long enough at the end"
@@ -77,7 +77,7 @@ class CalibrationTask(EngineTask):
         if self.glove is None or not self.chunks:
             problem = CalibrationProblem(ProblemCode.NO_DATA, "no data came from the glove")
             return [CalibrationDone(ok=False, stored=False, problems=(problem.text,), reason=reason)]
-        from glove.recording import Recording
+        from glove.files.recording import Recording
 
         c = self.chunks
         rec = Recording(glove=self.glove, source="calibration wizard",
@@ -148,7 +148,12 @@ def plain_calibration_problem(problem: CalibrationProblem) -> str:
 def reference_problems(quality, segments) -> list[str]:
     """The reference pose's verdict (:class:`glove.alignment.AlignmentQuality`) in plain words for the patient,
     from the same figures and thresholds as :func:`glove.alignment.reference_alignment`."""
-    from glove.alignment import MAX_PALM_TILT_DEG, MAX_REFERENCE_SPREAD_DEG, MAX_SEGMENT_TILT_DEG, MIN_REFERENCE_S
+    from glove.pipeline.alignment import (
+        MAX_PALM_TILT_DEG,
+        MAX_REFERENCE_SPREAD_DEG,
+        MAX_SEGMENT_TILT_DEG,
+        MIN_REFERENCE_S,
+    )
 
     segs = tuple(segments)
     out = []

@@ -22,7 +22,7 @@ from app.engine.solver import make_solver
 from app.engine.status import EngineStatus
 from app.engine.tasks import EngineTask
 from app.ring_buffer import RingBuffer
-from glove.hand import Hand, default_hand
+from glove.hand_model.hand import Hand, default_hand
 from glove.pipeline import Pipeline, PipelineError
 from glove.sources import LinkState, SourceError
 

@@ -32,7 +32,7 @@ from assessment.games import Difficulty, TargetJudged, judged_joints
 from assessment.games.notes import DEFAULT_TARGETS
 from assessment.protocols import CalibrationFailed, CalibrationRestarted, Cue
 from assessment.session import session_hand
-from glove.joints import JOINT_INDEX
+from glove.hand_model.joints import JOINT_INDEX
 
 PAST_S = 4.0  # of the hand's closing shown behind the "now" line, s
 AHEAD_S = 8.0  # of the track shown ahead of it, s

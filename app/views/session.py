@@ -35,7 +35,7 @@ from assessment.protocols import CalibrationFailed, CalibrationRestarted, Cue, l
 from assessment.protocols.definitions import SET_REST_S
 from assessment.session import session_hand
 from assessment.session.sides import WrongGlove, session_side
-from glove.joints import FINGERS, JOINT_INDEX, THUMB_JOINTS
+from glove.hand_model.joints import FINGERS, JOINT_INDEX, THUMB_JOINTS
 
 CURVE_WINDOW_S = 12.0
 FINGER_FLEX = [JOINT_INDEX[f"{f}_{j}_flex"] for f in FINGERS for j in ("mcp", "pip", "dip")]

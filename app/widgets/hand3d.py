@@ -28,9 +28,9 @@ from PySide6.QtCore import QPointF, Qt
 from PySide6.QtGui import QColor, QGuiApplication, QPainter, QPen, QPolygonF, QSurfaceFormat
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
-from glove.hand import Hand, default_hand
-from glove.joints import DIGIT_SEGMENTS, DIGITS, SEGMENT_INDEX
-from glove.kinematics import forward
+from glove.hand_model.hand import Hand, default_hand
+from glove.hand_model.joints import DIGIT_SEGMENTS, DIGITS, SEGMENT_INDEX
+from glove.hand_model.kinematics import forward
 
 BONE_RGBA = (0.86, 0.62, 0.45, 1.0)  # skin, a shade darker than the palm so the fingers stand out on it
 PALM_RGBA = (0.96, 0.82, 0.68, 0.75)  # see-through enough that fingers folded under it (a fist) show
@@ -77,7 +77,7 @@ def palm_faces(n_outline: int) -> np.ndarray:
 
 def camera_for(hand: Hand) -> tuple[np.ndarray, float]:
     """(centre (3,) mm, distance mm) that frame ``hand`` flat and in a fist, with :data:`FIT_MARGIN`."""
-    from glove.joints import JOINT_INDEX
+    from glove.hand_model.joints import JOINT_INDEX
 
     flat = np.vstack(hand_lines(hand, np.zeros(20))[::2])
     fist = np.zeros(20)

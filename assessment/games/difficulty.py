@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from glove.joints import FINGERS
+from glove.hand_model.joints import FINGERS
 
 RECENT_SESSIONS = 5
 REACH_FRACTION = 0.6

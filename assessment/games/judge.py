@@ -26,7 +26,7 @@ from typing import ClassVar
 import numpy as np
 
 from assessment.protocols import Event
-from glove.joints import JOINT_NAMES
+from glove.hand_model.joints import JOINT_NAMES
 
 BASELINE_S = 0.5
 """The rest before a cue the closing is measured from, s (the protocol runner's noise baseline too)."""

@@ -19,7 +19,7 @@ from dataclasses import replace
 from assessment.games.difficulty import Difficulty
 from assessment.protocols import load_protocol
 from assessment.protocols.definitions import Protocol, Timing
-from glove.joints import FINGERS
+from glove.hand_model.joints import FINGERS
 
 GAME_PREFIX = "game_"
 NAME = "game_notes"

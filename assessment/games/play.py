@@ -10,7 +10,7 @@ import numpy as np
 
 from assessment.session import GuidedSession, session_hand
 from glove.pipeline import Pipeline
-from glove.solver import make_solver
+from glove.solver import solver_for_layout
 
 CHUNK_FRAMES = 50
 
@@ -38,7 +38,8 @@ def play(session: GuidedSession, hand_length_mm: float | None = None, prepare=No
             prepare(source)
         glove = source.read_hello()
         hand, _ = session_hand(hand_length_mm, session.source_url, side=session.exercise_hand)
-        pipeline = Pipeline(glove, hand, session.calibration(glove), solver=make_solver(hand, glove.sensor_segments))
+        pipeline = Pipeline(glove, hand, session.calibration(glove),
+                            solver=solver_for_layout(hand, glove.sensor_segments))
         session.begin(pipeline)
         reason = "done"
         while not session.done:

@@ -29,7 +29,7 @@ from assessment.games.notes import DEFAULT_TARGETS, game_protocol, judged_joints
 from assessment.protocols import Cue, Event
 from assessment.session import GuidedSession, Update
 from assessment.storage import Database
-from glove.joints import FINGERS
+from glove.hand_model.joints import FINGERS
 from glove.pipeline import Pipeline, PipelineOutput
 
 GAME_EVENT = "game"

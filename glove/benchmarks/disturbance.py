@@ -32,7 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from glove.cli.options import bounded_float, bounded_int
-from glove.joints import JOINT_NAMES
+from glove.hand_model.joints import JOINT_NAMES
 
 CONDITIONS: dict[str, dict] = {
     "clean": {},
@@ -81,11 +81,11 @@ def measure(folder: Path, repetitions: int, layouts: tuple[str, ...], constraint
     """The figures of ``bench disturbance``; ``constraints`` a
     :class:`~glove.solver.heading_constraints.HeadingConstraintSettings` or None (off)."""
     from glove.benchmarks.reconstruction import _calibrate, _trials
-    from glove.cyberglove import read_repetitions
-    from glove.hand import hand_from_size
+    from glove.datasets.cyberglove import read_repetitions
+    from glove.hand_model.hand import hand_from_size
     from glove.pipeline import PipelineSettings, reconstruct
     from glove.simulator.scenario import Scenario, run_scenario
-    from glove.solver import make_solver
+    from glove.solver import solver_for_layout
     from glove.synergy.model import load_synergy_model
 
     if subjects is None:
@@ -113,7 +113,7 @@ def measure(folder: Path, repetitions: int, layouts: tuple[str, ...], constraint
                 rec = run_scenario(Scenario(motion=str(path), layout=layout, seed=i, glove_seed=glove,
                                             hand_length_mm=length, repetition=rep, **options))
                 cal = None if name == "uncalibrated" else cals[glove]
-                solver = make_solver(hand, rec.glove.sensor_segments)
+                solver = solver_for_layout(hand, rec.glove.sensor_segments)
                 est = reconstruct(rec, hand, cal, settings, solver=solver).angles_rad
                 scored = rec.truth.phase_labels == "motion"
                 d = est[scored] - rec.truth.angles_rad[scored]

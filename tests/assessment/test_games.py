@@ -26,7 +26,7 @@ from assessment.games.play import play as play_game
 from assessment.protocols import Cue, ProtocolRunner
 from assessment.storage import Database
 from assessment.summaries import patient_sessions
-from glove.joints import JOINT_INDEX, JOINT_NAMES
+from glove.hand_model.joints import JOINT_INDEX, JOINT_NAMES
 
 RATE_HZ = 100.0
 SIM = "sim://?layout=reduced&glove_seed=12&speed=max&hand=right"

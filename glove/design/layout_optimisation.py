@@ -8,7 +8,7 @@ Two stages:
    per-joint mean squared error over the held-out frames is exactly
    ``diag((I - G H) S (I - G H)^T + sigma^2 G G^T)``, with ``S`` the second moment of ``theta_true - mu``.
 2. **Measurement** (:func:`evaluate_layout`): the best screened layouts are run through the real solver on
-   orientations simulated from the held-out CyberGlove trajectories with :func:`glove.kinematics.forward`,
+   orientations simulated from the held-out CyberGlove trajectories with :func:`glove.hand_model.kinematics.forward`,
    for several hand sizes, with slowly varying orientation errors of ``noise_deg`` RMS per IMU and a few
    seeds; the per-joint RMSE pools every frame.
 
@@ -25,10 +25,10 @@ import numpy as np
 from scipy.ndimage import gaussian_filter1d
 
 from glove import quaternion as quat
-from glove.hand import hand_from_size
-from glove.joints import JOINT_NAMES, N_JOINTS, SEGMENT_INDEX, SEGMENT_NAMES
-from glove.kinematics import forward
-from glove.solver import make_solver
+from glove.hand_model.hand import hand_from_size
+from glove.hand_model.joints import JOINT_NAMES, N_JOINTS, SEGMENT_INDEX, SEGMENT_NAMES
+from glove.hand_model.kinematics import forward
+from glove.solver import solver_for_layout
 from glove.solver.geometry import digit_geometry, segment_position
 from glove.synergy.model import SynergyModel
 
@@ -161,7 +161,7 @@ def evaluate_layout(
     default hand (orientations do not depend on size)."""
     segs = tuple(sensor_segments)
     cols = [SEGMENT_INDEX[s] for s in segs]
-    solver = make_solver(hand_from_size(180.0), segs, model=model, noise_deg=max(noise_deg, 0.0),
+    solver = solver_for_layout(hand_from_size(180.0), segs, model=model, noise_deg=max(noise_deg, 0.0),
                          **(solver_kwargs or {}))
     sq = np.zeros(N_JOINTS)
     count = 0
