@@ -24,8 +24,10 @@ from assessment.protocols import (
     CalibrationFailed,
     CalibrationRestarted,
     Cue,
+    Paused,
     ProtocolFinished,
     RepetitionSegmented,
+    Resumed,
     load_protocol,
 )
 from assessment.session import GuidedSession, Update
@@ -67,6 +69,10 @@ class GuidedSessionTask(EngineTask):
         self.db: Database | None = None
         self.session: GuidedSession | None = None
         self._status: EngineStatus | None = None
+        # Set from the GUI thread (the patient pressed Space), read in the worker's: a plain flag, taken
+        # with the next chunk of frames.
+        self.pause_wanted = False
+        self._pause_asked = False
 
     @property
     def session_id(self) -> int | None:
@@ -98,7 +104,15 @@ class GuidedSessionTask(EngineTask):
         return [SessionStarted(session_id=self.session_id, protocol=self.protocol.name, title=self.protocol.title,
                                reps=self.protocol.reps, calibrated_glove=self.session.calibration_id is not None)]
 
+    def set_paused(self, paused: bool) -> None:
+        """Pause the protocol (its clock stands still; the recording goes on) or go on; from any thread."""
+        self.pause_wanted = bool(paused)
+
     def frames(self, chunk: FrameChunk, out: PipelineOutput, t0_us: int) -> list[EngineEvent]:
+        want = self.pause_wanted
+        if want != self._pause_asked and self.session.runner is not None:
+            self.session.pause() if want else self.session.resume()
+            self._pause_asked = want
         # The service keeps its own clock origin: the first frame it is given, which is the worker's t0 too.
         return self._events(self.session.feed(chunk.device_timestamp_us, chunk.seq, chunk.raw_gyr, chunk.raw_acc,
                                               chunk.raw_mag, chunk.imu_status, out))
@@ -129,7 +143,7 @@ class GuidedSessionTask(EngineTask):
                     out.append(RepetitionDone(u.summary))
                 case ProtocolFinished():
                     pass  # the summary at the end says it all
-                case Cue() | Calibrated() | CalibrationRestarted() | CalibrationFailed() as ev:
+                case Cue() | Calibrated() | CalibrationRestarted() | CalibrationFailed() | Paused() | Resumed() as ev:
                     out.append(ev)  # the runner's own events cross as they are
         self.done = self.session.done
         return out

@@ -11,13 +11,15 @@ from assessment.protocols.events import (
     CalibrationRestarted,
     Cue,
     Event,
+    Paused,
     ProtocolFinished,
     RepetitionSegmented,
+    Resumed,
 )
 from assessment.protocols.runner import PRE_CUE_S, ProtocolRunner
 
 __all__ = [
     "PRE_CUE_S", "Calibrated", "Calibration", "CalibrationFailed", "CalibrationRestarted", "Cue", "Event",
-    "Protocol", "ProtocolFinished", "ProtocolRunner", "RepetitionSegmented", "Timing", "load_protocol",
-    "protocol_names",
+    "Paused", "Protocol", "ProtocolFinished", "ProtocolRunner", "RepetitionSegmented", "Resumed", "Timing",
+    "load_protocol", "protocol_names",
 ]

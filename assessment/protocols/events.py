@@ -93,6 +93,27 @@ class CalibrationFailed(Event):
 
 
 @dataclass(frozen=True)
+class Paused(Event):
+    """The patient paused the protocol at ``t_s`` during step ``step``: its clock stands still until
+    :class:`Resumed`. A repetition cut short by the pause (``abandoned_repetition``, -1 when none) is given
+    again after it; its samples up to the pause stay in the recording, marked by this event."""
+
+    step: str = ""
+    repetition: int = -1
+    abandoned_repetition: int = -1
+    kind: ClassVar[str] = "paused"
+
+
+@dataclass(frozen=True)
+class Resumed(Event):
+    """The protocol goes on at ``t_s`` after a pause of ``paused_s`` seconds (stream time), with the settle
+    step (or the calibration again, if it was paused) before the next "go"."""
+
+    paused_s: float = float("nan")
+    kind: ClassVar[str] = "resumed"
+
+
+@dataclass(frozen=True)
 class RepetitionSegmented(Event):
     """A repetition was segmented and measured (at ``t_s``, once its window closed)."""
 

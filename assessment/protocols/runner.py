@@ -19,6 +19,14 @@ at the same times, whatever the chunk sizes. It returns events (:mod:`.events`) 
   postures of the repetitions in which a movement was made (:meth:`ProtocolRunner.feed` takes per-frame
   SDs of the angles, which they carry).
 
+The patient may pause (:meth:`ProtocolRunner.pause`, :meth:`ProtocolRunner.resume`): from the first sample
+at or after the pause time the runner's clock stands still (:class:`~.events.Paused`), until the first sample
+at or after the resume time (:class:`~.events.Resumed`). A repetition whose movement the pause cut short (in
+its go, hold or release step) is abandoned and given again; one paused in its rest is measured up to the
+pause. After the pause come the settle step and the next "go" (or the calibration again, if it was paused).
+The samples of the pause are not timed and enter no measurement; the recording keeps them, marked by the two
+events. A pause is applied at a sample's time, so the events do not depend on how the stream was chunked.
+
 An event due at time T is emitted when the first sample at or after T arrives, and uses only the samples
 before T. :attr:`ProtocolRunner.next_due_s` says when the next one is due, so a simulated patient can be
 advanced exactly up to each cue and then follow it.
@@ -40,8 +48,10 @@ from assessment.protocols.events import (
     CalibrationRestarted,
     Cue,
     Event,
+    Paused,
     ProtocolFinished,
     RepetitionSegmented,
+    Resumed,
 )
 from glove.joints import JOINT_NAMES
 
@@ -92,6 +102,10 @@ class ProtocolRunner:
         self._go_s: list[float] = []
         self._segmented = 0
         self.tam_norms = dict(tam_norms or {})
+        self._t_last = -np.inf  # the last sample fed (a pause keeps none of its samples)
+        self._controls: list[tuple[float, str]] = []  # pauses and resumptions asked for, not yet applied
+        self._paused_step: _Step | None = None  # the step a pause stopped, while it lasts
+        self._paused_at_s = np.nan
 
     # --- public state --------------------------------------------------------------------------------
 
@@ -101,13 +115,64 @@ class ProtocolRunner:
         return "" if self._step is None else self._step.name
 
     @property
+    def paused(self) -> bool:
+        """Whether a pause is on (its clock stands still)."""
+        return self._paused_step is not None
+
+    @property
     def next_due_s(self) -> float:
         """Time of the next step change or event, s on the stream's clock (``inf`` when finished)."""
         if self._step is None:
             return -np.inf
-        if self.finished:
+        if self.finished or self.paused:
             return np.inf
         return min(self._step.end_s, self._segment_due_s())
+
+    # --- pausing -------------------------------------------------------------------------------------
+
+    def pause(self, t_s: float) -> None:
+        """Pause from the first sample at or after ``t_s`` (s, the stream's clock); :meth:`feed` then returns
+        the :class:`~.events.Paused` event. Nothing happens when a pause is already on, or at the end."""
+        self._controls.append((float(t_s), "pause"))
+
+    def resume(self, t_s: float) -> None:
+        """Go on from the first sample at or after ``t_s``; :meth:`feed` then returns
+        :class:`~.events.Resumed` and the next step's cue."""
+        self._controls.append((float(t_s), "resume"))
+
+    def _pause(self, t_s: float) -> list[Event]:
+        if self.paused or self.finished or self._step is None:
+            return []
+        step, events, abandoned = self._step, [], -1
+        k = self._segmented
+        if k < len(self._go_s):  # repetition k's window is open
+            if step.name in ("go", "hold", "release"):
+                # Its movement was cut short: it is given again after the pause, and measured then.
+                abandoned = k
+                self._go_s.pop()
+            else:
+                events.append(self._segment(k, t_s))  # its movement is over: measured up to the pause
+        self._paused_step, self._paused_at_s = step, float(t_s)
+        events.append(Paused(t_s=float(t_s), step=step.name, repetition=step.repetition,
+                             abandoned_repetition=abandoned))
+        return events
+
+    def _resume(self, t_s: float) -> list[Event]:
+        if not self.paused or self.finished:
+            return []
+        step, self._paused_step = self._paused_step, None
+        events: list[Event] = [Resumed(t_s=float(t_s), paused_s=float(t_s) - self._paused_at_s)]
+        # Every repetition window is closed (measured or abandoned at the pause): what comes next is
+        # measured on samples after the pause only.
+        n = len(self.joint_names)
+        self._t, self._a, self._sd = np.zeros(0), np.zeros((0, n)), np.zeros((0, n))
+        if step.name == "calibrate":
+            events.append(self._enter(_Step("calibrate", t_s, t_s + self.protocol.calibration.duration_s)))
+        elif len(self._go_s) >= self.protocol.reps:
+            events.append(self._finished(t_s, complete=True))  # paused in the last rest: nothing is left
+        else:
+            events.append(self._enter(_Step("settle", t_s, t_s + self.protocol.settle_s)))
+        return events
 
     # --- feeding -------------------------------------------------------------------------------------
 
@@ -122,25 +187,49 @@ class ProtocolRunner:
         sd = np.full(a.shape, np.nan) if sd_rad is None else np.asarray(sd_rad, dtype=float).reshape(a.shape)
         if self.finished or t.size == 0:
             return []
-        if self._t.size and t[0] <= self._t[-1]:
+        if t[0] <= self._t_last:
             raise ValueError("sample times must increase from chunk to chunk")
         events: list[Event] = []
         if self._step is None:
             events.append(self._enter(_Step("calibrate", float(t[0]),
                                             float(t[0]) + self.protocol.calibration.duration_s)))
+        # A pause or resumption takes effect at the first sample at or after its time: the samples before it
+        # are taken as they would have been without it, whatever the chunks.
+        start = 0
+        while self._controls and not self.finished:
+            at_s, what = self._controls[0]
+            i = start + int(np.searchsorted(t[start:], at_s, side="left"))
+            if i >= t.size:
+                break
+            events += self._take(t[start:i], a[start:i], sd[start:i])
+            self._controls.pop(0)
+            if not self.finished:
+                events += self._pause(float(t[i])) if what == "pause" else self._resume(float(t[i]))
+            start = i
+        events += self._take(t[start:], a[start:], sd[start:])
+        self._forget()
+        return events
+
+    def _take(self, t: np.ndarray, a: np.ndarray, sd: np.ndarray) -> list[Event]:
+        """Samples in time order: buffered and timed, unless a pause is on (then only noted)."""
+        if t.size == 0 or self.finished:
+            return []
+        self._t_last = float(t[-1])
+        if self.paused:
+            return []
         self._t = np.concatenate((self._t, t))
         self._a = np.concatenate((self._a, a))
         self._sd = np.concatenate((self._sd, sd))
+        events: list[Event] = []
         while not self.finished and self._t[-1] >= self.next_due_s:
             events += self._advance()
-        self._forget()
         return events
 
     def finish(self) -> list[Event]:
         """The stream ended: measure what was given and close the protocol (``complete`` if it had ended)."""
         if self.finished:
             return []
-        t_end = float(self._t[-1]) if self._t.size else 0.0
+        t_end = self._t_last if np.isfinite(self._t_last) else 0.0
         events: list[Event] = []
         while self._segmented < len(self._go_s):
             events.append(self._segment(self._segmented, t_end + 1e-9))
@@ -167,7 +256,7 @@ class ProtocolRunner:
         if step.name == "calibrate":
             return self._end_calibration(step)
         if step.name == "settle":
-            return [self._go(0, end)]
+            return [self._go(len(self._go_s), end)]  # the first repetition, or the next one after a pause
         if step.name == "go":
             return [self._enter(_Step("hold", end, end + tm.hold_s, step.repetition))]
         if step.name == "hold":

@@ -127,6 +127,7 @@ class GuidedSession:
         self.done = False  # the protocol ended (or cannot go on): the adapter stops reading
         self._t0_us: int | None = None
         self._end_s: float | None = None  # the runner's last event: nothing after it is stored
+        self._control: str | None = None  # a pause or resumption asked for, applied with the next samples
 
     # --- starting ------------------------------------------------------------------------------------
 
@@ -181,6 +182,24 @@ class GuidedSession:
                  f"{glove.serial_number} ({glove.layout}, {glove.n_imus} IMUs), from {self.source_url}")
         self.log(f"norm: {self.norms.source}")
 
+    # --- pausing -------------------------------------------------------------------------------------
+
+    def pause(self) -> None:
+        """Pause the protocol from the next samples on (:meth:`ProtocolRunner.pause`): its clock stands still,
+        the recording goes on, and the pause is stored as two events (``paused``, ``resumed``)."""
+        self._control = "pause"
+
+    def resume(self) -> None:
+        """Go on after a pause, from the next samples on."""
+        self._control = "resume"
+
+    @property
+    def paused(self) -> bool:
+        """Whether the protocol is paused (or a pause was asked for and not yet applied)."""
+        if self._control is not None:
+            return self._control == "pause"
+        return self.runner is not None and self.runner.paused
+
     # --- running -------------------------------------------------------------------------------------
 
     def feed(self, device_timestamp_us, seq, raw_gyr, raw_acc, raw_mag, imu_status,
@@ -199,6 +218,11 @@ class GuidedSession:
             events: list[Event] = []
             if out.angles_rad is not None and out.frame_index.size:
                 t = (out.device_timestamp_us - self._t0_us) * 1e-6
+                if self._control is not None:
+                    # At this chunk's first sample: the time is stored with the event, so a replay pausing at
+                    # the stored times gives the same events whatever its chunks.
+                    (self.runner.pause if self._control == "pause" else self.runner.resume)(float(t[0]))
+                    self._control = None
                 self.recogniser.feed(t, out.angles_rad)
                 events = self.runner.feed(t, out.angles_rad, sd_rad=out.angles_sd_rad)
                 if self.cued and events:
