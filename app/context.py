@@ -53,6 +53,28 @@ class AppContext(QObject):
             self.source_kind = keys.GLOVE_KIND.default
         self.port = keys.read(settings, keys.GLOVE_PORT)
         self.sim_layout = keys.read(settings, keys.GLOVE_SIM_LAYOUT)
+        self._speaker = None
+
+    # --- spoken cues -----------------------------------------------------------------------------------
+
+    @property
+    def speaker(self):
+        """The window's :class:`app.speech.Speaker` (made on first use, with the patient's choices)."""
+        if self._speaker is None:
+            from app.speech import Speaker
+
+            self._speaker = Speaker.from_settings(self.settings, parent=self)
+        return self._speaker
+
+    def use_speaker(self, speaker) -> None:
+        """Speak with ``speaker`` from now on (a test's own backend); the previous one is closed."""
+        self.close_speaker()
+        self._speaker = speaker
+
+    def close_speaker(self) -> None:
+        """Stop speaking and end the speaker's thread (the window closes)."""
+        if self._speaker is not None:
+            self._speaker.close()
 
     # --- patient ---------------------------------------------------------------------------------------
 

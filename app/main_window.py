@@ -9,10 +9,12 @@ from __future__ import annotations
 from PySide6.QtCore import QTimer
 from PySide6.QtGui import QCloseEvent, QKeySequence, QShortcut
 from PySide6.QtWidgets import (
+    QApplication,
     QButtonGroup,
     QHBoxLayout,
     QLabel,
     QMainWindow,
+    QSizePolicy,
     QStackedWidget,
     QToolButton,
     QVBoxLayout,
@@ -22,6 +24,7 @@ from PySide6.QtWidgets import (
 from app import settings as keys
 from app.background import wait_for_background
 from app.context import AppContext
+from app.style import apply_settings_style
 from app.views.calibration import CalibrationView
 from app.views.live_joints import LiveJointsView
 from app.views.progress import ProgressView
@@ -42,6 +45,7 @@ class MainWindow(QMainWindow):
     def __init__(self, ctx: AppContext):
         super().__init__()
         self.ctx = ctx
+        apply_settings_style(QApplication.instance(), ctx.settings)  # the patient's text size and contrast
         self.setWindowTitle(f"Glove Rehab {__version__}")
         self.setMinimumSize(1024, 700)
         self.start_view = StartView(ctx)
@@ -68,12 +72,24 @@ class MainWindow(QMainWindow):
             QShortcut(QKeySequence(f"Ctrl+{i + 1}"), self, lambda i=i: self.show_view(i))
         nav.addStretch(1)
         self.nav_buttons.idClicked.connect(self.show_view)
+        # Spoken cues, text size, contrast: a large button of its own, and Ctrl+, as elsewhere.
+        self.settings_button = QToolButton()
+        self.settings_button.setObjectName("nav")
+        self.settings_button.setText("⚙  Settings")
+        self.settings_button.setToolTip("Settings: spoken cues, text size, contrast (Ctrl+,)")
+        self.settings_button.setAccessibleName("Settings")
+        self.settings_button.clicked.connect(self.show_preferences)
+        nav.addWidget(self.settings_button)
+        self.preferences_shortcut = QShortcut(QKeySequence("Ctrl+,"), self, self.show_preferences)
+        self.preferences_dialog = None
         self.patient_label = QLabel("No patient chosen")
         self.patient_label.setWordWrap(True)
         nav.addWidget(self.patient_label)
         side = QWidget()
         side.setLayout(nav)
-        side.setFixedWidth(200)
+        # As wide as its buttons need at the patient's text size (200 % doubles them), never narrower than 200.
+        side.setMinimumWidth(200)
+        side.setSizePolicy(QSizePolicy.Policy.Fixed, QSizePolicy.Policy.Preferred)
         central = QWidget()
         row = QHBoxLayout(central)
         row.addWidget(side)
@@ -127,6 +143,14 @@ class MainWindow(QMainWindow):
             self.about_dialog = AboutDialog(self.ctx.db_path, self.ctx.settings.fileName(), self)
         self.about_dialog.open()
 
+    def show_preferences(self) -> None:
+        """The settings dialog (spoken cues, text size, contrast); its changes apply at once."""
+        from app.views.preferences import PreferencesDialog
+
+        if self.preferences_dialog is None:
+            self.preferences_dialog = PreferencesDialog(self.ctx, self)
+        self.preferences_dialog.open()
+
     def current_view(self) -> QWidget:
         return self.stack.currentWidget()
 
@@ -154,6 +178,7 @@ class MainWindow(QMainWindow):
         if not self.ctx.engine.stop(STOP_TIMEOUT_S):
             self.message.setText("The glove did not stop in time; closing anyway.")
         wait_for_background(int(STOP_TIMEOUT_S * 1000))
+        self.ctx.close_speaker()
         self.sync_status.stop()
         self.ctx.settings.sync()
         super().closeEvent(event)

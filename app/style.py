@@ -1,6 +1,9 @@
 """Look and feel: large fonts, big focus rectangles, and shapes beside colours so nothing relies on colour.
 
-Patients see at least 16 pt everywhere in their views (cues far larger); therapists' views use 13 pt.
+Patients see at least 16 pt everywhere in their views (cues far larger); therapists' views use 13 pt. The
+patient may make all text larger (``UI_TEXT_SCALE``, 100-200 % of these sizes) and choose a high-contrast look
+(``UI_HIGH_CONTRAST``): black on white, every control framed in black, thick black focus frames, the checked
+navigation button inverted (white on black) and bold, so that no state is told by a colour or a shade alone.
 """
 
 from __future__ import annotations
@@ -13,6 +16,10 @@ PATIENT_PT = 18
 CUE_PT = 54
 COUNTDOWN_PT = 40
 TABLE_PT = 14
+HEADING_PT = 20
+NAV_PT = 15
+KEY_PT = 20  # the key hints of the session ("Space: pause")
+TEXT_SCALE_RANGE = (100, 200)  # percent
 
 # Link and verdict marks: a shape and a word, with a colour as a third cue only.
 MARKS = {
@@ -27,31 +34,93 @@ MARKS = {
     "warning": ("⚠", "Check", "#a15c00"),
 }
 
-STYLESHEET = """
+_SHEET = """
 QWidget { font-size: %(base)dpt; }
 QPushButton, QToolButton { padding: 6px 14px; min-height: 32px; }
 QPushButton:focus, QToolButton:focus, QComboBox:focus, QLineEdit:focus, QListWidget:focus, QTableWidget:focus,
 QSpinBox:focus, QRadioButton:focus, QCheckBox:focus, QSlider:focus, QTreeWidget:focus {
-    border: 4px solid #1f5fbf; border-radius: 4px;
+    border: %(focus)dpx solid %(focus_colour)s; border-radius: 4px;
 }
-QToolButton#nav { min-width: 150px; min-height: 56px; text-align: left; font-size: 15pt; }
-QToolButton#nav:checked { background: #dbe6f7; border-left: 8px solid #1f5fbf; font-weight: bold; }
+QToolButton#nav { min-width: 150px; min-height: 56px; text-align: left; font-size: %(nav)dpt; }
+QToolButton#nav:checked { background: %(nav_checked_bg)s; color: %(nav_checked_fg)s;
+                          border-left: 8px solid %(focus_colour)s; font-weight: bold; }
 QLabel#cue, QWidget#patient QLabel#cue { font-size: %(cue)dpt; font-weight: bold; }
-QLabel#countdown, QWidget#patient QLabel#countdown { font-size: %(countdown)dpt; font-weight: bold; color: #1f5fbf; }
+QLabel#countdown, QWidget#patient QLabel#countdown { font-size: %(countdown)dpt; font-weight: bold;
+                                                     color: %(countdown_colour)s; }
 QWidget#patient QLabel, QWidget#patient QPushButton, QWidget#patient QComboBox, QWidget#patient QSpinBox,
-QWidget#patient QListWidget, QWidget#patient QLineEdit, QWidget#patient QRadioButton, QWidget#patient QGroupBox {
+QWidget#patient QListWidget, QWidget#patient QLineEdit, QWidget#patient QRadioButton, QWidget#patient QGroupBox,
+QWidget#patient QCheckBox, QWidget#patient QSlider {
     font-size: %(patient)dpt;
 }
 QWidget#patient QLineEdit { min-height: 40px; padding: 2px 6px; }
 QTableWidget, QHeaderView::section { font-size: %(table)dpt; }
 QPushButton#primary { font-size: %(patient)dpt; font-weight: bold; min-height: 56px; padding: 8px 28px; }
-QLabel#heading, QWidget#patient QLabel#heading { font-size: 20pt; font-weight: bold; }
-""" % {"base": BASE_PT, "patient": PATIENT_PT, "cue": CUE_PT, "countdown": COUNTDOWN_PT, "table": TABLE_PT}
+QLabel#heading, QWidget#patient QLabel#heading { font-size: %(heading)dpt; font-weight: bold; }
+QLabel#keyhint, QWidget#patient QLabel#keyhint { font-size: %(key)dpt; font-weight: bold; padding: 4px 12px;
+                                                 border: 3px solid %(fg)s; border-radius: 8px; }
+"""
+
+# High contrast: black on white everywhere; frames instead of shades; focus a thick black frame.
+_HIGH_CONTRAST = """
+QWidget { background: #ffffff; color: #000000; }
+QPushButton, QToolButton, QComboBox, QSpinBox, QLineEdit, QListWidget, QTableWidget, QTreeWidget, QTextEdit,
+QTextBrowser, QPlainTextEdit, QGroupBox, QFrame[frameShape="6"] {
+    border: 2px solid #000000; background: #ffffff; color: #000000;
+}
+QPushButton:disabled, QToolButton:disabled, QComboBox:disabled, QSpinBox:disabled, QLineEdit:disabled {
+    border: 2px dashed #000000; color: #000000;
+}
+QPushButton:pressed, QToolButton:pressed { background: #000000; color: #ffffff; }
+QTableWidget::item:selected, QListWidget::item:selected, QTreeWidget::item:selected,
+QComboBox QAbstractItemView::item:selected { background: #000000; color: #ffffff; }
+QHeaderView::section { background: #ffffff; color: #000000; border: 1px solid #000000; font-weight: bold; }
+QCheckBox::indicator, QRadioButton::indicator { width: 22px; height: 22px; border: 3px solid #000000;
+                                                 background: #ffffff; }
+QCheckBox::indicator:checked { background: #000000; }
+QRadioButton::indicator { border-radius: 13px; }
+QRadioButton::indicator:checked { background: #000000; }
+QSlider::groove:horizontal { height: 8px; border: 2px solid #000000; background: #ffffff; }
+QSlider::handle:horizontal { width: 24px; margin: -10px 0; background: #000000; border: 2px solid #000000; }
+QStatusBar, QMenuBar { border-top: 2px solid #000000; }
+QToolTip { background: #ffffff; color: #000000; border: 2px solid #000000; }
+"""
 
 
-def apply_style(app: QApplication) -> None:
-    """Give the application the app's font size and style sheet."""
+def text_scale_percent(percent: int) -> int:
+    """``UI_TEXT_SCALE`` kept inside 100-200 %."""
+    lo, hi = TEXT_SCALE_RANGE
+    return int(min(max(int(percent), lo), hi))
+
+
+def stylesheet(text_scale: int = 100, high_contrast: bool = False) -> str:
+    """The application's style sheet, its font sizes scaled by ``text_scale`` percent."""
+    k = text_scale_percent(text_scale) / 100.0
+
+    def pt(size: int) -> int:
+        return int(round(size * k))
+
+    sheet = _SHEET % {
+        "base": pt(BASE_PT), "patient": pt(PATIENT_PT), "cue": pt(CUE_PT), "countdown": pt(COUNTDOWN_PT),
+        "table": pt(TABLE_PT), "heading": pt(HEADING_PT), "nav": pt(NAV_PT), "key": pt(KEY_PT),
+        "focus": 6 if high_contrast else 4, "focus_colour": "#000000" if high_contrast else "#1f5fbf",
+        "nav_checked_bg": "#000000" if high_contrast else "#dbe6f7",
+        "nav_checked_fg": "#ffffff" if high_contrast else "#000000",
+        "countdown_colour": "#000000" if high_contrast else "#1f5fbf",
+        "fg": "#000000",
+    }
+    return sheet + (_HIGH_CONTRAST if high_contrast else "")
+
+
+def apply_style(app: QApplication, text_scale: int = 100, high_contrast: bool = False) -> None:
+    """Give the application the app's font size and style sheet (``text_scale`` percent, high contrast or not)."""
     font = QFont(app.font())
-    font.setPointSize(BASE_PT)
+    font.setPointSize(int(round(BASE_PT * text_scale_percent(text_scale) / 100.0)))
     app.setFont(font)
-    app.setStyleSheet(STYLESHEET)
+    app.setStyleSheet(stylesheet(text_scale, high_contrast))
+
+
+def apply_settings_style(app: QApplication, settings) -> None:
+    """The style the patient chose in ``settings`` (``UI_TEXT_SCALE``, ``UI_HIGH_CONTRAST``)."""
+    from app import settings as keys
+
+    apply_style(app, keys.read(settings, keys.UI_TEXT_SCALE), bool(keys.read(settings, keys.UI_HIGH_CONTRAST)))

@@ -1,14 +1,19 @@
 """The guided session, for the patient: one big cue, a countdown, the repetition count, the live hand.
 
 The cues come from the protocol runner in the engine (signals); the countdown, the hand and the curve are
-pulled from the ring buffer on the frame timer, on the stream's own clock.
+pulled from the ring buffer on the frame timer, on the stream's own clock. Each cue is also said aloud
+(:mod:`app.speech`, in the window's language) when the patient has spoken cues on.
+
+One hand is enough: Space starts the session and pauses or resumes it, R says the cue again, Esc asks whether
+to stop (Enter stops, Esc goes on); the keys are shown as large hints beside the controls. A pause stops the
+protocol's clock (the recording goes on and marks it; :mod:`assessment.protocols.runner`).
 """
 
 from __future__ import annotations
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import Qt, QTimer, Signal
 from PySide6.QtGui import QKeySequence, QShortcut
 from PySide6.QtWidgets import (
     QApplication,
@@ -16,6 +21,7 @@ from PySide6.QtWidgets import (
     QFrame,
     QHBoxLayout,
     QLabel,
+    QMessageBox,
     QPushButton,
     QSpinBox,
     QVBoxLayout,
@@ -27,10 +33,19 @@ from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
 from app.engine.events import RecordingStopped, RepetitionDone, SessionEnded, SessionStarted
 from app.engine.guided_task import GuidedSessionTask
+from app.speech import speech_language
 from app.views.cues import SOUNDED_STEPS, headline, summary_lines
 from app.widgets.hand3d import Hand3DView
 from app.widgets.which_hand import WhichHand
-from assessment.protocols import CalibrationFailed, CalibrationRestarted, Cue, load_protocol, protocol_names
+from assessment.protocols import (
+    CalibrationFailed,
+    CalibrationRestarted,
+    Cue,
+    Paused,
+    Resumed,
+    load_protocol,
+    protocol_names,
+)
 from assessment.session import session_hand
 from assessment.session.sides import WrongGlove, session_side
 from glove.joints import FINGERS, JOINT_INDEX, THUMB_JOINTS
@@ -71,15 +86,32 @@ class SessionView(QWidget):
         self.start_button.clicked.connect(lambda _checked=False: self.start_session())
         self.stop_button = QPushButton("Stop  ■")
         self.stop_button.setObjectName("primary")
-        self.stop_button.clicked.connect(self.stop_session)
+        self.stop_button.clicked.connect(self.ask_stop)
         self.stop_button.setEnabled(False)
-        QShortcut(QKeySequence(Qt.Key.Key_Escape), self, self.stop_session)
+        self.pause_button = QPushButton("Pause  ❚❚")
+        self.pause_button.setObjectName("primary")
+        self.pause_button.clicked.connect(self.toggle_pause)
+        self.pause_button.setEnabled(False)
+        # A few large keys for the hand that is free (the other wears the glove).
+        QShortcut(QKeySequence(Qt.Key.Key_Space), self, self.space_pressed)
+        QShortcut(QKeySequence(Qt.Key.Key_R), self, self.repeat_cue)
+        QShortcut(QKeySequence(Qt.Key.Key_Escape), self, self.ask_stop)
+        self.stop_box: QMessageBox | None = None
         top = QHBoxLayout()
         for w in (QLabel("Exercise:"), self.protocol_combo, QLabel("Repetitions:"), self.reps_spin):
             top.addWidget(w)
         top.addStretch(1)
         top.addWidget(self.start_button)
+        top.addWidget(self.pause_button)
         top.addWidget(self.stop_button)
+        # The keys, said on screen in words: a frame around each, like a key cap.
+        self.key_hints = {key: QLabel() for key in ("space", "r", "esc")}
+        hints = QHBoxLayout()
+        for key, label in self.key_hints.items():
+            label.setObjectName("keyhint")
+            label.setAccessibleName(f"key {key}")
+            hints.addWidget(label)
+        hints.addStretch(1)
 
         # --- the cue ---
         self.shape_label = QLabel("")
@@ -150,6 +182,7 @@ class SessionView(QWidget):
         body.addLayout(right, 6)
         layout = QVBoxLayout(self)
         layout.addLayout(top)
+        layout.addLayout(hints)
         layout.addLayout(body, 1)
 
         self.cue: Cue | None = None
@@ -160,6 +193,8 @@ class SessionView(QWidget):
         self._ours = False  # the engine is running our session
         self._task: GuidedSessionTask | None = None
         self._last_written = -1
+        self.paused = False
+        self._paused_for_question = False  # paused by the stop question, not by the patient
         ctx.engine.task_event.connect(self._on_event)
         ctx.engine.stopped.connect(self._on_stopped)
         ctx.engine.failed.connect(self._on_failed)
@@ -192,6 +227,7 @@ class SessionView(QWidget):
         task = GuidedSessionTask(self.ctx.db_path, self.ctx.patient_id, protocol, reps, url, hand=side,
                                  worn_hand=worn_hand, affected_hand=self.ctx.affected_hand)
         self._task = task
+        self.paused = False
         self.which_hand.setVisible(False)
         self.summary, self.cue, self.session_id = None, None, None
         self.reps_done, self.reps_total = 0, reps
@@ -210,15 +246,97 @@ class SessionView(QWidget):
         self._update_buttons()
 
     def stop_session(self) -> None:
+        if self.stop_box is not None:
+            self.stop_box.done(QMessageBox.StandardButton.Cancel)
         if self.running:
             self.ctx.engine.stop()
+
+    def shown(self) -> None:
+        """The view came up: keyboard focus on a button, so Space and R reach the session, not a number field."""
+        if not self.running:
+            (self.start_button if self.start_button.isEnabled() else self.stop_button).setFocus()
+
+    def space_pressed(self) -> None:
+        """Space: start the session, or pause it, or go on after a pause."""
+        if self.running:
+            self.toggle_pause()
+        elif self.start_button.isEnabled():
+            self.start_session()
+
+    def toggle_pause(self) -> None:
+        """Pause the session (the protocol's clock stands still) or go on."""
+        self.set_paused(not self.paused)
+
+    def set_paused(self, paused: bool) -> None:
+        if not self.running or self._task is None or paused == self.paused:
+            return
+        self.paused = paused
+        self._task.set_paused(paused)
+        if paused:
+            self.countdown_label.setText("")  # the clock stands still
+            self._show_cue("❚❚", "Paused", "Press Space to go on.")
+        else:
+            self.shape_label.setText("▶")
+            self.cue_label.setText("Going on…")
+            self.instruction_label.setText("")
+        self._update_buttons()
+
+    def repeat_cue(self) -> None:
+        """R: say the cue again."""
+        text = self.cue_label.text()
+        if text and self.ctx.speaker.enabled:
+            self.ctx.speaker.say(text, speech_language(self.ctx.settings))
+
+    def ask_stop(self) -> None:
+        """Esc (or Stop): ask before stopping; the session is paused while the question is open.
+
+        The question is answered with the keyboard too: Enter stops, Esc goes on."""
+        if not self.running or self.stop_box is not None:
+            return
+        self._paused_for_question = not self.paused
+        self.set_paused(True)
+        box = QMessageBox(QMessageBox.Icon.Question, "Stop the exercise?",
+                          "Stop the exercise now? What you did so far is saved.", parent=self)
+        stop = box.addButton("Stop  ■", QMessageBox.ButtonRole.AcceptRole)
+        go_on = box.addButton("Go on  ▶", QMessageBox.ButtonRole.RejectRole)
+        box.setDefaultButton(stop)
+        box.setEscapeButton(go_on)
+        box.setObjectName("patient")
+        box.finished.connect(lambda _r, b=box, s=stop: self._stop_answered(b.clickedButton() is s))
+        self.stop_box = box
+        box.open()
+
+    def _stop_answered(self, stop: bool) -> None:
+        self.stop_box = None
+        if stop:
+            self.stop_session()
+        elif self._paused_for_question:
+            self.set_paused(False)
+        self._paused_for_question = False
 
     def _update_buttons(self) -> None:
         running = self.running
         self.start_button.setEnabled(not running and self.ctx.patient_id is not None)
         self.stop_button.setEnabled(running)
+        self.pause_button.setEnabled(running)
+        self.pause_button.setText("Go on  ▶" if self.paused else "Pause  ❚❚")
         self.protocol_combo.setEnabled(not running)
         self.reps_spin.setEnabled(not running)
+        space = ("go on" if self.paused else "pause") if running else "start"
+        self.key_hints["space"].setText(f"Space: {space}")
+        self.key_hints["r"].setText("R: say the cue again")
+        self.key_hints["esc"].setText("Esc: stop")
+        self.key_hints["r"].setVisible(running)
+        self.key_hints["esc"].setVisible(running)
+        self.key_hints["space"].setVisible(running or self.start_button.isEnabled())
+
+    def _show_cue(self, shape: str, text: str, instruction: str | None = None) -> None:
+        """Show a cue's shape and headline (and instruction), and say the headline."""
+        self.shape_label.setText(shape)
+        self.cue_label.setText(text)
+        if instruction is not None:
+            self.instruction_label.setText(instruction)
+        self.ctx.speaker.say(text, speech_language(self.ctx.settings))
 
     # --- engine events ---------------------------------------------------------------------------------
 
@@ -236,19 +354,22 @@ class SessionView(QWidget):
             case Cue():
                 self.cue = event
                 shape, text = headline(event.step, event.gesture)
-                self.shape_label.setText(shape)
-                self.cue_label.setText(text)
-                self.instruction_label.setText(event.text)
+                self._show_cue(shape, text, event.text)
                 if event.step in SOUNDED_STEPS:
                     QApplication.beep()
                 self._show_reps()
+            case Paused():
+                self.cue = None  # no countdown while the clock stands still
+                self._show_reps()
+            case Resumed():
+                pass  # the next step's cue comes with it
             case RepetitionDone():
                 self.reps_done += 1
                 self._show_reps()
             case CalibrationRestarted():
                 self.instruction_label.setText("The hand moved. Let's try again: flat and still.")
             case CalibrationFailed():
-                self.cue_label.setText("The hand did not stay still")
+                self._show_cue("✖", "The hand did not stay still")
                 self.instruction_label.setText("Rest your forearm on the table, relax, and press Start again.")
             case RecordingStopped():
                 self.instruction_label.setText(event.message)
@@ -287,9 +408,19 @@ class SessionView(QWidget):
     def _on_stopped(self, _reason: str) -> None:
         if not self._ours:
             return
-        self._ours = False
+        # The worker's last events (the summary of a stopped session) were posted before its thread ended:
+        # they are taken first, then the view lets go of the engine (unless a new session has begun).
+        task = self._task
+        QTimer.singleShot(0, lambda: self._let_go(task))
+        self.paused = self._paused_for_question = False
+        if self.stop_box is not None:
+            self.stop_box.done(QMessageBox.StandardButton.Cancel)
         self.countdown_label.setText("")
         self._update_buttons()
+
+    def _let_go(self, task: GuidedSessionTask | None) -> None:
+        if self._task is task:
+            self._ours = False
 
     def _show_reps(self) -> None:
         total = self.reps_total
@@ -302,9 +433,8 @@ class SessionView(QWidget):
 
     def _show_summary(self, summary: dict) -> None:
         self.summary = summary
-        self.shape_label.setText("✔" if summary.get("complete") else "■")
-        self.cue_label.setText("Finished" if summary.get("complete") else "Stopped")
-        self.instruction_label.setText("")
+        complete = summary.get("complete")
+        self._show_cue("✔" if complete else "■", "Finished" if complete else "Stopped", "")
         self.countdown_label.setText("")
         self.summary_label.setText("<br>".join(f"• {line}" for line in summary_lines(summary)))
         self.summary_label.setVisible(True)
@@ -335,6 +465,6 @@ class SessionView(QWidget):
             curve.setData(t, y, skipFiniteCheck=finite)
             label.setPos(float(t[-1]), float(np.clip(y[-1], -5.0, 95.0)))
         self.plot.setXRange(max(0.0, t[-1] - CURVE_WINDOW_S), max(CURVE_WINDOW_S, t[-1]), padding=0)
-        if self.cue is not None and self.running:
+        if self.cue is not None and self.running and not self.paused:
             left = float(self.cue.until_s) - float(t[-1])
             self.countdown_label.setText(f"{int(np.ceil(left))}" if left > 0 else "")

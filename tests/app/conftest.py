@@ -37,6 +37,8 @@ def db_path(tmp_path) -> Path:
 def settings_path(tmp_path, monkeypatch) -> Path:
     path = tmp_path / "settings.ini"
     monkeypatch.setenv("GLOVE_REHAB_SETTINGS", str(path))
+    # The windows of the tests are silent (app.speech) unless a test gives its speaker a backend of its own.
+    monkeypatch.setenv("GLOVE_REHAB_SPEECH", "none")
     return path
 
 

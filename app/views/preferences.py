@@ -1,0 +1,148 @@
+"""The settings a patient chooses: spoken cues (on or off, volume, speed, a test), text size, high contrast.
+
+Opened from the main window (the "Settings" button of the navigation, Ctrl+,). Every change is remembered
+(:mod:`app.settings`) and applied at once: the speaker takes the new volume and speed for the next cue, the
+window redraws with the new text size or contrast. The rows are in :attr:`PreferencesDialog.form`, a form
+layout, so that other choices (the window's language) join them as rows of their own.
+"""
+
+from __future__ import annotations
+
+from PySide6.QtCore import Qt, Signal
+from PySide6.QtWidgets import (
+    QApplication,
+    QCheckBox,
+    QDialog,
+    QDialogButtonBox,
+    QFormLayout,
+    QHBoxLayout,
+    QLabel,
+    QPushButton,
+    QSlider,
+    QSpinBox,
+    QVBoxLayout,
+    QWidget,
+)
+
+from app import settings as keys
+from app.context import AppContext
+from app.speech import speech_language
+from app.style import TEXT_SCALE_RANGE, apply_settings_style
+
+TEST_SENTENCE = "Make a fist. Hold. Relax."
+TEXT_SCALE_STEP = 25  # percent
+
+
+def rate_words(step: int) -> str:
+    """The speed of the voice in words: ``normal``, ``slower (-3)``, ``faster (+5)``."""
+    if step == 0:
+        return "normal"
+    return f"slower ({step})" if step < 0 else f"faster (+{step})"
+
+
+class PreferencesDialog(QDialog):
+    """The settings dialog; ``changed`` after every change (already remembered and applied)."""
+
+    changed = Signal()
+
+    def __init__(self, ctx: AppContext, parent: QWidget | None = None):
+        super().__init__(parent)
+        self.ctx = ctx
+        self.setObjectName("patient")
+        self.setWindowTitle("Settings")
+        s = ctx.settings
+        speaker = ctx.speaker
+
+        self.speech_check = QCheckBox("Say the cues aloud")
+        self.speech_check.setChecked(bool(keys.read(s, keys.SPEECH_ENABLED)))
+        self.speech_check.setAccessibleName("spoken cues")
+        reason = speaker.unavailable_reason()
+        self.speech_note = QLabel(f"⚠ {reason}." if reason else f"Voice: {speaker.backend_name}")
+        self.speech_note.setWordWrap(True)
+
+        self.volume_slider = QSlider(Qt.Orientation.Horizontal)
+        self.volume_slider.setRange(0, 100)
+        self.volume_slider.setSingleStep(5)
+        self.volume_slider.setPageStep(10)
+        self.volume_slider.setValue(keys.read(s, keys.SPEECH_VOLUME))
+        self.volume_slider.setAccessibleName("volume")
+        self.volume_label = QLabel()
+        self.rate_slider = QSlider(Qt.Orientation.Horizontal)
+        self.rate_slider.setRange(-10, 10)
+        self.rate_slider.setPageStep(2)
+        self.rate_slider.setValue(keys.read(s, keys.SPEECH_RATE))
+        self.rate_slider.setAccessibleName("speed of the voice")
+        self.rate_label = QLabel()
+        self.test_button = QPushButton("Test the voice")
+        self.test_button.clicked.connect(self.test_voice)
+
+        self.text_scale_spin = QSpinBox()
+        self.text_scale_spin.setRange(*TEXT_SCALE_RANGE)
+        self.text_scale_spin.setSingleStep(TEXT_SCALE_STEP)
+        self.text_scale_spin.setSuffix(" %")
+        self.text_scale_spin.setValue(keys.read(s, keys.UI_TEXT_SCALE))
+        self.text_scale_spin.setAccessibleName("text size")
+        self.contrast_check = QCheckBox("High contrast (black on white)")
+        self.contrast_check.setChecked(bool(keys.read(s, keys.UI_HIGH_CONTRAST)))
+        self.contrast_check.setAccessibleName("high contrast")
+
+        #: The rows of the dialog; other settings are added as rows here (the window's language).
+        self.form = QFormLayout()
+        self.form.setRowWrapPolicy(QFormLayout.RowWrapPolicy.WrapLongRows)
+        self.form.addRow("Spoken cues:", self.speech_check)
+        self.form.addRow("", self.speech_note)
+        self.form.addRow("Volume:", self._with_value(self.volume_slider, self.volume_label))
+        self.form.addRow("Speed:", self._with_value(self.rate_slider, self.rate_label))
+        self.form.addRow("", self.test_button)
+        self.form.addRow("Text size:", self.text_scale_spin)
+        self.form.addRow("Contrast:", self.contrast_check)
+        buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Close)
+        buttons.rejected.connect(self.reject)
+        self.close_button = buttons.button(QDialogButtonBox.StandardButton.Close)
+        layout = QVBoxLayout(self)
+        layout.addLayout(self.form)
+        layout.addStretch(1)
+        layout.addWidget(buttons)
+
+        self._show_values()
+        self.speech_check.toggled.connect(self._speech_changed)
+        self.volume_slider.valueChanged.connect(self._speech_changed)
+        self.rate_slider.valueChanged.connect(self._speech_changed)
+        self.text_scale_spin.valueChanged.connect(self._look_changed)
+        self.contrast_check.toggled.connect(self._look_changed)
+
+    @staticmethod
+    def _with_value(slider: QSlider, label: QLabel) -> QWidget:
+        row = QWidget()
+        h = QHBoxLayout(row)
+        h.setContentsMargins(0, 0, 0, 0)
+        h.addWidget(slider, 1)
+        h.addWidget(label)
+        return row
+
+    def _show_values(self) -> None:
+        on = self.speech_check.isChecked()
+        for w in (self.volume_slider, self.rate_slider, self.test_button):
+            w.setEnabled(on)
+        self.volume_label.setText(f"{self.volume_slider.value()} %")
+        self.rate_label.setText(rate_words(self.rate_slider.value()))
+
+    def _speech_changed(self, *_args) -> None:
+        s = self.ctx.settings
+        keys.write(s, keys.SPEECH_ENABLED, int(self.speech_check.isChecked()))
+        keys.write(s, keys.SPEECH_VOLUME, self.volume_slider.value())
+        keys.write(s, keys.SPEECH_RATE, self.rate_slider.value())
+        self.ctx.speaker.apply_settings(s)
+        self._show_values()
+        self.changed.emit()
+
+    def _look_changed(self, *_args) -> None:
+        s = self.ctx.settings
+        keys.write(s, keys.UI_TEXT_SCALE, self.text_scale_spin.value())
+        keys.write(s, keys.UI_HIGH_CONTRAST, int(self.contrast_check.isChecked()))
+        apply_settings_style(QApplication.instance(), s)
+        self.changed.emit()
+
+    def test_voice(self) -> None:
+        """Say a sample of the cues with the chosen volume and speed."""
+        self.ctx.speaker.say(TEST_SENTENCE, speech_language(self.ctx.settings))
