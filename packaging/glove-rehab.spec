@@ -14,6 +14,8 @@ hidden = collect_submodules("app") + collect_submodules("glove") + collect_submo
 hidden += collect_submodules("psycopg") + ["psycopg_binary", "psycopg_binary.pq", "psycopg_binary._psycopg",
                                            "psycopg_binary.version"]
 
+# Spoken cues: app.speech imports QtTextToSpeech where it is installed (the `speech` extra, for Windows and
+# macOS builds); PyInstaller's PySide6 hooks then bring its engines. Linux builds speak with the system's espeak-ng.
 a = Analysis(  # noqa: F821
     [str(ROOT / "packaging" / "entry.py")],
     pathex=[str(ROOT)],
