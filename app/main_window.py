@@ -11,9 +11,11 @@ from PySide6.QtGui import QCloseEvent, QKeySequence, QShortcut
 from PySide6.QtWidgets import (
     QApplication,
     QButtonGroup,
+    QFrame,
     QHBoxLayout,
     QLabel,
     QMainWindow,
+    QScrollArea,
     QSizePolicy,
     QStackedWidget,
     QToolButton,
@@ -39,6 +41,16 @@ FRAME_RATE_HZ = 40
 STOP_TIMEOUT_S = 5.0
 
 
+def scrolling(view: QWidget) -> QScrollArea:
+    """``view`` in a frameless scroll area: a view that needs more room than the window has (text at 200 %)
+    scrolls, instead of being squeezed until its words are cut."""
+    area = QScrollArea()
+    area.setWidgetResizable(True)
+    area.setFrameShape(QFrame.Shape.NoFrame)
+    area.setWidget(view)
+    return area
+
+
 class MainWindow(QMainWindow):
     """The application window. ``ctx`` carries the settings, the database path and the engine."""
 
@@ -60,13 +72,14 @@ class MainWindow(QMainWindow):
         self.nav_buttons = QButtonGroup(self)
         self.nav_buttons.setExclusive(True)
         for i, view in enumerate(self.views):
-            self.stack.addWidget(view)
+            self.stack.addWidget(scrolling(view))
             button = QToolButton()
             button.setObjectName("nav")
             button.setText(f"{i + 1}  {view.title}")
             button.setToolTip(f"{view.title} (Ctrl+{i + 1})")
             button.setCheckable(True)
             button.setAccessibleName(view.title)
+            button.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Fixed)  # one width for all
             self.nav_buttons.addButton(button, i)
             nav.addWidget(button)
             QShortcut(QKeySequence(f"Ctrl+{i + 1}"), self, lambda i=i: self.show_view(i))
@@ -78,6 +91,7 @@ class MainWindow(QMainWindow):
         self.settings_button.setText("⚙  Settings")
         self.settings_button.setToolTip("Settings: spoken cues, text size, contrast (Ctrl+,)")
         self.settings_button.setAccessibleName("Settings")
+        self.settings_button.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Fixed)
         self.settings_button.clicked.connect(self.show_preferences)
         nav.addWidget(self.settings_button)
         self.preferences_shortcut = QShortcut(QKeySequence("Ctrl+,"), self, self.show_preferences)
@@ -152,7 +166,7 @@ class MainWindow(QMainWindow):
         self.preferences_dialog.open()
 
     def current_view(self) -> QWidget:
-        return self.stack.currentWidget()
+        return self.views[self.stack.currentIndex()]
 
     def _patient_changed(self, _pid, name: str) -> None:
         self.patient_label.setText(f"Patient:\n{name}" if name else "No patient chosen")

@@ -20,6 +20,10 @@ HEADING_PT = 20
 NAV_PT = 15
 KEY_PT = 20  # the key hints of the session ("Space: pause")
 TEXT_SCALE_RANGE = (100, 200)  # percent
+# No text grows past the cue's 54 pt: the cue is read from across a room at 100 %, and doubled it would no longer
+# fit its box beside the hand. The larger text size makes the small text legible, up to the cue's size.
+# Minimum heights of the big buttons grow by at most LARGE_SCALE_MAX (their text stays within the cue's size).
+LARGE_SCALE_MAX = 1.25
 
 # Link and verdict marks: a shape and a word, with a colour as a third cue only.
 MARKS = {
@@ -36,12 +40,12 @@ MARKS = {
 
 _SHEET = """
 QWidget { font-size: %(base)dpt; }
-QPushButton, QToolButton { padding: 6px 14px; min-height: 32px; }
+QPushButton, QToolButton { padding: 6px 14px; min-height: %(button_h)dpx; }
 QPushButton:focus, QToolButton:focus, QComboBox:focus, QLineEdit:focus, QListWidget:focus, QTableWidget:focus,
 QSpinBox:focus, QRadioButton:focus, QCheckBox:focus, QSlider:focus, QTreeWidget:focus {
     border: %(focus)dpx solid %(focus_colour)s; border-radius: 4px;
 }
-QToolButton#nav { min-width: 150px; min-height: 56px; text-align: left; font-size: %(nav)dpt; }
+QToolButton#nav { min-width: 150px; min-height: %(big_h)dpx; text-align: left; font-size: %(nav)dpt; }
 QToolButton#nav:checked { background: %(nav_checked_bg)s; color: %(nav_checked_fg)s;
                           border-left: 8px solid %(focus_colour)s; font-weight: bold; }
 QLabel#cue, QWidget#patient QLabel#cue { font-size: %(cue)dpt; font-weight: bold; }
@@ -52,10 +56,12 @@ QWidget#patient QListWidget, QWidget#patient QLineEdit, QWidget#patient QRadioBu
 QWidget#patient QCheckBox, QWidget#patient QSlider {
     font-size: %(patient)dpt;
 }
-QWidget#patient QLineEdit { min-height: 40px; padding: 2px 6px; }
+QWidget#patient QLineEdit { min-height: %(line_h)dpx; padding: 2px 6px; }
 QTableWidget, QHeaderView::section { font-size: %(table)dpt; }
-QPushButton#primary { font-size: %(patient)dpt; font-weight: bold; min-height: 56px; padding: 8px 28px; }
+QPushButton#primary { font-size: %(patient)dpt; font-weight: bold; min-height: %(big_h)dpx; padding: 8px 28px; }
 QLabel#heading, QWidget#patient QLabel#heading { font-size: %(heading)dpt; font-weight: bold; }
+QTabBar QToolButton { padding: 0px; min-height: 0px; min-width: 0px; }
+QTabBar::scroller { width: %(scroller)dpx; }
 QLabel#keyhint, QWidget#patient QLabel#keyhint { font-size: %(key)dpt; font-weight: bold; padding: 4px 12px;
                                                  border: 3px solid %(fg)s; border-radius: 8px; }
 """
@@ -67,6 +73,8 @@ QPushButton, QToolButton, QComboBox, QSpinBox, QLineEdit, QListWidget, QTableWid
 QTextBrowser, QPlainTextEdit, QGroupBox, QFrame[frameShape="6"] {
     border: 2px solid #000000; background: #ffffff; color: #000000;
 }
+QGroupBox { margin-top: 1.4em; padding-top: 0.3em; font-weight: bold; }
+QGroupBox::title { subcontrol-origin: margin; subcontrol-position: top left; left: 8px; padding: 0px 4px; }
 QPushButton:disabled, QToolButton:disabled, QComboBox:disabled, QSpinBox:disabled, QLineEdit:disabled {
     border: 2px dashed #000000; color: #000000;
 }
@@ -81,6 +89,12 @@ QRadioButton::indicator { border-radius: 13px; }
 QRadioButton::indicator:checked { background: #000000; }
 QSlider::groove:horizontal { height: 8px; border: 2px solid #000000; background: #ffffff; }
 QSlider::handle:horizontal { width: 24px; margin: -10px 0; background: #000000; border: 2px solid #000000; }
+QScrollBar:vertical { width: 22px; background: #ffffff; border: 2px solid #000000; }
+QScrollBar:horizontal { height: 22px; background: #ffffff; border: 2px solid #000000; }
+QScrollBar::handle { background: #000000; min-width: 40px; min-height: 40px; }
+QScrollBar::add-line, QScrollBar::sub-line { width: 0px; height: 0px; }
+QTabBar::tab { border: 2px solid #000000; padding: 4px 10px; background: #ffffff; color: #000000; }
+QTabBar::tab:selected { background: #000000; color: #ffffff; font-weight: bold; }
 QStatusBar, QMenuBar { border-top: 2px solid #000000; }
 QToolTip { background: #ffffff; color: #000000; border: 2px solid #000000; }
 """
@@ -97,7 +111,7 @@ def stylesheet(text_scale: int = 100, high_contrast: bool = False) -> str:
     k = text_scale_percent(text_scale) / 100.0
 
     def pt(size: int) -> int:
-        return int(round(size * k))
+        return int(round(min(size * k, max(size, CUE_PT))))
 
     sheet = _SHEET % {
         "base": pt(BASE_PT), "patient": pt(PATIENT_PT), "cue": pt(CUE_PT), "countdown": pt(COUNTDOWN_PT),
@@ -106,7 +120,9 @@ def stylesheet(text_scale: int = 100, high_contrast: bool = False) -> str:
         "nav_checked_bg": "#000000" if high_contrast else "#dbe6f7",
         "nav_checked_fg": "#ffffff" if high_contrast else "#000000",
         "countdown_colour": "#000000" if high_contrast else "#1f5fbf",
-        "fg": "#000000",
+        # Minimum heights grow with the text (a fixed one would clip the larger text of the same button).
+        "button_h": int(round(32 * k)), "big_h": int(round(56 * min(k, LARGE_SCALE_MAX))), "line_h": int(round(40 * k)),
+        "fg": "#000000", "scroller": int(round(48 * k)),  # the tabs' two arrows, when they do not all fit
     }
     return sheet + (_HIGH_CONTRAST if high_contrast else "")
 

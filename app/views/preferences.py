@@ -88,7 +88,7 @@ class PreferencesDialog(QDialog):
 
         #: The rows of the dialog; other settings are added as rows here (the window's language).
         self.form = QFormLayout()
-        self.form.setRowWrapPolicy(QFormLayout.RowWrapPolicy.WrapLongRows)
+        self.form.setRowWrapPolicy(QFormLayout.RowWrapPolicy.DontWrapRows)
         self.form.addRow("Spoken cues:", self.speech_check)
         self.form.addRow("", self.speech_note)
         self.form.addRow("Volume:", self._with_value(self.volume_slider, self.volume_label))
@@ -141,7 +141,12 @@ class PreferencesDialog(QDialog):
         keys.write(s, keys.UI_TEXT_SCALE, self.text_scale_spin.value())
         keys.write(s, keys.UI_HIGH_CONTRAST, int(self.contrast_check.isChecked()))
         apply_settings_style(QApplication.instance(), s)
+        self.adjustSize()  # the dialog grows (or shrinks) with its text
         self.changed.emit()
+
+    def showEvent(self, event) -> None:
+        self.adjustSize()  # the text size may have changed since the dialog was made
+        super().showEvent(event)
 
     def test_voice(self) -> None:
         """Say a sample of the cues with the chosen volume and speed."""

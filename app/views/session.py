@@ -61,6 +61,15 @@ def closing_deg(angles_rad: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return a[:, FINGER_FLEX].mean(axis=1), a[:, THUMB_FLEX].mean(axis=1)
 
 
+class _FittingLayout(QVBoxLayout):
+    """The view's layout, which does not report its wrapped labels' height-for-width: the window's scroll area
+    would otherwise size the view by their preferred heights (a few words a line) and scroll it at 200 % text.
+    Sized by its minimum it fits; the layout still gives each wrapped label the lines its text needs."""
+
+    def hasHeightForWidth(self) -> bool:
+        return False
+
+
 class SessionView(QWidget):
     """Guided session. ``session_finished(summary)`` when one ends (the progress view reloads)."""
 
@@ -73,6 +82,9 @@ class SessionView(QWidget):
         self.setObjectName("patient")
         self.protocol_combo = QComboBox()
         self.protocol_combo.setAccessibleName("exercise")
+        # Not as wide as the longest title (at 200 % text it would leave no room for the rest); the list shows all.
+        self.protocol_combo.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
+        self.protocol_combo.setMinimumContentsLength(14)
         for name in protocol_names():
             self.protocol_combo.addItem(load_protocol(name).title, name)
         i = self.protocol_combo.findData(keys.read(ctx.settings, keys.SESSION_PROTOCOL))
@@ -97,13 +109,16 @@ class SessionView(QWidget):
         QShortcut(QKeySequence(Qt.Key.Key_R), self, self.repeat_cue)
         QShortcut(QKeySequence(Qt.Key.Key_Escape), self, self.ask_stop)
         self.stop_box: QMessageBox | None = None
+        # Three rows (what, the controls, their keys), so that at 200 % text each still fits the window.
         top = QHBoxLayout()
         for w in (QLabel("Exercise:"), self.protocol_combo, QLabel("Repetitions:"), self.reps_spin):
             top.addWidget(w)
         top.addStretch(1)
-        top.addWidget(self.start_button)
-        top.addWidget(self.pause_button)
-        top.addWidget(self.stop_button)
+        controls = QHBoxLayout()
+        controls.addWidget(self.start_button)
+        controls.addWidget(self.pause_button)
+        controls.addWidget(self.stop_button)
+        controls.addStretch(1)
         # The keys, said on screen in words: a frame around each, like a key cap.
         self.key_hints = {key: QLabel() for key in ("space", "r", "esc")}
         hints = QHBoxLayout()
@@ -178,10 +193,12 @@ class SessionView(QWidget):
         right.addWidget(self.plot, 1)
 
         body = QHBoxLayout()
-        body.addWidget(cue_box, 5)
-        body.addLayout(right, 6)
-        layout = QVBoxLayout(self)
+        # Half and half: the cue's words need the room at 200 % text more than the hand does.
+        body.addWidget(cue_box, 1)
+        body.addLayout(right, 1)
+        layout = _FittingLayout(self)
         layout.addLayout(top)
+        layout.addLayout(controls)
         layout.addLayout(hints)
         layout.addLayout(body, 1)
 
@@ -324,7 +341,7 @@ class SessionView(QWidget):
         self.reps_spin.setEnabled(not running)
         space = ("go on" if self.paused else "pause") if running else "start"
         self.key_hints["space"].setText(f"Space: {space}")
-        self.key_hints["r"].setText("R: say the cue again")
+        self.key_hints["r"].setText("R: repeat")
         self.key_hints["esc"].setText("Esc: stop")
         self.key_hints["r"].setVisible(running)
         self.key_hints["esc"].setVisible(running)

@@ -88,6 +88,8 @@ def screenshot(qapp):
         for hand in widget.findChildren(Hand3DView):
             if hand.isVisible() and hand.uses_opengl:
                 pos = hand.view.mapTo(widget, hand.view.rect().topLeft())
+                # Only where it is seen: a hand partly scrolled out of view is cut as on the screen.
+                painter.setClipRegion(hand.view.visibleRegion().translated(pos))
                 painter.drawImage(pos, hand.grab_image())
         painter.end()
         path = SCREENSHOTS / f"{name}.png"
