@@ -22,6 +22,7 @@ def _active(window, qtbot) -> None:
     qtbot.waitUntil(window.isActiveWindow, timeout=5000)
 
 
+@pytest.mark.slow  # about 12 s under xvfb (a two-repetition session with a pause, at 4x speed)
 def test_a_whole_session_is_run_with_a_few_large_keys(make_window, qtbot, db_path, screenshot):
     window = make_window(sim_speed="4")
     backend = RecordingBackend()
@@ -62,6 +63,7 @@ def test_a_whole_session_is_run_with_a_few_large_keys(make_window, qtbot, db_pat
     qtbot.keyClick(box, Qt.Key.Key_Escape)  # go on
     qtbot.waitUntil(lambda: view.stop_box is None and not view.paused, timeout=2000)
     assert view.running
+    qtbot.waitUntil(lambda: not task.session.runner.paused, timeout=5000)  # the clock runs again
 
     _active(window, qtbot)
     qtbot.keyClick(window, Qt.Key.Key_Escape)

@@ -160,6 +160,7 @@ def test_the_backend_is_chosen_by_the_environment(monkeypatch):
     assert isinstance(silent, SilentBackend) and "espeak-ng" in silent.unavailable_reason()
 
 
+@pytest.mark.slow  # about 11 s under xvfb (a whole one-repetition session)
 def test_each_cue_of_a_session_is_said_in_the_windows_language(make_window, qtbot):
     window = make_window(sim_speed="8")
     keys.write(window.ctx.settings, keys.UI_LANGUAGE, "de")
