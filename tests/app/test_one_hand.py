@@ -10,6 +10,7 @@ from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QApplication
 
 from app.speech import Speaker
+from assessment.protocols import Cue, ProtocolRunner, load_protocol
 from assessment.storage import Database
 from tests.app.conftest import add_patient
 from tests.app.test_speech import RecordingBackend
@@ -91,6 +92,19 @@ def test_a_whole_session_is_run_with_a_few_large_keys(make_window, qtbot, db_pat
         assert inside.size > 0.9 * (t_r - t_p) * 100.0 and np.max(np.diff(inside)) < 0.05
         goes = [p for _, k, p in events if k == "cue" and p["step"] == "go"]
         assert [p["repetition"] for p in goes][:2] == [0, 0]
+        # Replayed from what was stored, pausing at the stored times: the same cues, pauses and repetitions.
+        t, a, names = db.angles(info.id)
+        replay = ProtocolRunner(load_protocol("fist_clench", reps=2), names)
+        for t_m, kind, _ in marks:
+            (replay.pause if kind == "paused" else replay.resume)(t_m)
+        again = replay.feed(t, a, sd_rad=db.angles_sd(info.id)) + replay.finish()
+        assert [(e.t_s, e.step, e.repetition) for e in again if isinstance(e, Cue)] == \
+            [(t_e, p["step"], p["repetition"]) for t_e, k, p in events if k == "cue"]
+        assert [(e.t_s, e.kind) for e in again if e.kind in ("paused", "resumed")] == [(m[0], m[1]) for m in marks]
+        stored = db.repetitions(info.id)
+        assert [r.index for r in replay.results] == [r["idx"] for r in stored]
+        for r0, r1 in zip(stored, replay.results):
+            assert r1.cue_s == pytest.approx(r0["cue_s"]) and r1.success == bool(r0["success"])
 
 
 def test_space_starts_nothing_outside_the_session_view(make_window, qtbot):
