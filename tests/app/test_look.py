@@ -98,6 +98,8 @@ def look_at_every_view(window, qtbot, screenshot, prefix: str) -> dict[str, list
     problems["Exercise (hold)"] = cut_off(window)
     for w in (view.stop_button, view.pause_button, *view.key_hints.values(), view.cue_label, view.countdown_label):
         assert w.isVisible(), w.text()
+    viewport = window.stack.currentWidget().viewport()
+    assert view.width() <= viewport.width() and view.height() <= viewport.height(), "the exercise view scrolls"
     view.stop_session()
     qtbot.waitUntil(lambda: not window.ctx.engine.running, timeout=10000)
     lines = [f"{where}: {p}" for where, found in problems.items() for p in found]
