@@ -11,14 +11,12 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
-from app.engine.chunks import FrameChunk
 from app.engine.events import EngineEvent
 from app.engine.guided_task import GuidedSessionTask
 from assessment.games import Difficulty, GameSession, TargetJudged, game_protocol, patient_difficulty
 from assessment.games.notes import DEFAULT_TARGETS
 from assessment.session import Update
 from assessment.storage import Database
-from glove.pipeline import PipelineOutput
 
 log = logging.getLogger(__name__)
 
@@ -38,7 +36,6 @@ class GameTask(GuidedSessionTask):
         self.difficulty = difficulty
         if difficulty is not None:
             self.protocol = game_protocol(difficulty, targets)
-        self.paused = False  # set from the GUI thread; applied by the worker before each chunk
 
     def open_source(self, url: str):
         if self.difficulty is None:
@@ -49,11 +46,6 @@ class GameTask(GuidedSessionTask):
                                    hand=self.hand, worn_hand=self.worn_hand, ask="say which hand is wearing it",
                                    affected_hand=self.affected_hand)
         return self.session.open_source()
-
-    def frames(self, chunk: FrameChunk, out: PipelineOutput, t0_us: int) -> list[EngineEvent]:
-        if self.session is not None and self.session.paused != self.paused:
-            self.session.pause(self.paused)
-        return super().frames(chunk, out, t0_us)
 
     def _events(self, updates: list[Update]) -> list[EngineEvent]:
         out: list[EngineEvent] = []

@@ -30,7 +30,7 @@ from app.engine.events import RecordingStopped, SessionEnded, SessionStarted
 from app.engine.game_task import GameTask
 from assessment.games import Difficulty, TargetJudged, judged_joints
 from assessment.games.notes import DEFAULT_TARGETS
-from assessment.protocols import CalibrationFailed, CalibrationRestarted, Cue
+from assessment.protocols import CalibrationFailed, CalibrationRestarted, Cue, Paused
 from assessment.session import session_hand
 from glove.hand_model.joints import JOINT_INDEX
 
@@ -270,10 +270,10 @@ class GameView(QWidget):
         if not self.running or self._task is None:
             return
         self.paused = paused
-        self._task.paused = paused
+        self._task.set_paused(paused)  # the guided session's pause: the game's clock stands still
         if paused:
             self.feedback_label.setText("❚❚ Paused")
-            self.cue_label.setText("No new note comes until you press Space again.")
+            self.cue_label.setText("The game waits until you press Space again.")
         else:
             self.feedback_label.setText("▶ Here we go")
             self.cue_label.setText("")
@@ -315,6 +315,11 @@ class GameView(QWidget):
                 self.cue_label.setText(event.text if not self.paused else self.cue_label.text())
             case TargetJudged():
                 self._judged(event)
+            case Paused() if event.abandoned_repetition >= 0:
+                # The pause cut this note short: off the track; it comes again after the pause.
+                for n in [n for n in self.notes if n.index == event.abandoned_repetition and not n.grade]:
+                    self._remove(n)
+                    self.notes.remove(n)
             case CalibrationRestarted():
                 self.cue_label.setText("The hand moved. Let's try again: flat and still.")
             case CalibrationFailed():
@@ -335,7 +340,7 @@ class GameView(QWidget):
                 self._style_note(n)
         extra = f" (run of {j.combo})" if j.combo > 1 else ""
         if self.paused:  # the pause stays said; the note that played out is said under it
-            self.cue_label.setText(f"Note {j.index + 1}: {word}, +{j.points}{extra}. No new note comes until you "
+            self.cue_label.setText(f"Note {j.index + 1}: {word}, +{j.points}{extra}. The game waits until you "
                                    "press Space again.")
         else:
             self.feedback_label.setText(f"{mark} {word.capitalize()}! +{j.points}" if j.points

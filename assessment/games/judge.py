@@ -117,6 +117,10 @@ class HitJudge:
         """A note arrives (its "go" cue was given): it is judged from the angles that follow."""
         self._open.append(target)
 
+    def drop_target(self, index: int) -> None:
+        """Take note ``index`` off the track unjudged (a pause cut it short; it comes again after it)."""
+        self._open = [t for t in self._open if t.index != index]
+
     def feed(self, t_s, angles_rad) -> list[TargetJudged]:
         """Samples ``t_s`` (N,) s and ``angles_rad`` (N, J) rad; returns the targets judged now."""
         t = np.asarray(t_s, dtype=float).reshape(-1)

@@ -11,7 +11,8 @@ with the game's protocol (:func:`~assessment.games.notes.game_protocol`), plus:
 - at the end the score is stored as session metrics: ``game_score`` (points), ``game_caught`` (notes caught,
   in time or late), ``game_hits`` (in time), ``game_targets`` (notes judged), ``game_required_flexion_rad``
   and ``game_move_s``;
-- :meth:`pause` holds the next note back (the runner's :meth:`~assessment.protocols.ProtocolRunner.hold`);
+- a pause is the guided session's (:meth:`~assessment.session.GuidedSession.pause`: the runner's clock
+  stands still); a note the pause cut short is taken off the track and played again after it, judged then;
   the simulated glove's stream has room for :data:`PAUSE_ROOM_TARGETS` notes of pauses.
 
 Nothing here decides a hit from a cue: cues only open a note's window.
@@ -26,7 +27,7 @@ import numpy as np
 from assessment.games.difficulty import Difficulty
 from assessment.games.judge import HitJudge, Target, TargetJudged
 from assessment.games.notes import DEFAULT_TARGETS, game_protocol, judged_joints
-from assessment.protocols import Cue, Event
+from assessment.protocols import Cue, Event, Paused
 from assessment.session import GuidedSession, Update
 from assessment.storage import Database
 from glove.hand_model.joints import FINGERS
@@ -70,15 +71,6 @@ class GameSession(GuidedSession):
         self.log(f"game: {self.difficulty.basis}; close by {np.degrees(self.difficulty.required_flexion_rad):.0f} "
                  f"deg within {self.difficulty.move_s:.1f} s")
 
-    def pause(self, paused: bool) -> None:
-        """Hold the next note back (True) or let it come (False); a note on the track plays out."""
-        if self.runner is not None:
-            self.runner.hold(paused)
-
-    @property
-    def paused(self) -> bool:
-        return self.runner is not None and self.runner.held
-
     def feed(self, device_timestamp_us, seq, raw_gyr, raw_acc, raw_mag, imu_status,
              out: PipelineOutput) -> list[Update]:
         if self.done or self.recorder is None or self.recorder.stopped is not None:
@@ -118,6 +110,10 @@ class GameSession(GuidedSession):
 
     def _handle(self, events: list[Event]) -> list[Update]:
         for e in events:
+            if isinstance(e, Paused) and e.abandoned_repetition >= 0:
+                # The pause cut this note short: the runner gives it again after the pause, judged then.
+                self._new_targets = [t for t in self._new_targets if t.index != e.abandoned_repetition]
+                self.judge.drop_target(e.abandoned_repetition)
             if isinstance(e, Cue) and e.step == "go":
                 tm = self.protocol.timing
                 self._new_targets.append(Target(e.repetition, float(e.t_s), float(e.t_s) + tm.move_s,
@@ -129,7 +125,7 @@ class GameSession(GuidedSession):
             self.recorder.add_event(j.t_s, j.kind, j.to_dict())
             self.log(f"{j.t_s:7.1f} s  note {j.index + 1}/{self.protocol.reps}: {j.grade} (+{j.points}, "
                      f"score {j.score})")
-        return [Update("event", j) for j in judged]
+        return [Update(event=j) for j in judged]
 
     def _store_score(self) -> None:
         if self._scored or self.session_id is None:

@@ -37,6 +37,8 @@ def db_path(tmp_path) -> Path:
 def settings_path(tmp_path, monkeypatch) -> Path:
     path = tmp_path / "settings.ini"
     monkeypatch.setenv("GLOVE_REHAB_SETTINGS", str(path))
+    # The windows of the tests are silent (app.speech) unless a test gives its speaker a backend of its own.
+    monkeypatch.setenv("GLOVE_REHAB_SPEECH", "none")
     return path
 
 
@@ -86,6 +88,8 @@ def screenshot(qapp):
         for hand in widget.findChildren(Hand3DView):
             if hand.isVisible() and hand.uses_opengl:
                 pos = hand.view.mapTo(widget, hand.view.rect().topLeft())
+                # Only where it is seen: a hand partly scrolled out of view is cut as on the screen.
+                painter.setClipRegion(hand.view.visibleRegion().translated(pos))
                 painter.drawImage(pos, hand.grab_image())
         painter.end()
         path = SCREENSHOTS / f"{name}.png"

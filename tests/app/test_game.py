@@ -83,20 +83,24 @@ def test_space_pauses_the_game_and_esc_stops_it(make_window, qtbot, db_path, scr
     view.space()
     qtbot.waitUntil(lambda: len(view.notes) == 1, timeout=60000)
     shortcut(view, "Space").activated.emit()
-    assert view.paused and view._task.paused and "Go on" in view.start_button.text()
+    assert view.paused and view._task.pause_wanted and "Go on" in view.start_button.text()
     assert "Paused" in view.feedback_label.text()
-    # While paused no new note comes (the simulated glove streams on at 4x).
+    # While paused the game's clock stands still (the simulated glove streams on at 4x): the note under way is
+    # taken off the track, and no new one comes.
     qtbot.wait(4000)
-    assert len(view.notes) == 1
-    assert "Paused" in view.feedback_label.text()  # the note that played out meanwhile did not hide it
+    assert len(view.notes) == 0
+    assert "Paused" in view.feedback_label.text()
     screenshot(window, "6-game-paused")
     view.space()
     assert not view.paused
-    qtbot.waitUntil(lambda: len(view.notes) == 2, timeout=20000)
+    qtbot.waitUntil(lambda: len(view.notes) == 1, timeout=20000)  # the first note again
     shortcut(view, "Esc").activated.emit()
     qtbot.waitUntil(lambda: not window.ctx.engine.running, timeout=5000)
     with Database.open(db_path) as db:
         (info,) = db.sessions(pid)
         assert info.protocol == "game_notes" and info.status == "incomplete"
-        go = [t for t, kind, p in db.events(info.id) if kind == "cue" and p["step"] == "go"]
-        assert len(go) == 2 and go[1] - go[0] > view._task.difficulty.target_s + 2.0  # the pause held it back
+        events = db.events(info.id)
+        go = [(t, p["repetition"]) for t, kind, p in events if kind == "cue" and p["step"] == "go"]
+        assert [r for _t, r in go[:2]] == [0, 0] and go[1][0] - go[0][0] > 4.0  # given again after the pause
+        (paused,) = [p for _t, kind, p in events if kind == "paused"]
+        assert paused["abandoned_repetition"] == 0 and [kind for _t, kind, _p in events].count("resumed") == 1

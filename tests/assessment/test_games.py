@@ -26,7 +26,7 @@ from assessment.games.play import play as play_game
 from assessment.protocols import Cue, ProtocolRunner
 from assessment.storage import Database
 from assessment.summaries import patient_sessions
-from glove.hand_model.joints import JOINT_INDEX, JOINT_NAMES
+from glove.hand_model.joints import FINGERS, JOINT_INDEX, JOINT_NAMES
 
 RATE_HZ = 100.0
 SIM = "sim://?layout=reduced&glove_seed=12&speed=max&hand=right"
@@ -128,23 +128,39 @@ def test_the_game_is_a_protocol_at_the_difficultys_tempo():
         judged_joints(("thumb",))
 
 
-def test_a_held_runner_gives_no_new_go_until_released():
+def test_a_note_the_pause_cut_short_is_taken_off_the_track_and_judged_when_it_comes_again():
+    """The game pauses as a guided session does (the runner's clock stands still): a note under way is
+    dropped from the judge, the runner gives it again after the pause, and that one is judged."""
+    from assessment.protocols import Paused
+
     p = game_protocol(DEFAULT, targets=2)
     runner = ProtocolRunner(p)
-    t = np.arange(0, 60.0, 0.01)
+    judge = HitJudge(DEFAULT.required_flexion_rad, judged_joints(FINGERS))
+    t = np.arange(0, 80.0, 0.01)
     a = np.zeros((t.size, len(JOINT_NAMES)))
-    gos, held_at = [], None
+    gos, judged, paused_at = [], [], None
     for i in range(0, t.size, 10):
         events = runner.feed(t[i:i + 10], a[i:i + 10])
-        gos += [e.t_s for e in events if isinstance(e, Cue) and e.step == "go"]
-        if len(gos) == 1 and held_at is None:
-            runner.hold(True)
-            held_at = t[i]
-        if held_at is not None and runner.held and t[i] > held_at + 20.0:
-            runner.hold(False)
-            released = float(t[i + 9])
-    assert len(gos) == 2 and gos[1] == pytest.approx(released + 1.0, abs=0.011)
-    assert gos[1] - gos[0] > p.timing.repetition_s + 10.0  # held back for the pause
+        for e in events:
+            if isinstance(e, Paused) and e.abandoned_repetition >= 0:
+                judge.drop_target(e.abandoned_repetition)
+            if isinstance(e, Cue) and e.step == "go":
+                gos.append((e.repetition, e.t_s))
+                judge.add_target(Target(e.repetition, e.t_s, e.t_s + p.timing.move_s,
+                                        e.t_s + p.timing.move_s + p.timing.hold_s))
+        judged += judge.feed(t[i:i + 10], a[i:i + 10])
+        if len(gos) == 1 and paused_at is None and t[i] > gos[0][1] + 0.5:
+            runner.pause(float(t[i + 10]))  # half a second into the first note
+            paused_at = float(t[i + 10])
+        if paused_at is not None and runner.paused and t[i] > paused_at + 20.0:
+            runner.resume(float(t[i + 10]))
+        if runner.finished:
+            break
+    judged += judge.finish()
+    assert [r for r, _ in gos] == [0, 0, 1]  # the first note was given again after the pause
+    assert gos[1][1] > paused_at + 20.0
+    assert [j.index for j in judged] == [0, 1]  # each judged once: the cut-short one never
+    assert all(j.grade == "miss" for j in judged)  # the hand never moved
     assert runner.finished and len(runner.results) == 2
 
 
