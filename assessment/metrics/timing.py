@@ -28,6 +28,22 @@ from dataclasses import dataclass
 
 import numpy as np
 
+ONSET_METHOD_SD_PER_RISE2 = 0.071
+"""The onset method's own error (1/s): its SD is this times the square of the start's rise time (s), the time
+from the fitted onset to the excursion's ``refine_fraction`` of its end value (:func:`onset_method_sd_s`).
+
+The fit of :func:`refine_onset` assumes a smooth start; an impaired hand's start is slower and less regular,
+and the onset errs by more than the noise accounts for (scripted patients without noise: 4 ms RMS when
+healthy, 25 ms at impairment 0.85, against a propagated SD of 3 ms). The rise time is what the method sees of
+that: 0.24 s healthy, 0.54 s at impairment 0.85, 0.79 s for 20 deg over 2 s. Form and factor were chosen on
+simulated repetitions of seeds 0-9 (fist clench and index point, 5 each, impairment 0, 0.3, 0.5, 0.7 and 0.85
+at 0, 0.25 and 0.5 deg of frame noise, and 20 deg over 2 s at 0.25 and 0.5 deg: 1520 repetitions), as the
+SD whose shares of |error| < 1 SD and < 2 SD come closest to 68 % and 95 % in each impairment (each weighing
+the same; squared misses in units of 5 and 3 points): a rise squared (46.8) against a rise (79.5) or its cube
+(49.7). Held out (seeds 20-29, the same cases): 66 % / 96 % within 1 / 2 SD, against 30 % / 52 % with the
+noise alone; per impairment 78/100 (healthy), 67/98, 62/97, 63/97, 56/90 (0.85), slow and small 100/100
+(``glove-rehab bench onset-sd``, ``docs/metrics.md``)."""
+
 
 @dataclass(frozen=True)
 class OnsetSettings:
@@ -42,6 +58,8 @@ class OnsetSettings:
     # Fraction of the excursion up to which the onset is refined by a fit (:func:`refine_onset`; 0: none).
     # Chosen on simulated repetitions (seeds 0-9) among 0.2-0.4; held-out figures in docs/metrics.md.
     refine_fraction: float = 0.3
+    # SD of the onset method's own error per squared second of rise, 1/s (:func:`onset_method_sd_s`).
+    method_sd_per_rise2: float = ONSET_METHOD_SD_PER_RISE2
 
     def __post_init__(self) -> None:
         if not 0.0 < self.start_fraction < self.rise_fraction < 1.0:
@@ -50,6 +68,8 @@ class OnsetSettings:
             raise ValueError("thresholds must be positive, min_pause_s >= 0 and k_hi >= k_lo >= 0")
         if not 0.0 <= self.refine_fraction < 1.0:
             raise ValueError("refine_fraction must be in [0, 1)")
+        if not self.method_sd_per_rise2 >= 0.0:
+            raise ValueError("method_sd_per_rise2 must be >= 0")
 
 
 @dataclass(frozen=True)
@@ -279,7 +299,8 @@ def onset_sd_s(t_s: np.ndarray, angles_rad: np.ndarray, sd_rad: np.ndarray, base
     direction); to its ``t0`` variance is added the grid's, ``dt^2 / 12`` (the onset is one of the sample
     times, ``dt`` the sample period). The errors are taken as independent from frame to frame; an error that
     a whole stretch of frames shares moves the rest level and its drift (``b0``, ``b1``), not the onset, so
-    the per-frame SD, which includes such errors, errs on the wide side.
+    the per-frame SD, which includes such errors, errs on the wide side. Last, the method's own error on the
+    shape of the start is added (:func:`onset_method_sd_s`, :data:`ONSET_METHOD_SD_PER_RISE2`).
 
     Parameters
     ----------
@@ -304,4 +325,12 @@ def onset_sd_s(t_s: np.ndarray, angles_rad: np.ndarray, sd_rad: np.ndarray, base
     if not (np.isfinite(s) and np.linalg.cond(info) < 1e14):
         return float("nan")
     dt = float(np.median(np.diff(np.asarray(t_s, dtype=float))))
-    return float(np.sqrt(s**2 * np.linalg.inv(info)[4, 4] + dt**2 / 12.0))
+    method = onset_method_sd_s(fit.tt[-1] - fit.t0_s, settings.method_sd_per_rise2)
+    return float(np.sqrt(s**2 * np.linalg.inv(info)[4, 4] + dt**2 / 12.0 + method**2))
+
+
+def onset_method_sd_s(rise_s: float, per_rise2: float = ONSET_METHOD_SD_PER_RISE2) -> float:
+    """SD (s) of the onset method's own error for a start that took ``rise_s`` (s) from the fitted onset to
+    the fitted fraction of the excursion: ``per_rise2 * rise_s**2`` (``per_rise2`` in 1/s,
+    :data:`ONSET_METHOD_SD_PER_RISE2`)."""
+    return float(per_rise2) * float(rise_s) ** 2

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from assessment.metrics import RepetitionTask, analyse_repetition
+from assessment.metrics import OnsetSettings, RepetitionTask, analyse_repetition
 from assessment.metrics.repetition import ATTAINMENT_ESTIMATED_SD, attainment_sd
 from assessment.metrics.speed import angular_velocity, velocity_sd
 from assessment.metrics.success import attainment
@@ -17,6 +17,9 @@ RATE_HZ = 100.0
 JOINTS = ("index_mcp_flex", "index_pip_flex", "middle_mcp_flex", "middle_pip_flex")
 TARGET = np.radians([70.0, 90.0, 70.0, 90.0])
 TASK = RepetitionTask("fist_clench", JOINTS, TARGET)
+# The propagation alone: without the onset method's own error, which noise-free Monte Carlo cannot show
+# (it is scored against the true onset by ``bench onset-sd``, tests/assessment/test_onset_sd.py).
+NOISE_ONLY = RepetitionTask("fist_clench", JOINTS, TARGET, onset=OnsetSettings(method_sd_per_rise2=0.0))
 CUE_S = 1.0
 
 
@@ -29,10 +32,10 @@ def _repetition(reached: float = 0.6, duration_s: float = 1.2):
     return t, start + s[:, None] * reached * (TARGET - start)
 
 
-def _monte_carlo(t, truth, noise, n=300, seed=7):
+def _monte_carlo(t, truth, noise, n=300, seed=7, task=TASK):
     """Results of ``n`` repetitions whose angles carry ``noise(rng)`` (N, 4) rad, analysed with the SD given."""
     rng = np.random.default_rng(seed)
-    return [analyse_repetition(t, truth + e, CUE_S, TASK, joint_names=JOINTS, sd_rad=sd)
+    return [analyse_repetition(t, truth + e, CUE_S, task, joint_names=JOINTS, sd_rad=sd)
             for e, sd in (noise(rng) for _ in range(n))]
 
 
@@ -56,7 +59,7 @@ def test_reaction_time_and_peak_speed_sds_match_monte_carlo_with_white_errors():
     t, truth = _repetition(reached=0.6)
     sd = np.tile(np.radians([0.25, 0.75, 0.25, 0.75]), (t.size, 1))
     clean = analyse_repetition(t, truth, CUE_S, TASK, joint_names=JOINTS)
-    results = _monte_carlo(t, truth, lambda rng: (rng.normal(size=truth.shape) * sd, sd), n=150)
+    results = _monte_carlo(t, truth, lambda rng: (rng.normal(size=truth.shape) * sd, sd), n=150, task=NOISE_ONLY)
     assert all(r.detected for r in results)
     rt_err = np.array([r.reaction_time_s for r in results]) - clean.reaction_time_s
     rt_sd = np.array([r.reaction_time_sd_s for r in results])

@@ -1,0 +1,182 @@
+"""Is the reaction time's SD calibrated? ``glove-rehab bench onset-sd``.
+
+The reaction time's SD (:func:`assessment.metrics.timing.onset_sd_s`) has two parts: the frame noise
+propagated through the onset fit, and the onset method's own error on the shape of a start
+(:func:`~assessment.metrics.timing.onset_method_sd_s`, :data:`~assessment.metrics.timing.
+ONSET_METHOD_SD_PER_RISE2`). Both are scored here against the true onset of simulated repetitions:
+
+- scripted repetitions of simulated patients (fist clench and index point, 5 each per seed) at impairment
+  0, 0.3, 0.5, 0.7 and 0.85, with 0, 0.25 and 0.5 deg of white frame noise added to every joint;
+- a slow, small movement (every finger flexion 20 deg over 2 s, minimum jerk) at 0.25 and 0.5 deg.
+
+Each repetition is analysed with the per-frame SD it was given (the added noise's, 0.05 deg where none was
+added: a glove's SD is never zero), and the share of repetitions with |onset error| < 1 SD and < 2 SD is
+printed per case, against 68 +/- 5 % and 95 +/- 3 %, with the method's part and without it (noise alone).
+The shipped factor was chosen with ``--fit`` on seeds 0-9; the default scores seeds 20-29.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+import numpy as np
+
+from glove.cli.options import bounded_int
+
+IMPAIRMENTS = (0.0, 0.3, 0.5, 0.7, 0.85)
+NOISES_DEG = (0.0, 0.25, 0.5)
+SLOW_NOISES_DEG = (0.25, 0.5)
+SLOW = -1.0  # the impairment column's value for the slow, small movement
+TARGET_1SD = (0.68, 0.05)
+TARGET_2SD = (0.95, 0.03)
+FIT_SEEDS = range(0, 10)
+FORMS = (1, 2, 3)  # candidate powers of the rise time in the method's SD
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--seed", type=bounded_int(0, 10_000), default=20, help="first held-out seed (default 20)")
+    p.add_argument("--seeds", type=bounded_int(1, 100), default=10, help="held-out seeds (default 10)")
+    p.add_argument("--fit", action="store_true", help="also choose the method's SD on seeds 0-9 and print it")
+    p.add_argument("--quick", action="store_true", help="impairment 0.5 and 0.85 at 0.25 deg only, and one slow case")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+
+
+def _settings(per_rise2: float | None):
+    from assessment.metrics import OnsetSettings
+
+    return OnsetSettings() if per_rise2 is None else OnsetSettings(method_sd_per_rise2=per_rise2)
+
+
+def _task(gesture: str, per_rise2: float | None):
+    from dataclasses import replace
+
+    from assessment.benchmarks.metrics import _task as task
+
+    return replace(task(gesture), onset=_settings(per_rise2))
+
+
+def cases(seeds, per_rise2: float | None = None, impairments=IMPAIRMENTS, noises_deg=NOISES_DEG,
+          slow_noises_deg=SLOW_NOISES_DEG) -> np.ndarray:
+    """``(N, 4)`` rows ``(impairment, noise_deg, onset error s, reaction-time SD s)`` of every detected
+    repetition of the module's cases over ``seeds``; impairment :data:`SLOW` for the slow, small movement.
+    ``per_rise2``: the method's factor (1/s; None: the shipped one); the other arguments narrow the cases."""
+    from assessment.benchmarks.metrics import DEG, RATE_HZ, _finger_flex
+    from assessment.metrics import analyse_repetition
+    from glove.joints import indices
+    from glove.motion import MotionSpec, min_jerk, scripted_motion
+
+    rows = []
+    for imp in impairments:
+        for noise in noises_deg:
+            for gesture in ("fist_clench", "index_point"):
+                task = _task(gesture, per_rise2)
+                for seed in seeds:
+                    m = scripted_motion(MotionSpec(gesture, reps=5, seed=seed, impairment=imp))
+                    rng = np.random.default_rng(seed + 1000)
+                    a = m.angles_rad + rng.normal(0.0, noise * DEG, m.angles_rad.shape)
+                    for i, rep in enumerate(m.repetitions):
+                        end = m.cue_times_s[i + 1] if i + 1 < len(m.repetitions) else m.t_s[-1]
+                        sel = (m.t_s >= rep.cue_s - 0.5) & (m.t_s < end)
+                        sd = np.full((int(sel.sum()), 20), max(noise, 0.05) * DEG)
+                        r = analyse_repetition(m.t_s[sel], a[sel], rep.cue_s, task, i, sd_rad=sd)
+                        if r.detected:
+                            rows.append((imp, noise, r.onset_s - rep.onset_s, r.reaction_time_sd_s))
+    task = _task("fist_clench", per_rise2)
+    for noise in slow_noises_deg:
+        for seed in seeds:
+            rng = np.random.default_rng(seed)
+            onset, cue = 1.7, 1.0
+            t = np.arange(cue - 0.5, onset + 5.0, 1.0 / RATE_HZ)
+            a = np.zeros((t.size, 20))
+            a[:, indices(_finger_flex())] = 10 * DEG + 20 * DEG * min_jerk((t - onset) / 2.0)[:, None]
+            a += rng.normal(0.0, noise * DEG, a.shape)
+            r = analyse_repetition(t, a, cue, task, 0, sd_rad=np.full(a.shape, noise * DEG))
+            if r.detected:
+                rows.append((SLOW, noise, r.onset_s - onset, r.reaction_time_sd_s))
+    return np.array(rows, dtype=float).reshape(-1, 4)
+
+
+def coverage(err: np.ndarray, sd: np.ndarray) -> dict:
+    """Shares of |err| < 1 SD and < 2 SD (finite SDs only), and whether both are in the target band."""
+    ok = np.isfinite(sd)
+    z = np.abs(err[ok]) / sd[ok]
+    c1, c2 = float(np.mean(z < 1.0)) if z.size else float("nan"), float(np.mean(z < 2.0)) if z.size else float("nan")
+    return {"within_1sd": round(c1, 3), "within_2sd": round(c2, 3), "repetitions": int(z.size),
+            "rms_error_ms": round(1000 * float(np.sqrt(np.mean(err[ok] ** 2))), 1) if z.size else None,
+            "median_sd_ms": round(1000 * float(np.median(sd[ok])), 1) if z.size else None,
+            "meets_target": bool(abs(c1 - TARGET_1SD[0]) <= TARGET_1SD[1] and abs(c2 - TARGET_2SD[0]) <= TARGET_2SD[1])}
+
+
+def _miss(z: np.ndarray) -> float:
+    c1, c2 = np.mean(z < 1.0), np.mean(z < 2.0)
+    return ((c1 - TARGET_1SD[0]) / TARGET_1SD[1]) ** 2 + ((c2 - TARGET_2SD[0]) / TARGET_2SD[1]) ** 2
+
+
+def fit_method_sd(imp: np.ndarray, err: np.ndarray, noise_sd: np.ndarray, rise: np.ndarray) -> dict:
+    """The method's SD ``k * rise**q`` whose coverage comes closest to the targets in every impairment (each
+    weighing the same; the sum over them of the squared misses in units of the tolerance), over
+    ``q`` in :data:`FORMS` and ``k`` on a grid. Returns ``{"power": q, "factor": k, "loss": ...}`` of the best
+    and the best loss of every form."""
+    out = {}
+    for q in FORMS:
+        ks = np.linspace(0.001, 0.5, 1000)
+        losses = [sum(_miss(np.abs(err[imp == i]) / np.sqrt(noise_sd[imp == i] ** 2 + (k * rise[imp == i] ** q) ** 2))
+                      for i in np.unique(imp)) for k in ks]
+        b = int(np.argmin(losses))
+        out[q] = (float(ks[b]), float(losses[b]))
+    q = min(out, key=lambda x: out[x][1])
+    return {"power": q, "factor": round(out[q][0], 4), "loss": round(out[q][1], 1),
+            "loss_per_form": {str(f): round(v[1], 1) for f, v in out.items()}}
+
+
+def _by_case(rows: np.ndarray, noise_only: np.ndarray | None) -> list[dict]:
+    out = []
+    for imp in [*IMPAIRMENTS, SLOW]:
+        sel = rows[:, 0] == imp
+        if not sel.any():
+            continue
+        name = "20 deg over 2 s" if imp == SLOW else f"impairment {imp:.2f}"
+        row = {"case": name} | coverage(rows[sel, 2], rows[sel, 3])
+        if noise_only is not None:
+            row["noise_only"] = coverage(noise_only[sel, 2], noise_only[sel, 3])
+        out.append(row)
+    return out
+
+
+def run(args: argparse.Namespace) -> int:
+    from assessment.metrics.timing import ONSET_METHOD_SD_PER_RISE2
+
+    t0 = time.perf_counter()
+    seeds = range(args.seed, args.seed + args.seeds)
+    narrow = {"impairments": (0.5, 0.85), "noises_deg": (0.25,), "slow_noises_deg": (0.5,)} if args.quick else {}
+    shipped = cases(seeds, **narrow)
+    noise_only = cases(seeds, per_rise2=0.0, **narrow)
+    result = {"seeds": [seeds.start, seeds.stop - 1], "per_rise2": ONSET_METHOD_SD_PER_RISE2,
+              "held_out": coverage(shipped[:, 2], shipped[:, 3]),
+              "held_out_noise_only": coverage(noise_only[:, 2], noise_only[:, 3]),
+              "by_case": _by_case(shipped, noise_only)}
+    if args.fit:
+        a, b = cases(FIT_SEEDS, per_rise2=0.0), cases(FIT_SEEDS, per_rise2=1.0)
+        rise = np.sqrt(np.sqrt(np.clip(b[:, 3] ** 2 - a[:, 3] ** 2, 0.0, None)))  # sd^2 = noise^2 + rise^4
+        ok = np.isfinite(a[:, 3]) & np.isfinite(rise)
+        result["fitted_on_seeds_0_9"] = fit_method_sd(a[ok, 0], a[ok, 2], a[ok, 3], rise[ok])
+    result["elapsed_s"] = round(time.perf_counter() - t0, 1)
+    if args.json:
+        print(json.dumps(result))
+        return 0
+    print(f"reaction-time SD against the true onset: seeds {result['seeds'][0]}-{result['seeds'][1]}, method's SD "
+          f"{ONSET_METHOD_SD_PER_RISE2} x rise^2 (1/s x s^2) ({result['elapsed_s']:.0f} s)")
+    print("coverage = share of repetitions with |onset error| < 1 SD (target 68 +/- 5 %) and < 2 SD (95 +/- 3 %)")
+    print(f"  {'case':<18}{'n':>5}{'<1SD':>6}{'<2SD':>6}{'rms ms':>8}{'sd ms':>7}      noise alone: <1SD <2SD  sd ms")
+    for c in [*result["by_case"], {"case": "all"} | result["held_out"] | {"noise_only": result["held_out_noise_only"]}]:
+        n = c["noise_only"]
+        print(f"  {c['case']:<18}{c['repetitions']:>5}{100 * c['within_1sd']:>5.0f}%{100 * c['within_2sd']:>5.0f}%"
+              f"{c['rms_error_ms']:>8.1f}{c['median_sd_ms']:>7.1f} {'PASS' if c['meets_target'] else 'MISS'}"
+              f"{100 * n['within_1sd']:>17.0f}%{100 * n['within_2sd']:>4.0f}%{n['median_sd_ms']:>7.1f}")
+    if "fitted_on_seeds_0_9" in result:
+        f = result["fitted_on_seeds_0_9"]
+        print(f"fitted on seeds 0-9: SD = {f['factor']} x rise^{f['power']} (loss per power of the rise: "
+              f"{f['loss_per_form']})")
+    return 0
