@@ -53,7 +53,7 @@ determine (:func:`undetermined_joints`), by kind (thumb, finger abduction, finge
 non-DIP joints they do not (whose SD is at least the grasp prior's, the honest floor). The DIPs are in none:
 no recording measures them, so their SD (the coupling's spread) is not scaled."""
 
-GROUP_SD_SCALES = {"thumb": 0.46, "finger_abduction": 1.06, "finger_flex": 0.52, "undetermined": 1.0}
+GROUP_SD_SCALES = {"thumb": 0.45, "finger_abduction": 1.06, "finger_flex": 0.49, "undetermined": 1.0}
 """Factor on the reduced layout's SD per group of :data:`SD_GROUPS`, applied last (after the components are
 combined and the undetermined joints floored), fitted by ``bench uncertainty --fit`` on
 :data:`GROUP_SD_SCALES_FIT_DATA`: for each group the factor whose shares of |error| < 1 SD and < 2 SD come
@@ -62,20 +62,29 @@ simulated patients weighing the same; the undetermined joints on real motion alo
 real-hand prior's, which simulated hands need not follow) and never below 1 (a floor the fit may widen, not
 narrow: fitted freely it would be 0.94, which would show the little finger's abduction, seen by no IMU, as
 measured in most frames). Four numbers: per joint rather than per group
-would fit noise. The held-out coverage (leave one subject and a group of patients out, the factors refitted
+would fit noise. Refitted after each group got its own :data:`DETERMINED_SCALE_POWER` (before: thumb 0.46,
+finger flexion 0.52). The held-out coverage (leave one subject and a group of patients out, the factors refitted
 on the rest) is what ``bench uncertainty`` prints and ``docs/joint-uncertainty.md`` records."""
 
 GROUP_SD_SCALES_FIT_DATA = {"subjects": ["s1", "s2", "s3", "s4", "s5"], "repetitions_per_subject": 4,
                             "patient_seeds": list(range(100, 112))}
 """What :data:`GROUP_SD_SCALES` was fitted on (``bench uncertainty --fit``, these options)."""
 
-DETERMINED_SCALE_POWER = 0.5
-"""How much of each component's own factor (:data:`SD_SCALES`) the joints the IMUs determine keep: their SD
-under component ``c`` is its Laplace SD times ``SD_SCALES[c] ** DETERMINED_SCALE_POWER`` (then times the
-group's factor). The components' factors were chosen for how far a prior's guess departs from a hand, which
-matters little where an IMU shows the joint itself. Chosen among 0, 0.5 and 1 on the cross-validated coverage
-of the fitting data (finger abduction, real / simulated patients within 1 SD: 66 / 78 % at 0, 71 / 71 % at
-0.5, 81 / 66 % at 1; the thumb's 62 / 83, 66 / 73, 72 / 67 %)."""
+DETERMINED_SCALE_POWER = {"thumb": 0.75, "finger_abduction": 0.5, "finger_flex": 0.0}
+"""How much of each component's own factor (:data:`SD_SCALES`) the joints the IMUs determine keep, per group
+of :data:`SD_GROUPS`: a joint's SD under component ``c`` is its Laplace SD times ``SD_SCALES[c] ** power``
+(then times the group's factor). The components' factors were chosen for how far a prior's guess departs
+from a hand, which matters little where an IMU shows the joint itself: the ring MCP's error is the same
+under either component (0.8 deg RMS on real motion, chosen by the grasp component, and on simulated patients,
+by the rehabilitation one), while at one power for all (0.5, before) its SD was 1.9 against 1.2 deg, so real
+motion was over-covered (88 % within 1 SD) and simulated patients under-covered (64 %) whatever the group's
+factor. Each group's power was chosen by cross-validation among 0, 0.25, 0.5, 0.75 and 1 on
+:data:`GROUP_SD_SCALES_FIT_DATA` (leave one CyberGlove subject and a fifth of the patients out, the group's
+factor refitted on the rest; the power of least held-out miss, as :func:`glove.benchmarks.uncertainty.
+fit_group_scale` scores it, real and simulated summed). Held-out within 1 SD / 2 SD, real / simulated:
+thumb 62/88 83/97 at 0, 66/91 73/94 at 0.5, **69/95 69/92 at 0.75**, 72/97 66/90 at 1; finger abduction
+66/88 78/96 at 0, **71/92 71/93 at 0.5**, 81/96 66/90 at 1; ring MCP flexion **74/95 63/93 at 0**, 84/98
+59/91 at 0.5, 94/99 62/92 at 1."""
 
 
 def sd_groups(hand: Hand, sensor_segments) -> list[str | None]:
@@ -105,6 +114,20 @@ def group_sd_factors(groups: list[str | None], scales: dict[str, float]) -> np.n
     return np.array([float(scales.get(g, 1.0)) if g is not None else 1.0 for g in groups])
 
 
+def determined_powers(groups: list[str | None], power) -> np.ndarray:
+    """``(20,)`` power of each joint in :data:`DETERMINED_SCALE_POWER`'s sense from the joints' ``groups``
+    (:func:`sd_groups`) and ``power`` (one number for every determined joint, or ``{group: power}``); 1 for
+    the joints the IMUs do not determine and for a group not given."""
+    if isinstance(power, dict):
+        unknown = set(power) - (set(SD_GROUPS) - {"undetermined"})
+        if unknown:
+            raise ValueError(f"unknown groups of determined joints {sorted(unknown)}")
+        table = {g: float(p) for g, p in power.items()}
+    else:
+        table = {g: float(power) for g in SD_GROUPS if g != "undetermined"}
+    return np.array([table.get(g, 1.0) if g not in (None, "undetermined") else 1.0 for g in groups])
+
+
 class MixtureSolver:
     """MAP joint angles under a mixture of synergy priors.
 
@@ -127,7 +150,8 @@ class MixtureSolver:
         undetermined joints included); None: :data:`GROUP_SD_SCALES`; ``{}``: none (``bench uncertainty``
         fits them on these).
     determined_scale_power
-        :data:`DETERMINED_SCALE_POWER` when None (1: each component's own factor, as before the groups).
+        :data:`DETERMINED_SCALE_POWER` when None; one number for every determined joint, or ``{group: power}``
+        (a group not given: 1, each component's own factor, as before the groups).
     **kwargs
         Passed to each component's :class:`~glove.solver.ik.SynergySolver` (``noise_deg``, ``dip``, ...).
     """
@@ -155,8 +179,11 @@ class MixtureSolver:
         self.sd_groups = sd_groups(hand, self.sensor_segments)
         self.determined = np.array([j for j, g in enumerate(self.sd_groups) if g not in (None, "undetermined")],
                                    dtype=int)
-        power = DETERMINED_SCALE_POWER if determined_scale_power is None else float(determined_scale_power)
-        self._determined_rescale = np.array([c.sd_scale for c in self.components]) ** (power - 1.0)
+        # (C, 20) factor on each component's SD: each determined joint keeps its group's power of the
+        # component's own factor; the others keep all of it (1).
+        powers = determined_powers(self.sd_groups, DETERMINED_SCALE_POWER if determined_scale_power is None
+                                   else determined_scale_power)
+        self._determined_rescale = np.array([c.sd_scale for c in self.components])[:, None] ** (powers - 1.0)[None]
         self.sd_factors = group_sd_factors(self.sd_groups, GROUP_SD_SCALES if group_sd_scales is None
                                            else group_sd_scales)
 
@@ -195,10 +222,9 @@ class MixtureSolver:
         if not want_sd:
             return out, None
         sd = np.stack(sd)
-        if self.determined.size:
-            # What limits a joint the IMUs determine is mostly the IMUs, not how well a prior fits the hand:
-            # each component's own factor enters these only as its DETERMINED_SCALE_POWER.
-            sd[:, :, self.determined] *= self._determined_rescale[:, None, None]
+        # What limits a joint the IMUs determine is mostly the IMUs, not how well a prior fits the hand:
+        # each component's own factor enters these only as their group's DETERMINED_SCALE_POWER.
+        sd *= self._determined_rescale[:, None, :]
         resp = np.exp(score - score[best, np.arange(n)])
         resp /= resp.sum(axis=0)
         var = np.sum(resp[:, :, None] * (sd**2 + (th - out[None]) ** 2), axis=0)

@@ -5,7 +5,9 @@ speed-up (``tests/glove/data/solver_reference.npz``, written by running this fil
 The reduced layout's SDs changed deliberately once since (branch uncert2: per-group calibrated factors,
 ``glove.solver.mixture.GROUP_SD_SCALES``): ``reduced_sd`` and ``reduced_live_sd`` were then rewritten with
 today's solver, the angles and every other array kept as written at 4893ce0, and the SDs as they were kept as
-``reduced_sd_before_group_factors``, which the solver still gives without the factors.
+``reduced_sd_before_group_factors``, which the solver still gives without the factors. They were rewritten
+once more by branch uncert3 (a power of each component's factor per group, ``DETERMINED_SCALE_POWER``, and
+the group factors refitted), the angles checked unchanged to 1e-12.
 
 The inputs are rebuilt here from fixed seeds: postures drawn from the grasp prior, from the rehabilitation
 prior, uniformly over the joint range (some outside it, so the limit penalty acts) and a flexion sweep past

@@ -167,6 +167,32 @@ def test_group_factors_scale_the_reduced_layouts_sd_per_group():
     assert {JOINT_NAMES[j] for j, g in enumerate(groups) if g == "thumb"} == {"thumb_tmc_flex", "thumb_tmc_abd"}
 
 
+def test_each_group_of_determined_joints_keeps_its_own_power_of_the_components_factors():
+    from glove.solver import make_solver
+    from glove.solver.mixture import DETERMINED_SCALE_POWER, determined_powers, sd_groups
+
+    hand = hand_from_size(180.0)
+    groups = sd_groups(hand, REDUCED)
+    powers = determined_powers(groups, DETERMINED_SCALE_POWER)
+    for j, g in enumerate(groups):
+        assert powers[j] == (DETERMINED_SCALE_POWER[g] if g in DETERMINED_SCALE_POWER else 1.0), JOINT_NAMES[j]
+    one = determined_powers(groups, 0.5)  # one number: every determined joint, the others keep 1
+    assert [JOINT_NAMES[j] for j in np.flatnonzero(one == 0.5)] == [
+        JOINT_NAMES[j] for j, g in enumerate(groups) if g not in (None, "undetermined")]
+    assert np.all(one[[j for j, g in enumerate(groups) if g in (None, "undetermined")]] == 1.0)
+    with pytest.raises(ValueError, match="unknown groups"):
+        determined_powers(groups, {"undetermined": 0.5})
+    theta = np.radians(np.array([10, 20, 30, 20] + [40, 5, 50, 30] * 4, dtype=float))
+    rot = forward(hand, theta).segment_rotation[:, [SEGMENT_INDEX[s] for s in REDUCED]]
+    a0, sd0 = make_solver(hand, REDUCED, group_sd_scales={}, determined_scale_power=1.0).solve_with_sd(rot)
+    a1, sd1 = make_solver(hand, REDUCED, group_sd_scales={}).solve_with_sd(rot)
+    np.testing.assert_array_equal(a0, a1)  # a power changes SDs, never angles
+    moved = np.flatnonzero(~np.isclose(sd0[0], sd1[0], rtol=1e-12, atol=0.0))
+    assert set(moved.tolist()) <= {j for j, p in enumerate(powers) if p != 1.0}
+    ring_mcp = JOINT_NAMES.index("ring_mcp_flex")
+    assert ring_mcp in moved.tolist()  # its group's power is 0: no component factor left
+
+
 @pytest.mark.slow
 def test_reduced_layout_sd_is_calibrated_on_held_out_simulated_patients(tmp_path):
     """Protocol gestures of 20 simulated patients the factors were not fitted on (seeds 600-619; fitted on
