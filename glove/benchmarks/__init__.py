@@ -18,4 +18,6 @@ BENCHMARKS: dict[str, tuple[str, str]] = {
     "rehab-postures": ("glove.benchmarks.rehab_postures",
                        "peak flexion per finger on protocol gestures of held-out simulated patients"),
     "prior-cv": ("glove.benchmarks.prior_cv", "cross-validation of the reduced layout's prior (choice of the mixture)"),
+    "reduced-oracle": ("glove.benchmarks.reduced_oracle",
+                       "how well any prior could guess what the reduced layout's IMUs do not show"),
 }
