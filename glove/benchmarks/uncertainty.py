@@ -63,8 +63,9 @@ STRIDE = 4  # score every 4th frame: neighbouring frames at 100 Hz carry nearly 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--motion-data", required=True, help="folder of CyberGlove reach_grasp_s<S>_*.csv trials")
     p.add_argument("--subjects", default="s1,s2,s3,s4,s5", help="subjects of the real motion (default: all five)")
-    p.add_argument("--repetitions-per-subject", type=bounded_int(1, 100), default=2,
-                   help="reach-and-grasp repetitions per subject")
+    p.add_argument("--repetitions-per-subject", type=bounded_int(1, 100), default=10,
+                   help="reach-and-grasp repetitions per subject (default 10: at 2 the real-motion shares move by "
+                        "+/- 4 points with the simulated glove alone)")
     p.add_argument("--patients", type=bounded_int(1, 200), default=6,
                    help="simulated patients (impairment 0-0.85 across them)")
     p.add_argument("--patient-seed", type=bounded_int(*SEED_RANGE), default=0, help="seed of the first patient")
