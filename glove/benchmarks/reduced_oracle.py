@@ -5,8 +5,10 @@ reduced-oracle``).
 the held-out CyberGlove subjects, against a target of 8. The IMUs show a digit's abduction and, along it, the
 sums of the flexions between consecutive IMUs (one IMU on the middle phalanx shows MCP + PIP, not how they
 split); every other joint is a guess from the prior. This benchmark asks how good that guess can be at all:
-each oracle is given those sums **exactly** (no IMU error, no calibration, no alignment, no solver) for every
-frame of the held-out subjects' reach-and-grasp trajectories, and predicts all 20 joints:
+each oracle is given those sums **exactly** (no IMU error, no calibration, no alignment, no solver; the
+Gaussian ones allow 1 deg, :data:`ORACLE_NOISE_DEG`) for every
+frame of the held-out subjects' reach-and-grasp trajectories (clipped to the published joint limits, as the
+simulator plays them: ``docs/cyberglove-mapping.md``), and predicts all 20 joints:
 
 - *prior mean*: the grasp prior's mean posture, no data;
 - *Gaussian, shipped prior*: the conditional mean under the shipped grasp prior (its Gaussian, fitted on the
@@ -16,7 +18,10 @@ frame of the held-out subjects' reach-and-grasp trajectories, and predicts all 2
 - *Gaussian, all five subjects*: the conditional mean under a Gaussian fitted on every subject, the held-out
   ones included (not a held-out figure: how far more subjects could take a Gaussian prior);
 - *Gaussian, the held-out trajectories themselves*: a Gaussian fitted on the very motion scored (a prior
-  that knew this hand's own synergies).
+  that knew this hand's own synergies);
+- *the shipped solver from exact orientations*: ``make_solver`` of the layout given each IMU segment's true
+  rotation relative to the palm (a 180 mm hand): what the solver and its prior give with no IMU error,
+  calibration or alignment, beside ``bench reconstruction``'s whole pipeline.
 
 Printed: per-joint RMSE (deg) and the median and worst over the 16 non-DIP joints, as ``bench reconstruction``
 reports them. The DIP columns of the data are the CyberGlove software's function of PIP and are left out.
@@ -42,6 +47,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--neighbours", type=bounded_int(1, 5000), default=100,
                    help="training postures the nearest-postures oracle averages (default 100)")
     p.add_argument("--layout", default="reduced", help="IMU layout whose view the oracles get (default reduced)")
+    p.add_argument("--add-segments", default="",
+                   help="comma-separated segments given one more IMU each (e.g. index_proximal): what would it gain?")
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
@@ -73,10 +80,18 @@ def observation_matrix(sensor_segments) -> np.ndarray:
     return np.array(rows)
 
 
-def gaussian_oracle(mean: np.ndarray, cov: np.ndarray, a: np.ndarray, truth: np.ndarray) -> np.ndarray:
-    """Conditional mean ``(N, 20)`` of the joints under the Gaussian ``(mean, cov)`` given ``a @ theta``
-    exactly, for each posture of ``truth`` (N, 20) rad."""
-    gain = cov @ a.T @ np.linalg.pinv(a @ cov @ a.T)
+ORACLE_NOISE_DEG = 1.0
+"""RMS error (deg) the Gaussian oracles allow on what the IMUs show: near exact, but not zero, because the
+CyberGlove covariance is nearly singular among the shown sums (its smallest directions are sensor artefacts,
+and a posture clipped to the joint limits leaves them), so an exact conditional would amplify them."""
+
+
+def gaussian_oracle(mean: np.ndarray, cov: np.ndarray, a: np.ndarray, truth: np.ndarray,
+                    noise_deg: float = ORACLE_NOISE_DEG) -> np.ndarray:
+    """Conditional mean ``(N, 20)`` of the joints under the Gaussian ``(mean, cov)`` given ``a @ theta`` with
+    an error of ``noise_deg`` RMS (deg), for each posture of ``truth`` (N, 20) rad."""
+    shown = a @ cov @ a.T + np.radians(noise_deg) ** 2 * np.eye(a.shape[0])
+    gain = cov @ a.T @ np.linalg.inv(shown)
     return mean + ((truth - mean) @ a.T) @ gain.T
 
 
@@ -90,6 +105,20 @@ def nearest_oracle(train: np.ndarray, a: np.ndarray, truth: np.ndarray, k: int) 
     return train[idx].mean(axis=1)
 
 
+def exact_orientation_solve(sensor_segments, truth: np.ndarray) -> np.ndarray:
+    """The shipped solver's angles ``(N, 20)`` for postures ``truth`` (N, 20) rad seen through exact IMU
+    orientations (each segment's true rotation relative to the palm) on a 180 mm hand."""
+    from glove.hand import hand_from_size
+    from glove.joints import SEGMENT_INDEX
+    from glove.kinematics import forward
+    from glove.solver import make_solver
+
+    hand = hand_from_size(180.0)
+    segments = tuple(sensor_segments)
+    rot = forward(hand, truth).segment_rotation[:, [SEGMENT_INDEX[s] for s in segments]]
+    return make_solver(hand, segments).solve(rot)
+
+
 def _score(est: np.ndarray, truth: np.ndarray) -> dict:
     rmse = np.degrees(np.sqrt(np.mean((est - truth) ** 2, axis=0)))
     worst = _MEASURED[int(np.argmax(rmse[_MEASURED]))]
@@ -99,12 +128,19 @@ def _score(est: np.ndarray, truth: np.ndarray) -> dict:
 
 
 def run(args: argparse.Namespace) -> int:
+    from glove.hand import joint_limits_rad
+    from glove.joints import SEGMENT_INDEX
     from glove.layouts import layout_segments
     from glove.synergy.data import load_motion_data
     from glove.synergy.fit import fit_synergy_arrays
     from glove.synergy.model import load_synergy_model
 
     t0 = time.perf_counter()
+    extra = tuple(x for x in args.add_segments.split(",") if x)
+    unknown = [x for x in extra if x not in SEGMENT_INDEX or x == "palm"]
+    if unknown:
+        print(f"bench reduced-oracle: unknown segments {', '.join(unknown)}")
+        return 2
     model = load_synergy_model()
     trained = [int(s[1:]) for s in model.provenance["training_subjects"]]
     held = [int(s[1:]) for s in model.provenance["held_out_subjects"]]
@@ -114,8 +150,10 @@ def run(args: argparse.Namespace) -> int:
     except (FileNotFoundError, ValueError) as e:
         print(f"bench reduced-oracle: {e}")
         return 2
-    truth = np.concatenate(test.trajectories)
-    a = observation_matrix(layout_segments(args.layout))
+    lim = joint_limits_rad()
+    truth = np.clip(np.concatenate(test.trajectories), lim[:, 0], lim[:, 1])  # as the simulator plays them
+    segments = tuple(layout_segments(args.layout)) + tuple(x for x in extra if x not in layout_segments(args.layout))
+    a = observation_matrix(segments)
     everyone = load_motion_data(args.motion_data, sorted(set(trained) | set(held)))
     all_model = fit_synergy_arrays(np.concatenate([everyone.postures, *everyone.trajectories]))
     own = fit_synergy_arrays(truth)
@@ -128,8 +166,10 @@ def run(args: argparse.Namespace) -> int:
             all_model.mean_rad, all_model.covariance(N_JOINTS), a, truth),
         "Gaussian, the held-out trajectories themselves": gaussian_oracle(
             own.mean_rad, own.covariance(N_JOINTS), a, truth),
+        "the shipped solver from exact orientations": exact_orientation_solve(segments, truth),
     }
-    result = {"layout": args.layout, "held_out_subjects": model.provenance["held_out_subjects"],
+    result = {"layout": args.layout, "added_segments": list(extra),
+              "held_out_subjects": model.provenance["held_out_subjects"],
               "training_subjects": model.provenance["training_subjects"], "frames": int(truth.shape[0]),
               "observed": [" + ".join(JOINT_NAMES[j] for j in np.flatnonzero(r)) for r in a],
               "oracles": {name: _score(est, truth) for name, est in oracles.items()}}
@@ -137,7 +177,8 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(result))
         return 0
-    print(f"{args.layout} layout, oracles given exactly what its IMUs show ({', '.join(result['observed'])}), on "
+    layout = args.layout + (" + " + ", ".join(extra) if extra else "")
+    print(f"{layout} layout, oracles given exactly what its IMUs show ({', '.join(result['observed'])}), on "
           f"{result['frames']} frames of the held-out subjects {', '.join(result['held_out_subjects'])}; per-joint "
           "RMSE over the 16 non-DIP joints (deg)")
     for name, s in result["oracles"].items():
