@@ -64,7 +64,7 @@ def cases(seeds, per_rise2: float | None = None, impairments=IMPAIRMENTS, noises
     ``per_rise2``: the method's factor (1/s; None: the shipped one); the other arguments narrow the cases."""
     from assessment.benchmarks.metrics import DEG, RATE_HZ, _finger_flex
     from assessment.metrics import analyse_repetition
-    from glove.joints import indices
+    from glove.hand_model.joints import indices
     from glove.motion import MotionSpec, min_jerk, scripted_motion
 
     rows = []

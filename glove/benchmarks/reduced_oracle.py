@@ -19,7 +19,7 @@ simulator plays them: ``docs/cyberglove-mapping.md``), and predicts all 20 joint
   ones included (not a held-out figure: how far more subjects could take a Gaussian prior);
 - *Gaussian, the held-out trajectories themselves*: a Gaussian fitted on the very motion scored (a prior
   that knew this hand's own synergies);
-- *the shipped solver from exact orientations*: ``make_solver`` of the layout given each IMU segment's true
+- *the shipped solver from exact orientations*: ``solver_for_layout`` of the layout given each IMU segment's true
   rotation relative to the palm (a 180 mm hand): what the solver and its prior give with no IMU error,
   calibration or alignment, beside ``bench reconstruction``'s whole pipeline.
 
@@ -36,7 +36,7 @@ import time
 import numpy as np
 
 from glove.cli.options import bounded_int
-from glove.joints import JOINT_NAMES, N_JOINTS
+from glove.hand_model.joints import JOINT_NAMES, N_JOINTS
 
 _DIP = [j for j, n in enumerate(JOINT_NAMES) if n.endswith("_dip_flex")]
 _MEASURED = [j for j in range(N_JOINTS) if j not in _DIP]
@@ -56,7 +56,7 @@ def observation_matrix(sensor_segments) -> np.ndarray:
     """``(M, 20)`` rows: the linear functions of the joint angles the IMUs of ``sensor_segments`` show, to first
     order: each digit's abduction (any IMU on it) and, along it, the sum of the flexions between consecutive
     IMUs (the first from the palm's), as :func:`glove.solver.mixture.undetermined_joints` reads them."""
-    from glove.hand import hand_from_size
+    from glove.hand_model.hand import hand_from_size
     from glove.solver.geometry import digit_geometry, segment_position
 
     geometry = digit_geometry(hand_from_size(180.0))  # which joints a segment follows: the same for every size
@@ -108,15 +108,15 @@ def nearest_oracle(train: np.ndarray, a: np.ndarray, truth: np.ndarray, k: int) 
 def exact_orientation_solve(sensor_segments, truth: np.ndarray) -> np.ndarray:
     """The shipped solver's angles ``(N, 20)`` for postures ``truth`` (N, 20) rad seen through exact IMU
     orientations (each segment's true rotation relative to the palm) on a 180 mm hand."""
-    from glove.hand import hand_from_size
-    from glove.joints import SEGMENT_INDEX
-    from glove.kinematics import forward
-    from glove.solver import make_solver
+    from glove.hand_model.hand import hand_from_size
+    from glove.hand_model.joints import SEGMENT_INDEX
+    from glove.hand_model.kinematics import forward
+    from glove.solver import solver_for_layout
 
     hand = hand_from_size(180.0)
     segments = tuple(sensor_segments)
     rot = forward(hand, truth).segment_rotation[:, [SEGMENT_INDEX[s] for s in segments]]
-    return make_solver(hand, segments).solve(rot)
+    return solver_for_layout(hand, segments).solve(rot)
 
 
 def _score(est: np.ndarray, truth: np.ndarray) -> dict:
@@ -128,9 +128,9 @@ def _score(est: np.ndarray, truth: np.ndarray) -> dict:
 
 
 def run(args: argparse.Namespace) -> int:
-    from glove.hand import joint_limits_rad
-    from glove.joints import SEGMENT_INDEX
-    from glove.layouts import layout_segments
+    from glove.hand_model.hand import joint_limits_rad
+    from glove.hand_model.joints import SEGMENT_INDEX
+    from glove.hardware.layouts import layout_segments
     from glove.synergy.data import load_motion_data
     from glove.synergy.fit import fit_synergy_arrays
     from glove.synergy.model import load_synergy_model

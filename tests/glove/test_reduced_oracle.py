@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from glove.benchmarks import reduced_oracle
-from glove.joints import JOINT_NAMES
-from glove.layouts import layout_segments
+from glove.hand_model.joints import JOINT_NAMES
+from glove.hardware.layouts import layout_segments
 
 
 def _names(row):

@@ -168,7 +168,7 @@ def test_group_factors_scale_the_reduced_layouts_sd_per_group():
 
 
 def test_each_group_of_determined_joints_keeps_its_own_power_of_the_components_factors():
-    from glove.solver import make_solver
+    from glove.solver import solver_for_layout
     from glove.solver.mixture import DETERMINED_SCALE_POWER, determined_powers, sd_groups
 
     hand = hand_from_size(180.0)
@@ -184,8 +184,8 @@ def test_each_group_of_determined_joints_keeps_its_own_power_of_the_components_f
         determined_powers(groups, {"undetermined": 0.5})
     theta = np.radians(np.array([10, 20, 30, 20] + [40, 5, 50, 30] * 4, dtype=float))
     rot = forward(hand, theta).segment_rotation[:, [SEGMENT_INDEX[s] for s in REDUCED]]
-    a0, sd0 = make_solver(hand, REDUCED, group_sd_scales={}, determined_scale_power=1.0).solve_with_sd(rot)
-    a1, sd1 = make_solver(hand, REDUCED, group_sd_scales={}).solve_with_sd(rot)
+    a0, sd0 = solver_for_layout(hand, REDUCED, group_sd_scales={}, determined_scale_power=1.0).solve_with_sd(rot)
+    a1, sd1 = solver_for_layout(hand, REDUCED, group_sd_scales={}).solve_with_sd(rot)
     np.testing.assert_array_equal(a0, a1)  # a power changes SDs, never angles
     moved = np.flatnonzero(~np.isclose(sd0[0], sd1[0], rtol=1e-12, atol=0.0))
     assert set(moved.tolist()) <= {j for j, p in enumerate(powers) if p != 1.0}
