@@ -42,14 +42,24 @@ FRAME_RATE_HZ = 40
 STOP_TIMEOUT_S = 5.0
 
 
-def scrolling(view: QWidget) -> QScrollArea:
+def scrolling(view: QWidget) -> QWidget:
     """``view`` in a frameless scroll area: a view that needs more room than the window has (text at 200 %)
-    scrolls, instead of being squeezed until its words are cut."""
+    scrolls, instead of being squeezed until its words are cut. A view's ``footer`` (its next steps), when it
+    has one, stays under the scroll area, always in sight."""
     area = QScrollArea()
     area.setWidgetResizable(True)
     area.setFrameShape(QFrame.Shape.NoFrame)
     area.setWidget(view)
-    return area
+    footer = getattr(view, "footer", None)
+    if footer is None:
+        return area
+    view.layout().removeWidget(footer)
+    page = QWidget()
+    column = QVBoxLayout(page)
+    column.setContentsMargins(0, 0, 0, 0)
+    column.addWidget(area, 1)
+    column.addWidget(footer)
+    return page
 
 
 class MainWindow(QMainWindow):

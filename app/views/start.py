@@ -121,6 +121,9 @@ class StartView(QWidget):
             self.kinds.addButton(b, i)
         self.port_combo = QComboBox()
         self.port_combo.setAccessibleName("serial port")
+        # A port's long description must not widen the page past the window; the list shows it whole.
+        self.port_combo.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
+        self.port_combo.setMinimumContentsLength(10)
         self.refresh_button = QPushButton("&Refresh ports")
         self.refresh_button.clicked.connect(self.refresh_ports)
         self.sim_layout = QComboBox()
@@ -136,7 +139,7 @@ class StartView(QWidget):
         gl.addWidget(self.port_combo, 1, 1)
         gl.addWidget(self.refresh_button, 1, 2)
         gl.addWidget(self.kind_sim, 2, 0, 1, 3)  # the whole row: its label is never cut
-        gl.addWidget(self.sim_layout, 3, 1)
+        gl.addWidget(self.sim_layout, 3, 1, 1, 2, Qt.AlignmentFlag.AlignLeft)  # over two columns: never wider
         gl.addWidget(self.detect_label, 4, 0, 1, 3)
         self.connect_button = QPushButton("&Connect the glove")
         self.connect_button.clicked.connect(self.toggle_connection)
@@ -178,11 +181,20 @@ class StartView(QWidget):
         right.addWidget(self.hand_choice)
         cols.addLayout(right, 3)
         layout = QVBoxLayout(self)
-        top = QHBoxLayout()  # the heading, and beside it the weekly goal and streak (issue 17)
-        top.addWidget(heading, 1); top.addWidget(WeeklyGoal(ctx)); layout.addLayout(top)  # noqa: E702
+        layout.setContentsMargins(4, 4, 4, 4)  # the page's width is the window's: no margin to spare
+        top = QHBoxLayout()  # the heading, and beside it the weekly goal and streak
+        top.addWidget(heading)
+        self.weekly_goal = WeeklyGoal(ctx)
+        top.addWidget(self.weekly_goal, 1)
+        layout.addLayout(top)
         layout.addWidget(self.todays_plan)
         layout.addLayout(cols, 1)
-        layout.addLayout(nav)
+        # The next steps stay in sight under the page (the main window puts this footer below the view's
+        # scroll area): a page taller than the window scrolls, its Start button does not.
+        self.footer = QWidget()
+        self.footer.setObjectName("patient")  # the patient's large text, as on the page above it
+        self.footer.setLayout(nav)
+        layout.addWidget(self.footer)  # taken out by the main window (app.main_window.scrolling)
         self.setTabOrder(self.patients, self.new_name)
         self.setTabOrder(self.new_name, self.hand_length)
         self.setTabOrder(self.hand_length, self.add_button)

@@ -11,7 +11,7 @@ written, or the patient's day changes at midnight.
 from __future__ import annotations
 
 from PySide6.QtCore import Qt, QTimer
-from PySide6.QtWidgets import QGroupBox, QHBoxLayout, QLabel, QPushButton, QSizePolicy, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QGridLayout, QGroupBox, QLabel, QPushButton, QSizePolicy, QVBoxLayout, QWidget
 
 from app.background import run_in_background
 from app.context import AppContext
@@ -38,25 +38,27 @@ class TodaysPlan(QGroupBox):
         self.next_button.setToolTip("Opens the exercise page with this exercise, its sets and repetitions set (Alt+N)")
         self.next_button.clicked.connect(self.start_next)
         self.next_button.setVisible(False)
-        # Its words are what to do: never squeezed (the week beside it wraps instead).
+        # Its words are what to do: never squeezed (the plan beside it wraps instead).
         self.next_button.setSizePolicy(QSizePolicy.Policy.Minimum, QSizePolicy.Policy.Fixed)
         self.edit_button = QPushButton("Set the home pro&gram…")
         self.edit_button.setToolTip("For the therapist: the exercises, how often, from when")
         self.edit_button.clicked.connect(self.open_editor)
         self.editor = None
         self.next_item = None  # the first exercise of today's plan still to do (its PlanItem)
-        # The plan beside its button, the details under it: one band across the start page.
-        layout = QVBoxLayout(self)
-        row = QHBoxLayout()
-        row.addWidget(self.items, 1)
-        row.addWidget(self.edit_button, 0, Qt.AlignmentFlag.AlignTop)
-        layout.addLayout(row)
-        # The next exercise (its dose in words: what makes the session count) beside the week so far.
-        below = QHBoxLayout()
-        below.addWidget(self.next_button)
-        below.addWidget(self.week, 1)
-        layout.addLayout(below)
-        layout.addWidget(self.notes)
+        # Two rows across the start page, so that the page keeps its height at 1280 x 800: the plan beside the
+        # button to its next exercise (its dose in words: what makes the session count); the week and the
+        # therapist's notes beside the therapist's button.
+        layout = QGridLayout(self)
+        layout.addWidget(self.items, 0, 0)
+        layout.addWidget(self.next_button, 0, 1, Qt.AlignmentFlag.AlignTop)
+        details = QVBoxLayout()
+        details.setSpacing(0)
+        details.addWidget(self.week)
+        details.addWidget(self.notes)
+        layout.addLayout(details, 1, 0)
+        layout.addWidget(self.edit_button, 1, 1, Qt.AlignmentFlag.AlignTop | Qt.AlignmentFlag.AlignRight)
+        layout.setColumnStretch(0, 1)
+        layout.setVerticalSpacing(4)
         ctx.patient_changed.connect(lambda *_: self.reload())
         ctx.data_changed.connect(self.reload)
         # Past midnight in the patient's calendar the plan is a new day's: checked once a minute (cheap).
@@ -93,7 +95,9 @@ class TodaysPlan(QGroupBox):
         todo = [] if plan is None else [i for i in plan.items if not i.complete]
         self.next_item = todo[0] if todo else None
         if self.next_item is not None:
-            self.next_button.setText(f"&Next: {self.next_item.title}, {_dose_words(self.next_item.exercise)}  ▶")
+            self.next_button.setText(f"&Next: {self.next_item.title} {self.next_item.exercise.dose()}  ▶")
+            self.next_button.setAccessibleDescription(f"{self.next_item.title}, "
+                                                      f"{_dose_words(self.next_item.exercise)}")
         self.next_button.setVisible(self.next_item is not None)
         week = None if plan is None else plan.week
         self.week.setText(f"This week: {week.sessions_done} of {week.sessions_prescribed} sessions done"

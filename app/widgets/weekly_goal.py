@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from PySide6.QtCore import QTimer
+from PySide6.QtCore import Qt, QTimer
 from PySide6.QtGui import QFont
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
@@ -46,6 +46,8 @@ class WeeklyGoal(QWidget):
         font.setPointSize(PT)
         self.goal_label.setFont(font)
         self.goal_label.setStyleSheet(f"font-size: {PT}pt;")  # over the patient view's 18 pt
+        self.goal_label.setWordWrap(True)  # two lines beside the heading rather than wider than the page
+        self.goal_label.setAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
         layout.setSpacing(0)

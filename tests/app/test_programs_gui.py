@@ -73,7 +73,8 @@ def test_a_therapist_sets_the_program_with_the_keyboard_and_the_plan_shows_it(ma
     assert plan.items.text().startswith("○ ")
     assert window.session_view.reps_spin.maximum() >= MAX_SESSION_REPS  # every program can be done there
     # "Next" (Alt+N) opens the exercise page set to the plan's next exercise: its sets and repetitions.
-    assert plan.next_button.isVisible() and plan.next_button.text() == "&Next: Fist clench, 2 sets of 12 repetitions  ▶"
+    assert plan.next_button.isVisible() and plan.next_button.text() == "&Next: Fist clench 2 x 12  ▶"
+    assert plan.next_button.accessibleDescription() == "Fist clench, 2 sets of 12 repetitions"
     window.session_view.prepare("index_point", 3, 1)
     plan.next_button.click()
     view = window.session_view
