@@ -18,6 +18,7 @@ from collections.abc import Sequence
 from app.benchmarks import BENCHMARKS as APP_BENCHMARKS
 from assessment.benchmarks import BENCHMARKS as ASSESSMENT_BENCHMARKS
 from assessment.cli import COMMANDS as ASSESSMENT_COMMANDS
+from assessment.translations import LANGUAGES
 from glove.benchmarks import BENCHMARKS as GLOVE_BENCHMARKS
 from glove.cli import COMMANDS as GLOVE_COMMANDS
 from glove.version import __version__
@@ -25,7 +26,7 @@ from glove.version import __version__
 COMMANDS: dict[str, tuple[str, str]] = {**GLOVE_COMMANDS, **ASSESSMENT_COMMANDS}
 BENCHMARKS: dict[str, tuple[str, str]] = {**GLOVE_BENCHMARKS, **ASSESSMENT_BENCHMARKS, **APP_BENCHMARKS}
 BENCH_HELP = "run a benchmark and print its figures"
-_TOP_OPTIONS_WITH_VALUE = ("--db",)
+_TOP_OPTIONS_WITH_VALUE = ("--db", "--language")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -48,6 +49,9 @@ def build_parser(argv: Sequence[str] | None = None, *, full: bool = False) -> ar
     parser.add_argument("--version", action="version", version=f"glove-rehab {__version__}")
     parser.add_argument("--db", default=None, help="session database for the window (default: $GLOVE_REHAB_DB or "
                         "the user's data directory)")
+    parser.add_argument("--language", default=None, choices=tuple(LANGUAGES),
+                        help="language of the window for this run (default: the one chosen in the "
+                        "window, else the system's)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name, (module, help_text) in COMMANDS.items():
         _add_command(sub, name, module, help_text, load=full or name == chosen)
@@ -103,7 +107,7 @@ def _open_gui(args: argparse.Namespace) -> int:
     # Qt is imported here only, so the headless commands never load it.
     from app.gui import run
 
-    return run(db_path=args.db)
+    return run(db_path=args.db, language=args.language)
 
 
 def _open_clinic_view(args: argparse.Namespace) -> int:
@@ -113,7 +117,7 @@ def _open_clinic_view(args: argparse.Namespace) -> int:
         return 2
     from app.gui import run_clinic_view
 
-    return run_clinic_view(args.view_dsn, args.view_ca)
+    return run_clinic_view(args.view_dsn, args.view_ca, args.language)
 
 
 if __name__ == "__main__":

@@ -43,11 +43,14 @@ def overview_loader(dsn: str, ca_file: str | None = None):
     return load
 
 
-def run_clinic_view(dsn: str, ca_file: str | None = None) -> int:
+def run_clinic_view(dsn: str, ca_file: str | None = None, language: str | None = None) -> int:
     """The therapist's clinic view in a window of its own (``glove-rehab clinic`` with no action)."""
+    from app.i18n import apply_language, chosen_language
+    from app.settings import open_settings
     from app.views.clinic_overview import ClinicOverviewView
 
     app = _application()
+    apply_language(chosen_language(open_settings(), language))
     view = ClinicOverviewView(overview_loader(dsn, ca_file))
     view.resize(1400, 800)
     view.show()
@@ -55,20 +58,61 @@ def run_clinic_view(dsn: str, ca_file: str | None = None) -> int:
     return int(app.exec())
 
 
-def run(db_path: str | None = None, settings_path: str | None = None, sim_speed: str = "1") -> int:
-    """Create the Qt application and the main window, run until it closes; the exit code."""
-    from app.context import AppContext
+def open_main_window(ctx_factory, language: str | None = None):
+    """Build the main window in its language and show it; built again, in the new language, when the user
+    chooses another (``MainWindow.language_chosen``: the old window is closed, which stops the glove).
+
+    Parameters
+    ----------
+    ctx_factory : makes a new :class:`~app.context.AppContext` (each window has its own engine and signals).
+    language : a code of :data:`app.i18n.LANGUAGES` for the first window (``--language``); None: the setting's.
+
+    Returns
+    -------
+    A one-item list holding the window shown (the item is replaced when the window is built again).
+    """
+    from PySide6.QtWidgets import QApplication
+
+    from app.i18n import apply_language, chosen_language
     from app.main_window import MainWindow
+
+    shown: list = []
+
+    def build(code: str | None) -> None:
+        ctx = ctx_factory()
+        apply_language(chosen_language(ctx.settings, code))  # before any widget is made: texts are read then
+        window = MainWindow(ctx)
+        window.language_chosen.connect(rebuild)
+        window.show()
+        shown[:] = [window]
+
+    def rebuild(_code: str) -> None:
+        old = shown[0]
+        app = QApplication.instance()
+        quits = app.quitOnLastWindowClosed()
+        app.setQuitOnLastWindowClosed(False)  # between the two windows there is none
+        old.close()  # saves its geometry and view, stops the glove
+        build(None)  # the setting just written
+        app.setQuitOnLastWindowClosed(quits)
+        old.deleteLater()
+
+    build(language)
+    return shown
+
+
+def run(db_path: str | None = None, settings_path: str | None = None, sim_speed: str = "1",
+        language: str | None = None) -> int:
+    """Create the Qt application and the main window (in ``language``, else the chosen one), run until it
+    closes; the exit code."""
+    from app.context import AppContext
     from app.settings import open_settings
 
     app = _application()
-    ctx = AppContext(open_settings(settings_path), db_path, sim_speed)
-    window = MainWindow(ctx)
-    window.show()
+    shown = open_main_window(lambda: AppContext(open_settings(settings_path), db_path, sim_speed), language)
     code = int(app.exec())
     # Destroy the window (and its OpenGL surfaces) while Qt is whole, not during interpreter shutdown.
     from PySide6.QtCore import QCoreApplication, QEvent
 
-    window.deleteLater()
+    shown[0].deleteLater()
     QCoreApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)
     return code

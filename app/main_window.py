@@ -6,7 +6,7 @@ ring buffer; closing the window stops the engine (with a time limit) and waits f
 
 from __future__ import annotations
 
-from PySide6.QtCore import QTimer
+from PySide6.QtCore import QTimer, Signal
 from PySide6.QtGui import QCloseEvent, QKeySequence, QShortcut
 from PySide6.QtWidgets import (
     QButtonGroup,
@@ -37,12 +37,18 @@ STOP_TIMEOUT_S = 5.0
 
 
 class MainWindow(QMainWindow):
-    """The application window. ``ctx`` carries the settings, the database path and the engine."""
+    """The application window. ``ctx`` carries the settings, the database path and the engine.
+
+    :attr:`language_chosen` ``(code)`` asks for the window to be built again in another language
+    (:meth:`change_language`; :func:`app.gui.open_main_window` does it).
+    """
+
+    language_chosen = Signal(str)
 
     def __init__(self, ctx: AppContext):
         super().__init__()
         self.ctx = ctx
-        self.setWindowTitle(f"Glove Rehab {__version__}")
+        self.setWindowTitle(self.tr("Glove Rehab {version}").format(version=__version__))
         self.setMinimumSize(1024, 700)
         self.start_view = StartView(ctx)
         self.calibration_view = CalibrationView(ctx)
@@ -60,7 +66,7 @@ class MainWindow(QMainWindow):
             button = QToolButton()
             button.setObjectName("nav")
             button.setText(f"{i + 1}  {view.title}")
-            button.setToolTip(f"{view.title} (Ctrl+{i + 1})")
+            button.setToolTip(self.tr("{view} (Ctrl+{key})").format(view=view.title, key=i + 1))
             button.setCheckable(True)
             button.setAccessibleName(view.title)
             self.nav_buttons.addButton(button, i)
@@ -68,7 +74,7 @@ class MainWindow(QMainWindow):
             QShortcut(QKeySequence(f"Ctrl+{i + 1}"), self, lambda i=i: self.show_view(i))
         nav.addStretch(1)
         self.nav_buttons.idClicked.connect(self.show_view)
-        self.patient_label = QLabel("No patient chosen")
+        self.patient_label = QLabel(self.tr("No patient chosen"))
         self.patient_label.setWordWrap(True)
         nav.addWidget(self.patient_label)
         side = QWidget()
@@ -95,8 +101,8 @@ class MainWindow(QMainWindow):
         ctx.engine.started.connect(lambda: self.message.setText(""))
         ctx.data_changed.connect(self.progress_view.reload)
         QShortcut(QKeySequence.StandardKey.Quit, self, self.close)
-        help_menu = self.menuBar().addMenu("&Help")
-        self.about_action = help_menu.addAction("&About Glove Rehab…")
+        help_menu = self.menuBar().addMenu(self.tr("&Help"))
+        self.about_action = help_menu.addAction(self.tr("&About Glove Rehab…"))
         self.about_action.setShortcut(QKeySequence(QKeySequence.StandardKey.HelpContents))  # F1
         self.about_action.triggered.connect(self.show_about)
         self.about_dialog = None
@@ -119,6 +125,11 @@ class MainWindow(QMainWindow):
             view.shown()
         self.refresh()
 
+    def change_language(self, code: str) -> None:
+        """Show the window in the language ``code`` ("" the system's), already written to ``UI_LANGUAGE``:
+        the window is built again (closing this one stops the glove: a language is chosen between sessions)."""
+        self.language_chosen.emit(code)
+
     def show_about(self) -> None:
         """The About dialog (Help menu, F1): program, version, data folder, privacy."""
         from app.about import AboutDialog
@@ -131,7 +142,8 @@ class MainWindow(QMainWindow):
         return self.stack.currentWidget()
 
     def _patient_changed(self, _pid, name: str) -> None:
-        self.patient_label.setText(f"Patient:\n{name}" if name else "No patient chosen")
+        self.patient_label.setText(self.tr("Patient:\n{name}").format(name=name) if name
+                                   else self.tr("No patient chosen"))
 
     def refresh(self) -> None:
         """One frame: the link badge, and the visible view from the ring buffer."""
@@ -152,7 +164,7 @@ class MainWindow(QMainWindow):
         self.timer.stop()
         keys.write(self.ctx.settings, keys.WINDOW_GEOMETRY, self.saveGeometry())
         if not self.ctx.engine.stop(STOP_TIMEOUT_S):
-            self.message.setText("The glove did not stop in time; closing anyway.")
+            self.message.setText(self.tr("The glove did not stop in time; closing anyway."))
         wait_for_background(int(STOP_TIMEOUT_S * 1000))
         self.sync_status.stop()
         self.ctx.settings.sync()

@@ -5,6 +5,7 @@ Patients see at least 16 pt everywhere in their views (cues far larger); therapi
 
 from __future__ import annotations
 
+from PySide6.QtCore import QT_TRANSLATE_NOOP
 from PySide6.QtGui import QFont
 from PySide6.QtWidgets import QApplication
 
@@ -14,17 +15,18 @@ CUE_PT = 54
 COUNTDOWN_PT = 40
 TABLE_PT = 14
 
-# Link and verdict marks: a shape and a word, with a colour as a third cue only.
+# Link and verdict marks: a shape and a word, with a colour as a third cue only (the word translated where shown,
+# context "marks").
 MARKS = {
-    "connected": ("●", "Connected", "#1b7f3b"),
-    "connecting": ("◌", "Connecting…", "#555555"),
-    "lost": ("▲", "Lost", "#b00020"),
-    "reconnecting": ("↻", "Reconnecting…", "#a15c00"),
-    "ended": ("■", "Ended", "#555555"),
-    "closed": ("○", "Not connected", "#555555"),
-    "ok": ("✔", "Good", "#1b7f3b"),
-    "problem": ("✖", "Repeat", "#b00020"),
-    "warning": ("⚠", "Check", "#a15c00"),
+    "connected": ("●", QT_TRANSLATE_NOOP("marks", "Connected"), "#1b7f3b"),
+    "connecting": ("◌", QT_TRANSLATE_NOOP("marks", "Connecting…"), "#555555"),
+    "lost": ("▲", QT_TRANSLATE_NOOP("marks", "Lost"), "#b00020"),
+    "reconnecting": ("↻", QT_TRANSLATE_NOOP("marks", "Reconnecting…"), "#a15c00"),
+    "ended": ("■", QT_TRANSLATE_NOOP("marks", "Ended"), "#555555"),
+    "closed": ("○", QT_TRANSLATE_NOOP("marks", "Not connected"), "#555555"),
+    "ok": ("✔", QT_TRANSLATE_NOOP("marks", "Good"), "#1b7f3b"),
+    "problem": ("✖", QT_TRANSLATE_NOOP("marks", "Repeat"), "#b00020"),
+    "warning": ("⚠", QT_TRANSLATE_NOOP("marks", "Check"), "#a15c00"),
 }
 
 STYLESHEET = """

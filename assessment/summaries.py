@@ -39,6 +39,7 @@ import numpy as np
 
 from assessment.metrics import OUTCOMES, PUBLISHED_NORM, TAM_NORM_RAD, assh_grade, success_rate
 from assessment.metrics.norms import JointNorm, PatientNorms, joint_norms, norm_words, stored_norms
+from assessment.translations import QT_TRANSLATE_NOOP
 from glove.joints import DIGIT_JOINTS, DIGITS, FINGERS, JOINT_NAMES
 
 PUBLISHED_NORM_SOURCE = PUBLISHED_NORM.source  # what sessions before the norm was stored were graded against
@@ -410,14 +411,14 @@ def patients(db) -> list[tuple[int, str, float | None]]:
 
 # --- trends over sessions --------------------------------------------------------------------------------
 
-# name -> (title, unit)
+# name -> (title, unit); the words marked for translation (context "summaries"), translated where shown.
 TRENDS = {
-    "tam": ("Total active motion", "% of normal"),
-    "arom": ("Active range of motion", "°"),
-    "success": ("Repetitions that reached the target", "%"),
-    "peak_speed": ("Peak speed", "°/s"),
-    "sparc": ("Smoothness (SPARC, closer to 0 is smoother)", ""),
-    "reaction": ("Reaction time", "s"),
+    "tam": (QT_TRANSLATE_NOOP("summaries", "Total active motion"), QT_TRANSLATE_NOOP("summaries", "% of normal")),
+    "arom": (QT_TRANSLATE_NOOP("summaries", "Active range of motion"), "°"),
+    "success": (QT_TRANSLATE_NOOP("summaries", "Repetitions that reached the target"), "%"),
+    "peak_speed": (QT_TRANSLATE_NOOP("summaries", "Peak speed"), "°/s"),
+    "sparc": (QT_TRANSLATE_NOOP("summaries", "Smoothness (SPARC, closer to 0 is smoother)"), ""),
+    "reaction": (QT_TRANSLATE_NOOP("summaries", "Reaction time"), "s"),
 }
 
 

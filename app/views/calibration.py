@@ -6,6 +6,7 @@ follows the steps live; at the end the glove's calibration is computed, checked 
 
 from __future__ import annotations
 
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication
 from PySide6.QtWidgets import (
     QFrame,
     QGridLayout,
@@ -25,14 +26,25 @@ from app.style import MARKS
 from app.widgets.step_picture import StepPicture
 from glove.calibration.problems import STEPS
 
+# Marked here, translated where shown (context "CalibrationView"): :func:`step_text`.
 STEP_TEXT = {
-    "still": ("Keep still", "Lay your hand flat on the table and keep it completely still."),
-    "poses": ("Six poses", "Hold the hand still in six poses: flat, palm up, thumb up, thumb down, fingers up, "
-                           "fingers down. Hold each for three seconds."),
-    "figure_eight": ("Figure of eight", "Draw a slow, large figure of eight in the air, turning the forearm "
-                                        "over as you go, away from metal and electronics."),
-    "reference": ("Flat again", "Lay the hand flat on the table again, fingers straight and together."),
+    "still": (QT_TRANSLATE_NOOP("CalibrationView", "Keep still"),
+              QT_TRANSLATE_NOOP("CalibrationView", "Lay your hand flat on the table and keep it completely still.")),
+    "poses": (QT_TRANSLATE_NOOP("CalibrationView", "Six poses"),
+              QT_TRANSLATE_NOOP("CalibrationView", "Hold the hand still in six poses: flat, palm up, thumb up, thumb "
+                                "down, fingers up, fingers down. Hold each for three seconds.")),
+    "figure_eight": (QT_TRANSLATE_NOOP("CalibrationView", "Figure of eight"),
+                     QT_TRANSLATE_NOOP("CalibrationView", "Draw a slow, large figure of eight in the air, turning the "
+                                       "forearm over as you go, away from metal and electronics.")),
+    "reference": (QT_TRANSLATE_NOOP("CalibrationView", "Flat again"),
+                  QT_TRANSLATE_NOOP("CalibrationView", "Lay the hand flat on the table again, fingers straight and "
+                                    "together.")),
 }
+
+
+def step_text(step: str) -> tuple[str, str]:
+    """A calibration step's (title, instruction) in the window's language."""
+    return tuple(QCoreApplication.translate("CalibrationView", text) for text in STEP_TEXT[step])
 
 
 class StepRow(QFrame):
@@ -42,13 +54,13 @@ class StepRow(QFrame):
         super().__init__(parent)
         self.step = step
         self.setFrameShape(QFrame.Shape.StyledPanel)
-        title, _ = STEP_TEXT[step]
+        title, _ = step_text(step)
         self.title = QLabel(f"{index + 1}. {title}")
         self.title.setObjectName("heading")
         self.bar = QProgressBar()
         self.bar.setRange(0, 100)
         self.bar.setFormat("%p %")
-        self.bar.setAccessibleName(f"{title} progress")
+        self.bar.setAccessibleName(self.tr("{step} progress").format(step=title))
         self.verdict = QLabel("")
         self.verdict.setWordWrap(True)
         layout = QGridLayout(self)
@@ -67,6 +79,7 @@ class StepRow(QFrame):
             return
         key = "ok" if not problems else "problem"
         shape, word, colour = MARKS[key]
+        word = QCoreApplication.translate("marks", word)
         body = "" if not problems else ": " + "; ".join(problems[:3]) + (" …" if len(problems) > 3 else "")
         self.verdict.setText(f"<span style='color:{colour}; font-weight:bold'>{shape} {word}</span>{body}")
 
@@ -78,24 +91,26 @@ class CalibrationView(QWidget):
 
     def __init__(self, ctx: AppContext, parent: QWidget | None = None):
         super().__init__(parent)
+        self.title = self.tr("Calibrate")
         self.ctx = ctx
         self.setObjectName("patient")
-        heading = QLabel("Calibrate the glove")
+        heading = QLabel(self.tr("Calibrate the glove"))
         heading.setObjectName("heading")
-        intro = QLabel("Once per glove, or when it has been stored somewhere new. Takes about a minute and a half.")
+        intro = QLabel(self.tr("Once per glove, or when it has been stored somewhere new. Takes about a minute and "
+                               "a half."))
         intro.setWordWrap(True)
         self.rows = [StepRow(i, s) for i, s in enumerate(STEPS)]
         self.picture = StepPicture(STEPS[0])
-        self.instruction = QLabel(STEP_TEXT[STEPS[0]][1])
+        self.instruction = QLabel(step_text(STEPS[0])[1])
         self.instruction.setWordWrap(True)
-        self.instruction.setAccessibleName("instruction")
+        self.instruction.setAccessibleName(self.tr("instruction"))
         self.result = QLabel("")
         self.result.setWordWrap(True)
-        self.result.setAccessibleName("calibration result")
-        self.start_button = QPushButton("Start calibration  ▶")
+        self.result.setAccessibleName(self.tr("calibration result"))
+        self.start_button = QPushButton(self.tr("Start calibration  ▶"))
         self.start_button.setObjectName("primary")
         self.start_button.clicked.connect(self.start)
-        self.stop_button = QPushButton("Cancel  ■")
+        self.stop_button = QPushButton(self.tr("Cancel  ■"))
         self.stop_button.clicked.connect(self.cancel)
         self.stop_button.setEnabled(False)
         left = QVBoxLayout()
@@ -133,7 +148,7 @@ class CalibrationView(QWidget):
         for r in self.rows:
             r.set_verdict(None)
             r.bar.setValue(0)
-        self.result.setText("Connecting to the glove…")
+        self.result.setText(self.tr("Connecting to the glove…"))
         self._ours = True
         url = self.ctx.source_url(motion="calibration")
         engine.start(EngineConfig(url, hand=self.ctx.hand(), use_solver=False),
@@ -151,7 +166,7 @@ class CalibrationView(QWidget):
         for i, r in enumerate(self.rows):
             r.set_active(i == index and self._ours)
         self.picture.set_step(STEPS[index])
-        self.instruction.setText(STEP_TEXT[STEPS[index]][1])
+        self.instruction.setText(step_text(STEPS[index])[1])
 
     def _on_event(self, event: object) -> None:
         match event:
@@ -167,13 +182,14 @@ class CalibrationView(QWidget):
             if r.step in done.verdicts:
                 r.set_verdict(done.verdicts[r.step])
         if done.ok:
-            self.result.setText("✔ Calibration stored for this glove. Every step was good.")
+            self.result.setText(self.tr("✔ Calibration stored for this glove. Every step was good."))
         elif done.stored:
-            self.result.setText("⚠ Calibration stored, but some steps should be repeated when you can (see above).")
+            self.result.setText(self.tr("⚠ Calibration stored, but some steps should be repeated when you can "
+                                        "(see above)."))
         else:
             extra = "; ".join(done.problems)
-            self.result.setText("✖ Calibration not stored. " + (extra + ". " if extra else "")
-                                + "Repeat the steps marked Repeat, then press Start calibration.")
+            self.result.setText("✖ " + self.tr("Calibration not stored.") + " " + (extra + ". " if extra else "")
+                                + self.tr("Repeat the steps marked Repeat, then press Start calibration."))
         self.ctx.data_changed.emit()
 
     def _on_failed(self, message: str) -> None:

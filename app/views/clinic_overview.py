@@ -15,7 +15,7 @@ import math
 from datetime import datetime
 from typing import Callable
 
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
 from PySide6.QtGui import QKeySequence, QShortcut
 from PySide6.QtWidgets import (
     QAbstractItemView,
@@ -30,9 +30,21 @@ from PySide6.QtWidgets import (
 )
 
 from app.background import run_in_background
+from app.i18n import number, short_date
 
-COLUMNS = ("Patient", "Last session", "Sessions\nthis week", "Adherence\nthis week", "TAM, last 7 days\n(% of norm)",
-           "TAM trend,\nlast 4 weeks", "Needs attention")
+# Marked and translated in context "ClinicOverviewView" (the module's functions have no ``self.tr``).
+translate = QCoreApplication.translate
+
+COLUMNS = (QT_TRANSLATE_NOOP("ClinicOverviewView", "Patient"), QT_TRANSLATE_NOOP("ClinicOverviewView", "Last session"),
+           QT_TRANSLATE_NOOP("ClinicOverviewView", "Sessions\nthis week"),
+           QT_TRANSLATE_NOOP("ClinicOverviewView", "Adherence\nthis week"),
+           QT_TRANSLATE_NOOP("ClinicOverviewView", "TAM, last 7 days\n(% of norm)"),
+           QT_TRANSLATE_NOOP("ClinicOverviewView", "TAM trend,\nlast 4 weeks"),
+           QT_TRANSLATE_NOOP("ClinicOverviewView", "Needs attention"))
+# The server's flags (assessment.clinic.overview.flags), in words of the window's language.
+FLAG_WORDS = {"declining": QT_TRANSLATE_NOOP("ClinicOverviewView", "declining"),
+              "missed sessions": QT_TRANSLATE_NOOP("ClinicOverviewView", "missed sessions"),
+              "data quality": QT_TRANSLATE_NOOP("ClinicOverviewView", "data quality")}
 # A TAM slope within this (percent of norm per week) is said as steady: the day-to-day noise of the figure.
 STEADY_PERCENT_PER_WEEK = 0.5
 
@@ -41,37 +53,42 @@ def last_session_text(row: dict) -> str:
     """When the last session was, in words: "2026-12-14 09:30 UTC (1 day ago)" or "never"."""
     last = row["last_session_utc"]
     if last is None:
-        return "never"
+        return translate("ClinicOverviewView", "never")
     when = datetime.fromisoformat(last)
     days = (datetime.fromisoformat(row["as_of_utc"]) - when).days
-    ago = "today" if days <= 0 else "1 day ago" if days == 1 else f"{days} days ago"
-    return f"{when:%Y-%m-%d %H:%M} UTC ({ago})"
+    ago = (translate("ClinicOverviewView", "today") if days <= 0 else translate("ClinicOverviewView", "1 day ago")
+           if days == 1 else translate("ClinicOverviewView", "{n} days ago").format(n=days))
+    return f"{short_date(when)} {when:%H:%M} UTC ({ago})"
 
 
 def adherence_text(row: dict) -> str:
     """Sessions done of those prescribed this week: "3 of 4 (75 %)", or "no program"."""
     if row["adherence_this_week"] is None:
-        return "no program"
-    return (f"{row['program_sessions_done']} of {row['program_sessions_prescribed']} "
-            f"({100 * row['adherence_this_week']:.0f} %)")
+        return translate("ClinicOverviewView", "no program")
+    return (translate("ClinicOverviewView", "{done} of {prescribed}").format(
+        done=row["program_sessions_done"], prescribed=row["program_sessions_prescribed"])
+            + f" ({number(100 * row['adherence_this_week'], 0)} %)")
 
 
 def trend_text(row: dict) -> str:
     """The TAM slope in words: "rising 1.2 % of norm a week", "steady", or "too few sessions"."""
     slope = row["tam_trend_percent_per_week"]
     if slope is None or not math.isfinite(slope):
-        return "too few sessions"
+        return translate("ClinicOverviewView", "too few sessions")
     if abs(slope) < STEADY_PERCENT_PER_WEEK:
-        return "steady"
-    return f"{'rising' if slope > 0 else 'falling'} {abs(slope):.1f} % of norm a week"
+        return translate("ClinicOverviewView", "steady")
+    if slope > 0:
+        return translate("ClinicOverviewView", "rising {percent} % of norm a week").format(percent=number(slope, 1))
+    return translate("ClinicOverviewView", "falling {percent} % of norm a week").format(percent=number(-slope, 1))
 
 
 def row_texts(row: dict) -> tuple[str, ...]:
     """The texts of one patient's row in :data:`COLUMNS` order."""
     tam = row["tam_recent_percent"]
     return (f"{row['code']}  {row['name']}", last_session_text(row), str(row["sessions_this_week"]),
-            adherence_text(row), "no figure" if tam is None else f"{tam:.0f}", trend_text(row),
-            ", ".join(row["flags"]) or "nothing")
+            adherence_text(row), translate("ClinicOverviewView", "no figure") if tam is None else number(tam, 0),
+            trend_text(row), ", ".join(translate("ClinicOverviewView", FLAG_WORDS.get(f, f)) for f in row["flags"])
+            or translate("ClinicOverviewView", "nothing"))
 
 
 class ClinicOverviewView(QWidget):
@@ -88,23 +105,23 @@ class ClinicOverviewView(QWidget):
         super().__init__(parent)
         self.load = load
         self.rows: list[dict] = []
-        self.setWindowTitle("Glove Rehab: clinic overview")
-        heading = QLabel("Your patients")
+        self.setWindowTitle(self.tr("Glove Rehab: clinic overview"))
+        heading = QLabel(self.tr("Your patients"))
         heading.setObjectName("heading")
-        self.status = QLabel("Loading…")
+        self.status = QLabel(self.tr("Loading…"))
         self.status.setWordWrap(True)
-        self.status.setAccessibleName("clinic overview status")
+        self.status.setAccessibleName(self.tr("clinic overview status"))
         self.table = QTableWidget(0, len(COLUMNS))
-        self.table.setHorizontalHeaderLabels(COLUMNS)
-        self.table.setAccessibleName("assigned patients")
+        self.table.setHorizontalHeaderLabels([translate("ClinicOverviewView", c) for c in COLUMNS])
+        self.table.setAccessibleName(self.tr("assigned patients"))
         self.table.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
         self.table.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
         self.table.setSelectionMode(QAbstractItemView.SelectionMode.SingleSelection)
         self.table.verticalHeader().setVisible(False)
         self.table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
         self.table.horizontalHeader().setStretchLastSection(True)
-        self.reload_button = QPushButton("&Reload")
-        self.reload_button.setToolTip("Read the patients again from the clinic server (F5)")
+        self.reload_button = QPushButton(self.tr("&Reload"))
+        self.reload_button.setToolTip(self.tr("Read the patients again from the clinic server (F5)"))
         self.reload_button.clicked.connect(self.reload)
         # In this view and its children, so it also works where the view sits in a bigger window.
         QShortcut(QKeySequence("F5"), self, activated=self.reload,
@@ -121,7 +138,7 @@ class ClinicOverviewView(QWidget):
     def reload(self) -> None:
         """Read the overview again (in the background)."""
         self.reload_button.setEnabled(False)
-        self.status.setText("Loading from the clinic server…")
+        self.status.setText(self.tr("Loading from the clinic server…"))
         run_in_background(self.load, self.show_rows, self.show_error, context=self)
 
     def show_rows(self, rows: list[dict]) -> None:
@@ -134,14 +151,18 @@ class ClinicOverviewView(QWidget):
             for col, text in enumerate(row_texts(r)):
                 self.table.setItem(i, col, QTableWidgetItem(text))
         attention = sum(1 for r in self.rows if r["flags"])
-        as_of = self.rows[0]["as_of_utc"][:16].replace("T", " ") + " UTC" if self.rows else "now"
-        self.status.setText(f"{len(self.rows)} patient{'s' if len(self.rows) != 1 else ''}, "
-                            f"{attention} needing attention; as of {as_of}." if self.rows else
-                            "No patients are assigned to you on this clinic server.")
+        if self.rows:
+            as_of = self.rows[0]["as_of_utc"][:16].replace("T", " ") + " UTC"
+            patients = (self.tr("1 patient") if len(self.rows) == 1
+                        else self.tr("{n} patients").format(n=len(self.rows)))
+            self.status.setText(self.tr("{patients}, {n} needing attention; as of {when}.").format(
+                patients=patients, n=attention, when=as_of))
+        else:
+            self.status.setText(self.tr("No patients are assigned to you on this clinic server."))
         if self.rows:
             self.table.selectRow(0)
             self.table.setFocus()
 
     def show_error(self, message: str) -> None:
         self.reload_button.setEnabled(True)
-        self.status.setText(f"✖ Cannot read the clinic server: {message}")
+        self.status.setText("✖ " + self.tr("Cannot read the clinic server: {reason}").format(reason=message))

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
 from PySide6.QtWidgets import (
     QComboBox,
     QHBoxLayout,
@@ -44,20 +44,32 @@ COLOURS = ("#1f5fbf", "#b00020", "#1b7f3b", "#a15c00", "#6a1b9a", "#00838f", "#3
 STYLES = (Qt.PenStyle.SolidLine, Qt.PenStyle.DashLine, Qt.PenStyle.DotLine, Qt.PenStyle.DashDotLine)
 BAND_POINTS = 150  # most points per side of an SD band (one per 67 ms of a 10 s window)
 BAND_ALPHA = 50  # of 255: the curves stay readable through the bands
-ESTIMATED = "estimated"
+ESTIMATED = QT_TRANSLATE_NOOP("joints", "estimated")
+# The digits' names, marked for translation (context "joints"); the joints' abbreviations (MCP, PIP, DIP, CMC,
+# IP) are the clinical ones in every language.
+DIGIT_WORDS = {"thumb": QT_TRANSLATE_NOOP("joints", "thumb"), "index": QT_TRANSLATE_NOOP("joints", "index"),
+               "middle": QT_TRANSLATE_NOOP("joints", "middle"), "ring": QT_TRANSLATE_NOOP("joints", "ring"),
+               "little": QT_TRANSLATE_NOOP("joints", "little")}
+
+
+def digit_word(digit: str) -> str:
+    """A digit's name in the window's language (``index`` -> ``Zeigefinger``); another label as it is."""
+    return QCoreApplication.translate("joints", DIGIT_WORDS[digit]) if digit in DIGIT_WORDS else digit
 
 
 def joint_label(name: str) -> str:
-    """``index_mcp_flex`` -> ``index MCP flexion``."""
+    """``index_mcp_flex`` -> ``index MCP flexion`` (in the window's language)."""
     parts = name.split("_")
-    kind = {"flex": "flexion", "abd": "abduction"}[parts[-1]]
-    return f"{parts[0]} {parts[1].upper()} {kind}"
+    digit, joint = digit_word(parts[0]), parts[1].upper()
+    if parts[-1] == "flex":
+        return QCoreApplication.translate("joints", "{digit} {joint} flexion").format(digit=digit, joint=joint)
+    return QCoreApplication.translate("joints", "{digit} {joint} abduction").format(digit=digit, joint=joint)
 
 
 def short_label(name: str) -> str:
     """``index_mcp_flex`` -> ``index MCP``; ``index_mcp_abd`` -> ``index MCP abd``."""
     parts = name.split("_")
-    return f"{parts[0]} {parts[1].upper()}" + (" abd" if parts[-1] == "abd" else "")
+    return f"{digit_word(parts[0])} {parts[1].upper()}" + (" abd" if parts[-1] == "abd" else "")
 
 
 class LiveJointsView(QWidget):
@@ -67,12 +79,14 @@ class LiveJointsView(QWidget):
 
     def __init__(self, ctx: AppContext, parent: QWidget | None = None):
         super().__init__(parent)
+        self.title = self.tr("Live joints")
         self.ctx = ctx
         self.joint_list = QListWidget()
-        self.joint_list.setAccessibleName("joints to plot")
+        self.joint_list.setAccessibleName(self.tr("joints to plot"))
         chosen = set(keys.read(ctx.settings, keys.LIVE_JOINTS))
         for digit in DIGITS:
-            header = QListWidgetItem(digit.capitalize())
+            word = digit_word(digit)
+            header = QListWidgetItem(word[:1].upper() + word[1:])
             header.setFlags(Qt.ItemFlag.NoItemFlags)
             f = header.font()
             f.setBold(True)
@@ -89,18 +103,18 @@ class LiveJointsView(QWidget):
         self.joint_list.setMaximumWidth(300)
         self.window_combo = QComboBox()
         for w in WINDOWS_S:
-            self.window_combo.addItem(f"last {w:.0f} s", w)
+            self.window_combo.addItem(self.tr("last {seconds} s").format(seconds=f"{w:.0f}"), w)
         self.window_combo.setCurrentIndex(1)
-        self.window_combo.setAccessibleName("time window")
-        self.connect_button = QPushButton("&Connect the glove")
+        self.window_combo.setAccessibleName(self.tr("time window"))
+        self.connect_button = QPushButton(self.tr("&Connect the glove"))
         self.connect_button.clicked.connect(self._toggle)
         ctx.engine.started.connect(self._update_button)
         ctx.engine.stopped.connect(lambda _r: self._update_button())
         self.message = QLabel("")
         self.plot = pg.PlotWidget()
         self.plot.setBackground("w")
-        self.plot.setLabel("left", "angle", units="°")
-        self.plot.setLabel("bottom", "time", units="s")
+        self.plot.setLabel("left", self.tr("angle"), units="°")
+        self.plot.setLabel("bottom", self.tr("time"), units="s")
         self.plot.showGrid(x=True, y=True, alpha=0.2)
         self.plot.setClipToView(True)
         self.plot.setDownsampling(auto=True, mode="peak")
@@ -115,7 +129,7 @@ class LiveJointsView(QWidget):
         self.curves: dict[str, pg.PlotDataItem] = {}
         top = QHBoxLayout()
         top.addWidget(self.connect_button)
-        top.addWidget(QLabel("Show:"))
+        top.addWidget(QLabel(self.tr("Show:")))
         top.addWidget(self.window_combo)
         top.addWidget(self.message, 1)
         right = QVBoxLayout()
@@ -187,8 +201,9 @@ class LiveJointsView(QWidget):
         if self.estimated.get(name) == estimated:
             return
         self.estimated[name] = estimated
-        suffix = f" ({ESTIMATED}, band ±1 SD)" if estimated else ""
-        self.labels[name].setText(short_label(name) + (f" ({ESTIMATED})" if estimated else ""))
+        word = QCoreApplication.translate("joints", ESTIMATED)
+        suffix = " (" + self.tr("{estimated}, band ±1 SD").format(estimated=word) + ")" if estimated else ""
+        self.labels[name].setText(short_label(name) + (f" ({word})" if estimated else ""))
         legend = self.plot.getPlotItem().legend
         if legend is not None:
             entry = legend.getLabel(self.curves[name])
@@ -204,15 +219,16 @@ class LiveJointsView(QWidget):
             engine.start(EngineConfig(self.ctx.source_url(reps=40), hand=self.ctx.hand()))
 
     def _update_button(self) -> None:
-        self.connect_button.setText("&Disconnect" if self.ctx.engine.running else "&Connect the glove")
+        self.connect_button.setText(self.tr("&Disconnect") if self.ctx.engine.running
+                                    else self.tr("&Connect the glove"))
 
     def refresh(self, snap: StatusSnapshot) -> None:
         if snap.link == "connected" and snap.frames and not snap.has_angles:
-            self.message.setText("⚠ No joint angles: the joint solver is not installed.")
+            self.message.setText(self.tr("⚠ No joint angles: the joint solver is not installed."))
         elif snap.frames and not snap.aligned:
-            self.message.setText("Keep the hand flat and still: finding the reference pose…")
+            self.message.setText(self.tr("Keep the hand flat and still: finding the reference pose…"))
         elif not self.ctx.engine.running and self.ctx.engine.angles.written == 0:
-            self.message.setText("Connect the glove to see its joints.")
+            self.message.setText(self.tr("Connect the glove to see its joints."))
         else:
             self.message.setText("")
         buf = self.ctx.engine.angles

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QCoreApplication, Qt, Signal
 from PySide6.QtGui import QKeySequence, QShortcut
 from PySide6.QtWidgets import (
     QApplication,
@@ -55,27 +55,29 @@ class SessionView(QWidget):
     def __init__(self, ctx: AppContext, parent: QWidget | None = None):
         super().__init__(parent)
         self.ctx = ctx
+        self.title = self.tr("Exercise")
         self.setObjectName("patient")
         self.protocol_combo = QComboBox()
-        self.protocol_combo.setAccessibleName("exercise")
+        self.protocol_combo.setAccessibleName(self.tr("exercise"))
         for name in protocol_names():
-            self.protocol_combo.addItem(load_protocol(name).title, name)
+            # Protocol titles are marked in assessment.protocols.texts (context "protocols").
+            self.protocol_combo.addItem(QCoreApplication.translate("protocols", load_protocol(name).title), name)
         i = self.protocol_combo.findData(keys.read(ctx.settings, keys.SESSION_PROTOCOL))
         self.protocol_combo.setCurrentIndex(max(i, 0))
         self.reps_spin = QSpinBox()
         self.reps_spin.setRange(1, 30)
         self.reps_spin.setValue(keys.read(ctx.settings, keys.SESSION_REPS))
-        self.reps_spin.setAccessibleName("repetitions")
-        self.start_button = QPushButton("Start  ▶")
+        self.reps_spin.setAccessibleName(self.tr("repetitions"))
+        self.start_button = QPushButton(self.tr("Start  ▶"))
         self.start_button.setObjectName("primary")
         self.start_button.clicked.connect(lambda _checked=False: self.start_session())
-        self.stop_button = QPushButton("Stop  ■")
+        self.stop_button = QPushButton(self.tr("Stop  ■"))
         self.stop_button.setObjectName("primary")
         self.stop_button.clicked.connect(self.stop_session)
         self.stop_button.setEnabled(False)
         QShortcut(QKeySequence(Qt.Key.Key_Escape), self, self.stop_session)
         top = QHBoxLayout()
-        for w in (QLabel("Exercise:"), self.protocol_combo, QLabel("Repetitions:"), self.reps_spin):
+        for w in (QLabel(self.tr("Exercise:")), self.protocol_combo, QLabel(self.tr("Repetitions:")), self.reps_spin):
             top.addWidget(w)
         top.addStretch(1)
         top.addWidget(self.start_button)
@@ -84,20 +86,20 @@ class SessionView(QWidget):
         # --- the cue ---
         self.shape_label = QLabel("")
         self.shape_label.setObjectName("cue")
-        self.cue_label = QLabel("Press Start when you are ready")
+        self.cue_label = QLabel(self.tr("Press Start when you are ready"))
         self.cue_label.setObjectName("cue")
         self.cue_label.setWordWrap(True)
-        self.cue_label.setAccessibleName("cue")
+        self.cue_label.setAccessibleName(self.tr("cue"))
         self.countdown_label = QLabel("")
         self.countdown_label.setObjectName("countdown")
-        self.countdown_label.setAccessibleName("countdown")
-        self.instruction_label = QLabel("Sit comfortably with your forearm on the table and the glove on.")
+        self.countdown_label.setAccessibleName(self.tr("countdown"))
+        self.instruction_label = QLabel(self.tr("Sit comfortably with your forearm on the table and the glove on."))
         self.instruction_label.setWordWrap(True)
         self.reps_label = QLabel("")
-        self.reps_label.setAccessibleName("repetition counter")
+        self.reps_label.setAccessibleName(self.tr("repetition counter"))
         self.summary_label = QLabel("")
         self.summary_label.setWordWrap(True)
-        self.summary_label.setAccessibleName("summary")
+        self.summary_label.setAccessibleName(self.tr("summary"))
         self.summary_label.setTextFormat(Qt.TextFormat.RichText)
         self.summary_label.setVisible(False)
         cue_row = QHBoxLayout()
@@ -124,8 +126,8 @@ class SessionView(QWidget):
         self.plot = pg.PlotWidget()
         self.plot.setBackground("w")
         self.plot.setMinimumHeight(170)
-        self.plot.setLabel("left", "bend", units="°")
-        self.plot.setLabel("bottom", "time", units="s")
+        self.plot.setLabel("left", self.tr("bend"), units="°")
+        self.plot.setLabel("bottom", self.tr("time"), units="s")
         self.plot.setMouseEnabled(x=False, y=False)
         self.plot.setYRange(-10, 100)
         self.plot.enableAutoRange(x=False, y=False)
@@ -133,10 +135,11 @@ class SessionView(QWidget):
         self.plot.showGrid(y=True, alpha=0.2)
         # Solid pens (a dashed pen costs the GUI thread far more per frame); the curves are told apart by
         # their names written at their newest points and by their thickness, not by colour alone.
-        self.fingers_curve = self.plot.plot(pen=pg.mkPen("#1f5fbf", width=4), name="fingers (thick)")
-        self.thumb_curve = self.plot.plot(pen=pg.mkPen("#a15c00", width=2), name="thumb (thin)")
+        self.fingers_curve = self.plot.plot(pen=pg.mkPen("#1f5fbf", width=4), name=self.tr("fingers (thick)"))
+        self.thumb_curve = self.plot.plot(pen=pg.mkPen("#a15c00", width=2), name=self.tr("thumb (thin)"))
         self.curve_labels = []
-        for c, text, colour in ((self.fingers_curve, "fingers", "#1f5fbf"), (self.thumb_curve, "thumb", "#a15c00")):
+        for c, text, colour in ((self.fingers_curve, self.tr("fingers"), "#1f5fbf"),
+                                   (self.thumb_curve, self.tr("thumb"), "#a15c00")):
             c.setClipToView(True)
             label = pg.TextItem(text, color=colour, anchor=(1, 1))
             self.plot.addItem(label)
@@ -176,7 +179,7 @@ class SessionView(QWidget):
         """Start a session of the chosen exercise on today's hand (``worn_hand``: the hand the patient said
         wears a glove that cannot say which hand it is for)."""
         if self.ctx.patient_id is None:
-            self.cue_label.setText("Choose a patient first (Start page)")
+            self.cue_label.setText(self.tr("Choose a patient first (Start page)"))
             return
         if self.running:
             return
@@ -197,9 +200,9 @@ class SessionView(QWidget):
         self.reps_done, self.reps_total = 0, reps
         self.summary_label.setVisible(False)
         self.shape_label.setText("◌")
-        self.cue_label.setText("Connecting to the glove…")
+        self.cue_label.setText(self.tr("Connecting to the glove…"))
         # Which hand, in words: the glove must be on it (a glove for the other hand is refused).
-        self.instruction_label.setText(f"Lay your {side} hand flat on the table and keep it still.")
+        self.instruction_label.setText(self._lay_flat(side))
         self._show_reps()
         self._ours = True
         # The hand model of the session, chosen as the headless session chooses it (a simulated patient
@@ -208,6 +211,12 @@ class SessionView(QWidget):
         self.hand_view.set_hand(hand)
         engine.start(EngineConfig(url, hand=hand), task)
         self._update_buttons()
+
+    def _lay_flat(self, side: str) -> str:
+        """The instruction to lay today's hand (``left`` or ``right``) flat, the hand in words."""
+        if side == "left":
+            return self.tr("Lay your left hand flat on the table and keep it still.")
+        return self.tr("Lay your right hand flat on the table and keep it still.")
 
     def stop_session(self) -> None:
         if self.running:
@@ -230,15 +239,14 @@ class SessionView(QWidget):
                 self.session_id = event.session_id
                 self.reps_total = event.reps
                 if not event.calibrated_glove:
-                    self.instruction_label.setText(f"Lay your {self.ctx.exercise_hand} hand flat on the table and "
-                                                   "keep it still. "
-                                                   "(This glove has no stored calibration yet.)")
+                    self.instruction_label.setText(self._lay_flat(self.ctx.exercise_hand) + " "
+                                                   + self.tr("(This glove has no stored calibration yet.)"))
             case Cue():
                 self.cue = event
                 shape, text = headline(event.step, event.gesture)
                 self.shape_label.setText(shape)
                 self.cue_label.setText(text)
-                self.instruction_label.setText(event.text)
+                self.instruction_label.setText(QCoreApplication.translate("protocols", event.text))
                 if event.step in SOUNDED_STEPS:
                     QApplication.beep()
                 self._show_reps()
@@ -246,10 +254,10 @@ class SessionView(QWidget):
                 self.reps_done += 1
                 self._show_reps()
             case CalibrationRestarted():
-                self.instruction_label.setText("The hand moved. Let's try again: flat and still.")
+                self.instruction_label.setText(self.tr("The hand moved. Let's try again: flat and still."))
             case CalibrationFailed():
-                self.cue_label.setText("The hand did not stay still")
-                self.instruction_label.setText("Rest your forearm on the table, relax, and press Start again.")
+                self.cue_label.setText(self.tr("The hand did not stay still"))
+                self.instruction_label.setText(self.tr("Rest your forearm on the table, relax, and press Start again."))
             case RecordingStopped():
                 self.instruction_label.setText(event.message)
             case SessionEnded():
@@ -262,13 +270,13 @@ class SessionView(QWidget):
             return
         if self._task is not None and self._task.needs_hand:
             self.shape_label.setText("?")
-            self.cue_label.setText("Which hand?")
+            self.cue_label.setText(self.tr("Which hand?"))
             self.instruction_label.setText("")
             self.which_hand.ask()
             return
         self.shape_label.setText("✖")
-        self.cue_label.setText("This glove cannot be used" if "This glove is for" in message
-                               else "Something went wrong")
+        self.cue_label.setText(self.tr("This glove cannot be used") if "This glove is for" in message
+                               else self.tr("Something went wrong"))
         self.instruction_label.setText(message)
 
     def _hand_answered(self, side: str) -> None:
@@ -277,7 +285,7 @@ class SessionView(QWidget):
             session_side("unknown", self.ctx.exercise_hand, worn_hand=side)
         except WrongGlove as exc:
             self.shape_label.setText("✖")
-            self.cue_label.setText("This glove cannot be used")
+            self.cue_label.setText(self.tr("This glove cannot be used"))
             self.instruction_label.setText(str(exc))
             return
         if self.ctx.engine.running:
@@ -298,12 +306,13 @@ class SessionView(QWidget):
             return
         current = min(self.reps_done + (1 if self.cue and self.cue.step in ("go", "hold", "release") else 0), total)
         pips = " ".join("●" if i < self.reps_done else "○" for i in range(total))
-        self.reps_label.setText(f"Repetition {max(current, self.reps_done)} of {total}   {pips}")
+        self.reps_label.setText(self.tr("Repetition {n} of {total}").format(n=max(current, self.reps_done), total=total)
+                                + f"   {pips}")
 
     def _show_summary(self, summary: dict) -> None:
         self.summary = summary
         self.shape_label.setText("✔" if summary.get("complete") else "■")
-        self.cue_label.setText("Finished" if summary.get("complete") else "Stopped")
+        self.cue_label.setText(self.tr("Finished") if summary.get("complete") else self.tr("Stopped"))
         self.instruction_label.setText("")
         self.countdown_label.setText("")
         self.summary_label.setText("<br>".join(f"• {line}" for line in summary_lines(summary)))
@@ -316,9 +325,9 @@ class SessionView(QWidget):
     def refresh(self, snap: StatusSnapshot) -> None:
         buf = self.ctx.engine.angles
         if self._ours and not snap.has_angles and snap.link == "connected":
-            self.hand_view.set_caption("Joint angles are not available from this glove.")
+            self.hand_view.set_caption(self.tr("Joint angles are not available from this glove."))
         elif self._ours and not snap.aligned and snap.frames:
-            self.hand_view.set_caption("Keep the hand flat and still: finding the reference pose…")
+            self.hand_view.set_caption(self.tr("Keep the hand flat and still: finding the reference pose…"))
         else:
             self.hand_view.set_caption("")
         if buf.written == self._last_written:

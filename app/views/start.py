@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QCoreApplication, Qt, Signal
 from PySide6.QtWidgets import (
     QButtonGroup,
     QComboBox,
@@ -24,6 +24,7 @@ from app import settings as keys
 from app.background import run_in_background
 from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
+from app.i18n import number
 from app.widgets.hand_choice import HandChoice
 from app.widgets.link_badge import LinkBadge
 from app.widgets.todays_plan import TodaysPlan
@@ -35,7 +36,8 @@ def glove_ports() -> tuple[list[str], list[tuple[str, str]]]:
     from glove.sources import discovery
 
     ports = discovery.comports()
-    every = [(p.device, f"{p.device} — {p.description or p.product or 'serial port'}") for p in ports]
+    unnamed = QCoreApplication.translate("StartView", "serial port")
+    every = [(p.device, f"{p.device} — {p.description or p.product or unnamed}") for p in ports]
     return discovery.find_glove_ports(), every
 
 
@@ -51,13 +53,15 @@ def parse_hand_length(text: str) -> float | None:
     try:
         value = float(text)
     except ValueError:
-        raise ValueError("The hand length must be a number of millimetres, for example 180, or left empty.") from None
+        raise ValueError(QCoreApplication.translate(
+            "StartView", "The hand length must be a number of millimetres, for example 180, or left empty.")) from None
     try:
         return check_hand_length_mm(value)
     except ValueError:
-        raise ValueError(f"A hand length of {value:g} mm cannot be right: it is usually between {lo:.0f} and "
-                         f"{hi:.0f} mm, from the crease of the wrist to the tip of the middle finger. "
-                         "Measure again, or leave it empty.") from None
+        raise ValueError(QCoreApplication.translate(
+            "StartView", "A hand length of {value} mm cannot be right: it is usually between {lo} and {hi} mm, "
+            "from the crease of the wrist to the tip of the middle finger. Measure again, or leave it empty.").format(
+                value=f"{value:g}", lo=f"{lo:.0f}", hi=f"{hi:.0f}")) from None
 
 
 class StartView(QWidget):
@@ -69,36 +73,37 @@ class StartView(QWidget):
 
     def __init__(self, ctx: AppContext, parent: QWidget | None = None):
         super().__init__(parent)
+        self.title = self.tr("Start")
         self.ctx = ctx
         self.setObjectName("patient")
-        heading = QLabel("Welcome to Glove Rehab")
+        heading = QLabel(self.tr("Welcome to Glove Rehab"))
         heading.setObjectName("heading")
 
         # --- patient ---
         self.patients = QListWidget()
-        self.patients.setAccessibleName("patients")
+        self.patients.setAccessibleName(self.tr("patients"))
         self.patients.currentItemChanged.connect(self._patient_chosen)
         self.new_name = QLineEdit()
-        self.new_name.setPlaceholderText("New patient's name")
-        self.new_name.setAccessibleName("new patient name")
-        self.add_button = QPushButton("&Add patient")
+        self.new_name.setPlaceholderText(self.tr("New patient's name"))
+        self.new_name.setAccessibleName(self.tr("new patient name"))
+        self.add_button = QPushButton(self.tr("&Add patient"))
         self.add_button.clicked.connect(self._add_patient)
         self.new_name.returnPressed.connect(self._add_patient)
         self.hand_length = QLineEdit()
-        self.hand_length.setPlaceholderText("e.g. 180")
-        self.hand_length.setAccessibleName("new patient's hand length in millimetres")
-        self.hand_length.setToolTip("From the crease of the wrist to the tip of the middle finger. "
-                                    "Leave empty if not measured: an average hand is used.")
+        self.hand_length.setPlaceholderText(self.tr("e.g. 180"))
+        self.hand_length.setAccessibleName(self.tr("new patient's hand length in millimetres"))
+        self.hand_length.setToolTip(self.tr("From the crease of the wrist to the tip of the middle finger. "
+                                    "Leave empty if not measured: an average hand is used."))
         self.hand_length.returnPressed.connect(self._add_patient)
-        hand_label = QLabel("&Hand length in mm (optional):")
+        hand_label = QLabel(self.tr("&Hand length in mm (optional):"))
         hand_label.setBuddy(self.hand_length)
         hand_label.setWordWrap(True)  # never widens the patient column at the glove's expense
         self.patient_message = QLabel("")
         self.patient_message.setWordWrap(True)
-        pbox = QGroupBox("1. Who is exercising?")
+        pbox = QGroupBox(self.tr("1. Who is exercising?"))
         pl = QVBoxLayout(pbox)
         pl.addWidget(self.patients, 1)
-        pl.addWidget(QLabel("New patient:"))
+        pl.addWidget(QLabel(self.tr("New patient:")))
         pl.addWidget(self.new_name)  # its own row: a name has room, and so has the placeholder
         pl.addWidget(hand_label)
         pl.addWidget(self.hand_length)  # its own row too, its placeholder whole
@@ -110,22 +115,22 @@ class StartView(QWidget):
         self.hand_choice = HandChoice()  # 3. the affected side and today's hand, under the glove
 
         # --- glove ---
-        gbox = QGroupBox("2. Which glove?")
+        gbox = QGroupBox(self.tr("2. Which glove?"))
         gl = QGridLayout(gbox)
-        self.kind_auto = QRadioButton("Find my glove &automatically")
-        self.kind_port = QRadioButton("Glove on &port:")
-        self.kind_sim = QRadioButton("&Simulated glove (no glove needed)")
+        self.kind_auto = QRadioButton(self.tr("Find my glove &automatically"))
+        self.kind_port = QRadioButton(self.tr("Glove on &port:"))
+        self.kind_sim = QRadioButton(self.tr("&Simulated glove (no glove needed)"))
         self.kinds = QButtonGroup(self)
         for i, b in enumerate((self.kind_auto, self.kind_port, self.kind_sim)):
             self.kinds.addButton(b, i)
         self.port_combo = QComboBox()
-        self.port_combo.setAccessibleName("serial port")
-        self.refresh_button = QPushButton("&Refresh ports")
+        self.port_combo.setAccessibleName(self.tr("serial port"))
+        self.refresh_button = QPushButton(self.tr("&Refresh ports"))
         self.refresh_button.clicked.connect(self.refresh_ports)
         self.sim_layout = QComboBox()
-        self.sim_layout.addItem("12 sensors (full)", "full")
-        self.sim_layout.addItem("6 sensors (reduced)", "reduced")
-        self.sim_layout.setAccessibleName("simulated glove layout")
+        self.sim_layout.addItem(self.tr("12 sensors (full)"), "full")
+        self.sim_layout.addItem(self.tr("6 sensors (reduced)"), "reduced")
+        self.sim_layout.setAccessibleName(self.tr("simulated glove layout"))
         self.detect_label = QLabel("")
         self.detect_label.setWordWrap(True)
         # Room for two lines: a grid does not ask a wrapped label for its height at the width it gives it.
@@ -137,7 +142,7 @@ class StartView(QWidget):
         gl.addWidget(self.kind_sim, 2, 0, 1, 3)  # the whole row: its label is never cut
         gl.addWidget(self.sim_layout, 3, 1)
         gl.addWidget(self.detect_label, 4, 0, 1, 3)
-        self.connect_button = QPushButton("&Connect the glove")
+        self.connect_button = QPushButton(self.tr("&Connect the glove"))
         self.connect_button.clicked.connect(self.toggle_connection)
         self.badge = LinkBadge()
         self.glove_label = QLabel("")
@@ -157,9 +162,9 @@ class StartView(QWidget):
         self.sim_layout.currentIndexChanged.connect(self._glove_choice_changed)
 
         # --- next steps ---
-        self.calibrate_button = QPushButton("Calibrate the glove…")
+        self.calibrate_button = QPushButton(self.tr("Calibrate the glove…"))
         self.calibrate_button.clicked.connect(self.go_calibration)
-        self.start_button = QPushButton("Start exercising  ▶")
+        self.start_button = QPushButton(self.tr("Start exercising  ▶"))
         self.start_button.setObjectName("primary")
         self.start_button.clicked.connect(self.go_session)
         nav = QHBoxLayout()
@@ -217,13 +222,14 @@ class StartView(QWidget):
             item = QListWidgetItem(name)
             item.setData(Qt.ItemDataRole.UserRole, pid)
             item.setData(HAND_ROLE, hand_mm)
-            item.setToolTip(f"Hand length {hand_mm:g} mm" if hand_mm is not None else "Hand length not measured")
+            item.setToolTip(self.tr("Hand length {mm} mm").format(mm=number(hand_mm, 0)) if hand_mm is not None
+                            else self.tr("Hand length not measured"))
             self.patients.addItem(item)
             if name == select:
                 chosen = item
         self.patients.blockSignals(False)
         if not rows:
-            self.patient_message.setText("No patients yet: type a name and press Add patient.")
+            self.patient_message.setText(self.tr("No patients yet: type a name and press Add patient."))
         else:
             self.patient_message.setText("")
         if chosen is not None:
@@ -235,14 +241,16 @@ class StartView(QWidget):
         hand_mm = item.data(HAND_ROLE)
         self.ctx.set_patient(int(item.data(Qt.ItemDataRole.UserRole)), item.text(),
                              None if hand_mm is None else float(hand_mm))
-        self.patient_message.setText(f"{item.text()}: hand length {float(hand_mm):g} mm." if hand_mm is not None else
-                                     f"{item.text()}: hand length not measured; an average hand is used.")
+        self.patient_message.setText(
+            self.tr("{name}: hand length {mm} mm.").format(name=item.text(), mm=number(float(hand_mm), 0))
+            if hand_mm is not None else
+            self.tr("{name}: hand length not measured; an average hand is used.").format(name=item.text()))
         self._update_start()
 
     def _add_patient(self) -> None:
         name = self.new_name.text().strip()
         if not name:
-            self.patient_message.setText("Type the new patient's name first.")
+            self.patient_message.setText(self.tr("Type the new patient's name first."))
             return
         try:
             hand_mm = parse_hand_length(self.hand_length.text())
@@ -256,8 +264,9 @@ class StartView(QWidget):
             self.add_button.setEnabled(True)
             self.new_name.clear()
             self.hand_length.clear()
-            size = f", hand length {hand_mm:g} mm" if hand_mm is not None else ""
-            self.patient_message.setText(f"✔ {result[1]} was added{size}.")
+            self.patient_message.setText("✔ " + (
+                self.tr("{name} was added, hand length {mm} mm.").format(name=result[1], mm=number(hand_mm, 0))
+                if hand_mm is not None else self.tr("{name} was added.").format(name=result[1])))
             self.reload_patients(select=result[1])
 
         def failed(message):
@@ -267,7 +276,7 @@ class StartView(QWidget):
         run_in_background(lambda: data.add_patient(self.ctx.db_path, name, hand_mm), done, failed, context=self)
 
     def _patient_error(self, message: str) -> None:
-        self.patient_message.setText(f"✖ Cannot read the patients: {message}")
+        self.patient_message.setText("✖ " + self.tr("Cannot read the patients: {reason}").format(reason=message))
 
     # --- glove -----------------------------------------------------------------------------------------
 
@@ -281,7 +290,7 @@ class StartView(QWidget):
             gloves, ports = glove_ports()
         except Exception as exc:  # noqa: BLE001 - listing ports must never break the start view
             gloves, ports = [], []
-            self.detect_label.setText(f"Cannot list the serial ports: {exc}")
+            self.detect_label.setText(self.tr("Cannot list the serial ports: {reason}").format(reason=exc))
         self.port_combo.blockSignals(True)
         self.port_combo.clear()
         for device, text in ports:
@@ -293,13 +302,13 @@ class StartView(QWidget):
         self.kind_port.setEnabled(bool(ports))
         self.port_combo.setEnabled(bool(ports))
         if gloves:
-            self.detect_label.setText(f"✔ Glove found on {gloves[0]}.")
+            self.detect_label.setText("✔ " + self.tr("Glove found on {port}.").format(port=gloves[0]))
         elif ports:
-            self.detect_label.setText("No glove recognised among the serial ports; choose its port, "
-                                      "or use the simulated glove.")
+            self.detect_label.setText(self.tr("No glove recognised among the serial ports; choose its port, "
+                                      "or use the simulated glove."))
         else:
-            self.detect_label.setText("⚠ No glove found. Plug it in and press Refresh ports, "
-                                      "or use the simulated glove.")
+            self.detect_label.setText(self.tr("⚠ No glove found. Plug it in and press Refresh ports, "
+                                      "or use the simulated glove."))
         if not gloves and self.ctx.source_kind != "port":
             self.kind_sim.setChecked(True)
         self._glove_choice_changed()
@@ -317,20 +326,22 @@ class StartView(QWidget):
         if engine.running:
             engine.stop()
         else:
-            self._say_glove("Connecting…")
+            self._say_glove(self.tr("Connecting…"))
             engine.start(EngineConfig(self.ctx.source_url(reps=40), hand=self.ctx.hand()))
         self._update_connect_button()
 
     def _update_connect_button(self) -> None:
-        self.connect_button.setText("&Disconnect" if self.ctx.engine.running else "&Connect the glove")
+        self.connect_button.setText(self.tr("&Disconnect") if self.ctx.engine.running
+                                    else self.tr("&Connect the glove"))
 
     def _say_glove(self, text: str) -> None:
         self.glove_label.setText(text)
         self.glove_label.setVisible(bool(text))
 
     def _glove_ready(self, glove) -> None:
-        self._say_glove(f"Glove {glove.serial_number}: {glove.n_imus} sensors ({glove.layout} layout), "
-                                 f"{glove.rate_hz:.0f} samples per second.")
+        layout = {"full": self.tr("full"), "reduced": self.tr("reduced")}.get(glove.layout, glove.layout)
+        self._say_glove(self.tr("Glove {serial}: {n} sensors ({layout} layout), {rate} samples per second.").format(
+            serial=glove.serial_number, n=glove.n_imus, layout=layout, rate=number(glove.rate_hz, 0)))
 
     def _failed(self, message: str) -> None:
         self._say_glove(f"✖ {message}")
@@ -338,7 +349,7 @@ class StartView(QWidget):
     def _update_start(self) -> None:
         has = self.ctx.patient_id is not None
         self.start_button.setEnabled(has)
-        self.start_button.setToolTip("" if has else "Choose or add a patient first")
+        self.start_button.setToolTip("" if has else self.tr("Choose or add a patient first"))
 
     # --- the frame timer -------------------------------------------------------------------------------
 

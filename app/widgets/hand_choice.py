@@ -15,7 +15,7 @@ and stores the one the user chooses (background jobs), and keeps the context's h
 
 from __future__ import annotations
 
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
 from PySide6.QtWidgets import (
     QButtonGroup,
     QGridLayout,
@@ -31,21 +31,31 @@ from PySide6.QtWidgets import (
 from app import data
 from app.background import run_in_background
 
-AFFECTED_CHOICES = (("left", "&Left"), ("right", "R&ight"), ("unknown", "Not &known"))
-EXERCISE_CHOICES = (("left", "Le&ft hand"), ("right", "Ri&ght hand"))
+# Marked here, translated where shown (context "HandChoice").
+AFFECTED_CHOICES = (("left", QT_TRANSLATE_NOOP("HandChoice", "&Left")),
+                    ("right", QT_TRANSLATE_NOOP("HandChoice", "R&ight")),
+                    ("unknown", QT_TRANSLATE_NOOP("HandChoice", "Not &known")))
+EXERCISE_CHOICES = (("left", QT_TRANSLATE_NOOP("HandChoice", "Le&ft hand")),
+                    ("right", QT_TRANSLATE_NOOP("HandChoice", "Ri&ght hand")))
 
 
-GLOVE_HINT = "Put the glove on that hand."
-NORM_HINT = "The other hand is the norm."
+GLOVE_HINT = QT_TRANSLATE_NOOP("HandChoice", "Put the glove on that hand.")
+NORM_HINT = QT_TRANSLATE_NOOP("HandChoice", "The other hand is the norm.")
+
+
+def _tr(text: str) -> str:
+    return QCoreApplication.translate("HandChoice", text)
 
 
 def exercise_words(side: str, affected: str) -> str:
     """A hand's button text: ``"Left hand (affected)"``, ``"Right hand (the other)"``, or just the hand when
     the affected side is not known (mnemonics kept)."""
-    text = dict(EXERCISE_CHOICES)[side]
+    text = _tr(dict(EXERCISE_CHOICES)[side])
     if affected not in ("left", "right"):
         return text
-    return f"{text} (affected)" if side == affected else f"{text} (the other)"
+    if side == affected:
+        return QCoreApplication.translate("HandChoice", "{hand} (affected)").format(hand=text)
+    return QCoreApplication.translate("HandChoice", "{hand} (the other)").format(hand=text)
 
 
 class HandChoice(QGroupBox):
@@ -56,7 +66,8 @@ class HandChoice(QGroupBox):
     affected_chosen = Signal(str)  # the user chose the affected side (to be stored on the patient)
 
     def __init__(self, parent: QWidget | None = None):
-        super().__init__("3. Which hand?", parent)
+        super().__init__(parent)
+        self.setTitle(self.tr("3. Which hand?"))
         self.setObjectName("hand_choice")
         self.affected_buttons: dict[str, QRadioButton] = {}
         self.exercise_buttons: dict[str, QRadioButton] = {}
@@ -64,8 +75,9 @@ class HandChoice(QGroupBox):
         self.exercise_group = QButtonGroup(self)
         affected_row = QHBoxLayout()
         for side, text in AFFECTED_CHOICES:
-            b = QRadioButton(text)
-            b.setAccessibleName(f"stroke affected: {side}")
+            b = QRadioButton(_tr(text))
+            b.setAccessibleName({"left": self.tr("stroke affected: left"), "right": self.tr("stroke affected: right"),
+                                 "unknown": self.tr("stroke affected: unknown")}[side])
             b.setMinimumHeight(32)  # large targets for a weak hand
             self.affected_group.addButton(b)
             self.affected_buttons[side] = b
@@ -75,7 +87,8 @@ class HandChoice(QGroupBox):
         exercise_box.setSpacing(2)
         for side, _text in EXERCISE_CHOICES:
             b = QRadioButton()
-            b.setAccessibleName(f"exercise the {side} hand")
+            b.setAccessibleName(self.tr("exercise the left hand") if side == "left"
+                                else self.tr("exercise the right hand"))
             b.setMinimumHeight(32)
             self.exercise_group.addButton(b)
             self.exercise_buttons[side] = b
@@ -93,9 +106,9 @@ class HandChoice(QGroupBox):
         self.hint.setWordWrap(True)
         # One row per question, its answers beside it; the hint under both.
         grid = QGridLayout()
-        grid.addWidget(QLabel("Stroke affected:"), 0, 0)
+        grid.addWidget(QLabel(self.tr("Stroke affected:")), 0, 0)
         grid.addLayout(affected_row, 0, 1)
-        today = QLabel("Exercising today:")
+        today = QLabel(self.tr("Exercising today:"))
         today.setAlignment(Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignTop)
         grid.addWidget(today, 1, 0)
         grid.addLayout(exercise_box, 1, 1)
@@ -157,7 +170,7 @@ class HandChoice(QGroupBox):
     def _store_affected(self, side: str) -> None:
         pid = self._ctx.patient_id
         if pid is None:
-            self.message.setText("Choose the patient first: the affected hand is recorded for them.")
+            self.message.setText(self.tr("Choose the patient first: the affected hand is recorded for them."))
             self.message.setVisible(True)
             return
         # One write at a time, the latest choice last: two quick choices must not land in the wrong order.
@@ -201,7 +214,7 @@ class HandChoice(QGroupBox):
     def _words(self) -> None:
         for side, b in self.exercise_buttons.items():
             b.setText(exercise_words(side, self.affected))
-        self.hint.setText(GLOVE_HINT + (" " + NORM_HINT if self.affected in ("left", "right") else ""))
+        self.hint.setText(_tr(GLOVE_HINT) + (" " + _tr(NORM_HINT) if self.affected in ("left", "right") else ""))
 
     def _emit(self) -> None:
         self._words()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from PySide6.QtCore import QCoreApplication
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QWidget
 
 from app.engine import StatusSnapshot
@@ -14,7 +15,7 @@ class LinkBadge(QWidget):
     def __init__(self, parent: QWidget | None = None):
         super().__init__(parent)
         self.state_label = QLabel()
-        self.state_label.setAccessibleName("glove link state")
+        self.state_label.setAccessibleName(self.tr("glove link state"))
         self.counters_label = QLabel()
         layout = QHBoxLayout(self)
         layout.setContentsMargins(4, 0, 4, 0)
@@ -29,16 +30,21 @@ class LinkBadge(QWidget):
             return
         self._shown = key
         shape, word, colour = MARKS.get(snap.link, ("?", snap.link, "#555555"))
-        self.state_label.setText(f"<span style='color:{colour}; font-weight:bold'>{shape} Glove: {word}</span>")
+        word = QCoreApplication.translate("marks", word)
+        self.state_label.setText(f"<span style='color:{colour}; font-weight:bold'>{shape} "
+                                 + self.tr("Glove: {state}").format(state=word) + "</span>")
         self.state_label.setMinimumWidth(self.state_label.sizeHint().width())  # never cut by the status bar
         if snap.link == "closed" and snap.frames == 0:
             self.counters_label.setText("")
             return
-        parts = [f"{snap.lost_frames} frame{'s' if snap.lost_frames != 1 else ''} lost"]
+        # Singular and plural chosen here: English, German and Spanish have just these two forms.
+        parts = [self.tr("1 frame lost") if snap.lost_frames == 1
+                 else self.tr("{n} frames lost").format(n=snap.lost_frames)]
         if snap.reconnects:
-            parts.append(f"{snap.reconnects} reconnection{'s' if snap.reconnects != 1 else ''}")
+            parts.append(self.tr("1 reconnection") if snap.reconnects == 1
+                         else self.tr("{n} reconnections").format(n=snap.reconnects))
         if snap.dropped:
-            parts.append(f"{snap.dropped} dropped (computer too slow)")
+            parts.append(self.tr("{n} dropped (computer too slow)").format(n=snap.dropped))
         self.counters_label.setText(" · ".join(parts))
 
     @property

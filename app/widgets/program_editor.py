@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from datetime import date
 
-from PySide6.QtCore import QDate
+from PySide6.QtCore import QCoreApplication, QDate
 from PySide6.QtWidgets import (
     QCheckBox,
     QDateEdit,
@@ -32,6 +32,7 @@ from PySide6.QtWidgets import (
 
 from app.background import run_in_background
 from app.context import AppContext
+from app.i18n import short_date
 from app.program_data import ProgramState, program_state, save_program
 from app.widgets.adherence_table import AdherenceTable
 from assessment.programs import Exercise, Program
@@ -61,7 +62,8 @@ class ExerciseRow:
 
     def __init__(self, grid: QGridLayout, row: int, protocol: str, number: int):
         self.protocol = protocol
-        self.chosen = QCheckBox(f"&{number}  {load_protocol(protocol).title}")
+        title = QCoreApplication.translate("protocols", load_protocol(protocol).title)
+        self.chosen = QCheckBox(f"&{number}  {title}")
         self.sets = QSpinBox()
         self.sets.setRange(*SETS_RANGE)
         self.reps = QSpinBox()
@@ -69,15 +71,16 @@ class ExerciseRow:
         self.reps.setValue(10)
         self.tam = QSpinBox()  # 0: no target (shown in words)
         self.tam.setRange(0, int(TAM_TARGET_RANGE_DEG[1]))
-        self.tam.setSpecialValueText("no target")
+        self.tam.setSpecialValueText(QCoreApplication.translate("ProgramEditor", "no target"))
         self.tam.setSuffix(" °")
         self.success = QSpinBox()
         self.success.setRange(0, 100)
-        self.success.setSpecialValueText("no target")
+        self.success.setSpecialValueText(QCoreApplication.translate("ProgramEditor", "no target"))
         self.success.setSuffix(" %")
-        title = load_protocol(protocol).title
-        for w, what in ((self.sets, "sets"), (self.reps, "repetitions a set"), (self.tam, "TAM target, degrees"),
-                        (self.success, "success target, percent")):
+        for w, what in ((self.sets, QCoreApplication.translate("ProgramEditor", "sets")),
+                        (self.reps, QCoreApplication.translate("ProgramEditor", "repetitions a set")),
+                        (self.tam, QCoreApplication.translate("ProgramEditor", "TAM target, degrees")),
+                        (self.success, QCoreApplication.translate("ProgramEditor", "success target, percent"))):
             w.setAccessibleName(f"{title}: {what}")
         for col, w in enumerate((self.chosen, self.sets, self.reps, self.tam, self.success)):
             grid.addWidget(w, row, col)
@@ -107,7 +110,8 @@ class ExerciseRow:
             return None
         tam = self.tam.value()
         if 0 < tam < TAM_TARGET_RANGE_DEG[0]:
-            raise ValueError(f"a TAM target must be at least {TAM_TARGET_RANGE_DEG[0]:g}°")
+            raise ValueError(QCoreApplication.translate("ProgramEditor", "a TAM target must be at least {deg}°").format(
+                deg=f"{TAM_TARGET_RANGE_DEG[0]:g}"))
         return Exercise(self.protocol, self.reps.value(), self.sets.value(),
                         target_tam_rad=math.radians(tam) if tam else None,
                         target_success_rate=self.success.value() / 100 if self.success.value() else None)
@@ -121,13 +125,13 @@ class ProgramEditor(QDialog):
         self.ctx = ctx
         self.patient_id = ctx.patient_id
         self.state: ProgramState | None = None
-        self.setWindowTitle(f"Home program: {ctx.patient_name}")
+        self.setWindowTitle(self.tr("Home program: {name}").format(name=ctx.patient_name))
         self.setStyleSheet(STYLE)
 
-        box = QGroupBox("Exercises: tick each one, then its sets and repetitions")
+        box = QGroupBox(self.tr("Exercises: tick each one, then its sets and repetitions"))
         grid = QGridLayout(box)
-        for col, text in enumerate(("Exercise", "Sets", "Repetitions\na set", "Target TAM\n(optional)",
-                                    "Target success\n(optional)")):
+        for col, text in enumerate((self.tr("Exercise"), self.tr("Sets"), self.tr("Repetitions\na set"),
+                                    self.tr("Target TAM\n(optional)"), self.tr("Target success\n(optional)"))):
             grid.addWidget(QLabel(text), 0, col)
         self.rows = [ExerciseRow(grid, i + 1, name, i + 1) for i, name in enumerate(protocol_names())]
 
@@ -140,7 +144,7 @@ class ProgramEditor(QDialog):
         self.start = QDateEdit()
         self.start.setCalendarPopup(True)
         self.start.setDisplayFormat("yyyy-MM-dd")
-        self.has_end = QCheckBox("&Ends on:")
+        self.has_end = QCheckBox(self.tr("&Ends on:"))
         self.end = QDateEdit()
         self.end.setCalendarPopup(True)
         self.end.setDisplayFormat("yyyy-MM-dd")
@@ -148,13 +152,14 @@ class ProgramEditor(QDialog):
         self.has_end.toggled.connect(self.end.setEnabled)
         self.notes = QPlainTextEdit()
         self.notes.setTabChangesFocus(True)  # Tab leaves the notes: the dialog stays keyboard operable
-        self.notes.setAccessibleName("notes for the patient")
+        self.notes.setAccessibleName(self.tr("notes for the patient"))
         self.author = QLineEdit()
-        self.author.setAccessibleName("who sets the program")
+        self.author.setAccessibleName(self.tr("who sets the program"))
         form = QFormLayout()
-        for label, w in (("Sessions of each exercise a &day:", self.per_day), ("Days a &week:", self.days),
-                         ("&Starts on:", self.start), (self.has_end, self.end),
-                         ("&Notes for the patient:", self.notes), ("Set &by:", self.author)):
+        for label, w in ((self.tr("Sessions of each exercise a &day:"), self.per_day),
+                         (self.tr("Days a &week:"), self.days), (self.tr("&Starts on:"), self.start),
+                         (self.has_end, self.end), (self.tr("&Notes for the patient:"), self.notes),
+                         (self.tr("Set &by:"), self.author)):
             if isinstance(label, str):
                 lab = QLabel(label)
                 lab.setBuddy(w)
@@ -168,13 +173,13 @@ class ProgramEditor(QDialog):
         el.addLayout(form)
         self.adherence = AdherenceTable(ctx, follow=False)
         self.tabs = QTabWidget()
-        self.tabs.addTab(editor, "&Program")
-        self.tabs.addTab(self.adherence, "&Adherence")
-        self.message = QLabel("Reading the patient's program…")
+        self.tabs.addTab(editor, self.tr("&Program"))
+        self.tabs.addTab(self.adherence, self.tr("&Adherence"))
+        self.message = QLabel(self.tr("Reading the patient's program…"))
         self.message.setWordWrap(True)
         self.buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Save | QDialogButtonBox.StandardButton.Cancel)
         self.save_button = self.buttons.button(QDialogButtonBox.StandardButton.Save)
-        self.save_button.setText("Save the pro&gram")
+        self.save_button.setText(self.tr("Save the pro&gram"))
         self.save_button.setDefault(True)
         self.save_button.setEnabled(False)
         self.buttons.accepted.connect(self.save)
@@ -191,7 +196,8 @@ class ProgramEditor(QDialog):
         if state is not None:
             self.show_state(state)
         run_in_background(lambda: program_state(ctx.db_path, self.patient_id), self.show_state,
-                          lambda m: self.message.setText(f"✖ Cannot read the program: {m}"), context=self)
+                          lambda m: self.message.setText("✖ " + self.tr("Cannot read the program: {reason}").format(
+                              reason=m)), context=self)
 
     def show_state(self, state: ProgramState) -> None:
         """Fill the editor from the patient's latest program (once), and the adherence tab."""
@@ -204,9 +210,9 @@ class ProgramEditor(QDialog):
         if not first:
             return
         latest = state.latest
-        self.message.setText("No program yet: choose the exercises." if latest is None else
-                             f"Changing the program set on {latest.created_utc[:10]}: saving sets a new one from "
-                             "its start date; the old one stays in the history.")
+        self.message.setText(self.tr("No program yet: choose the exercises.") if latest is None else
+                             self.tr("Changing the program set on {date}: saving sets a new one from its start date; "
+                                     "the old one stays in the history.").format(date=latest.created_utc[:10]))
         self.start.setDate(_qdate(max(state.today, latest.start) if latest else state.today))
         if latest is None:
             return
@@ -224,10 +230,11 @@ class ProgramEditor(QDialog):
         """The program as entered; ``ValueError`` with a message for the therapist."""
         exercises = tuple(e for e in (r.exercise() for r in self.rows) if e is not None)
         if not exercises:
-            raise ValueError("Tick at least one exercise.")
+            raise ValueError(self.tr("Tick at least one exercise."))
         start = _date(self.start.date())
         if self.state is not None and start < self.state.today:
-            raise ValueError(f"The program cannot start before today ({self.state.today}).")
+            raise ValueError(self.tr("The program cannot start before today ({date}).").format(
+                date=short_date(self.state.today)))
         return Program(exercises, sessions_per_day=self.per_day.value(), days_per_week=self.days.value(),
                        start=start, end=_date(self.end.date()) if self.has_end.isChecked() else None,
                        notes=self.notes.toPlainText().strip(), author=self.author.text().strip())
@@ -239,7 +246,7 @@ class ProgramEditor(QDialog):
             self.message.setText(f"✖ {exc}")
             return
         self.save_button.setEnabled(False)
-        self.message.setText("Saving…")
+        self.message.setText(self.tr("Saving…"))
 
         def done(_result) -> None:
             self.ctx.data_changed.emit()
@@ -247,7 +254,7 @@ class ProgramEditor(QDialog):
 
         def failed(message: str) -> None:
             self.save_button.setEnabled(True)
-            self.message.setText(f"✖ The program was not saved: {message}")
+            self.message.setText("✖ " + self.tr("The program was not saved: {reason}").format(reason=message))
 
         run_in_background(lambda: save_program(self.ctx.db_path, self.patient_id, program), done, failed,
                           context=self)

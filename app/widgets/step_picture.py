@@ -75,7 +75,7 @@ class StepPicture(QWidget):
                 cy = h * (0.3 + 0.45 * (k // 3))
                 _hand(p, cx, cy, size * 0.38, angle)
             p.setPen(QPen(OUTLINE, 1))
-            p.drawText(QRectF(0, h - 22, w, 20), Qt.AlignmentFlag.AlignCenter, "six poses, each held still")
+            p.drawText(QRectF(0, h - 22, w, 20), Qt.AlignmentFlag.AlignCenter, self.tr("six poses, each held still"))
         elif self.step == "figure_eight":
             path = QPainterPath()
             for i in range(121):

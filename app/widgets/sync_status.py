@@ -26,7 +26,7 @@ class SyncStatusLabel(QLabel):
     def __init__(self, db_path: str | Path, parent: QWidget | None = None, *, interval_s: float = INTERVAL_S,
                  poll_ms: int = POLL_MS):
         super().__init__(parent)
-        self.setAccessibleName("clinic sync state")
+        self.setAccessibleName(self.tr("clinic sync state"))
         self.sync = None  # assessment.clinic.sync.BackgroundSync, when a credential is set up
         if not credential_path(db_path).exists():
             self.hide()
@@ -34,7 +34,7 @@ class SyncStatusLabel(QLabel):
         # The PostgreSQL driver is loaded only where a clinic server is set up.
         from assessment.clinic.sync import BackgroundSync
 
-        self.setText("Clinic: checking…")
+        self.setText(self.tr("Clinic: checking…"))
         self.sync = BackgroundSync(db_path, interval_s=interval_s)
         self.sync.start()
         self.timer = QTimer(self)
@@ -45,7 +45,7 @@ class SyncStatusLabel(QLabel):
     def refresh(self) -> None:
         status = None if self.sync is None else self.sync.status
         if status is not None:
-            self.setText(f"Clinic: {status.describe()}")
+            self.setText(self.tr("Clinic: {status}").format(status=status.describe()))
 
     def wake(self) -> None:
         """A session was stored: send it soon."""

@@ -9,7 +9,7 @@ written, or the patient's day changes at midnight.
 
 from __future__ import annotations
 
-from PySide6.QtCore import Qt, QTimer
+from PySide6.QtCore import QCoreApplication, Qt, QTimer
 from PySide6.QtWidgets import QGroupBox, QHBoxLayout, QLabel, QPushButton, QVBoxLayout, QWidget
 
 from app.background import run_in_background
@@ -17,24 +17,30 @@ from app.context import AppContext
 from app.program_data import ProgramState, program_state
 
 
+def _title(title: str) -> str:
+    """A protocol's title in the window's language (marked in :mod:`assessment.protocols.texts`)."""
+    return QCoreApplication.translate("protocols", title)
+
+
 class TodaysPlan(QGroupBox):
     """The chosen patient's plan for today."""
 
     def __init__(self, ctx: AppContext, parent: QWidget | None = None):
-        super().__init__("Today's exercises", parent)
+        super().__init__(parent)
+        self.setTitle(self.tr("Today's exercises"))
         self.ctx = ctx
         self.state: ProgramState | None = None
         self.items = QLabel("")
         self.items.setWordWrap(True)
-        self.items.setAccessibleName("today's plan")
+        self.items.setAccessibleName(self.tr("today's plan"))
         self.hint = QLabel("")  # what to choose on the exercise page for a session to count
         self.hint.setWordWrap(True)
         self.week = QLabel("")
-        self.week.setAccessibleName("this week")
+        self.week.setAccessibleName(self.tr("this week"))
         self.notes = QLabel("")
         self.notes.setWordWrap(True)
-        self.edit_button = QPushButton("Set the home pro&gram…")
-        self.edit_button.setToolTip("For the therapist: the exercises, how often, from when")
+        self.edit_button = QPushButton(self.tr("Set the home pro&gram…"))
+        self.edit_button.setToolTip(self.tr("For the therapist: the exercises, how often, from when"))
         self.edit_button.clicked.connect(self.open_editor)
         self.editor = None
         # The plan beside its button, the details under it: one band across the start page.
@@ -68,28 +74,42 @@ class TodaysPlan(QGroupBox):
             self.show_state(None)
             return
         run_in_background(lambda: program_state(self.ctx.db_path, pid), self.show_state,
-                          lambda m: self.items.setText(f"✖ Cannot read today's plan: {m}"), context=self)
+                          lambda m: self.items.setText("✖ " + self.tr("Cannot read today's plan: {reason}").format(
+                              reason=m)), context=self)
 
     def show_state(self, state: ProgramState | None) -> None:
         self.state = state
         plan = None if state is None else state.plan
         if state is None:
-            self.items.setText("Choose a patient to see their exercises for today.")
+            self.items.setText(self.tr("Choose a patient to see their exercises for today."))
         elif plan is None or plan.program is None:
-            self.items.setText("No exercise program for today.")
+            self.items.setText(self.tr("No exercise program for today."))
         else:
-            self.items.setText("\n".join(("✔ " if item.complete else "○ ") + item.text() for item in plan.items))
+            self.items.setText("\n".join(("✔ " if item.complete else "○ ") + self._item_text(item)
+                                         for item in plan.items))
         todo = [] if plan is None else [i for i in plan.items if not i.complete]
-        self.hint.setText("A session: " + "; ".join(f"{i.title}, {i.exercise.required_repetitions} repetitions"
-                                                    for i in todo) + "." if todo else "")
+        self.hint.setText(self.tr("A session: {exercises}.").format(exercises="; ".join(
+            self.tr("{exercise}, {n} repetitions").format(exercise=_title(i.title), n=i.exercise.required_repetitions)
+            for i in todo)) if todo else "")
         self.hint.setVisible(bool(todo))
         week = None if plan is None else plan.week
-        self.week.setText(f"This week: {week.sessions_done} of {week.sessions_prescribed} sessions done"
+        self.week.setText(self.tr("This week: {done} of {prescribed} sessions done").format(
+            done=week.sessions_done, prescribed=week.sessions_prescribed)
                           if week is not None and week.sessions_prescribed else "")
         notes = "" if plan is None or plan.program is None else plan.program.notes
-        self.notes.setText(f"Note from your therapist: {notes}" if notes else "")
+        self.notes.setText(self.tr("Note from your therapist: {notes}").format(notes=notes) if notes else "")
         self.week.setVisible(bool(self.week.text()))
         self.notes.setVisible(bool(notes))
+
+    def _item_text(self, item) -> str:
+        """``"Fist clench 2 x 10: 1 of 2 done"`` in the window's language (the words of ``PlanItem.text``)."""
+        words = f"{_title(item.title)} {item.exercise.dose()}: " + self.tr("{done} of {per_day} done").format(
+            done=min(item.done, item.per_day), per_day=item.per_day)
+        if item.done > item.per_day:
+            words += " " + self.tr("({n} more than asked)").format(n=item.done - item.per_day)
+        if item.partial:
+            words += ", " + self.tr("{n} stopped early").format(n=item.partial)
+        return words
 
     def open_editor(self) -> None:
         """The program editor for the chosen patient (modal; saving reloads every view)."""

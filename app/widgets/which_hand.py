@@ -7,10 +7,11 @@ the session view when the glove's hello does not carry its side (wire protocol v
 
 from __future__ import annotations
 
-from PySide6.QtCore import Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Signal
 from PySide6.QtWidgets import QFrame, QHBoxLayout, QLabel, QPushButton, QVBoxLayout, QWidget
 
-QUESTION = "This glove does not say which hand it is for. Which hand is wearing the glove?"
+QUESTION = QT_TRANSLATE_NOOP("WhichHand", "This glove does not say which hand it is for. Which hand is wearing the "
+                             "glove?")
 
 
 class WhichHand(QFrame):
@@ -22,15 +23,16 @@ class WhichHand(QFrame):
         super().__init__(parent)
         self.setObjectName("which_hand")
         self.setFrameShape(QFrame.Shape.StyledPanel)
-        self.label = QLabel(QUESTION)
+        self.label = QLabel(QCoreApplication.translate("WhichHand", QUESTION))
         self.label.setWordWrap(True)
-        self.label.setAccessibleName("which hand question")
+        self.label.setAccessibleName(self.tr("which hand question"))
         self.buttons = {}
         row = QHBoxLayout()
-        for side, text in (("left", "&Left hand"), ("right", "&Right hand")):
+        for side, text, name in (("left", self.tr("&Left hand"), self.tr("the left hand is wearing the glove")),
+                                 ("right", self.tr("&Right hand"), self.tr("the right hand is wearing the glove"))):
             b = QPushButton(text)
             b.setMinimumHeight(48)  # a large target
-            b.setAccessibleName(f"the {side} hand is wearing the glove")
+            b.setAccessibleName(name)
             b.clicked.connect(lambda _checked=False, s=side: self._answer(s))
             self.buttons[side] = b
             row.addWidget(b)

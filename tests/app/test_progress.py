@@ -84,7 +84,10 @@ def test_the_progress_view_reads_like_the_report(make_window, qtbot, db_path, sc
     n = len(seed.DAYS)
     qtbot.waitUntil(lambda: view.table.rowCount() == n, timeout=5000)
     cells = [[view.table.item(i, j).text() for j in range(view.table.columnCount())] for i in range(n)]
-    assert [c[1].split("\n")[0] for c in cells] == [seed.session_date(s).strftime("%Y-%m-%d") for s in range(n)]
+    from app.i18n import short_date
+
+    # The date in the locale's short format (the time under it).
+    assert [c[1].split("\n")[0] for c in cells] == [short_date(seed.session_date(s)) for s in range(n)]
     assert cells[1][2] == "fist clench\nfull glove" and cells[1][4] == "3 of 5\n23–88 %\n1 no movement"
     assert cells[2][5].startswith("~") and "estimated" in cells[2][5]
     assert "30 frames lost" in cells[3][6] and cells[2][6] == "✔ good"

@@ -1,0 +1,1813 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="de_DE" sourcelanguage="en">
+<context>
+    <name>AboutDialog</name>
+    <message>
+        <source>Patient data stays on this computer: nothing is sent anywhere. The session database and every recording, calibration, export and report the program writes are readable by you only.</source>
+        <translation>Die Daten der Patienten bleiben auf diesem Computer: Nichts wird verschickt. Die Datenbank der Übungen und jede Aufnahme, Kalibrierung, jeder Export und Bericht des Programms sind nur für Sie lesbar.</translation>
+    </message>
+    <message>
+        <source>Hand rehabilitation at home after stroke, with an IMU data glove.</source>
+        <translation>Handtraining zu Hause nach einem Schlaganfall, mit einem Sensorhandschuh.</translation>
+    </message>
+    <message>
+        <source>Data folder:</source>
+        <translation>Datenordner:</translation>
+    </message>
+    <message>
+        <source>Session database:</source>
+        <translation>Datenbank der Übungen:</translation>
+    </message>
+    <message>
+        <source>Settings:</source>
+        <translation>Einstellungen:</translation>
+    </message>
+    <message>
+        <source>Privacy:</source>
+        <translation>Datenschutz:</translation>
+    </message>
+    <message>
+        <source>About {program}</source>
+        <translation>Über {program}</translation>
+    </message>
+    <message>
+        <source>about</source>
+        <translation>Info</translation>
+    </message>
+</context>
+<context>
+    <name>AdherenceTable</name>
+    <message>
+        <source>Week of
+(Monday)</source>
+        <translation>Woche ab
+(Montag)</translation>
+    </message>
+    <message>
+        <source>Sessions done /
+prescribed</source>
+        <translation>Sitzungen gemacht /
+verordnet</translation>
+    </message>
+    <message>
+        <source>Adherence</source>
+        <translation>Therapietreue</translation>
+    </message>
+    <message>
+        <source>Stopped early
+(not counted)</source>
+        <translation>Früh beendet
+(nicht gezählt)</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>Hinweis</translation>
+    </message>
+    <message>
+        <source>adherence per week</source>
+        <translation>Therapietreue pro Woche</translation>
+    </message>
+    <message>
+        <source>A session counts when it ran the prescribed exercise to its end with at least the prescribed sets × repetitions, in each of which the glove measured a movement; each day counts at most its sessions, each week at most its days. Weeks run Monday to Sunday in the patient&apos;s calendar.</source>
+        <translation>Eine Sitzung zählt, wenn die verordnete Übung bis zum Ende lief, mit mindestens den verordneten Sätzen × Wiederholungen, und der Handschuh in jeder eine Bewegung gemessen hat. Jeder Tag zählt höchstens seine Sitzungen, jede Woche höchstens ihre Tage. Die Wochen gehen von Montag bis Sonntag im Kalender des Patienten.</translation>
+    </message>
+    <message>
+        <source>Cannot read the program: {reason}</source>
+        <translation>Das Programm kann nicht gelesen werden: {reason}</translation>
+    </message>
+    <message>
+        <source>No home program set for this patient.</source>
+        <translation>Für diesen Patienten ist kein Heimprogramm festgelegt.</translation>
+    </message>
+    <message>
+        <source>No program in force today.</source>
+        <translation>Heute gilt kein Programm.</translation>
+    </message>
+    <message>
+        <source>Program in force since {start}: {exercises}; {per_day} a day, {days} days a week.</source>
+        <translation>Programm gültig seit {start}: {exercises}; {per_day} pro Tag, {days} Tage pro Woche.</translation>
+    </message>
+    <message>
+        <source>this week, so far</source>
+        <translation>diese Woche, bis jetzt</translation>
+    </message>
+    <message>
+        <source>revised: the earlier figure is kept</source>
+        <translation>geändert: Der frühere Wert bleibt erhalten</translation>
+    </message>
+</context>
+<context>
+    <name>CalibrationView</name>
+    <message>
+        <source>Keep still</source>
+        <translation>Ruhig halten</translation>
+    </message>
+    <message>
+        <source>Lay your hand flat on the table and keep it completely still.</source>
+        <translation>Legen Sie die Hand flach auf den Tisch. Halten Sie sie ganz ruhig.</translation>
+    </message>
+    <message>
+        <source>Six poses</source>
+        <translation>Sechs Haltungen</translation>
+    </message>
+    <message>
+        <source>Hold the hand still in six poses: flat, palm up, thumb up, thumb down, fingers up, fingers down. Hold each for three seconds.</source>
+        <translation>Halten Sie die Hand ruhig in sechs Haltungen: flach, Handfläche oben, Daumen oben, Daumen unten, Finger oben, Finger unten. Halten Sie jede drei Sekunden.</translation>
+    </message>
+    <message>
+        <source>Figure of eight</source>
+        <translation>Acht</translation>
+    </message>
+    <message>
+        <source>Draw a slow, large figure of eight in the air, turning the forearm over as you go, away from metal and electronics.</source>
+        <translation>Malen Sie langsam eine große Acht in die Luft. Drehen Sie dabei den Unterarm. Bleiben Sie weg von Metall und Elektrogeräten.</translation>
+    </message>
+    <message>
+        <source>Flat again</source>
+        <translation>Wieder flach</translation>
+    </message>
+    <message>
+        <source>Lay the hand flat on the table again, fingers straight and together.</source>
+        <translation>Legen Sie die Hand wieder flach auf den Tisch, die Finger gestreckt und zusammen.</translation>
+    </message>
+    <message>
+        <source>Calibrate</source>
+        <translation>Kalibrieren</translation>
+    </message>
+    <message>
+        <source>Calibrate the glove</source>
+        <translation>Den Handschuh kalibrieren</translation>
+    </message>
+    <message>
+        <source>Once per glove, or when it has been stored somewhere new. Takes about a minute and a half.</source>
+        <translation>Einmal pro Handschuh, oder wenn er an einem neuen Ort lag. Dauert etwa eineinhalb Minuten.</translation>
+    </message>
+    <message>
+        <source>instruction</source>
+        <translation>Anleitung</translation>
+    </message>
+    <message>
+        <source>calibration result</source>
+        <translation>Ergebnis der Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Start calibration  ▶</source>
+        <translation>Kalibrierung starten  ▶</translation>
+    </message>
+    <message>
+        <source>Cancel  ■</source>
+        <translation>Abbrechen  ■</translation>
+    </message>
+    <message>
+        <source>Connecting to the glove…</source>
+        <translation>Verbindung mit dem Handschuh…</translation>
+    </message>
+    <message>
+        <source>✔ Calibration stored for this glove. Every step was good.</source>
+        <translation>✔ Kalibrierung für diesen Handschuh gespeichert. Jeder Schritt war gut.</translation>
+    </message>
+    <message>
+        <source>⚠ Calibration stored, but some steps should be repeated when you can (see above).</source>
+        <translation>⚠ Kalibrierung gespeichert. Einige Schritte sollten Sie aber bald wiederholen (siehe oben).</translation>
+    </message>
+    <message>
+        <source>Calibration not stored.</source>
+        <translation>Kalibrierung nicht gespeichert.</translation>
+    </message>
+    <message>
+        <source>Repeat the steps marked Repeat, then press Start calibration.</source>
+        <translation>Wiederholen Sie die Schritte mit „Wiederholen“. Drücken Sie dann „Kalibrierung starten“.</translation>
+    </message>
+</context>
+<context>
+    <name>ClinicOverviewView</name>
+    <message>
+        <source>Patient</source>
+        <translation>Patient</translation>
+    </message>
+    <message>
+        <source>Last session</source>
+        <translation>Letzte Sitzung</translation>
+    </message>
+    <message>
+        <source>Sessions
+this week</source>
+        <translation>Sitzungen
+diese Woche</translation>
+    </message>
+    <message>
+        <source>Adherence
+this week</source>
+        <translation>Therapietreue
+diese Woche</translation>
+    </message>
+    <message>
+        <source>TAM, last 7 days
+(% of norm)</source>
+        <translation>TAM, letzte 7 Tage
+(% der Norm)</translation>
+    </message>
+    <message>
+        <source>TAM trend,
+last 4 weeks</source>
+        <translation>TAM-Verlauf,
+letzte 4 Wochen</translation>
+    </message>
+    <message>
+        <source>Needs attention</source>
+        <translation>Braucht Aufmerksamkeit</translation>
+    </message>
+    <message>
+        <source>declining</source>
+        <translation>nimmt ab</translation>
+    </message>
+    <message>
+        <source>missed sessions</source>
+        <translation>Sitzungen versäumt</translation>
+    </message>
+    <message>
+        <source>data quality</source>
+        <translation>Datenqualität</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>nie</translation>
+    </message>
+    <message>
+        <source>today</source>
+        <translation>heute</translation>
+    </message>
+    <message>
+        <source>1 day ago</source>
+        <translation>vor 1 Tag</translation>
+    </message>
+    <message>
+        <source>{n} days ago</source>
+        <translation>vor {n} Tagen</translation>
+    </message>
+    <message>
+        <source>no program</source>
+        <translation>kein Programm</translation>
+    </message>
+    <message>
+        <source>{done} of {prescribed}</source>
+        <translation>{done} von {prescribed}</translation>
+    </message>
+    <message>
+        <source>too few sessions</source>
+        <translation>zu wenige Sitzungen</translation>
+    </message>
+    <message>
+        <source>steady</source>
+        <translation>gleichbleibend</translation>
+    </message>
+    <message>
+        <source>rising {percent} % of norm a week</source>
+        <translation>steigt {percent} % der Norm pro Woche</translation>
+    </message>
+    <message>
+        <source>falling {percent} % of norm a week</source>
+        <translation>fällt {percent} % der Norm pro Woche</translation>
+    </message>
+    <message>
+        <source>no figure</source>
+        <translation>kein Wert</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>nichts</translation>
+    </message>
+    <message>
+        <source>Glove Rehab: clinic overview</source>
+        <translation>Glove Rehab: Übersicht der Klinik</translation>
+    </message>
+    <message>
+        <source>Your patients</source>
+        <translation>Ihre Patienten</translation>
+    </message>
+    <message>
+        <source>Loading…</source>
+        <translation>Wird geladen…</translation>
+    </message>
+    <message>
+        <source>clinic overview status</source>
+        <translation>Status der Klinikübersicht</translation>
+    </message>
+    <message>
+        <source>assigned patients</source>
+        <translation>zugewiesene Patienten</translation>
+    </message>
+    <message>
+        <source>&amp;Reload</source>
+        <translation>&amp;Neu laden</translation>
+    </message>
+    <message>
+        <source>Read the patients again from the clinic server (F5)</source>
+        <translation>Die Patienten neu vom Klinikserver lesen (F5)</translation>
+    </message>
+    <message>
+        <source>Loading from the clinic server…</source>
+        <translation>Wird vom Klinikserver geladen…</translation>
+    </message>
+    <message>
+        <source>1 patient</source>
+        <translation>1 Patient</translation>
+    </message>
+    <message>
+        <source>{n} patients</source>
+        <translation>{n} Patienten</translation>
+    </message>
+    <message>
+        <source>{patients}, {n} needing attention; as of {when}.</source>
+        <translation>{patients}, {n} brauchen Aufmerksamkeit; Stand {when}.</translation>
+    </message>
+    <message>
+        <source>No patients are assigned to you on this clinic server.</source>
+        <translation>Auf diesem Klinikserver sind Ihnen keine Patienten zugewiesen.</translation>
+    </message>
+    <message>
+        <source>Cannot read the clinic server: {reason}</source>
+        <translation>Der Klinikserver kann nicht gelesen werden: {reason}</translation>
+    </message>
+</context>
+<context>
+    <name>HandChoice</name>
+    <message>
+        <source>&amp;Left</source>
+        <translation>&amp;Links</translation>
+    </message>
+    <message>
+        <source>R&amp;ight</source>
+        <translation>R&amp;echts</translation>
+    </message>
+    <message>
+        <source>Not &amp;known</source>
+        <translation>Nicht be&amp;kannt</translation>
+    </message>
+    <message>
+        <source>Le&amp;ft hand</source>
+        <translation>Linke Han&amp;d</translation>
+    </message>
+    <message>
+        <source>Ri&amp;ght hand</source>
+        <translation>Rech&amp;te Hand</translation>
+    </message>
+    <message>
+        <source>Put the glove on that hand.</source>
+        <translation>Ziehen Sie den Handschuh an diese Hand.</translation>
+    </message>
+    <message>
+        <source>The other hand is the norm.</source>
+        <translation>Die andere Hand dient zum Vergleich.</translation>
+    </message>
+    <message>
+        <source>{hand} (affected)</source>
+        <translation>{hand} (betroffen)</translation>
+    </message>
+    <message>
+        <source>{hand} (the other)</source>
+        <translation>{hand} (die andere)</translation>
+    </message>
+    <message>
+        <source>3. Which hand?</source>
+        <translation>3. Welche Hand?</translation>
+    </message>
+    <message>
+        <source>stroke affected: left</source>
+        <translation>vom Schlaganfall betroffen: links</translation>
+    </message>
+    <message>
+        <source>stroke affected: right</source>
+        <translation>vom Schlaganfall betroffen: rechts</translation>
+    </message>
+    <message>
+        <source>stroke affected: unknown</source>
+        <translation>vom Schlaganfall betroffen: unbekannt</translation>
+    </message>
+    <message>
+        <source>exercise the left hand</source>
+        <translation>die linke Hand üben</translation>
+    </message>
+    <message>
+        <source>exercise the right hand</source>
+        <translation>die rechte Hand üben</translation>
+    </message>
+    <message>
+        <source>Stroke affected:</source>
+        <translation>Vom Schlaganfall betroffen:</translation>
+    </message>
+    <message>
+        <source>Exercising today:</source>
+        <translation>Heute üben:</translation>
+    </message>
+    <message>
+        <source>Choose the patient first: the affected hand is recorded for them.</source>
+        <translation>Wählen Sie zuerst den Patienten: Die betroffene Hand wird bei ihm gespeichert.</translation>
+    </message>
+</context>
+<context>
+    <name>LanguageChoice</name>
+    <message>
+        <source>language of the window</source>
+        <translation>Sprache des Fensters</translation>
+    </message>
+    <message>
+        <source>The computer&apos;s language</source>
+        <translation>Sprache des Computers</translation>
+    </message>
+</context>
+<context>
+    <name>LinkBadge</name>
+    <message>
+        <source>glove link state</source>
+        <translation>Verbindung des Handschuhs</translation>
+    </message>
+    <message>
+        <source>Glove: {state}</source>
+        <translation>Handschuh: {state}</translation>
+    </message>
+    <message>
+        <source>1 frame lost</source>
+        <translation>1 Messung verloren</translation>
+    </message>
+    <message>
+        <source>{n} frames lost</source>
+        <translation>{n} Messungen verloren</translation>
+    </message>
+    <message>
+        <source>1 reconnection</source>
+        <translation>1 neue Verbindung</translation>
+    </message>
+    <message>
+        <source>{n} reconnections</source>
+        <translation>{n} neue Verbindungen</translation>
+    </message>
+    <message>
+        <source>{n} dropped (computer too slow)</source>
+        <translation>{n} ausgelassen (Computer zu langsam)</translation>
+    </message>
+</context>
+<context>
+    <name>LiveJointsView</name>
+    <message>
+        <source>Live joints</source>
+        <translation>Gelenke live</translation>
+    </message>
+    <message>
+        <source>joints to plot</source>
+        <translation>angezeigte Gelenke</translation>
+    </message>
+    <message>
+        <source>last {seconds} s</source>
+        <translation>letzte {seconds} s</translation>
+    </message>
+    <message>
+        <source>time window</source>
+        <translation>Zeitfenster</translation>
+    </message>
+    <message>
+        <source>&amp;Connect the glove</source>
+        <translation>Handschuh &amp;verbinden</translation>
+    </message>
+    <message>
+        <source>angle</source>
+        <translation>Winkel</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>Show:</source>
+        <translation>Zeigen:</translation>
+    </message>
+    <message>
+        <source>{estimated}, band ±1 SD</source>
+        <translation>{estimated}, Band ±1 SD</translation>
+    </message>
+    <message>
+        <source>&amp;Disconnect</source>
+        <translation>&amp;Trennen</translation>
+    </message>
+    <message>
+        <source>⚠ No joint angles: the joint solver is not installed.</source>
+        <translation>⚠ Keine Gelenkwinkel: Der Gelenkrechner ist nicht installiert.</translation>
+    </message>
+    <message>
+        <source>Keep the hand flat and still: finding the reference pose…</source>
+        <translation>Halten Sie die Hand flach und ruhig: Die Ausgangshaltung wird gesucht…</translation>
+    </message>
+    <message>
+        <source>Connect the glove to see its joints.</source>
+        <translation>Verbinden Sie den Handschuh, um die Gelenke zu sehen.</translation>
+    </message>
+</context>
+<context>
+    <name>MainWindow</name>
+    <message>
+        <source>Glove Rehab {version}</source>
+        <translation>Glove Rehab {version}</translation>
+    </message>
+    <message>
+        <source>{view} (Ctrl+{key})</source>
+        <translation>{view} (Strg+{key})</translation>
+    </message>
+    <message>
+        <source>No patient chosen</source>
+        <translation>Kein Patient gewählt</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>&amp;About Glove Rehab…</source>
+        <translation>&amp;Über Glove Rehab…</translation>
+    </message>
+    <message>
+        <source>Patient:
+{name}</source>
+        <translation>Patient:
+{name}</translation>
+    </message>
+    <message>
+        <source>The glove did not stop in time; closing anyway.</source>
+        <translation>Der Handschuh hat nicht rechtzeitig angehalten. Das Fenster wird trotzdem geschlossen.</translation>
+    </message>
+</context>
+<context>
+    <name>ProgramEditor</name>
+    <message>
+        <source>no target</source>
+        <translation>kein Ziel</translation>
+    </message>
+    <message>
+        <source>sets</source>
+        <translation>Sätze</translation>
+    </message>
+    <message>
+        <source>repetitions a set</source>
+        <translation>Wiederholungen pro Satz</translation>
+    </message>
+    <message>
+        <source>TAM target, degrees</source>
+        <translation>TAM-Ziel, Grad</translation>
+    </message>
+    <message>
+        <source>success target, percent</source>
+        <translation>Erfolgsziel, Prozent</translation>
+    </message>
+    <message>
+        <source>a TAM target must be at least {deg}°</source>
+        <translation>ein TAM-Ziel muss mindestens {deg}° sein</translation>
+    </message>
+    <message>
+        <source>Home program: {name}</source>
+        <translation>Heimprogramm: {name}</translation>
+    </message>
+    <message>
+        <source>Exercises: tick each one, then its sets and repetitions</source>
+        <translation>Übungen: Kreuzen Sie jede an, dann ihre Sätze und Wiederholungen</translation>
+    </message>
+    <message>
+        <source>Exercise</source>
+        <translation>Übung</translation>
+    </message>
+    <message>
+        <source>Sets</source>
+        <translation>Sätze</translation>
+    </message>
+    <message>
+        <source>Repetitions
+a set</source>
+        <translation>Wiederholungen
+pro Satz</translation>
+    </message>
+    <message>
+        <source>Target TAM
+(optional)</source>
+        <translation>Ziel-TAM
+(freiwillig)</translation>
+    </message>
+    <message>
+        <source>Target success
+(optional)</source>
+        <translation>Ziel-Erfolg
+(freiwillig)</translation>
+    </message>
+    <message>
+        <source>&amp;Ends on:</source>
+        <translation>&amp;Endet am:</translation>
+    </message>
+    <message>
+        <source>notes for the patient</source>
+        <translation>Hinweise für den Patienten</translation>
+    </message>
+    <message>
+        <source>who sets the program</source>
+        <translation>wer das Programm festlegt</translation>
+    </message>
+    <message>
+        <source>Sessions of each exercise a &amp;day:</source>
+        <translation>Sitzungen je Übung pro &amp;Tag:</translation>
+    </message>
+    <message>
+        <source>Days a &amp;week:</source>
+        <translation>Tage pro &amp;Woche:</translation>
+    </message>
+    <message>
+        <source>&amp;Starts on:</source>
+        <translation>&amp;Beginnt am:</translation>
+    </message>
+    <message>
+        <source>&amp;Notes for the patient:</source>
+        <translation>&amp;Hinweise für den Patienten:</translation>
+    </message>
+    <message>
+        <source>Set &amp;by:</source>
+        <translation>Festgelegt &amp;von:</translation>
+    </message>
+    <message>
+        <source>&amp;Program</source>
+        <translation>&amp;Programm</translation>
+    </message>
+    <message>
+        <source>&amp;Adherence</source>
+        <translation>Therapie&amp;treue</translation>
+    </message>
+    <message>
+        <source>Reading the patient&apos;s program…</source>
+        <translation>Das Programm des Patienten wird gelesen…</translation>
+    </message>
+    <message>
+        <source>Save the pro&amp;gram</source>
+        <translation>Pro&amp;gramm speichern</translation>
+    </message>
+    <message>
+        <source>Cannot read the program: {reason}</source>
+        <translation>Das Programm kann nicht gelesen werden: {reason}</translation>
+    </message>
+    <message>
+        <source>No program yet: choose the exercises.</source>
+        <translation>Noch kein Programm: Wählen Sie die Übungen.</translation>
+    </message>
+    <message>
+        <source>Changing the program set on {date}: saving sets a new one from its start date; the old one stays in the history.</source>
+        <translation>Sie ändern das Programm vom {date}: Speichern legt ab seinem Beginn ein neues fest. Das alte bleibt im Verlauf.</translation>
+    </message>
+    <message>
+        <source>Tick at least one exercise.</source>
+        <translation>Kreuzen Sie mindestens eine Übung an.</translation>
+    </message>
+    <message>
+        <source>The program cannot start before today ({date}).</source>
+        <translation>Das Programm kann nicht vor heute ({date}) beginnen.</translation>
+    </message>
+    <message>
+        <source>Saving…</source>
+        <translation>Wird gespeichert…</translation>
+    </message>
+    <message>
+        <source>The program was not saved: {reason}</source>
+        <translation>Das Programm wurde nicht gespeichert: {reason}</translation>
+    </message>
+</context>
+<context>
+    <name>ProgressView</name>
+    <message>
+        <source>complete</source>
+        <translation>vollständig</translation>
+    </message>
+    <message>
+        <source>incomplete</source>
+        <translation>unvollständig</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>recording</source>
+        <translation>läuft</translation>
+    </message>
+    <message>
+        <source>Date
+(UTC)</source>
+        <translation>Datum
+(UTC)</translation>
+    </message>
+    <message>
+        <source>Exercise
+(hand, glove)</source>
+        <translation>Übung
+(Hand, Handschuh)</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>Reached
+(95 % CI)</source>
+        <translation>Erreicht
+(95 % KI)</translation>
+    </message>
+    <message>
+        <source>TAM
+%</source>
+        <translation>TAM
+%</translation>
+    </message>
+    <message>
+        <source>Data
+quality</source>
+        <translation>Daten-
+qualität</translation>
+    </message>
+    <message>
+        <source>Rep</source>
+        <translation>Wdh.</translation>
+    </message>
+    <message>
+        <source>Gesture</source>
+        <translation>Geste</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Ergebnis</translation>
+    </message>
+    <message>
+        <source>Reaction
+(s)</source>
+        <translation>Reaktion
+(s)</translation>
+    </message>
+    <message>
+        <source>Go at
+(s)</source>
+        <translation>Los bei
+(s)</translation>
+    </message>
+    <message>
+        <source>Onset
+(s)</source>
+        <translation>Beginn
+(s)</translation>
+    </message>
+    <message>
+        <source>Peak
+(s)</source>
+        <translation>Spitze
+(s)</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>Gelenk</translation>
+    </message>
+    <message>
+        <source>Active range
+(± 1 SD)</source>
+        <translation>Aktiver Umfang
+(± 1 SD)</translation>
+    </message>
+    <message>
+        <source>Normal active
+range (°)</source>
+        <translation>Normaler aktiver
+Umfang (°)</translation>
+    </message>
+    <message>
+        <source>Of normal
+arc</source>
+        <translation>Vom normalen
+Bogen</translation>
+    </message>
+    <message>
+        <source>Finger</source>
+        <translation>Finger</translation>
+    </message>
+    <message>
+        <source>TAM (± 1 SD)</source>
+        <translation>TAM (± 1 SD)</translation>
+    </message>
+    <message>
+        <source>Of
+norm</source>
+        <translation>Von der
+Norm</translation>
+    </message>
+    <message>
+        <source>ASSH grade</source>
+        <translation>ASSH-Stufe</translation>
+    </message>
+    <message>
+        <source>Norm used</source>
+        <translation>Verwendete Norm</translation>
+    </message>
+    <message>
+        <source>hollow: estimated</source>
+        <translation>hohl: geschätzt</translation>
+    </message>
+    <message>
+        <source>fist clench</source>
+        <translation>Faust schließen</translation>
+    </message>
+    <message>
+        <source>index point</source>
+        <translation>Zeigefinger zeigen</translation>
+    </message>
+    <message>
+        <source>range of motion</source>
+        <translation>Beweglichkeit</translation>
+    </message>
+    <message>
+        <source>Progress</source>
+        <translation>Fortschritt</translation>
+    </message>
+    <message>
+        <source>&amp;Reload</source>
+        <translation>&amp;Neu laden</translation>
+    </message>
+    <message>
+        <source>&amp;Export session…</source>
+        <translation>Sitzung &amp;exportieren…</translation>
+    </message>
+    <message>
+        <source>PDF &amp;report…</source>
+        <translation>PDF-&amp;Bericht…</translation>
+    </message>
+    <message>
+        <source>sessions</source>
+        <translation>Sitzungen</translation>
+    </message>
+    <message>
+        <source>trend</source>
+        <translation>Verlauf</translation>
+    </message>
+    <message>
+        <source>Each finger (mean of its flexion joints)</source>
+        <translation>Jeder Finger (Mittel seiner Beugegelenke)</translation>
+    </message>
+    <message>
+        <source>joint of the active range trend</source>
+        <translation>Gelenk des Verlaufs des aktiven Umfangs</translation>
+    </message>
+    <message>
+        <source>&amp;Joint:</source>
+        <translation>&amp;Gelenk:</translation>
+    </message>
+    <message>
+        <source>hand of the trend</source>
+        <translation>Hand des Verlaufs</translation>
+    </message>
+    <message>
+        <source>Han&amp;d:</source>
+        <translation>&amp;Hand:</translation>
+    </message>
+    <message>
+        <source>session date</source>
+        <translation>Datum der Sitzung</translation>
+    </message>
+    <message>
+        <source>trend legend</source>
+        <translation>Legende des Verlaufs</translation>
+    </message>
+    <message>
+        <source>Choose a session above to see it in detail.</source>
+        <translation>Wählen Sie oben eine Sitzung, um sie genau zu sehen.</translation>
+    </message>
+    <message>
+        <source>repetitions</source>
+        <translation>Wiederholungen</translation>
+    </message>
+    <message>
+        <source>active range per joint</source>
+        <translation>aktiver Umfang pro Gelenk</translation>
+    </message>
+    <message>
+        <source>total active motion per finger</source>
+        <translation>aktive Gesamtbeweglichkeit pro Finger</translation>
+    </message>
+    <message>
+        <source>flexion</source>
+        <translation>Beugung</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>fingers (solid)</source>
+        <translation>Finger (durchgezogen)</translation>
+    </message>
+    <message>
+        <source>thumb (dashed)</source>
+        <translation>Daumen (gestrichelt)</translation>
+    </message>
+    <message>
+        <source>replay position</source>
+        <translation>Stelle der Wiedergabe</translation>
+    </message>
+    <message>
+        <source>▶ &amp;Play</source>
+        <translation>▶ &amp;Abspielen</translation>
+    </message>
+    <message>
+        <source>&amp;Trend</source>
+        <translation>&amp;Verlauf</translation>
+    </message>
+    <message>
+        <source>Repetitio&amp;ns</source>
+        <translation>&amp;Wiederholungen</translation>
+    </message>
+    <message>
+        <source>R&amp;anges</source>
+        <translation>&amp;Umfänge</translation>
+    </message>
+    <message>
+        <source>&amp;Fingers</source>
+        <translation>&amp;Finger</translation>
+    </message>
+    <message>
+        <source>&amp;Curves</source>
+        <translation>&amp;Kurven</translation>
+    </message>
+    <message>
+        <source>A&amp;dherence</source>
+        <translation>&amp;Therapietreue</translation>
+    </message>
+    <message>
+        <source>each figure over the sessions, at their dates</source>
+        <translation>jeder Wert über die Sitzungen, an ihren Tagen</translation>
+    </message>
+    <message>
+        <source>the session&apos;s repetitions, with why each failed one failed</source>
+        <translation>die Wiederholungen der Sitzung, und warum jede misslungene misslang</translation>
+    </message>
+    <message>
+        <source>each joint&apos;s active range beside its normal range</source>
+        <translation>der aktive Umfang jedes Gelenks neben seinem normalen</translation>
+    </message>
+    <message>
+        <source>each finger&apos;s total active motion, ASSH grade and the norm used</source>
+        <translation>die aktive Gesamtbeweglichkeit jedes Fingers, ASSH-Stufe und die verwendete Norm</translation>
+    </message>
+    <message>
+        <source>the session&apos;s recorded curves</source>
+        <translation>die aufgezeichneten Kurven der Sitzung</translation>
+    </message>
+    <message>
+        <source>Progress: {name}</source>
+        <translation>Fortschritt: {name}</translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Start page.</source>
+        <translation>Wählen Sie einen Patienten auf der Seite Start.</translation>
+    </message>
+    <message>
+        <source>estimated</source>
+        <translation>geschätzt</translation>
+    </message>
+    <message>
+        <source>{ok} of {n}</source>
+        <translation>{ok} von {n}</translation>
+    </message>
+    <message>
+        <source>no movement</source>
+        <translation>keine Bewegung</translation>
+    </message>
+    <message>
+        <source>{n} no movement</source>
+        <translation>{n} ohne Bewegung</translation>
+    </message>
+    <message>
+        <source>full glove</source>
+        <translation>voller Handschuh</translation>
+    </message>
+    <message>
+        <source>reduced glove</source>
+        <translation>reduzierter Handschuh</translation>
+    </message>
+    <message>
+        <source>good</source>
+        <translation>gut</translation>
+    </message>
+    <message>
+        <source>{n} with data-quality warnings</source>
+        <translation>{n} mit Warnungen zur Datenqualität</translation>
+    </message>
+    <message>
+        <source>No sessions yet for this patient.</source>
+        <translation>Noch keine Sitzungen für diesen Patienten.</translation>
+    </message>
+    <message>
+        <source>1 session</source>
+        <translation>1 Sitzung</translation>
+    </message>
+    <message>
+        <source>{n} sessions</source>
+        <translation>{n} Sitzungen</translation>
+    </message>
+    <message>
+        <source>95 % interval</source>
+        <translation>95-%-Intervall</translation>
+    </message>
+    <message>
+        <source>normal arc {deg}°</source>
+        <translation>normaler Bogen {deg}°</translation>
+    </message>
+    <message>
+        <source>no published norm for this joint</source>
+        <translation>keine veröffentlichte Norm für dieses Gelenk</translation>
+    </message>
+    <message>
+        <source>norm</source>
+        <translation>Norm</translation>
+    </message>
+    <message>
+        <source>norm: {norm}</source>
+        <translation>Norm: {norm}</translation>
+    </message>
+    <message>
+        <source>(earlier sessions: {norms})</source>
+        <translation>(frühere Sitzungen: {norms})</translation>
+    </message>
+    <message>
+        <source>(not a measurement)</source>
+        <translation>(keine Messung)</translation>
+    </message>
+    <message>
+        <source>{seconds} s of joint angles</source>
+        <translation>{seconds} s Gelenkwinkel</translation>
+    </message>
+    <message>
+        <source>no joint angles recorded</source>
+        <translation>keine Gelenkwinkel aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>Session {id}, {when} UTC: {exercise}, {hand}, {layout} ({n} IMUs), {duration}.</source>
+        <translation>Sitzung {id}, {when} UTC: {exercise}, {hand}, {layout} ({n} IMUs), {duration}.</translation>
+    </message>
+    <message>
+        <source>Norm: {norm}.</source>
+        <translation>Norm: {norm}.</translation>
+    </message>
+    <message>
+        <source>Success: {success}.</source>
+        <translation>Erfolg: {success}.</translation>
+    </message>
+    <message>
+        <source>Data: {lost} frames lost, {reconnections} reconnections, {seconds} s magnetic disturbance</source>
+        <translation>Daten: {lost} Messungen verloren, {reconnections} neue Verbindungen, {seconds} s magnetische Störung</translation>
+    </message>
+    <message>
+        <source>Replay: {seconds} s</source>
+        <translation>Wiedergabe: {seconds} s</translation>
+    </message>
+    <message>
+        <source>■ &amp;Pause</source>
+        <translation>■ &amp;Pause</translation>
+    </message>
+    <message>
+        <source>Choose a session to export.</source>
+        <translation>Wählen Sie eine Sitzung zum Exportieren.</translation>
+    </message>
+    <message>
+        <source>Export the session into</source>
+        <translation>Die Sitzung exportieren nach</translation>
+    </message>
+    <message>
+        <source>Exported: {files}</source>
+        <translation>Exportiert: {files}</translation>
+    </message>
+    <message>
+        <source>Save the progress report</source>
+        <translation>Den Fortschrittsbericht speichern</translation>
+    </message>
+    <message>
+        <source>Writing the report…</source>
+        <translation>Der Bericht wird geschrieben…</translation>
+    </message>
+    <message>
+        <source>Report written: {path}</source>
+        <translation>Bericht geschrieben: {path}</translation>
+    </message>
+    <message>
+        <source>The report could not be written: {reason}</source>
+        <translation>Der Bericht konnte nicht geschrieben werden: {reason}</translation>
+    </message>
+</context>
+<context>
+    <name>SessionView</name>
+    <message>
+        <source>Exercise</source>
+        <translation>Übung</translation>
+    </message>
+    <message>
+        <source>exercise</source>
+        <translation>Übung</translation>
+    </message>
+    <message>
+        <source>repetitions</source>
+        <translation>Wiederholungen</translation>
+    </message>
+    <message>
+        <source>Start  ▶</source>
+        <translation>Start  ▶</translation>
+    </message>
+    <message>
+        <source>Stop  ■</source>
+        <translation>Stopp  ■</translation>
+    </message>
+    <message>
+        <source>Exercise:</source>
+        <translation>Übung:</translation>
+    </message>
+    <message>
+        <source>Repetitions:</source>
+        <translation>Wiederholungen:</translation>
+    </message>
+    <message>
+        <source>Press Start when you are ready</source>
+        <translation>Drücken Sie Start, wenn Sie bereit sind</translation>
+    </message>
+    <message>
+        <source>cue</source>
+        <translation>Hinweis</translation>
+    </message>
+    <message>
+        <source>countdown</source>
+        <translation>Countdown</translation>
+    </message>
+    <message>
+        <source>Sit comfortably with your forearm on the table and the glove on.</source>
+        <translation>Setzen Sie sich bequem hin. Legen Sie den Unterarm auf den Tisch. Ziehen Sie den Handschuh an.</translation>
+    </message>
+    <message>
+        <source>repetition counter</source>
+        <translation>Zähler der Wiederholungen</translation>
+    </message>
+    <message>
+        <source>summary</source>
+        <translation>Zusammenfassung</translation>
+    </message>
+    <message>
+        <source>bend</source>
+        <translation>Beugung</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>fingers (thick)</source>
+        <translation>Finger (dick)</translation>
+    </message>
+    <message>
+        <source>thumb (thin)</source>
+        <translation>Daumen (dünn)</translation>
+    </message>
+    <message>
+        <source>fingers</source>
+        <translation>Finger</translation>
+    </message>
+    <message>
+        <source>thumb</source>
+        <translation>Daumen</translation>
+    </message>
+    <message>
+        <source>Choose a patient first (Start page)</source>
+        <translation>Wählen Sie zuerst einen Patienten (Seite Start)</translation>
+    </message>
+    <message>
+        <source>Connecting to the glove…</source>
+        <translation>Verbindung mit dem Handschuh…</translation>
+    </message>
+    <message>
+        <source>Lay your left hand flat on the table and keep it still.</source>
+        <translation>Legen Sie die linke Hand flach auf den Tisch. Halten Sie sie ruhig.</translation>
+    </message>
+    <message>
+        <source>Lay your right hand flat on the table and keep it still.</source>
+        <translation>Legen Sie die rechte Hand flach auf den Tisch. Halten Sie sie ruhig.</translation>
+    </message>
+    <message>
+        <source>(This glove has no stored calibration yet.)</source>
+        <translation>(Dieser Handschuh ist noch nicht kalibriert.)</translation>
+    </message>
+    <message>
+        <source>The hand moved. Let&apos;s try again: flat and still.</source>
+        <translation>Die Hand hat sich bewegt. Noch einmal: flach und ruhig.</translation>
+    </message>
+    <message>
+        <source>The hand did not stay still</source>
+        <translation>Die Hand war nicht ruhig</translation>
+    </message>
+    <message>
+        <source>Rest your forearm on the table, relax, and press Start again.</source>
+        <translation>Legen Sie den Unterarm auf den Tisch. Entspannen Sie sich. Drücken Sie dann wieder Start.</translation>
+    </message>
+    <message>
+        <source>Which hand?</source>
+        <translation>Welche Hand?</translation>
+    </message>
+    <message>
+        <source>This glove cannot be used</source>
+        <translation>Dieser Handschuh passt nicht</translation>
+    </message>
+    <message>
+        <source>Something went wrong</source>
+        <translation>Etwas ist schiefgegangen</translation>
+    </message>
+    <message>
+        <source>Repetition {n} of {total}</source>
+        <translation>Wiederholung {n} von {total}</translation>
+    </message>
+    <message>
+        <source>Finished</source>
+        <translation>Fertig</translation>
+    </message>
+    <message>
+        <source>Stopped</source>
+        <translation>Angehalten</translation>
+    </message>
+    <message>
+        <source>Joint angles are not available from this glove.</source>
+        <translation>Dieser Handschuh liefert keine Gelenkwinkel.</translation>
+    </message>
+    <message>
+        <source>Keep the hand flat and still: finding the reference pose…</source>
+        <translation>Halten Sie die Hand flach und ruhig: Die Ausgangshaltung wird gesucht…</translation>
+    </message>
+</context>
+<context>
+    <name>StartView</name>
+    <message>
+        <source>serial port</source>
+        <translation>serieller Anschluss</translation>
+    </message>
+    <message>
+        <source>The hand length must be a number of millimetres, for example 180, or left empty.</source>
+        <translation>Die Handlänge muss eine Zahl in Millimetern sein, zum Beispiel 180. Oder lassen Sie das Feld leer.</translation>
+    </message>
+    <message>
+        <source>A hand length of {value} mm cannot be right: it is usually between {lo} and {hi} mm, from the crease of the wrist to the tip of the middle finger. Measure again, or leave it empty.</source>
+        <translation>Eine Handlänge von {value} mm kann nicht stimmen. Sie liegt meist zwischen {lo} und {hi} mm, von der Falte am Handgelenk bis zur Spitze des Mittelfingers. Messen Sie noch einmal, oder lassen Sie das Feld leer.</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Welcome to Glove Rehab</source>
+        <translation>Willkommen bei Glove Rehab</translation>
+    </message>
+    <message>
+        <source>patients</source>
+        <translation>Patienten</translation>
+    </message>
+    <message>
+        <source>New patient&apos;s name</source>
+        <translation>Name des neuen Patienten</translation>
+    </message>
+    <message>
+        <source>new patient name</source>
+        <translation>Name des neuen Patienten</translation>
+    </message>
+    <message>
+        <source>&amp;Add patient</source>
+        <translation>Patient hinzu&amp;fügen</translation>
+    </message>
+    <message>
+        <source>e.g. 180</source>
+        <translation>z. B. 180</translation>
+    </message>
+    <message>
+        <source>new patient&apos;s hand length in millimetres</source>
+        <translation>Handlänge des neuen Patienten in Millimetern</translation>
+    </message>
+    <message>
+        <source>From the crease of the wrist to the tip of the middle finger. Leave empty if not measured: an average hand is used.</source>
+        <translation>Von der Falte am Handgelenk bis zur Spitze des Mittelfingers. Leer lassen, wenn nicht gemessen: Dann wird eine mittlere Hand verwendet.</translation>
+    </message>
+    <message>
+        <source>&amp;Hand length in mm (optional):</source>
+        <translation>&amp;Handlänge in mm (freiwillig):</translation>
+    </message>
+    <message>
+        <source>1. Who is exercising?</source>
+        <translation>1. Wer übt?</translation>
+    </message>
+    <message>
+        <source>New patient:</source>
+        <translation>Neuer Patient:</translation>
+    </message>
+    <message>
+        <source>2. Which glove?</source>
+        <translation>2. Welcher Handschuh?</translation>
+    </message>
+    <message>
+        <source>Find my glove &amp;automatically</source>
+        <translation>Handschuh &amp;automatisch finden</translation>
+    </message>
+    <message>
+        <source>Glove on &amp;port:</source>
+        <translation>Handschuh am A&amp;nschluss:</translation>
+    </message>
+    <message>
+        <source>&amp;Simulated glove (no glove needed)</source>
+        <translation>&amp;Simulierter Handschuh (ohne echten Handschuh)</translation>
+    </message>
+    <message>
+        <source>&amp;Refresh ports</source>
+        <translation>Anschlüsse neu s&amp;uchen</translation>
+    </message>
+    <message>
+        <source>12 sensors (full)</source>
+        <translation>12 Sensoren (voll)</translation>
+    </message>
+    <message>
+        <source>6 sensors (reduced)</source>
+        <translation>6 Sensoren (reduziert)</translation>
+    </message>
+    <message>
+        <source>simulated glove layout</source>
+        <translation>Aufbau des simulierten Handschuhs</translation>
+    </message>
+    <message>
+        <source>&amp;Connect the glove</source>
+        <translation>Handschuh &amp;verbinden</translation>
+    </message>
+    <message>
+        <source>Calibrate the glove…</source>
+        <translation>Handschuh kalibrieren…</translation>
+    </message>
+    <message>
+        <source>Start exercising  ▶</source>
+        <translation>Mit dem Üben beginnen  ▶</translation>
+    </message>
+    <message>
+        <source>Hand length {mm} mm</source>
+        <translation>Handlänge {mm} mm</translation>
+    </message>
+    <message>
+        <source>Hand length not measured</source>
+        <translation>Handlänge nicht gemessen</translation>
+    </message>
+    <message>
+        <source>No patients yet: type a name and press Add patient.</source>
+        <translation>Noch keine Patienten: Geben Sie einen Namen ein und drücken Sie „Patient hinzufügen“.</translation>
+    </message>
+    <message>
+        <source>{name}: hand length {mm} mm.</source>
+        <translation>{name}: Handlänge {mm} mm.</translation>
+    </message>
+    <message>
+        <source>{name}: hand length not measured; an average hand is used.</source>
+        <translation>{name}: Handlänge nicht gemessen. Eine mittlere Hand wird verwendet.</translation>
+    </message>
+    <message>
+        <source>Type the new patient&apos;s name first.</source>
+        <translation>Geben Sie zuerst den Namen des neuen Patienten ein.</translation>
+    </message>
+    <message>
+        <source>{name} was added, hand length {mm} mm.</source>
+        <translation>{name} wurde hinzugefügt, Handlänge {mm} mm.</translation>
+    </message>
+    <message>
+        <source>{name} was added.</source>
+        <translation>{name} wurde hinzugefügt.</translation>
+    </message>
+    <message>
+        <source>Cannot read the patients: {reason}</source>
+        <translation>Die Patienten können nicht gelesen werden: {reason}</translation>
+    </message>
+    <message>
+        <source>Cannot list the serial ports: {reason}</source>
+        <translation>Die seriellen Anschlüsse können nicht gelesen werden: {reason}</translation>
+    </message>
+    <message>
+        <source>Glove found on {port}.</source>
+        <translation>Handschuh gefunden an {port}.</translation>
+    </message>
+    <message>
+        <source>No glove recognised among the serial ports; choose its port, or use the simulated glove.</source>
+        <translation>An keinem Anschluss wurde ein Handschuh erkannt. Wählen Sie seinen Anschluss, oder nehmen Sie den simulierten Handschuh.</translation>
+    </message>
+    <message>
+        <source>⚠ No glove found. Plug it in and press Refresh ports, or use the simulated glove.</source>
+        <translation>⚠ Kein Handschuh gefunden. Schließen Sie ihn an und drücken Sie „Anschlüsse neu suchen“. Oder nehmen Sie den simulierten Handschuh.</translation>
+    </message>
+    <message>
+        <source>Connecting…</source>
+        <translation>Verbindung wird hergestellt…</translation>
+    </message>
+    <message>
+        <source>&amp;Disconnect</source>
+        <translation>&amp;Trennen</translation>
+    </message>
+    <message>
+        <source>full</source>
+        <translation>voller</translation>
+    </message>
+    <message>
+        <source>reduced</source>
+        <translation>reduzierter</translation>
+    </message>
+    <message>
+        <source>Glove {serial}: {n} sensors ({layout} layout), {rate} samples per second.</source>
+        <translation>Handschuh {serial}: {n} Sensoren ({layout} Aufbau), {rate} Messungen pro Sekunde.</translation>
+    </message>
+    <message>
+        <source>Choose or add a patient first</source>
+        <translation>Wählen Sie zuerst einen Patienten oder fügen Sie einen hinzu</translation>
+    </message>
+</context>
+<context>
+    <name>StepPicture</name>
+    <message>
+        <source>six poses, each held still</source>
+        <translation>sechs Haltungen, jede ruhig gehalten</translation>
+    </message>
+</context>
+<context>
+    <name>StepRow</name>
+    <message>
+        <source>{step} progress</source>
+        <translation>Fortschritt: {step}</translation>
+    </message>
+</context>
+<context>
+    <name>SyncStatusLabel</name>
+    <message>
+        <source>clinic sync state</source>
+        <translation>Abgleich mit der Klinik</translation>
+    </message>
+    <message>
+        <source>Clinic: checking…</source>
+        <translation>Klinik: wird geprüft…</translation>
+    </message>
+    <message>
+        <source>Clinic: {status}</source>
+        <translation>Klinik: {status}</translation>
+    </message>
+</context>
+<context>
+    <name>TodaysPlan</name>
+    <message>
+        <source>Today&apos;s exercises</source>
+        <translation>Die Übungen von heute</translation>
+    </message>
+    <message>
+        <source>today&apos;s plan</source>
+        <translation>Plan für heute</translation>
+    </message>
+    <message>
+        <source>this week</source>
+        <translation>diese Woche</translation>
+    </message>
+    <message>
+        <source>Set the home pro&amp;gram…</source>
+        <translation>Heim&amp;programm festlegen…</translation>
+    </message>
+    <message>
+        <source>For the therapist: the exercises, how often, from when</source>
+        <translation>Für die Therapie: die Übungen, wie oft, ab wann</translation>
+    </message>
+    <message>
+        <source>Cannot read today&apos;s plan: {reason}</source>
+        <translation>Der Plan für heute kann nicht gelesen werden: {reason}</translation>
+    </message>
+    <message>
+        <source>Choose a patient to see their exercises for today.</source>
+        <translation>Wählen Sie einen Patienten, um seine Übungen für heute zu sehen.</translation>
+    </message>
+    <message>
+        <source>No exercise program for today.</source>
+        <translation>Heute gibt es kein Übungsprogramm.</translation>
+    </message>
+    <message>
+        <source>A session: {exercises}.</source>
+        <translation>Eine Sitzung: {exercises}.</translation>
+    </message>
+    <message>
+        <source>{exercise}, {n} repetitions</source>
+        <translation>{exercise}, {n} Wiederholungen</translation>
+    </message>
+    <message>
+        <source>This week: {done} of {prescribed} sessions done</source>
+        <translation>Diese Woche: {done} von {prescribed} Sitzungen gemacht</translation>
+    </message>
+    <message>
+        <source>Note from your therapist: {notes}</source>
+        <translation>Hinweis von Ihrer Therapie: {notes}</translation>
+    </message>
+    <message>
+        <source>{done} of {per_day} done</source>
+        <translation>{done} von {per_day} gemacht</translation>
+    </message>
+    <message>
+        <source>({n} more than asked)</source>
+        <translation>({n} mehr als verlangt)</translation>
+    </message>
+    <message>
+        <source>{n} stopped early</source>
+        <translation>{n} früh beendet</translation>
+    </message>
+</context>
+<context>
+    <name>WhichHand</name>
+    <message>
+        <source>This glove does not say which hand it is for. Which hand is wearing the glove?</source>
+        <translation>Dieser Handschuh sagt nicht, für welche Hand er ist. An welcher Hand tragen Sie den Handschuh?</translation>
+    </message>
+    <message>
+        <source>which hand question</source>
+        <translation>Frage: welche Hand</translation>
+    </message>
+    <message>
+        <source>&amp;Left hand</source>
+        <translation>&amp;Linke Hand</translation>
+    </message>
+    <message>
+        <source>the left hand is wearing the glove</source>
+        <translation>die linke Hand trägt den Handschuh</translation>
+    </message>
+    <message>
+        <source>&amp;Right hand</source>
+        <translation>&amp;Rechte Hand</translation>
+    </message>
+    <message>
+        <source>the right hand is wearing the glove</source>
+        <translation>die rechte Hand trägt den Handschuh</translation>
+    </message>
+</context>
+<context>
+    <name>cues</name>
+    <message>
+        <source>make a fist</source>
+        <translation>Machen Sie eine Faust</translation>
+    </message>
+    <message>
+        <source>point your index finger</source>
+        <translation>Zeigen Sie mit dem Zeigefinger</translation>
+    </message>
+    <message>
+        <source>open your hand wide</source>
+        <translation>Öffnen Sie die Hand weit</translation>
+    </message>
+    <message>
+        <source>pinch thumb and index</source>
+        <translation>Daumen und Zeigefinger zusammen</translation>
+    </message>
+    <message>
+        <source>thumbs up</source>
+        <translation>Daumen hoch</translation>
+    </message>
+    <message>
+        <source>Hand flat and still</source>
+        <translation>Hand flach und ruhig</translation>
+    </message>
+    <message>
+        <source>Relax</source>
+        <translation>Entspannen</translation>
+    </message>
+    <message>
+        <source>Go: {gesture}</source>
+        <translation>Los: {gesture}</translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation>Halten</translation>
+    </message>
+    <message>
+        <source>Rest</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>On average you moved about {percent} % of the way to the target posture</source>
+        <translation>Im Durchschnitt haben Sie etwa {percent} % des Weges zur Zielhaltung geschafft</translation>
+    </message>
+    <message>
+        <source> (an estimate, give or take {percent} %: the glove cannot see every joint of your fingers)</source>
+        <translation> (geschätzt, etwa ± {percent} %: Der Handschuh sieht nicht jedes Gelenk Ihrer Finger)</translation>
+    </message>
+    <message>
+        <source> (an estimate: the glove cannot see every joint of your fingers)</source>
+        <translation> (geschätzt: Der Handschuh sieht nicht jedes Gelenk Ihrer Finger)</translation>
+    </message>
+    <message>
+        <source>The session could not be saved completely: {reason}</source>
+        <translation>Die Übung konnte nicht ganz gespeichert werden: {reason}</translation>
+    </message>
+    <message>
+        <source>Well done: you finished all {n} repetitions.</source>
+        <translation>Gut gemacht! Sie haben alle {n} Wiederholungen geschafft.</translation>
+    </message>
+    <message>
+        <source>The session stopped after {n} of {planned} repetitions. What you did is saved.</source>
+        <translation>Die Übung endete nach {n} von {planned} Wiederholungen. Was Sie gemacht haben, ist gespeichert.</translation>
+    </message>
+    <message>
+        <source>The session stopped before the first repetition was measured.</source>
+        <translation>Die Übung endete vor der ersten Wiederholung.</translation>
+    </message>
+    <message>
+        <source>You reached the target every time ({ok} of {n}).</source>
+        <translation>Sie haben das Ziel jedes Mal erreicht ({ok} von {n}).</translation>
+    </message>
+    <message>
+        <source>You reached the target in {ok} of {n} repetitions.</source>
+        <translation>Sie haben das Ziel in {ok} von {n} Wiederholungen erreicht.</translation>
+    </message>
+    <message>
+        <source>The target was not reached this time (0 of {n}). Every attempt trains your hand.</source>
+        <translation>Diesmal wurde das Ziel nicht erreicht (0 von {n}). Jeder Versuch trainiert Ihre Hand.</translation>
+    </message>
+    <message>
+        <source>You started moving {seconds} s after “Go”, on average.</source>
+        <translation>Sie haben im Durchschnitt {seconds} s nach „Los“ angefangen.</translation>
+    </message>
+    <message>
+        <source>No movement was seen in 1 repetition.</source>
+        <translation>In 1 Wiederholung war keine Bewegung zu sehen.</translation>
+    </message>
+    <message>
+        <source>No movement was seen in {n} repetitions.</source>
+        <translation>In {n} Wiederholungen war keine Bewegung zu sehen.</translation>
+    </message>
+    <message>
+        <source>Your fingers bent to about {percent} % of a typical full range</source>
+        <translation>Ihre Finger haben sich auf etwa {percent} % des üblichen vollen Bereichs gebeugt</translation>
+    </message>
+    <message>
+        <source> (an estimate, give or take {percent} %: the glove cannot see your finger tips)</source>
+        <translation> (geschätzt, etwa ± {percent} %: Der Handschuh sieht Ihre Fingerspitzen nicht)</translation>
+    </message>
+    <message>
+        <source>Your therapist can see the details under Progress.</source>
+        <translation>Ihre Therapeutin oder Ihr Therapeut sieht die Einzelheiten unter Fortschritt.</translation>
+    </message>
+</context>
+<context>
+    <name>joints</name>
+    <message>
+        <source>estimated</source>
+        <translation>geschätzt</translation>
+    </message>
+    <message>
+        <source>thumb</source>
+        <translation>Daumen</translation>
+    </message>
+    <message>
+        <source>index</source>
+        <translation>Zeigefinger</translation>
+    </message>
+    <message>
+        <source>middle</source>
+        <translation>Mittelfinger</translation>
+    </message>
+    <message>
+        <source>ring</source>
+        <translation>Ringfinger</translation>
+    </message>
+    <message>
+        <source>little</source>
+        <translation>kleiner Finger</translation>
+    </message>
+    <message>
+        <source>{digit} {joint} flexion</source>
+        <translation>{digit} {joint} Beugung</translation>
+    </message>
+    <message>
+        <source>{digit} {joint} abduction</source>
+        <translation>{digit} {joint} Abspreizung</translation>
+    </message>
+</context>
+<context>
+    <name>marks</name>
+    <message>
+        <source>Connected</source>
+        <translation>Verbunden</translation>
+    </message>
+    <message>
+        <source>Connecting…</source>
+        <translation>Verbindet…</translation>
+    </message>
+    <message>
+        <source>Lost</source>
+        <translation>Verloren</translation>
+    </message>
+    <message>
+        <source>Reconnecting…</source>
+        <translation>Verbindet neu…</translation>
+    </message>
+    <message>
+        <source>Ended</source>
+        <translation>Beendet</translation>
+    </message>
+    <message>
+        <source>Not connected</source>
+        <translation>Nicht verbunden</translation>
+    </message>
+    <message>
+        <source>Good</source>
+        <translation>Gut</translation>
+    </message>
+    <message>
+        <source>Repeat</source>
+        <translation>Wiederholen</translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation>Prüfen</translation>
+    </message>
+</context>
+<context>
+    <name>protocols</name>
+    <message>
+        <source>Fist clench</source>
+        <translation>Faust schließen</translation>
+    </message>
+    <message>
+        <source>Index point (&quot;number one&quot;)</source>
+        <translation>Mit dem Zeigefinger zeigen („Nummer eins“)</translation>
+    </message>
+    <message>
+        <source>Range of motion: open and close every finger fully</source>
+        <translation>Beweglichkeit: jeden Finger ganz öffnen und schließen</translation>
+    </message>
+    <message>
+        <source>Lay your hand flat on the table, fingers straight and together, and keep it still.</source>
+        <translation>Legen Sie die Hand flach auf den Tisch, die Finger gestreckt und zusammen. Halten Sie sie ruhig.</translation>
+    </message>
+    <message>
+        <source>Relax your hand on the table.</source>
+        <translation>Lassen Sie die Hand locker auf dem Tisch liegen.</translation>
+    </message>
+    <message>
+        <source>Relax your hand.</source>
+        <translation>Entspannen Sie die Hand.</translation>
+    </message>
+    <message>
+        <source>Make a fist: close all your fingers, thumb over them. Go!</source>
+        <translation>Machen Sie eine Faust: Schließen Sie alle Finger, den Daumen darüber. Los!</translation>
+    </message>
+    <message>
+        <source>Close your hand as tightly as you can: bend every finger fully. Go!</source>
+        <translation>Schließen Sie die Hand so fest Sie können: Beugen Sie jeden Finger ganz. Los!</translation>
+    </message>
+    <message>
+        <source>Open your hand as wide as you can: straighten and spread every finger. Go!</source>
+        <translation>Öffnen Sie die Hand so weit Sie können: Strecken und spreizen Sie jeden Finger. Los!</translation>
+    </message>
+    <message>
+        <source>Point with your index finger: curl the other fingers in, keep the index straight. Go!</source>
+        <translation>Zeigen Sie mit dem Zeigefinger: Beugen Sie die anderen Finger ein. Der Zeigefinger bleibt gestreckt. Los!</translation>
+    </message>
+    <message>
+        <source>Hold it.</source>
+        <translation>Halten Sie.</translation>
+    </message>
+    <message>
+        <source>Open your hand and relax.</source>
+        <translation>Öffnen Sie die Hand und entspannen Sie sich.</translation>
+    </message>
+    <message>
+        <source>Rest.</source>
+        <translation>Pause.</translation>
+    </message>
+</context>
+<context>
+    <name>summaries</name>
+    <message>
+        <source>Total active motion</source>
+        <translation>Aktive Gesamtbeweglichkeit (TAM)</translation>
+    </message>
+    <message>
+        <source>% of normal</source>
+        <translation>% der Norm</translation>
+    </message>
+    <message>
+        <source>Active range of motion</source>
+        <translation>Aktiver Bewegungsumfang</translation>
+    </message>
+    <message>
+        <source>Repetitions that reached the target</source>
+        <translation>Wiederholungen mit erreichtem Ziel</translation>
+    </message>
+    <message>
+        <source>Peak speed</source>
+        <translation>Höchstgeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Smoothness (SPARC, closer to 0 is smoother)</source>
+        <translation>Flüssigkeit (SPARC, näher an 0 ist flüssiger)</translation>
+    </message>
+    <message>
+        <source>Reaction time</source>
+        <translation>Reaktionszeit</translation>
+    </message>
+</context>
+</TS>

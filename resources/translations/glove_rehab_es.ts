@@ -1,0 +1,1813 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="es_ES" sourcelanguage="en">
+<context>
+    <name>AboutDialog</name>
+    <message>
+        <source>Patient data stays on this computer: nothing is sent anywhere. The session database and every recording, calibration, export and report the program writes are readable by you only.</source>
+        <translation>Los datos de los pacientes se quedan en este ordenador: no se envía nada. La base de datos de sesiones y cada grabación, calibración, exportación e informe que escribe el programa solo los puede leer usted.</translation>
+    </message>
+    <message>
+        <source>Hand rehabilitation at home after stroke, with an IMU data glove.</source>
+        <translation>Rehabilitación de la mano en casa tras un ictus, con un guante de sensores.</translation>
+    </message>
+    <message>
+        <source>Data folder:</source>
+        <translation>Carpeta de datos:</translation>
+    </message>
+    <message>
+        <source>Session database:</source>
+        <translation>Base de datos de sesiones:</translation>
+    </message>
+    <message>
+        <source>Settings:</source>
+        <translation>Ajustes:</translation>
+    </message>
+    <message>
+        <source>Privacy:</source>
+        <translation>Privacidad:</translation>
+    </message>
+    <message>
+        <source>About {program}</source>
+        <translation>Acerca de {program}</translation>
+    </message>
+    <message>
+        <source>about</source>
+        <translation>acerca de</translation>
+    </message>
+</context>
+<context>
+    <name>AdherenceTable</name>
+    <message>
+        <source>Week of
+(Monday)</source>
+        <translation>Semana del
+(lunes)</translation>
+    </message>
+    <message>
+        <source>Sessions done /
+prescribed</source>
+        <translation>Sesiones hechas /
+prescritas</translation>
+    </message>
+    <message>
+        <source>Adherence</source>
+        <translation>Adherencia</translation>
+    </message>
+    <message>
+        <source>Stopped early
+(not counted)</source>
+        <translation>Parada antes
+(no cuenta)</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>Nota</translation>
+    </message>
+    <message>
+        <source>adherence per week</source>
+        <translation>adherencia por semana</translation>
+    </message>
+    <message>
+        <source>A session counts when it ran the prescribed exercise to its end with at least the prescribed sets × repetitions, in each of which the glove measured a movement; each day counts at most its sessions, each week at most its days. Weeks run Monday to Sunday in the patient&apos;s calendar.</source>
+        <translation>Una sesión cuenta cuando hizo el ejercicio prescrito hasta el final, con al menos las series × repeticiones prescritas, y el guante midió un movimiento en cada una; cada día cuenta como mucho sus sesiones, cada semana como mucho sus días. Las semanas van de lunes a domingo en el calendario del paciente.</translation>
+    </message>
+    <message>
+        <source>Cannot read the program: {reason}</source>
+        <translation>No se puede leer el programa: {reason}</translation>
+    </message>
+    <message>
+        <source>No home program set for this patient.</source>
+        <translation>Este paciente no tiene programa en casa.</translation>
+    </message>
+    <message>
+        <source>No program in force today.</source>
+        <translation>Hoy no hay ningún programa vigente.</translation>
+    </message>
+    <message>
+        <source>Program in force since {start}: {exercises}; {per_day} a day, {days} days a week.</source>
+        <translation>Programa vigente desde el {start}: {exercises}; {per_day} al día, {days} días a la semana.</translation>
+    </message>
+    <message>
+        <source>this week, so far</source>
+        <translation>esta semana, hasta ahora</translation>
+    </message>
+    <message>
+        <source>revised: the earlier figure is kept</source>
+        <translation>revisado: se conserva la cifra anterior</translation>
+    </message>
+</context>
+<context>
+    <name>CalibrationView</name>
+    <message>
+        <source>Keep still</source>
+        <translation>Quieta</translation>
+    </message>
+    <message>
+        <source>Lay your hand flat on the table and keep it completely still.</source>
+        <translation>Ponga la mano plana sobre la mesa y manténgala totalmente quieta.</translation>
+    </message>
+    <message>
+        <source>Six poses</source>
+        <translation>Seis posturas</translation>
+    </message>
+    <message>
+        <source>Hold the hand still in six poses: flat, palm up, thumb up, thumb down, fingers up, fingers down. Hold each for three seconds.</source>
+        <translation>Mantenga la mano quieta en seis posturas: plana, palma arriba, pulgar arriba, pulgar abajo, dedos arriba, dedos abajo. Mantenga cada una tres segundos.</translation>
+    </message>
+    <message>
+        <source>Figure of eight</source>
+        <translation>Un ocho</translation>
+    </message>
+    <message>
+        <source>Draw a slow, large figure of eight in the air, turning the forearm over as you go, away from metal and electronics.</source>
+        <translation>Dibuje en el aire un ocho grande y lento, girando el antebrazo, lejos de metales y aparatos electrónicos.</translation>
+    </message>
+    <message>
+        <source>Flat again</source>
+        <translation>Plana otra vez</translation>
+    </message>
+    <message>
+        <source>Lay the hand flat on the table again, fingers straight and together.</source>
+        <translation>Ponga otra vez la mano plana sobre la mesa, con los dedos rectos y juntos.</translation>
+    </message>
+    <message>
+        <source>Calibrate</source>
+        <translation>Calibrar</translation>
+    </message>
+    <message>
+        <source>Calibrate the glove</source>
+        <translation>Calibrar el guante</translation>
+    </message>
+    <message>
+        <source>Once per glove, or when it has been stored somewhere new. Takes about a minute and a half.</source>
+        <translation>Una vez por guante, o cuando se ha guardado en otro sitio. Dura un minuto y medio más o menos.</translation>
+    </message>
+    <message>
+        <source>instruction</source>
+        <translation>instrucción</translation>
+    </message>
+    <message>
+        <source>calibration result</source>
+        <translation>resultado de la calibración</translation>
+    </message>
+    <message>
+        <source>Start calibration  ▶</source>
+        <translation>Empezar la calibración  ▶</translation>
+    </message>
+    <message>
+        <source>Cancel  ■</source>
+        <translation>Cancelar  ■</translation>
+    </message>
+    <message>
+        <source>Connecting to the glove…</source>
+        <translation>Conectando con el guante…</translation>
+    </message>
+    <message>
+        <source>✔ Calibration stored for this glove. Every step was good.</source>
+        <translation>✔ Calibración guardada para este guante. Todos los pasos salieron bien.</translation>
+    </message>
+    <message>
+        <source>⚠ Calibration stored, but some steps should be repeated when you can (see above).</source>
+        <translation>⚠ Calibración guardada, pero conviene repetir algunos pasos cuando pueda (vea arriba).</translation>
+    </message>
+    <message>
+        <source>Calibration not stored.</source>
+        <translation>Calibración no guardada.</translation>
+    </message>
+    <message>
+        <source>Repeat the steps marked Repeat, then press Start calibration.</source>
+        <translation>Repita los pasos marcados con «Repetir» y pulse «Empezar la calibración».</translation>
+    </message>
+</context>
+<context>
+    <name>ClinicOverviewView</name>
+    <message>
+        <source>Patient</source>
+        <translation>Paciente</translation>
+    </message>
+    <message>
+        <source>Last session</source>
+        <translation>Última sesión</translation>
+    </message>
+    <message>
+        <source>Sessions
+this week</source>
+        <translation>Sesiones
+esta semana</translation>
+    </message>
+    <message>
+        <source>Adherence
+this week</source>
+        <translation>Adherencia
+esta semana</translation>
+    </message>
+    <message>
+        <source>TAM, last 7 days
+(% of norm)</source>
+        <translation>TAM, últimos 7 días
+(% de la norma)</translation>
+    </message>
+    <message>
+        <source>TAM trend,
+last 4 weeks</source>
+        <translation>Tendencia TAM,
+últimas 4 semanas</translation>
+    </message>
+    <message>
+        <source>Needs attention</source>
+        <translation>Requiere atención</translation>
+    </message>
+    <message>
+        <source>declining</source>
+        <translation>empeora</translation>
+    </message>
+    <message>
+        <source>missed sessions</source>
+        <translation>sesiones perdidas</translation>
+    </message>
+    <message>
+        <source>data quality</source>
+        <translation>calidad de los datos</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>nunca</translation>
+    </message>
+    <message>
+        <source>today</source>
+        <translation>hoy</translation>
+    </message>
+    <message>
+        <source>1 day ago</source>
+        <translation>hace 1 día</translation>
+    </message>
+    <message>
+        <source>{n} days ago</source>
+        <translation>hace {n} días</translation>
+    </message>
+    <message>
+        <source>no program</source>
+        <translation>sin programa</translation>
+    </message>
+    <message>
+        <source>{done} of {prescribed}</source>
+        <translation>{done} de {prescribed}</translation>
+    </message>
+    <message>
+        <source>too few sessions</source>
+        <translation>muy pocas sesiones</translation>
+    </message>
+    <message>
+        <source>steady</source>
+        <translation>estable</translation>
+    </message>
+    <message>
+        <source>rising {percent} % of norm a week</source>
+        <translation>sube un {percent} % de la norma por semana</translation>
+    </message>
+    <message>
+        <source>falling {percent} % of norm a week</source>
+        <translation>baja un {percent} % de la norma por semana</translation>
+    </message>
+    <message>
+        <source>no figure</source>
+        <translation>sin dato</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>nada</translation>
+    </message>
+    <message>
+        <source>Glove Rehab: clinic overview</source>
+        <translation>Glove Rehab: resumen de la clínica</translation>
+    </message>
+    <message>
+        <source>Your patients</source>
+        <translation>Sus pacientes</translation>
+    </message>
+    <message>
+        <source>Loading…</source>
+        <translation>Cargando…</translation>
+    </message>
+    <message>
+        <source>clinic overview status</source>
+        <translation>estado del resumen de la clínica</translation>
+    </message>
+    <message>
+        <source>assigned patients</source>
+        <translation>pacientes asignados</translation>
+    </message>
+    <message>
+        <source>&amp;Reload</source>
+        <translation>&amp;Recargar</translation>
+    </message>
+    <message>
+        <source>Read the patients again from the clinic server (F5)</source>
+        <translation>Leer otra vez los pacientes del servidor de la clínica (F5)</translation>
+    </message>
+    <message>
+        <source>Loading from the clinic server…</source>
+        <translation>Cargando del servidor de la clínica…</translation>
+    </message>
+    <message>
+        <source>1 patient</source>
+        <translation>1 paciente</translation>
+    </message>
+    <message>
+        <source>{n} patients</source>
+        <translation>{n} pacientes</translation>
+    </message>
+    <message>
+        <source>{patients}, {n} needing attention; as of {when}.</source>
+        <translation>{patients}, {n} requieren atención; a fecha de {when}.</translation>
+    </message>
+    <message>
+        <source>No patients are assigned to you on this clinic server.</source>
+        <translation>No tiene pacientes asignados en este servidor de la clínica.</translation>
+    </message>
+    <message>
+        <source>Cannot read the clinic server: {reason}</source>
+        <translation>No se puede leer el servidor de la clínica: {reason}</translation>
+    </message>
+</context>
+<context>
+    <name>HandChoice</name>
+    <message>
+        <source>&amp;Left</source>
+        <translation>&amp;Izquierda</translation>
+    </message>
+    <message>
+        <source>R&amp;ight</source>
+        <translation>D&amp;erecha</translation>
+    </message>
+    <message>
+        <source>Not &amp;known</source>
+        <translation>No se sa&amp;be</translation>
+    </message>
+    <message>
+        <source>Le&amp;ft hand</source>
+        <translation>Mano i&amp;zquierda</translation>
+    </message>
+    <message>
+        <source>Ri&amp;ght hand</source>
+        <translation>Mano derec&amp;ha</translation>
+    </message>
+    <message>
+        <source>Put the glove on that hand.</source>
+        <translation>Póngase el guante en esa mano.</translation>
+    </message>
+    <message>
+        <source>The other hand is the norm.</source>
+        <translation>La otra mano sirve de referencia.</translation>
+    </message>
+    <message>
+        <source>{hand} (affected)</source>
+        <translation>{hand} (afectada)</translation>
+    </message>
+    <message>
+        <source>{hand} (the other)</source>
+        <translation>{hand} (la otra)</translation>
+    </message>
+    <message>
+        <source>3. Which hand?</source>
+        <translation>3. ¿Qué mano?</translation>
+    </message>
+    <message>
+        <source>stroke affected: left</source>
+        <translation>afectada por el ictus: izquierda</translation>
+    </message>
+    <message>
+        <source>stroke affected: right</source>
+        <translation>afectada por el ictus: derecha</translation>
+    </message>
+    <message>
+        <source>stroke affected: unknown</source>
+        <translation>afectada por el ictus: no se sabe</translation>
+    </message>
+    <message>
+        <source>exercise the left hand</source>
+        <translation>ejercitar la mano izquierda</translation>
+    </message>
+    <message>
+        <source>exercise the right hand</source>
+        <translation>ejercitar la mano derecha</translation>
+    </message>
+    <message>
+        <source>Stroke affected:</source>
+        <translation>Afectada por el ictus:</translation>
+    </message>
+    <message>
+        <source>Exercising today:</source>
+        <translation>Hoy se ejercita:</translation>
+    </message>
+    <message>
+        <source>Choose the patient first: the affected hand is recorded for them.</source>
+        <translation>Elija primero el paciente: la mano afectada se guarda en su ficha.</translation>
+    </message>
+</context>
+<context>
+    <name>LanguageChoice</name>
+    <message>
+        <source>language of the window</source>
+        <translation>idioma de la ventana</translation>
+    </message>
+    <message>
+        <source>The computer&apos;s language</source>
+        <translation>Idioma del ordenador</translation>
+    </message>
+</context>
+<context>
+    <name>LinkBadge</name>
+    <message>
+        <source>glove link state</source>
+        <translation>estado de la conexión del guante</translation>
+    </message>
+    <message>
+        <source>Glove: {state}</source>
+        <translation>Guante: {state}</translation>
+    </message>
+    <message>
+        <source>1 frame lost</source>
+        <translation>1 muestra perdida</translation>
+    </message>
+    <message>
+        <source>{n} frames lost</source>
+        <translation>{n} muestras perdidas</translation>
+    </message>
+    <message>
+        <source>1 reconnection</source>
+        <translation>1 reconexión</translation>
+    </message>
+    <message>
+        <source>{n} reconnections</source>
+        <translation>{n} reconexiones</translation>
+    </message>
+    <message>
+        <source>{n} dropped (computer too slow)</source>
+        <translation>{n} descartadas (ordenador demasiado lento)</translation>
+    </message>
+</context>
+<context>
+    <name>LiveJointsView</name>
+    <message>
+        <source>Live joints</source>
+        <translation>Articulaciones en vivo</translation>
+    </message>
+    <message>
+        <source>joints to plot</source>
+        <translation>articulaciones a mostrar</translation>
+    </message>
+    <message>
+        <source>last {seconds} s</source>
+        <translation>últimos {seconds} s</translation>
+    </message>
+    <message>
+        <source>time window</source>
+        <translation>ventana de tiempo</translation>
+    </message>
+    <message>
+        <source>&amp;Connect the glove</source>
+        <translation>Co&amp;nectar el guante</translation>
+    </message>
+    <message>
+        <source>angle</source>
+        <translation>ángulo</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>tiempo</translation>
+    </message>
+    <message>
+        <source>Show:</source>
+        <translation>Mostrar:</translation>
+    </message>
+    <message>
+        <source>{estimated}, band ±1 SD</source>
+        <translation>{estimated}, banda ±1 DE</translation>
+    </message>
+    <message>
+        <source>&amp;Disconnect</source>
+        <translation>&amp;Desconectar</translation>
+    </message>
+    <message>
+        <source>⚠ No joint angles: the joint solver is not installed.</source>
+        <translation>⚠ Sin ángulos de las articulaciones: el cálculo de articulaciones no está instalado.</translation>
+    </message>
+    <message>
+        <source>Keep the hand flat and still: finding the reference pose…</source>
+        <translation>Mantenga la mano plana y quieta: buscando la postura de referencia…</translation>
+    </message>
+    <message>
+        <source>Connect the glove to see its joints.</source>
+        <translation>Conecte el guante para ver sus articulaciones.</translation>
+    </message>
+</context>
+<context>
+    <name>MainWindow</name>
+    <message>
+        <source>Glove Rehab {version}</source>
+        <translation>Glove Rehab {version}</translation>
+    </message>
+    <message>
+        <source>{view} (Ctrl+{key})</source>
+        <translation>{view} (Ctrl+{key})</translation>
+    </message>
+    <message>
+        <source>No patient chosen</source>
+        <translation>Ningún paciente elegido</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>A&amp;yuda</translation>
+    </message>
+    <message>
+        <source>&amp;About Glove Rehab…</source>
+        <translation>&amp;Acerca de Glove Rehab…</translation>
+    </message>
+    <message>
+        <source>Patient:
+{name}</source>
+        <translation>Paciente:
+{name}</translation>
+    </message>
+    <message>
+        <source>The glove did not stop in time; closing anyway.</source>
+        <translation>El guante no se detuvo a tiempo. La ventana se cierra de todos modos.</translation>
+    </message>
+</context>
+<context>
+    <name>ProgramEditor</name>
+    <message>
+        <source>no target</source>
+        <translation>sin objetivo</translation>
+    </message>
+    <message>
+        <source>sets</source>
+        <translation>series</translation>
+    </message>
+    <message>
+        <source>repetitions a set</source>
+        <translation>repeticiones por serie</translation>
+    </message>
+    <message>
+        <source>TAM target, degrees</source>
+        <translation>objetivo TAM, grados</translation>
+    </message>
+    <message>
+        <source>success target, percent</source>
+        <translation>objetivo de éxito, por ciento</translation>
+    </message>
+    <message>
+        <source>a TAM target must be at least {deg}°</source>
+        <translation>un objetivo TAM debe ser de al menos {deg}°</translation>
+    </message>
+    <message>
+        <source>Home program: {name}</source>
+        <translation>Programa en casa: {name}</translation>
+    </message>
+    <message>
+        <source>Exercises: tick each one, then its sets and repetitions</source>
+        <translation>Ejercicios: marque cada uno y luego sus series y repeticiones</translation>
+    </message>
+    <message>
+        <source>Exercise</source>
+        <translation>Ejercicio</translation>
+    </message>
+    <message>
+        <source>Sets</source>
+        <translation>Series</translation>
+    </message>
+    <message>
+        <source>Repetitions
+a set</source>
+        <translation>Repeticiones
+por serie</translation>
+    </message>
+    <message>
+        <source>Target TAM
+(optional)</source>
+        <translation>TAM objetivo
+(opcional)</translation>
+    </message>
+    <message>
+        <source>Target success
+(optional)</source>
+        <translation>Éxito objetivo
+(opcional)</translation>
+    </message>
+    <message>
+        <source>&amp;Ends on:</source>
+        <translation>&amp;Termina el:</translation>
+    </message>
+    <message>
+        <source>notes for the patient</source>
+        <translation>notas para el paciente</translation>
+    </message>
+    <message>
+        <source>who sets the program</source>
+        <translation>quién fija el programa</translation>
+    </message>
+    <message>
+        <source>Sessions of each exercise a &amp;day:</source>
+        <translation>Sesiones de cada ejercicio al &amp;día:</translation>
+    </message>
+    <message>
+        <source>Days a &amp;week:</source>
+        <translation>Días a la &amp;semana:</translation>
+    </message>
+    <message>
+        <source>&amp;Starts on:</source>
+        <translation>&amp;Empieza el:</translation>
+    </message>
+    <message>
+        <source>&amp;Notes for the patient:</source>
+        <translation>&amp;Notas para el paciente:</translation>
+    </message>
+    <message>
+        <source>Set &amp;by:</source>
+        <translation>Fijado p&amp;or:</translation>
+    </message>
+    <message>
+        <source>&amp;Program</source>
+        <translation>&amp;Programa</translation>
+    </message>
+    <message>
+        <source>&amp;Adherence</source>
+        <translation>&amp;Adherencia</translation>
+    </message>
+    <message>
+        <source>Reading the patient&apos;s program…</source>
+        <translation>Leyendo el programa del paciente…</translation>
+    </message>
+    <message>
+        <source>Save the pro&amp;gram</source>
+        <translation>&amp;Guardar el programa</translation>
+    </message>
+    <message>
+        <source>Cannot read the program: {reason}</source>
+        <translation>No se puede leer el programa: {reason}</translation>
+    </message>
+    <message>
+        <source>No program yet: choose the exercises.</source>
+        <translation>Aún no hay programa: elija los ejercicios.</translation>
+    </message>
+    <message>
+        <source>Changing the program set on {date}: saving sets a new one from its start date; the old one stays in the history.</source>
+        <translation>Cambia el programa fijado el {date}: al guardar se fija uno nuevo desde su fecha de inicio; el antiguo queda en el historial.</translation>
+    </message>
+    <message>
+        <source>Tick at least one exercise.</source>
+        <translation>Marque al menos un ejercicio.</translation>
+    </message>
+    <message>
+        <source>The program cannot start before today ({date}).</source>
+        <translation>El programa no puede empezar antes de hoy ({date}).</translation>
+    </message>
+    <message>
+        <source>Saving…</source>
+        <translation>Guardando…</translation>
+    </message>
+    <message>
+        <source>The program was not saved: {reason}</source>
+        <translation>El programa no se guardó: {reason}</translation>
+    </message>
+</context>
+<context>
+    <name>ProgressView</name>
+    <message>
+        <source>complete</source>
+        <translation>completa</translation>
+    </message>
+    <message>
+        <source>incomplete</source>
+        <translation>incompleta</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>fallida</translation>
+    </message>
+    <message>
+        <source>recording</source>
+        <translation>grabando</translation>
+    </message>
+    <message>
+        <source>Date
+(UTC)</source>
+        <translation>Fecha
+(UTC)</translation>
+    </message>
+    <message>
+        <source>Exercise
+(hand, glove)</source>
+        <translation>Ejercicio
+(mano, guante)</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Estado</translation>
+    </message>
+    <message>
+        <source>Reached
+(95 % CI)</source>
+        <translation>Alcanzado
+(IC 95 %)</translation>
+    </message>
+    <message>
+        <source>TAM
+%</source>
+        <translation>TAM
+%</translation>
+    </message>
+    <message>
+        <source>Data
+quality</source>
+        <translation>Calidad
+de datos</translation>
+    </message>
+    <message>
+        <source>Rep</source>
+        <translation>Rep.</translation>
+    </message>
+    <message>
+        <source>Gesture</source>
+        <translation>Gesto</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Resultado</translation>
+    </message>
+    <message>
+        <source>Reaction
+(s)</source>
+        <translation>Reacción
+(s)</translation>
+    </message>
+    <message>
+        <source>Go at
+(s)</source>
+        <translation>«Ya» a
+los (s)</translation>
+    </message>
+    <message>
+        <source>Onset
+(s)</source>
+        <translation>Inicio
+(s)</translation>
+    </message>
+    <message>
+        <source>Peak
+(s)</source>
+        <translation>Pico
+(s)</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>Articulación</translation>
+    </message>
+    <message>
+        <source>Active range
+(± 1 SD)</source>
+        <translation>Amplitud activa
+(± 1 DE)</translation>
+    </message>
+    <message>
+        <source>Normal active
+range (°)</source>
+        <translation>Amplitud activa
+normal (°)</translation>
+    </message>
+    <message>
+        <source>Of normal
+arc</source>
+        <translation>Del arco
+normal</translation>
+    </message>
+    <message>
+        <source>Finger</source>
+        <translation>Dedo</translation>
+    </message>
+    <message>
+        <source>TAM (± 1 SD)</source>
+        <translation>TAM (± 1 DE)</translation>
+    </message>
+    <message>
+        <source>Of
+norm</source>
+        <translation>De la
+norma</translation>
+    </message>
+    <message>
+        <source>ASSH grade</source>
+        <translation>Grado ASSH</translation>
+    </message>
+    <message>
+        <source>Norm used</source>
+        <translation>Norma usada</translation>
+    </message>
+    <message>
+        <source>hollow: estimated</source>
+        <translation>hueco: estimado</translation>
+    </message>
+    <message>
+        <source>fist clench</source>
+        <translation>cerrar el puño</translation>
+    </message>
+    <message>
+        <source>index point</source>
+        <translation>señalar con el índice</translation>
+    </message>
+    <message>
+        <source>range of motion</source>
+        <translation>amplitud de movimiento</translation>
+    </message>
+    <message>
+        <source>Progress</source>
+        <translation>Progreso</translation>
+    </message>
+    <message>
+        <source>&amp;Reload</source>
+        <translation>&amp;Recargar</translation>
+    </message>
+    <message>
+        <source>&amp;Export session…</source>
+        <translation>&amp;Exportar la sesión…</translation>
+    </message>
+    <message>
+        <source>PDF &amp;report…</source>
+        <translation>&amp;Informe PDF…</translation>
+    </message>
+    <message>
+        <source>sessions</source>
+        <translation>sesiones</translation>
+    </message>
+    <message>
+        <source>trend</source>
+        <translation>tendencia</translation>
+    </message>
+    <message>
+        <source>Each finger (mean of its flexion joints)</source>
+        <translation>Cada dedo (media de sus articulaciones de flexión)</translation>
+    </message>
+    <message>
+        <source>joint of the active range trend</source>
+        <translation>articulación de la tendencia de la amplitud activa</translation>
+    </message>
+    <message>
+        <source>&amp;Joint:</source>
+        <translation>Articu&amp;lación:</translation>
+    </message>
+    <message>
+        <source>hand of the trend</source>
+        <translation>mano de la tendencia</translation>
+    </message>
+    <message>
+        <source>Han&amp;d:</source>
+        <translation>&amp;Mano:</translation>
+    </message>
+    <message>
+        <source>session date</source>
+        <translation>fecha de la sesión</translation>
+    </message>
+    <message>
+        <source>trend legend</source>
+        <translation>leyenda de la tendencia</translation>
+    </message>
+    <message>
+        <source>Choose a session above to see it in detail.</source>
+        <translation>Elija arriba una sesión para verla en detalle.</translation>
+    </message>
+    <message>
+        <source>repetitions</source>
+        <translation>repeticiones</translation>
+    </message>
+    <message>
+        <source>active range per joint</source>
+        <translation>amplitud activa por articulación</translation>
+    </message>
+    <message>
+        <source>total active motion per finger</source>
+        <translation>movimiento activo total por dedo</translation>
+    </message>
+    <message>
+        <source>flexion</source>
+        <translation>flexión</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>tiempo</translation>
+    </message>
+    <message>
+        <source>fingers (solid)</source>
+        <translation>dedos (continua)</translation>
+    </message>
+    <message>
+        <source>thumb (dashed)</source>
+        <translation>pulgar (discontinua)</translation>
+    </message>
+    <message>
+        <source>replay position</source>
+        <translation>posición de la reproducción</translation>
+    </message>
+    <message>
+        <source>▶ &amp;Play</source>
+        <translation>▶ Re&amp;producir</translation>
+    </message>
+    <message>
+        <source>&amp;Trend</source>
+        <translation>&amp;Tendencia</translation>
+    </message>
+    <message>
+        <source>Repetitio&amp;ns</source>
+        <translation>Repe&amp;ticiones</translation>
+    </message>
+    <message>
+        <source>R&amp;anges</source>
+        <translation>&amp;Amplitudes</translation>
+    </message>
+    <message>
+        <source>&amp;Fingers</source>
+        <translation>&amp;Dedos</translation>
+    </message>
+    <message>
+        <source>&amp;Curves</source>
+        <translation>&amp;Curvas</translation>
+    </message>
+    <message>
+        <source>A&amp;dherence</source>
+        <translation>Ad&amp;herencia</translation>
+    </message>
+    <message>
+        <source>each figure over the sessions, at their dates</source>
+        <translation>cada cifra a lo largo de las sesiones, en sus fechas</translation>
+    </message>
+    <message>
+        <source>the session&apos;s repetitions, with why each failed one failed</source>
+        <translation>las repeticiones de la sesión, con por qué falló cada una que falló</translation>
+    </message>
+    <message>
+        <source>each joint&apos;s active range beside its normal range</source>
+        <translation>la amplitud activa de cada articulación junto a la normal</translation>
+    </message>
+    <message>
+        <source>each finger&apos;s total active motion, ASSH grade and the norm used</source>
+        <translation>el movimiento activo total de cada dedo, el grado ASSH y la norma usada</translation>
+    </message>
+    <message>
+        <source>the session&apos;s recorded curves</source>
+        <translation>las curvas grabadas de la sesión</translation>
+    </message>
+    <message>
+        <source>Progress: {name}</source>
+        <translation>Progreso: {name}</translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Start page.</source>
+        <translation>Elija un paciente en la página Inicio.</translation>
+    </message>
+    <message>
+        <source>estimated</source>
+        <translation>estimado</translation>
+    </message>
+    <message>
+        <source>{ok} of {n}</source>
+        <translation>{ok} de {n}</translation>
+    </message>
+    <message>
+        <source>no movement</source>
+        <translation>sin movimiento</translation>
+    </message>
+    <message>
+        <source>{n} no movement</source>
+        <translation>{n} sin movimiento</translation>
+    </message>
+    <message>
+        <source>full glove</source>
+        <translation>guante completo</translation>
+    </message>
+    <message>
+        <source>reduced glove</source>
+        <translation>guante reducido</translation>
+    </message>
+    <message>
+        <source>good</source>
+        <translation>bien</translation>
+    </message>
+    <message>
+        <source>{n} with data-quality warnings</source>
+        <translation>{n} con avisos de calidad de datos</translation>
+    </message>
+    <message>
+        <source>No sessions yet for this patient.</source>
+        <translation>Aún no hay sesiones de este paciente.</translation>
+    </message>
+    <message>
+        <source>1 session</source>
+        <translation>1 sesión</translation>
+    </message>
+    <message>
+        <source>{n} sessions</source>
+        <translation>{n} sesiones</translation>
+    </message>
+    <message>
+        <source>95 % interval</source>
+        <translation>intervalo del 95 %</translation>
+    </message>
+    <message>
+        <source>normal arc {deg}°</source>
+        <translation>arco normal {deg}°</translation>
+    </message>
+    <message>
+        <source>no published norm for this joint</source>
+        <translation>no hay norma publicada para esta articulación</translation>
+    </message>
+    <message>
+        <source>norm</source>
+        <translation>norma</translation>
+    </message>
+    <message>
+        <source>norm: {norm}</source>
+        <translation>norma: {norm}</translation>
+    </message>
+    <message>
+        <source>(earlier sessions: {norms})</source>
+        <translation>(sesiones anteriores: {norms})</translation>
+    </message>
+    <message>
+        <source>(not a measurement)</source>
+        <translation>(no es una medida)</translation>
+    </message>
+    <message>
+        <source>{seconds} s of joint angles</source>
+        <translation>{seconds} s de ángulos articulares</translation>
+    </message>
+    <message>
+        <source>no joint angles recorded</source>
+        <translation>sin ángulos articulares grabados</translation>
+    </message>
+    <message>
+        <source>Session {id}, {when} UTC: {exercise}, {hand}, {layout} ({n} IMUs), {duration}.</source>
+        <translation>Sesión {id}, {when} UTC: {exercise}, {hand}, {layout} ({n} IMU), {duration}.</translation>
+    </message>
+    <message>
+        <source>Norm: {norm}.</source>
+        <translation>Norma: {norm}.</translation>
+    </message>
+    <message>
+        <source>Success: {success}.</source>
+        <translation>Éxito: {success}.</translation>
+    </message>
+    <message>
+        <source>Data: {lost} frames lost, {reconnections} reconnections, {seconds} s magnetic disturbance</source>
+        <translation>Datos: {lost} muestras perdidas, {reconnections} reconexiones, {seconds} s de perturbación magnética</translation>
+    </message>
+    <message>
+        <source>Replay: {seconds} s</source>
+        <translation>Reproducción: {seconds} s</translation>
+    </message>
+    <message>
+        <source>■ &amp;Pause</source>
+        <translation>■ &amp;Pausa</translation>
+    </message>
+    <message>
+        <source>Choose a session to export.</source>
+        <translation>Elija una sesión para exportar.</translation>
+    </message>
+    <message>
+        <source>Export the session into</source>
+        <translation>Exportar la sesión a</translation>
+    </message>
+    <message>
+        <source>Exported: {files}</source>
+        <translation>Exportado: {files}</translation>
+    </message>
+    <message>
+        <source>Save the progress report</source>
+        <translation>Guardar el informe de progreso</translation>
+    </message>
+    <message>
+        <source>Writing the report…</source>
+        <translation>Escribiendo el informe…</translation>
+    </message>
+    <message>
+        <source>Report written: {path}</source>
+        <translation>Informe escrito: {path}</translation>
+    </message>
+    <message>
+        <source>The report could not be written: {reason}</source>
+        <translation>No se pudo escribir el informe: {reason}</translation>
+    </message>
+</context>
+<context>
+    <name>SessionView</name>
+    <message>
+        <source>Exercise</source>
+        <translation>Ejercicio</translation>
+    </message>
+    <message>
+        <source>exercise</source>
+        <translation>ejercicio</translation>
+    </message>
+    <message>
+        <source>repetitions</source>
+        <translation>repeticiones</translation>
+    </message>
+    <message>
+        <source>Start  ▶</source>
+        <translation>Empezar  ▶</translation>
+    </message>
+    <message>
+        <source>Stop  ■</source>
+        <translation>Parar  ■</translation>
+    </message>
+    <message>
+        <source>Exercise:</source>
+        <translation>Ejercicio:</translation>
+    </message>
+    <message>
+        <source>Repetitions:</source>
+        <translation>Repeticiones:</translation>
+    </message>
+    <message>
+        <source>Press Start when you are ready</source>
+        <translation>Pulse Empezar cuando esté listo</translation>
+    </message>
+    <message>
+        <source>cue</source>
+        <translation>indicación</translation>
+    </message>
+    <message>
+        <source>countdown</source>
+        <translation>cuenta atrás</translation>
+    </message>
+    <message>
+        <source>Sit comfortably with your forearm on the table and the glove on.</source>
+        <translation>Siéntese cómodo, con el antebrazo sobre la mesa y el guante puesto.</translation>
+    </message>
+    <message>
+        <source>repetition counter</source>
+        <translation>contador de repeticiones</translation>
+    </message>
+    <message>
+        <source>summary</source>
+        <translation>resumen</translation>
+    </message>
+    <message>
+        <source>bend</source>
+        <translation>flexión</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>tiempo</translation>
+    </message>
+    <message>
+        <source>fingers (thick)</source>
+        <translation>dedos (gruesa)</translation>
+    </message>
+    <message>
+        <source>thumb (thin)</source>
+        <translation>pulgar (fina)</translation>
+    </message>
+    <message>
+        <source>fingers</source>
+        <translation>dedos</translation>
+    </message>
+    <message>
+        <source>thumb</source>
+        <translation>pulgar</translation>
+    </message>
+    <message>
+        <source>Choose a patient first (Start page)</source>
+        <translation>Elija primero un paciente (página Inicio)</translation>
+    </message>
+    <message>
+        <source>Connecting to the glove…</source>
+        <translation>Conectando con el guante…</translation>
+    </message>
+    <message>
+        <source>Lay your left hand flat on the table and keep it still.</source>
+        <translation>Ponga la mano izquierda plana sobre la mesa y no la mueva.</translation>
+    </message>
+    <message>
+        <source>Lay your right hand flat on the table and keep it still.</source>
+        <translation>Ponga la mano derecha plana sobre la mesa y no la mueva.</translation>
+    </message>
+    <message>
+        <source>(This glove has no stored calibration yet.)</source>
+        <translation>(Este guante aún no está calibrado.)</translation>
+    </message>
+    <message>
+        <source>The hand moved. Let&apos;s try again: flat and still.</source>
+        <translation>La mano se movió. Otra vez: plana y quieta.</translation>
+    </message>
+    <message>
+        <source>The hand did not stay still</source>
+        <translation>La mano no estuvo quieta</translation>
+    </message>
+    <message>
+        <source>Rest your forearm on the table, relax, and press Start again.</source>
+        <translation>Apoye el antebrazo en la mesa, relájese y pulse Empezar otra vez.</translation>
+    </message>
+    <message>
+        <source>Which hand?</source>
+        <translation>¿Qué mano?</translation>
+    </message>
+    <message>
+        <source>This glove cannot be used</source>
+        <translation>Este guante no se puede usar</translation>
+    </message>
+    <message>
+        <source>Something went wrong</source>
+        <translation>Algo salió mal</translation>
+    </message>
+    <message>
+        <source>Repetition {n} of {total}</source>
+        <translation>Repetición {n} de {total}</translation>
+    </message>
+    <message>
+        <source>Finished</source>
+        <translation>Terminado</translation>
+    </message>
+    <message>
+        <source>Stopped</source>
+        <translation>Detenido</translation>
+    </message>
+    <message>
+        <source>Joint angles are not available from this glove.</source>
+        <translation>Este guante no da ángulos de las articulaciones.</translation>
+    </message>
+    <message>
+        <source>Keep the hand flat and still: finding the reference pose…</source>
+        <translation>Mantenga la mano plana y quieta: buscando la postura de referencia…</translation>
+    </message>
+</context>
+<context>
+    <name>StartView</name>
+    <message>
+        <source>serial port</source>
+        <translation>puerto serie</translation>
+    </message>
+    <message>
+        <source>The hand length must be a number of millimetres, for example 180, or left empty.</source>
+        <translation>La longitud de la mano debe ser un número de milímetros, por ejemplo 180, o quedar vacía.</translation>
+    </message>
+    <message>
+        <source>A hand length of {value} mm cannot be right: it is usually between {lo} and {hi} mm, from the crease of the wrist to the tip of the middle finger. Measure again, or leave it empty.</source>
+        <translation>Una longitud de mano de {value} mm no puede ser correcta: suele estar entre {lo} y {hi} mm, desde el pliegue de la muñeca hasta la punta del dedo corazón. Mida otra vez o déjela vacía.</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Inicio</translation>
+    </message>
+    <message>
+        <source>Welcome to Glove Rehab</source>
+        <translation>Bienvenido a Glove Rehab</translation>
+    </message>
+    <message>
+        <source>patients</source>
+        <translation>pacientes</translation>
+    </message>
+    <message>
+        <source>New patient&apos;s name</source>
+        <translation>Nombre del paciente nuevo</translation>
+    </message>
+    <message>
+        <source>new patient name</source>
+        <translation>nombre del paciente nuevo</translation>
+    </message>
+    <message>
+        <source>&amp;Add patient</source>
+        <translation>Añadir pa&amp;ciente</translation>
+    </message>
+    <message>
+        <source>e.g. 180</source>
+        <translation>p. ej. 180</translation>
+    </message>
+    <message>
+        <source>new patient&apos;s hand length in millimetres</source>
+        <translation>longitud de la mano del paciente nuevo en milímetros</translation>
+    </message>
+    <message>
+        <source>From the crease of the wrist to the tip of the middle finger. Leave empty if not measured: an average hand is used.</source>
+        <translation>Desde el pliegue de la muñeca hasta la punta del dedo corazón. Déjela vacía si no se ha medido: se usa una mano media.</translation>
+    </message>
+    <message>
+        <source>&amp;Hand length in mm (optional):</source>
+        <translation>&amp;Longitud de la mano en mm (opcional):</translation>
+    </message>
+    <message>
+        <source>1. Who is exercising?</source>
+        <translation>1. ¿Quién hace el ejercicio?</translation>
+    </message>
+    <message>
+        <source>New patient:</source>
+        <translation>Paciente nuevo:</translation>
+    </message>
+    <message>
+        <source>2. Which glove?</source>
+        <translation>2. ¿Qué guante?</translation>
+    </message>
+    <message>
+        <source>Find my glove &amp;automatically</source>
+        <translation>Buscar mi guante &amp;automáticamente</translation>
+    </message>
+    <message>
+        <source>Glove on &amp;port:</source>
+        <translation>Guante en el &amp;puerto:</translation>
+    </message>
+    <message>
+        <source>&amp;Simulated glove (no glove needed)</source>
+        <translation>Guante &amp;simulado (sin guante de verdad)</translation>
+    </message>
+    <message>
+        <source>&amp;Refresh ports</source>
+        <translation>Actualizar pue&amp;rtos</translation>
+    </message>
+    <message>
+        <source>12 sensors (full)</source>
+        <translation>12 sensores (completo)</translation>
+    </message>
+    <message>
+        <source>6 sensors (reduced)</source>
+        <translation>6 sensores (reducido)</translation>
+    </message>
+    <message>
+        <source>simulated glove layout</source>
+        <translation>disposición del guante simulado</translation>
+    </message>
+    <message>
+        <source>&amp;Connect the glove</source>
+        <translation>Co&amp;nectar el guante</translation>
+    </message>
+    <message>
+        <source>Calibrate the glove…</source>
+        <translation>Calibrar el guante…</translation>
+    </message>
+    <message>
+        <source>Start exercising  ▶</source>
+        <translation>Empezar el ejercicio  ▶</translation>
+    </message>
+    <message>
+        <source>Hand length {mm} mm</source>
+        <translation>Longitud de la mano {mm} mm</translation>
+    </message>
+    <message>
+        <source>Hand length not measured</source>
+        <translation>Longitud de la mano sin medir</translation>
+    </message>
+    <message>
+        <source>No patients yet: type a name and press Add patient.</source>
+        <translation>Aún no hay pacientes: escriba un nombre y pulse «Añadir paciente».</translation>
+    </message>
+    <message>
+        <source>{name}: hand length {mm} mm.</source>
+        <translation>{name}: longitud de la mano {mm} mm.</translation>
+    </message>
+    <message>
+        <source>{name}: hand length not measured; an average hand is used.</source>
+        <translation>{name}: longitud de la mano sin medir; se usa una mano media.</translation>
+    </message>
+    <message>
+        <source>Type the new patient&apos;s name first.</source>
+        <translation>Escriba primero el nombre del paciente nuevo.</translation>
+    </message>
+    <message>
+        <source>{name} was added, hand length {mm} mm.</source>
+        <translation>Se ha añadido a {name}, longitud de la mano {mm} mm.</translation>
+    </message>
+    <message>
+        <source>{name} was added.</source>
+        <translation>Se ha añadido a {name}.</translation>
+    </message>
+    <message>
+        <source>Cannot read the patients: {reason}</source>
+        <translation>No se pueden leer los pacientes: {reason}</translation>
+    </message>
+    <message>
+        <source>Cannot list the serial ports: {reason}</source>
+        <translation>No se pueden listar los puertos serie: {reason}</translation>
+    </message>
+    <message>
+        <source>Glove found on {port}.</source>
+        <translation>Guante encontrado en {port}.</translation>
+    </message>
+    <message>
+        <source>No glove recognised among the serial ports; choose its port, or use the simulated glove.</source>
+        <translation>No se ha reconocido ningún guante en los puertos serie; elija su puerto o use el guante simulado.</translation>
+    </message>
+    <message>
+        <source>⚠ No glove found. Plug it in and press Refresh ports, or use the simulated glove.</source>
+        <translation>⚠ No se ha encontrado ningún guante. Conéctelo y pulse «Actualizar puertos», o use el guante simulado.</translation>
+    </message>
+    <message>
+        <source>Connecting…</source>
+        <translation>Conectando…</translation>
+    </message>
+    <message>
+        <source>&amp;Disconnect</source>
+        <translation>&amp;Desconectar</translation>
+    </message>
+    <message>
+        <source>full</source>
+        <translation>completa</translation>
+    </message>
+    <message>
+        <source>reduced</source>
+        <translation>reducida</translation>
+    </message>
+    <message>
+        <source>Glove {serial}: {n} sensors ({layout} layout), {rate} samples per second.</source>
+        <translation>Guante {serial}: {n} sensores (disposición {layout}), {rate} muestras por segundo.</translation>
+    </message>
+    <message>
+        <source>Choose or add a patient first</source>
+        <translation>Elija o añada primero un paciente</translation>
+    </message>
+</context>
+<context>
+    <name>StepPicture</name>
+    <message>
+        <source>six poses, each held still</source>
+        <translation>seis posturas, cada una quieta</translation>
+    </message>
+</context>
+<context>
+    <name>StepRow</name>
+    <message>
+        <source>{step} progress</source>
+        <translation>progreso: {step}</translation>
+    </message>
+</context>
+<context>
+    <name>SyncStatusLabel</name>
+    <message>
+        <source>clinic sync state</source>
+        <translation>estado de la sincronización con la clínica</translation>
+    </message>
+    <message>
+        <source>Clinic: checking…</source>
+        <translation>Clínica: comprobando…</translation>
+    </message>
+    <message>
+        <source>Clinic: {status}</source>
+        <translation>Clínica: {status}</translation>
+    </message>
+</context>
+<context>
+    <name>TodaysPlan</name>
+    <message>
+        <source>Today&apos;s exercises</source>
+        <translation>Los ejercicios de hoy</translation>
+    </message>
+    <message>
+        <source>today&apos;s plan</source>
+        <translation>plan de hoy</translation>
+    </message>
+    <message>
+        <source>this week</source>
+        <translation>esta semana</translation>
+    </message>
+    <message>
+        <source>Set the home pro&amp;gram…</source>
+        <translation>Fijar el pro&amp;grama en casa…</translation>
+    </message>
+    <message>
+        <source>For the therapist: the exercises, how often, from when</source>
+        <translation>Para el terapeuta: los ejercicios, cuántas veces, desde cuándo</translation>
+    </message>
+    <message>
+        <source>Cannot read today&apos;s plan: {reason}</source>
+        <translation>No se puede leer el plan de hoy: {reason}</translation>
+    </message>
+    <message>
+        <source>Choose a patient to see their exercises for today.</source>
+        <translation>Elija un paciente para ver sus ejercicios de hoy.</translation>
+    </message>
+    <message>
+        <source>No exercise program for today.</source>
+        <translation>Hoy no hay programa de ejercicios.</translation>
+    </message>
+    <message>
+        <source>A session: {exercises}.</source>
+        <translation>Una sesión: {exercises}.</translation>
+    </message>
+    <message>
+        <source>{exercise}, {n} repetitions</source>
+        <translation>{exercise}, {n} repeticiones</translation>
+    </message>
+    <message>
+        <source>This week: {done} of {prescribed} sessions done</source>
+        <translation>Esta semana: {done} de {prescribed} sesiones hechas</translation>
+    </message>
+    <message>
+        <source>Note from your therapist: {notes}</source>
+        <translation>Nota de su terapeuta: {notes}</translation>
+    </message>
+    <message>
+        <source>{done} of {per_day} done</source>
+        <translation>{done} de {per_day} hechas</translation>
+    </message>
+    <message>
+        <source>({n} more than asked)</source>
+        <translation>({n} más de lo pedido)</translation>
+    </message>
+    <message>
+        <source>{n} stopped early</source>
+        <translation>{n} paradas antes</translation>
+    </message>
+</context>
+<context>
+    <name>WhichHand</name>
+    <message>
+        <source>This glove does not say which hand it is for. Which hand is wearing the glove?</source>
+        <translation>Este guante no dice para qué mano es. ¿En qué mano lleva el guante?</translation>
+    </message>
+    <message>
+        <source>which hand question</source>
+        <translation>pregunta: qué mano</translation>
+    </message>
+    <message>
+        <source>&amp;Left hand</source>
+        <translation>Mano &amp;izquierda</translation>
+    </message>
+    <message>
+        <source>the left hand is wearing the glove</source>
+        <translation>el guante está en la mano izquierda</translation>
+    </message>
+    <message>
+        <source>&amp;Right hand</source>
+        <translation>Mano &amp;derecha</translation>
+    </message>
+    <message>
+        <source>the right hand is wearing the glove</source>
+        <translation>el guante está en la mano derecha</translation>
+    </message>
+</context>
+<context>
+    <name>cues</name>
+    <message>
+        <source>make a fist</source>
+        <translation>cierre el puño</translation>
+    </message>
+    <message>
+        <source>point your index finger</source>
+        <translation>señale con el dedo índice</translation>
+    </message>
+    <message>
+        <source>open your hand wide</source>
+        <translation>abra bien la mano</translation>
+    </message>
+    <message>
+        <source>pinch thumb and index</source>
+        <translation>junte el pulgar y el índice</translation>
+    </message>
+    <message>
+        <source>thumbs up</source>
+        <translation>pulgar arriba</translation>
+    </message>
+    <message>
+        <source>Hand flat and still</source>
+        <translation>Mano plana y quieta</translation>
+    </message>
+    <message>
+        <source>Relax</source>
+        <translation>Relájese</translation>
+    </message>
+    <message>
+        <source>Go: {gesture}</source>
+        <translation>Ya: {gesture}</translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation>Mantenga</translation>
+    </message>
+    <message>
+        <source>Rest</source>
+        <translation>Descanso</translation>
+    </message>
+    <message>
+        <source>On average you moved about {percent} % of the way to the target posture</source>
+        <translation>De media llegó a cerca del {percent} % del camino hasta la postura objetivo</translation>
+    </message>
+    <message>
+        <source> (an estimate, give or take {percent} %: the glove cannot see every joint of your fingers)</source>
+        <translation> (una estimación, ± {percent} %: el guante no ve todas las articulaciones de sus dedos)</translation>
+    </message>
+    <message>
+        <source> (an estimate: the glove cannot see every joint of your fingers)</source>
+        <translation> (una estimación: el guante no ve todas las articulaciones de sus dedos)</translation>
+    </message>
+    <message>
+        <source>The session could not be saved completely: {reason}</source>
+        <translation>La sesión no se pudo guardar por completo: {reason}</translation>
+    </message>
+    <message>
+        <source>Well done: you finished all {n} repetitions.</source>
+        <translation>¡Muy bien! Ha terminado las {n} repeticiones.</translation>
+    </message>
+    <message>
+        <source>The session stopped after {n} of {planned} repetitions. What you did is saved.</source>
+        <translation>La sesión se detuvo tras {n} de {planned} repeticiones. Lo que hizo está guardado.</translation>
+    </message>
+    <message>
+        <source>The session stopped before the first repetition was measured.</source>
+        <translation>La sesión se detuvo antes de medir la primera repetición.</translation>
+    </message>
+    <message>
+        <source>You reached the target every time ({ok} of {n}).</source>
+        <translation>Alcanzó el objetivo cada vez ({ok} de {n}).</translation>
+    </message>
+    <message>
+        <source>You reached the target in {ok} of {n} repetitions.</source>
+        <translation>Alcanzó el objetivo en {ok} de {n} repeticiones.</translation>
+    </message>
+    <message>
+        <source>The target was not reached this time (0 of {n}). Every attempt trains your hand.</source>
+        <translation>Esta vez no alcanzó el objetivo (0 de {n}). Cada intento entrena su mano.</translation>
+    </message>
+    <message>
+        <source>You started moving {seconds} s after “Go”, on average.</source>
+        <translation>De media empezó a moverse {seconds} s después de «Ya».</translation>
+    </message>
+    <message>
+        <source>No movement was seen in 1 repetition.</source>
+        <translation>En 1 repetición no se vio ningún movimiento.</translation>
+    </message>
+    <message>
+        <source>No movement was seen in {n} repetitions.</source>
+        <translation>En {n} repeticiones no se vio ningún movimiento.</translation>
+    </message>
+    <message>
+        <source>Your fingers bent to about {percent} % of a typical full range</source>
+        <translation>Sus dedos se doblaron cerca del {percent} % del rango completo habitual</translation>
+    </message>
+    <message>
+        <source> (an estimate, give or take {percent} %: the glove cannot see your finger tips)</source>
+        <translation> (una estimación, ± {percent} %: el guante no ve las puntas de sus dedos)</translation>
+    </message>
+    <message>
+        <source>Your therapist can see the details under Progress.</source>
+        <translation>Su terapeuta puede ver los detalles en Progreso.</translation>
+    </message>
+</context>
+<context>
+    <name>joints</name>
+    <message>
+        <source>estimated</source>
+        <translation>estimado</translation>
+    </message>
+    <message>
+        <source>thumb</source>
+        <translation>pulgar</translation>
+    </message>
+    <message>
+        <source>index</source>
+        <translation>índice</translation>
+    </message>
+    <message>
+        <source>middle</source>
+        <translation>corazón</translation>
+    </message>
+    <message>
+        <source>ring</source>
+        <translation>anular</translation>
+    </message>
+    <message>
+        <source>little</source>
+        <translation>meñique</translation>
+    </message>
+    <message>
+        <source>{digit} {joint} flexion</source>
+        <translation>{digit} {joint} flexión</translation>
+    </message>
+    <message>
+        <source>{digit} {joint} abduction</source>
+        <translation>{digit} {joint} abducción</translation>
+    </message>
+</context>
+<context>
+    <name>marks</name>
+    <message>
+        <source>Connected</source>
+        <translation>Conectado</translation>
+    </message>
+    <message>
+        <source>Connecting…</source>
+        <translation>Conectando…</translation>
+    </message>
+    <message>
+        <source>Lost</source>
+        <translation>Perdido</translation>
+    </message>
+    <message>
+        <source>Reconnecting…</source>
+        <translation>Reconectando…</translation>
+    </message>
+    <message>
+        <source>Ended</source>
+        <translation>Terminado</translation>
+    </message>
+    <message>
+        <source>Not connected</source>
+        <translation>No conectado</translation>
+    </message>
+    <message>
+        <source>Good</source>
+        <translation>Bien</translation>
+    </message>
+    <message>
+        <source>Repeat</source>
+        <translation>Repetir</translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation>Revisar</translation>
+    </message>
+</context>
+<context>
+    <name>protocols</name>
+    <message>
+        <source>Fist clench</source>
+        <translation>Cerrar el puño</translation>
+    </message>
+    <message>
+        <source>Index point (&quot;number one&quot;)</source>
+        <translation>Señalar con el índice («número uno»)</translation>
+    </message>
+    <message>
+        <source>Range of motion: open and close every finger fully</source>
+        <translation>Amplitud de movimiento: abrir y cerrar del todo cada dedo</translation>
+    </message>
+    <message>
+        <source>Lay your hand flat on the table, fingers straight and together, and keep it still.</source>
+        <translation>Ponga la mano plana sobre la mesa, con los dedos rectos y juntos, y no la mueva.</translation>
+    </message>
+    <message>
+        <source>Relax your hand on the table.</source>
+        <translation>Relaje la mano sobre la mesa.</translation>
+    </message>
+    <message>
+        <source>Relax your hand.</source>
+        <translation>Relaje la mano.</translation>
+    </message>
+    <message>
+        <source>Make a fist: close all your fingers, thumb over them. Go!</source>
+        <translation>Cierre el puño: doble todos los dedos, con el pulgar encima. ¡Ya!</translation>
+    </message>
+    <message>
+        <source>Close your hand as tightly as you can: bend every finger fully. Go!</source>
+        <translation>Cierre la mano lo más fuerte que pueda: doble del todo cada dedo. ¡Ya!</translation>
+    </message>
+    <message>
+        <source>Open your hand as wide as you can: straighten and spread every finger. Go!</source>
+        <translation>Abra la mano todo lo que pueda: estire y separe cada dedo. ¡Ya!</translation>
+    </message>
+    <message>
+        <source>Point with your index finger: curl the other fingers in, keep the index straight. Go!</source>
+        <translation>Señale con el índice: doble los otros dedos y mantenga el índice recto. ¡Ya!</translation>
+    </message>
+    <message>
+        <source>Hold it.</source>
+        <translation>Manténgalo.</translation>
+    </message>
+    <message>
+        <source>Open your hand and relax.</source>
+        <translation>Abra la mano y relájese.</translation>
+    </message>
+    <message>
+        <source>Rest.</source>
+        <translation>Descanse.</translation>
+    </message>
+</context>
+<context>
+    <name>summaries</name>
+    <message>
+        <source>Total active motion</source>
+        <translation>Movimiento activo total (TAM)</translation>
+    </message>
+    <message>
+        <source>% of normal</source>
+        <translation>% de lo normal</translation>
+    </message>
+    <message>
+        <source>Active range of motion</source>
+        <translation>Amplitud activa de movimiento</translation>
+    </message>
+    <message>
+        <source>Repetitions that reached the target</source>
+        <translation>Repeticiones que alcanzaron el objetivo</translation>
+    </message>
+    <message>
+        <source>Peak speed</source>
+        <translation>Velocidad máxima</translation>
+    </message>
+    <message>
+        <source>Smoothness (SPARC, closer to 0 is smoother)</source>
+        <translation>Suavidad (SPARC, más cerca de 0 es más suave)</translation>
+    </message>
+    <message>
+        <source>Reaction time</source>
+        <translation>Tiempo de reacción</translation>
+    </message>
+</context>
+</TS>

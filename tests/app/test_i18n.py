@@ -1,0 +1,199 @@
+"""The window in the patient's language (issue 17): the translation files complete and compiled, the window
+built in German and in Spanish, numbers and dates in the locale's format, the language chosen in the window.
+
+The completeness check runs lupdate over the code exactly as ``make translations`` does, on copies of the .ts
+files, so a text added without its translation, or one left behind after its code went, fails here.
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import sys
+from datetime import date
+from pathlib import Path
+
+import pytest
+
+from assessment.translations import LANGUAGES, SOURCE_LANGUAGE, read_ts
+
+ROOT = Path(__file__).resolve().parents[2]
+FOLDER = ROOT / "resources" / "translations"
+TRANSLATED = [code for code in LANGUAGES if code != SOURCE_LANGUAGE]
+BIN = Path(sys.executable).parent
+# The same call as the Makefile's `translations` target.
+LUPDATE_ARGS = ["-extensions", "py", "-locations", "none", "-no-obsolete", "-source-language", "en",
+                "app", "assessment"]
+PLACEHOLDER = re.compile(r"\{[a-z_]*\}|%\d|%n")
+
+
+def _tool(name: str) -> str:
+    path = BIN / name
+    if not path.exists():
+        found = shutil.which(name)
+        if found is None:
+            pytest.fail(f"{name} is missing: it comes with PySide6-Essentials")
+        return found
+    return str(path)
+
+
+def _messages(ts: Path) -> list[tuple[str, str, str | None, str]]:
+    """(context, source, translation type, translation) of every message of a .ts file."""
+    import xml.etree.ElementTree as ET
+
+    out = []
+    for context in ET.parse(ts).getroot().iter("context"):
+        for message in context.iter("message"):
+            translation = message.find("translation")
+            out.append((context.findtext("name"), message.findtext("source"), translation.get("type"),
+                        translation.text or ""))
+    return out
+
+
+@pytest.fixture(scope="module")
+def regenerated(tmp_path_factory) -> dict[str, Path]:
+    """Copies of the .ts files brought up to date with the code by lupdate."""
+    folder = tmp_path_factory.mktemp("ts")
+    copies = {code: folder / f"glove_rehab_{code}.ts" for code in TRANSLATED}
+    for code, copy in copies.items():
+        shutil.copy(FOLDER / copy.name, copy)
+    subprocess.run([_tool("pyside6-lupdate"), *LUPDATE_ARGS, "-ts", *map(str, copies.values())], cwd=ROOT,
+                   check=True, capture_output=True)
+    return copies
+
+
+@pytest.mark.parametrize("code", TRANSLATED)
+def test_every_text_of_the_code_is_translated_and_none_is_left_over(code, regenerated):
+    committed = _messages(FOLDER / f"glove_rehab_{code}.ts")
+    fresh = _messages(regenerated[code])
+    assert len(committed) > 100
+    new = sorted({(c, s) for c, s, _, _ in fresh} - {(c, s) for c, s, _, _ in committed})
+    assert not new, f"texts not yet in the {code} file (run `make translations` and translate them): {new[:10]}"
+    left = sorted((c, s) for c, s, kind, _ in fresh if kind in ("vanished", "obsolete"))
+    assert not left, f"texts no longer in the code (run `make translations`): {left[:10]}"
+    unfinished = [(c, s) for c, s, kind, text in committed if kind is not None or not text.strip()]
+    assert not unfinished, f"untranslated in {code}: {unfinished[:10]}"
+
+
+@pytest.mark.parametrize("code", TRANSLATED)
+def test_every_translation_keeps_the_placeholders_and_the_mnemonic_of_its_source(code):
+    for context, source, _, text in _messages(FOLDER / f"glove_rehab_{code}.ts"):
+        assert sorted(PLACEHOLDER.findall(source)) == sorted(PLACEHOLDER.findall(text)), (context, source, text)
+        # A keyboard mnemonic (&A) in the source needs one in the translation; "&&" is a plain ampersand.
+        has = lambda s: "&" in s.replace("&&", "")  # noqa: E731
+        assert has(source) == has(text), (context, source, text)
+
+
+@pytest.mark.parametrize("code", TRANSLATED)
+def test_the_committed_qm_file_is_the_compiled_ts_file(code, tmp_path):
+    qm = tmp_path / f"glove_rehab_{code}.qm"
+    subprocess.run([_tool("pyside6-lrelease"), str(FOLDER / f"glove_rehab_{code}.ts"), "-qm", str(qm)],
+                   check=True, capture_output=True)
+    assert qm.read_bytes() == (FOLDER / qm.name).read_bytes(), "run `make translations` and commit the .qm"
+
+
+@pytest.fixture
+def language(qapp):
+    """``language(code)``: install the translators and locale of ``code``; English again afterwards."""
+    from app.i18n import apply_language
+
+    yield apply_language
+    apply_language(SOURCE_LANGUAGE)
+
+
+def _texts(widget) -> set[str]:
+    from PySide6.QtWidgets import QAbstractButton, QGroupBox, QLabel
+
+    texts = set()
+    for kind, read in ((QLabel, "text"), (QAbstractButton, "text"), (QGroupBox, "title")):
+        for child in widget.findChildren(kind):
+            texts.add(getattr(child, read)())
+    return texts
+
+
+@pytest.mark.parametrize("code, words", [
+    ("de", {"Übung", "Kein Patient gewählt", "Fortschritt", "Kalibrieren"}),
+    ("es", {"Ejercicio", "Ningún paciente elegido", "Progreso", "Calibrar"}),
+])
+def test_the_main_window_is_built_in_german_and_in_spanish(code, words, language, make_window, qtbot):
+    language(code)
+    window = make_window()
+    shown = " ".join(_texts(window))
+    assert all(w in shown for w in words), (words, shown[:400])
+    assert window.session_view.title == {"de": "Übung", "es": "Ejercicio"}[code]
+    translations = read_ts(FOLDER / f"glove_rehab_{code}.ts")
+    session = _texts(window.session_view)
+    assert translations[("SessionView", "Press Start when you are ready")] in session
+    assert window.menuBar().actions()[0].text() == translations[("MainWindow", "&Help")]
+
+
+def test_numbers_and_dates_follow_the_locale(language):
+    from app.i18n import number, short_date
+    from app.views.cues import summary_lines
+
+    summary = {"protocol": "fist_clench", "reps_planned": 2, "complete": True,
+               "repetitions": [{"success": True, "detected": True, "attainment": 0.9, "reaction_time_s": 0.45}] * 2}
+    language("de")
+    assert number(12.5) == "12,5" and number(1234.5) == "1234,5"
+    assert short_date(date(2026, 12, 5)) == "05.12.26"
+    lines = summary_lines(summary)
+    assert "Gut gemacht! Sie haben alle 2 Wiederholungen geschafft." in lines
+    assert any("0,5 s nach „Los“" in line for line in lines), lines
+    language("es")
+    assert number(12.5) == "12,5" and short_date(date(2026, 12, 5)) == "5/12/26"
+    language("en")
+    assert number(12.5) == "12.5" and short_date(date(2026, 12, 5)) == "12/5/26"
+    assert any("0.5 s after “Go”" in line for line in summary_lines(summary))
+
+
+def test_the_language_comes_from_the_setting_else_the_system(settings_path):
+    from PySide6.QtCore import QLocale
+
+    from app import settings as keys
+    from app.i18n import chosen_language, system_language
+    from app.settings import open_settings
+
+    settings = open_settings(settings_path)
+    system = QLocale.system().name().split("_")[0]
+    assert system_language() == (system if system in LANGUAGES else "en")
+    assert chosen_language(settings) == system_language()  # "" (not chosen): the system's
+    keys.write(settings, keys.UI_LANGUAGE, "es")
+    assert chosen_language(settings) == "es"
+    assert chosen_language(settings, "de") == "de"  # --language wins for the run
+    keys.write(settings, keys.UI_LANGUAGE, "xx")  # unknown: the system's again
+    assert chosen_language(settings) == system_language()
+
+
+def test_choosing_a_language_builds_the_window_again_in_it(qtbot, qapp, db_path, settings_path, language):
+    from PySide6.QtCore import QCoreApplication, QEvent
+
+    from app import settings as keys
+    from app.context import AppContext
+    from app.gui import open_main_window
+    from app.settings import open_settings
+    from app.widgets.language_choice import LanguageChoice
+
+    def ctx():
+        c = AppContext(open_settings(settings_path), db_path, sim_speed="8")
+        c.set_source("sim", sim_layout="full")
+        return c
+
+    shown = open_main_window(ctx, "en")
+    first = shown[0]
+    qtbot.waitExposed(first)
+    assert first.session_view.title == "Exercise"
+    choice = LanguageChoice(first.ctx.settings)
+    qtbot.addWidget(choice)
+    assert choice.accessibleName() and choice.minimumHeight() >= 44
+    assert [choice.itemText(i) for i in range(1, choice.count())] == ["English", "Deutsch", "Español"]
+    choice.language_chosen.connect(first.change_language)
+    choice.setCurrentIndex(choice.findData("de"))
+    choice.activated.emit(choice.currentIndex())  # as a click on the item does
+    second = shown[0]
+    assert second is not first and second.isVisible()
+    assert keys.read(second.ctx.settings, keys.UI_LANGUAGE) == "de"
+    assert second.session_view.title == "Übung" and not first.ctx.engine.running
+    second.close()
+    second.deleteLater()
+    QCoreApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)
