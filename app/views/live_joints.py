@@ -66,6 +66,14 @@ def joint_label(name: str) -> str:
     return QCoreApplication.translate("joints", "{digit} {joint} abduction").format(digit=digit, joint=joint)
 
 
+def joint_only_label(name: str) -> str:
+    """``index_mcp_flex`` -> ``MCP flexion``: a joint under its digit's heading (German digit names are long)."""
+    parts = name.split("_")
+    if parts[-1] == "flex":
+        return QCoreApplication.translate("joints", "{joint} flexion").format(joint=parts[1].upper())
+    return QCoreApplication.translate("joints", "{joint} abduction").format(joint=parts[1].upper())
+
+
 def short_label(name: str) -> str:
     """``index_mcp_flex`` -> ``index MCP``; ``index_mcp_abd`` -> ``index MCP abd``."""
     parts = name.split("_")
@@ -93,7 +101,7 @@ class LiveJointsView(QWidget):
             header.setFont(f)
             self.joint_list.addItem(header)
             for name in DIGIT_JOINTS[digit]:
-                item = QListWidgetItem("   " + joint_label(name))
+                item = QListWidgetItem("   " + joint_only_label(name))  # under its digit's heading
                 item.setData(Qt.ItemDataRole.UserRole, name)
                 item.setFlags(Qt.ItemFlag.ItemIsEnabled | Qt.ItemFlag.ItemIsUserCheckable
                               | Qt.ItemFlag.ItemIsSelectable)

@@ -5,7 +5,7 @@
     <name>AboutDialog</name>
     <message>
         <source>Patient data stays on this computer: nothing is sent anywhere. The session database and every recording, calibration, export and report the program writes are readable by you only.</source>
-        <translation>Die Daten der Patienten bleiben auf diesem Computer: Nichts wird verschickt. Die Datenbank der Übungen und jede Aufnahme, Kalibrierung, jeder Export und Bericht des Programms sind nur für Sie lesbar.</translation>
+        <translation>Die Daten der Patienten bleiben auf diesem Computer: Nichts wird verschickt. Die Datenbank der Sitzungen und jede Aufnahme, Kalibrierung, jeder Export und Bericht des Programms sind nur für Sie lesbar.</translation>
     </message>
     <message>
         <source>Hand rehabilitation at home after stroke, with an IMU data glove.</source>
@@ -17,7 +17,7 @@
     </message>
     <message>
         <source>Session database:</source>
-        <translation>Datenbank der Übungen:</translation>
+        <translation>Datenbank der Sitzungen:</translation>
     </message>
     <message>
         <source>Settings:</source>
@@ -395,7 +395,7 @@ letzte 4 Wochen</translation>
     </message>
     <message>
         <source>Stroke affected:</source>
-        <translation>Vom Schlaganfall betroffen:</translation>
+        <translation>Betroffene Seite:</translation>
     </message>
     <message>
         <source>Exercising today:</source>
@@ -468,7 +468,7 @@ letzte 4 Wochen</translation>
     </message>
     <message>
         <source>&amp;Connect the glove</source>
-        <translation>Handschuh &amp;verbinden</translation>
+        <translation>&amp;Verbinden</translation>
     </message>
     <message>
         <source>angle</source>
@@ -500,7 +500,7 @@ letzte 4 Wochen</translation>
     </message>
     <message>
         <source>Connect the glove to see its joints.</source>
-        <translation>Verbinden Sie den Handschuh, um die Gelenke zu sehen.</translation>
+        <translation>Zum Ansehen den Handschuh verbinden.</translation>
     </message>
 </context>
 <context>
@@ -919,7 +919,7 @@ Norm</translation>
     </message>
     <message>
         <source>Repetitio&amp;ns</source>
-        <translation>&amp;Wiederholungen</translation>
+        <translation>&amp;Wdh.</translation>
     </message>
     <message>
         <source>R&amp;anges</source>
@@ -935,7 +935,7 @@ Norm</translation>
     </message>
     <message>
         <source>A&amp;dherence</source>
-        <translation>&amp;Therapietreue</translation>
+        <translation>E&amp;inhaltung</translation>
     </message>
     <message>
         <source>each figure over the sessions, at their dates</source>
@@ -1269,7 +1269,7 @@ Norm</translation>
     </message>
     <message>
         <source>New patient&apos;s name</source>
-        <translation>Name des neuen Patienten</translation>
+        <translation>Name</translation>
     </message>
     <message>
         <source>new patient name</source>
@@ -1313,15 +1313,15 @@ Norm</translation>
     </message>
     <message>
         <source>Glove on &amp;port:</source>
-        <translation>Handschuh am A&amp;nschluss:</translation>
+        <translation>Am A&amp;nschluss:</translation>
     </message>
     <message>
         <source>&amp;Simulated glove (no glove needed)</source>
-        <translation>&amp;Simulierter Handschuh (ohne echten Handschuh)</translation>
+        <translation>&amp;Simulierter Handschuh (ohne echten)</translation>
     </message>
     <message>
         <source>&amp;Refresh ports</source>
-        <translation>Anschlüsse neu s&amp;uchen</translation>
+        <translation>Neu s&amp;uchen</translation>
     </message>
     <message>
         <source>12 sensors (full)</source>
@@ -1337,7 +1337,7 @@ Norm</translation>
     </message>
     <message>
         <source>&amp;Connect the glove</source>
-        <translation>Handschuh &amp;verbinden</translation>
+        <translation>&amp;Verbinden</translation>
     </message>
     <message>
         <source>Calibrate the glove…</source>
@@ -1357,7 +1357,7 @@ Norm</translation>
     </message>
     <message>
         <source>No patients yet: type a name and press Add patient.</source>
-        <translation>Noch keine Patienten: Geben Sie einen Namen ein und drücken Sie „Patient hinzufügen“.</translation>
+        <translation>Noch keine Patienten: Namen eingeben und „Patient hinzufügen“ drücken.</translation>
     </message>
     <message>
         <source>{name}: hand length {mm} mm.</source>
@@ -1365,7 +1365,7 @@ Norm</translation>
     </message>
     <message>
         <source>{name}: hand length not measured; an average hand is used.</source>
-        <translation>{name}: Handlänge nicht gemessen. Eine mittlere Hand wird verwendet.</translation>
+        <translation>{name}: Handlänge nicht gemessen; es gilt eine mittlere Hand.</translation>
     </message>
     <message>
         <source>Type the new patient&apos;s name first.</source>
@@ -1393,11 +1393,11 @@ Norm</translation>
     </message>
     <message>
         <source>No glove recognised among the serial ports; choose its port, or use the simulated glove.</source>
-        <translation>An keinem Anschluss wurde ein Handschuh erkannt. Wählen Sie seinen Anschluss, oder nehmen Sie den simulierten Handschuh.</translation>
+        <translation>Kein Handschuh erkannt. Wählen Sie seinen Anschluss oder den simulierten Handschuh.</translation>
     </message>
     <message>
         <source>⚠ No glove found. Plug it in and press Refresh ports, or use the simulated glove.</source>
-        <translation>⚠ Kein Handschuh gefunden. Schließen Sie ihn an und drücken Sie „Anschlüsse neu suchen“. Oder nehmen Sie den simulierten Handschuh.</translation>
+        <translation>⚠ Kein Handschuh gefunden. Anschließen und „Neu suchen“ drücken, oder den simulierten nehmen.</translation>
     </message>
     <message>
         <source>Connecting…</source>
@@ -1547,19 +1547,19 @@ Norm</translation>
     <name>cues</name>
     <message>
         <source>make a fist</source>
-        <translation>Machen Sie eine Faust</translation>
+        <translation>Faust machen</translation>
     </message>
     <message>
         <source>point your index finger</source>
-        <translation>Zeigen Sie mit dem Zeigefinger</translation>
+        <translation>Mit dem Zeigefinger zeigen</translation>
     </message>
     <message>
         <source>open your hand wide</source>
-        <translation>Öffnen Sie die Hand weit</translation>
+        <translation>Hand weit öffnen</translation>
     </message>
     <message>
         <source>pinch thumb and index</source>
-        <translation>Daumen und Zeigefinger zusammen</translation>
+        <translation>Daumen an Zeigefinger</translation>
     </message>
     <message>
         <source>thumbs up</source>
@@ -1587,15 +1587,15 @@ Norm</translation>
     </message>
     <message>
         <source>On average you moved about {percent} % of the way to the target posture</source>
-        <translation>Im Durchschnitt haben Sie etwa {percent} % des Weges zur Zielhaltung geschafft</translation>
+        <translation>Im Mittel schafften Sie etwa {percent}&#xa0;% des Weges zum Ziel</translation>
     </message>
     <message>
         <source> (an estimate, give or take {percent} %: the glove cannot see every joint of your fingers)</source>
-        <translation> (geschätzt, etwa ± {percent} %: Der Handschuh sieht nicht jedes Gelenk Ihrer Finger)</translation>
+        <translation> (geschätzt, ±&#xa0;{percent}&#xa0;%: Der Handschuh sieht nicht jedes Fingergelenk)</translation>
     </message>
     <message>
         <source> (an estimate: the glove cannot see every joint of your fingers)</source>
-        <translation> (geschätzt: Der Handschuh sieht nicht jedes Gelenk Ihrer Finger)</translation>
+        <translation> (geschätzt: Der Handschuh sieht nicht jedes Fingergelenk)</translation>
     </message>
     <message>
         <source>The session could not be saved completely: {reason}</source>
@@ -1619,7 +1619,7 @@ Norm</translation>
     </message>
     <message>
         <source>You reached the target in {ok} of {n} repetitions.</source>
-        <translation>Sie haben das Ziel in {ok} von {n} Wiederholungen erreicht.</translation>
+        <translation>Sie haben das Ziel {ok} von {n} Mal erreicht.</translation>
     </message>
     <message>
         <source>The target was not reached this time (0 of {n}). Every attempt trains your hand.</source>
@@ -1627,7 +1627,7 @@ Norm</translation>
     </message>
     <message>
         <source>You started moving {seconds} s after “Go”, on average.</source>
-        <translation>Sie haben im Durchschnitt {seconds} s nach „Los“ angefangen.</translation>
+        <translation>Sie begannen im Mittel {seconds}&#xa0;s nach „Los“.</translation>
     </message>
     <message>
         <source>No movement was seen in 1 repetition.</source>
@@ -1639,15 +1639,15 @@ Norm</translation>
     </message>
     <message>
         <source>Your fingers bent to about {percent} % of a typical full range</source>
-        <translation>Ihre Finger haben sich auf etwa {percent} % des üblichen vollen Bereichs gebeugt</translation>
+        <translation>Ihre Finger beugten sich etwa {percent}&#xa0;% so weit wie üblich</translation>
     </message>
     <message>
         <source> (an estimate, give or take {percent} %: the glove cannot see your finger tips)</source>
-        <translation> (geschätzt, etwa ± {percent} %: Der Handschuh sieht Ihre Fingerspitzen nicht)</translation>
+        <translation> (geschätzt, ±&#xa0;{percent}&#xa0;%: Der Handschuh sieht die Fingerspitzen nicht)</translation>
     </message>
     <message>
         <source>Your therapist can see the details under Progress.</source>
-        <translation>Ihre Therapeutin oder Ihr Therapeut sieht die Einzelheiten unter Fortschritt.</translation>
+        <translation>Ihr Therapieteam sieht die Details unter Fortschritt.</translation>
     </message>
 </context>
 <context>
@@ -1683,6 +1683,14 @@ Norm</translation>
     <message>
         <source>{digit} {joint} abduction</source>
         <translation>{digit} {joint} Abspreizung</translation>
+    </message>
+    <message>
+        <source>{joint} flexion</source>
+        <translation>{joint} Beugung</translation>
+    </message>
+    <message>
+        <source>{joint} abduction</source>
+        <translation>{joint} Abspreizung</translation>
     </message>
 </context>
 <context>

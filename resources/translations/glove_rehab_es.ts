@@ -395,7 +395,7 @@ last 4 weeks</source>
     </message>
     <message>
         <source>Stroke affected:</source>
-        <translation>Afectada por el ictus:</translation>
+        <translation>Lado del ictus:</translation>
     </message>
     <message>
         <source>Exercising today:</source>
@@ -452,7 +452,7 @@ last 4 weeks</source>
     <name>LiveJointsView</name>
     <message>
         <source>Live joints</source>
-        <translation>Articulaciones en vivo</translation>
+        <translation>Dedos en vivo</translation>
     </message>
     <message>
         <source>joints to plot</source>
@@ -468,7 +468,7 @@ last 4 weeks</source>
     </message>
     <message>
         <source>&amp;Connect the glove</source>
-        <translation>Co&amp;nectar el guante</translation>
+        <translation>Co&amp;nectar</translation>
     </message>
     <message>
         <source>angle</source>
@@ -500,7 +500,7 @@ last 4 weeks</source>
     </message>
     <message>
         <source>Connect the glove to see its joints.</source>
-        <translation>Conecte el guante para ver sus articulaciones.</translation>
+        <translation>Conecte el guante para ver los dedos.</translation>
     </message>
 </context>
 <context>
@@ -919,11 +919,11 @@ norma</translation>
     </message>
     <message>
         <source>Repetitio&amp;ns</source>
-        <translation>Repe&amp;ticiones</translation>
+        <translation>Re&amp;p.</translation>
     </message>
     <message>
         <source>R&amp;anges</source>
-        <translation>&amp;Amplitudes</translation>
+        <translation>R&amp;angos</translation>
     </message>
     <message>
         <source>&amp;Fingers</source>
@@ -1269,7 +1269,7 @@ norma</translation>
     </message>
     <message>
         <source>New patient&apos;s name</source>
-        <translation>Nombre del paciente nuevo</translation>
+        <translation>Nombre</translation>
     </message>
     <message>
         <source>new patient name</source>
@@ -1297,7 +1297,7 @@ norma</translation>
     </message>
     <message>
         <source>1. Who is exercising?</source>
-        <translation>1. ¿Quién hace el ejercicio?</translation>
+        <translation>1. ¿Quién se ejercita?</translation>
     </message>
     <message>
         <source>New patient:</source>
@@ -1313,15 +1313,15 @@ norma</translation>
     </message>
     <message>
         <source>Glove on &amp;port:</source>
-        <translation>Guante en el &amp;puerto:</translation>
+        <translation>En el &amp;puerto:</translation>
     </message>
     <message>
         <source>&amp;Simulated glove (no glove needed)</source>
-        <translation>Guante &amp;simulado (sin guante de verdad)</translation>
+        <translation>Guante &amp;simulado (sin guante real)</translation>
     </message>
     <message>
         <source>&amp;Refresh ports</source>
-        <translation>Actualizar pue&amp;rtos</translation>
+        <translation>Busca&amp;r</translation>
     </message>
     <message>
         <source>12 sensors (full)</source>
@@ -1337,7 +1337,7 @@ norma</translation>
     </message>
     <message>
         <source>&amp;Connect the glove</source>
-        <translation>Co&amp;nectar el guante</translation>
+        <translation>Co&amp;nectar</translation>
     </message>
     <message>
         <source>Calibrate the glove…</source>
@@ -1365,7 +1365,7 @@ norma</translation>
     </message>
     <message>
         <source>{name}: hand length not measured; an average hand is used.</source>
-        <translation>{name}: longitud de la mano sin medir; se usa una mano media.</translation>
+        <translation>{name}: mano sin medir; se usa una mano media.</translation>
     </message>
     <message>
         <source>Type the new patient&apos;s name first.</source>
@@ -1393,11 +1393,11 @@ norma</translation>
     </message>
     <message>
         <source>No glove recognised among the serial ports; choose its port, or use the simulated glove.</source>
-        <translation>No se ha reconocido ningún guante en los puertos serie; elija su puerto o use el guante simulado.</translation>
+        <translation>No se reconoce ningún guante; elija su puerto o use el guante simulado.</translation>
     </message>
     <message>
         <source>⚠ No glove found. Plug it in and press Refresh ports, or use the simulated glove.</source>
-        <translation>⚠ No se ha encontrado ningún guante. Conéctelo y pulse «Actualizar puertos», o use el guante simulado.</translation>
+        <translation>⚠ No hay ningún guante. Conéctelo y pulse «Buscar», o use el guante simulado.</translation>
     </message>
     <message>
         <source>Connecting…</source>
@@ -1587,15 +1587,15 @@ norma</translation>
     </message>
     <message>
         <source>On average you moved about {percent} % of the way to the target posture</source>
-        <translation>De media llegó a cerca del {percent} % del camino hasta la postura objetivo</translation>
+        <translation>De media llegó a cerca del {percent}&#xa0;% del camino hasta la postura objetivo</translation>
     </message>
     <message>
         <source> (an estimate, give or take {percent} %: the glove cannot see every joint of your fingers)</source>
-        <translation> (una estimación, ± {percent} %: el guante no ve todas las articulaciones de sus dedos)</translation>
+        <translation> (estimación, ±&#xa0;{percent}&#xa0;%: el guante no ve todas las articulaciones)</translation>
     </message>
     <message>
         <source> (an estimate: the glove cannot see every joint of your fingers)</source>
-        <translation> (una estimación: el guante no ve todas las articulaciones de sus dedos)</translation>
+        <translation> (estimación: el guante no ve todas las articulaciones)</translation>
     </message>
     <message>
         <source>The session could not be saved completely: {reason}</source>
@@ -1619,7 +1619,7 @@ norma</translation>
     </message>
     <message>
         <source>You reached the target in {ok} of {n} repetitions.</source>
-        <translation>Alcanzó el objetivo en {ok} de {n} repeticiones.</translation>
+        <translation>Alcanzó el objetivo {ok} de {n} veces.</translation>
     </message>
     <message>
         <source>The target was not reached this time (0 of {n}). Every attempt trains your hand.</source>
@@ -1627,7 +1627,7 @@ norma</translation>
     </message>
     <message>
         <source>You started moving {seconds} s after “Go”, on average.</source>
-        <translation>De media empezó a moverse {seconds} s después de «Ya».</translation>
+        <translation>De media empezó {seconds}&#xa0;s después de «Ya».</translation>
     </message>
     <message>
         <source>No movement was seen in 1 repetition.</source>
@@ -1639,15 +1639,15 @@ norma</translation>
     </message>
     <message>
         <source>Your fingers bent to about {percent} % of a typical full range</source>
-        <translation>Sus dedos se doblaron cerca del {percent} % del rango completo habitual</translation>
+        <translation>Sus dedos se doblaron cerca del {percent}&#xa0;% de lo habitual</translation>
     </message>
     <message>
         <source> (an estimate, give or take {percent} %: the glove cannot see your finger tips)</source>
-        <translation> (una estimación, ± {percent} %: el guante no ve las puntas de sus dedos)</translation>
+        <translation> (estimación, ±&#xa0;{percent}&#xa0;%: el guante no ve las puntas de los dedos)</translation>
     </message>
     <message>
         <source>Your therapist can see the details under Progress.</source>
-        <translation>Su terapeuta puede ver los detalles en Progreso.</translation>
+        <translation>Su terapeuta ve los detalles en Progreso.</translation>
     </message>
 </context>
 <context>
@@ -1683,6 +1683,14 @@ norma</translation>
     <message>
         <source>{digit} {joint} abduction</source>
         <translation>{digit} {joint} abducción</translation>
+    </message>
+    <message>
+        <source>{joint} flexion</source>
+        <translation>{joint} flexión</translation>
+    </message>
+    <message>
+        <source>{joint} abduction</source>
+        <translation>{joint} abducción</translation>
     </message>
 </context>
 <context>

@@ -139,7 +139,7 @@ def test_numbers_and_dates_follow_the_locale(language):
     assert short_date(date(2026, 12, 5)) == "05.12.26"
     lines = summary_lines(summary)
     assert "Gut gemacht! Sie haben alle 2 Wiederholungen geschafft." in lines
-    assert any("0,5 s nach „Los“" in line for line in lines), lines
+    assert any("0,5\u00a0s nach „Los“" in line for line in lines), lines  # a no-break space before the unit
     language("es")
     assert number(12.5) == "12,5" and short_date(date(2026, 12, 5)) == "5/12/26"
     language("en")
@@ -197,3 +197,82 @@ def test_choosing_a_language_builds_the_window_again_in_it(qtbot, qapp, db_path,
     second.close()
     second.deleteLater()
     QCoreApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)
+
+
+def _cut_off(window) -> list[str]:
+    """The visible one-line texts (buttons, radio buttons, check boxes, plain labels that do not wrap) wider than
+    the room their widget has: a text Qt cuts or elides."""
+    from PySide6.QtCore import Qt
+    from PySide6.QtWidgets import QAbstractButton, QCheckBox, QLabel, QListWidget, QRadioButton, QTabBar
+
+    cut = []
+    for kind in (QAbstractButton, QLabel):
+        for w in window.findChildren(kind):
+            text = w.text().replace("&&", "\0").replace("&", "").replace("\0", "&")
+            if not w.isVisible() or not text or "\n" in text:
+                continue
+            if isinstance(w, QLabel) and (w.wordWrap() or w.textFormat() == Qt.TextFormat.RichText
+                                          or "<" in text):
+                continue
+            # The room for the text: a check or radio button's indicator and a push button's frame taken off.
+            frame = 24 if isinstance(w, (QRadioButton, QCheckBox)) else 4 if isinstance(w, QAbstractButton) else 0
+            room = w.contentsRect().width() - frame
+            need = w.fontMetrics().horizontalAdvance(text)
+            if need > room:
+                cut.append(f"{type(w).__name__} {text!r}: needs {need} px, has {room}")
+    for box in window.findChildren(QListWidget):  # a list's items: cut at the list's right edge
+        room = box.viewport().width() - 30  # the check box beside the text
+        for i in range(box.count()):
+            text = box.item(i).text()
+            if box.isVisible() and box.fontMetrics().horizontalAdvance(text) > room:
+                cut.append(f"list item {text!r}: wider than {room} px")
+    for bar in window.findChildren(QTabBar):  # tabs wider than their bar get scroll arrows: some are hidden
+        if bar.isVisible() and bar.sizeHint().width() > bar.width():
+            cut.append(f"tabs {[bar.tabText(i) for i in range(bar.count())]}: need {bar.sizeHint().width()} px, "
+                       f"have {bar.width()}")
+    return cut
+
+
+@pytest.mark.parametrize("code", ["en", *TRANSLATED])
+def test_every_view_in_german_and_spanish_fits_1280_by_800(code, language, make_window, qtbot, screenshot):
+    """Screenshots of every view in the language (out/screenshots/i18n-<code>-*.png, looked at), and no one-line
+    text narrower than it needs: German words are long."""
+    from app.engine.events import SessionStarted  # noqa: F401 - the session view's events, as the engine sends
+    from assessment.protocols import Cue
+    from tests.app.conftest import add_patient
+
+    language(code)
+    window = make_window()
+    add_patient(window, qtbot, "Ana Ejemplo")
+    translations = read_ts(FOLDER / f"glove_rehab_{code}.ts") if code != SOURCE_LANGUAGE else {}
+    problems = []
+    for index, name in enumerate(("start", "calibration", "session", "live-joints", "progress")):
+        window.show_view(index)
+        if name == "session":
+            view = window.session_view
+            view._ours, view.reps_total = True, 5  # as when the engine runs our session: a cue, then a summary
+            view._on_event(Cue(t_s=1.0, step="go", text="Make a fist: close all your fingers, thumb over them. Go!",
+                               until_s=3.0, gesture="fist_clench", repetition=0))
+            assert view.instruction_label.text() == translations.get(
+                ("protocols", "Make a fist: close all your fingers, thumb over them. Go!"),
+                "Make a fist: close all your fingers, thumb over them. Go!")
+            assert view.cue_label.text() == translations.get(("cues", "Go: {gesture}"), "Go: {gesture}").format(
+                gesture=translations.get(("cues", "make a fist"), "make a fist"))
+            screenshot(window, f"i18n-{code}-3-session-cue")
+            problems += _cut_off(window)
+            view._show_summary({"protocol": "fist_clench", "reps_planned": 5, "complete": True, "session_id": 1,
+                                "repetitions": [{"success": i != 2, "detected": True, "attainment": 0.83,
+                                                 "attainment_sd": 0.2, "attainment_estimated": True,
+                                                 "reaction_time_s": 0.42} for i in range(5)],
+                                "tam_percent": {"index": 81.0, "middle": 84.5}})
+            view._ours = False
+            qtbot.waitUntil(lambda: view.summary_label.isVisible(), timeout=2000)
+            last = "Your therapist can see the details under Progress."
+            assert translations.get(("cues", last), last) in view.summary_label.text()
+        qtbot.wait(50)
+        screenshot(window, f"i18n-{code}-{index + 1}-{name}")
+        problems += _cut_off(window)
+    window.show_about()
+    qtbot.waitExposed(window.about_dialog)
+    screenshot(window.about_dialog, f"i18n-{code}-6-about")
+    assert not problems, problems
