@@ -60,13 +60,13 @@ def session_detail(db_path: Path, session_id: int) -> SessionDetail:
                              summaries.session_summary(db, info))
 
 
-def write_progress_report(db_path: Path, patient_name: str, out: Path) -> Path:
+def write_progress_report(db_path: Path, patient_name: str, out: Path, language: str = "en") -> Path:
     """The patient's progress report (:func:`assessment.report.write_report`, the PDF of ``glove-rehab
-    report``) written to ``out``; runs in a pool thread, on its own connection."""
+    report``) written to ``out`` in ``language``; runs in a pool thread, on its own connection."""
     from assessment import report
 
     with Database.open(db_path) as db:
-        return report.write_report(db, patient_name, out)
+        return report.write_report(db, patient_name, out, language)
 
 
 def export_session_files(db_path: Path, session_id: int, out_dir: Path) -> dict[str, Path]:

@@ -18,9 +18,11 @@ from app import settings as keys
 from assessment.translations import LANGUAGES, SOURCE_LANGUAGE, TRANSLATIONS_FOLDER
 from resources import path as resource_path
 
-__all__ = ["LANGUAGES", "apply_language", "chosen_language", "number", "short_date", "system_language"]
+__all__ = ["LANGUAGES", "apply_language", "chosen_language", "current_language", "number", "short_date",
+           "system_language"]
 
 _installed: list[QTranslator] = []  # kept alive while installed (Qt does not own them)
+_current = [SOURCE_LANGUAGE]  # the language applied last
 
 
 def system_language() -> str:
@@ -71,7 +73,13 @@ def apply_language(language: str) -> str:
                 app.installTranslator(translator)
             _installed.append(translator)
     QLocale.setDefault(_locale(language))
+    _current[0] = language
     return language
+
+
+def current_language() -> str:
+    """The language applied last (:func:`apply_language`; English before any): the PDF report is written in it."""
+    return _current[0]
 
 
 def number(value: float, decimals: int = 1) -> str:

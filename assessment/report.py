@@ -24,6 +24,12 @@ in force, the programs set, and the adherence per week (:mod:`assessment.program
 A number whose uncertainty exceeds the documented threshold is printed "about X +/- Y deg (estimated)",
 never as a measurement; a session stored without uncertainties says "not recorded".
 
+The report is written in English, German or Spanish (``language``; ``glove-rehab report --language de``): its
+headings, tables and plots from the same translation files as the window (:mod:`assessment.translations`,
+``translate("Report", ...)``), numbers with the language's decimal separator, dates ISO 8601 in every language.
+The phrases of :mod:`assessment.summaries` (``describe_*``, norms, hands, data-quality warnings) and of the home
+program's section are not translated yet: they stay English.
+
 Only :class:`matplotlib.figure.Figure` objects are made (never ``pyplot``): nothing global is left open,
 and no GUI backend can be picked up; the PDF backend writes the pages. Tables are drawn cell by cell with
 their text wrapped to the column, so no text runs into its neighbour or off the page; a table too long
@@ -34,6 +40,7 @@ from __future__ import annotations
 
 import os
 import textwrap
+from contextvars import ContextVar
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
@@ -51,6 +58,7 @@ from assessment.summaries import (
     hands_of,
     patient_history,
 )
+from assessment.translations import QT_TRANSLATE_NOOP, SOURCE_LANGUAGE, Catalog, catalog
 from glove.joints import DIGITS, FINGERS, JOINT_NAMES
 from glove.private_files import write_private
 
@@ -60,7 +68,23 @@ TOP_IN = 0.6  # from the top edge to the title's baseline
 FOOT_IN = 0.5  # kept free at the bottom (page number)
 DEG = float(np.degrees(1.0))
 
+# The report's language while its pages are drawn (:func:`report_figures` sets it): its texts, numbers and dates.
+_CATALOG: ContextVar[Catalog] = ContextVar("report_catalog", default=catalog(SOURCE_LANGUAGE))
 
+
+def translate(context: str, text: str) -> str:
+    """``text`` (marked in ``context``; lupdate extracts these calls) in the report's language."""
+    return _CATALOG.get().translate(context, text)
+
+
+def _number(text: str) -> str:
+    """A formatted number (or a text of them) with the report language's decimal separator."""
+    sep = _CATALOG.get().number(0.5, 1)[1]
+    return text if sep == "." else text.replace(".", sep)
+
+
+# Dates stay ISO 8601 (2026-12-15) in every language: a clinical document read across borders, where 05.12.26
+# and 12/5/26 are two different days.
 def _date(iso: str) -> str:
     return datetime.fromisoformat(iso).strftime("%Y-%m-%d")
 
@@ -70,7 +94,7 @@ def _datetime(iso: str) -> str:
 
 
 def _fmt(v, fmt: str = "{:.2f}", scale: float = 1.0) -> str:
-    return "-" if v is None or not np.isfinite(v) else fmt.format(v * scale)
+    return "-" if v is None or not np.isfinite(v) else _number(fmt.format(v * scale))
 
 
 def _fmt_metric(m: dict, name: str, fmt: str = "{:.2f}", scale: float = 1.0) -> str:
@@ -84,11 +108,24 @@ def _fmt_metric(m: dict, name: str, fmt: str = "{:.2f}", scale: float = 1.0) -> 
     return "~" + text if v.estimated else text
 
 
+def digit_words(digit: str) -> str:
+    """A digit's name in the report's language (the window's words: context ``joints``)."""
+    return translate("joints", digit) if digit in DIGITS else digit
+
+
 def joint_words(name: str) -> str:
-    """``index_mcp_flex`` -> ``index MCP flexion`` (``abd``: abduction)."""
+    """``index_mcp_flex`` -> ``index MCP flexion`` (``abd``: abduction), in the report's language."""
     parts = name.split("_")
-    kind = {"flex": "flexion", "abd": "abduction"}[parts[-1]]
-    return f"{parts[0]} {parts[1].upper()} {kind}"
+    digit, joint = digit_words(parts[0]), parts[1].upper()
+    if parts[-1] == "flex":
+        return translate("joints", "{digit} {joint} flexion").format(digit=digit, joint=joint)
+    return translate("joints", "{digit} {joint} abduction").format(digit=digit, joint=joint)
+
+
+def exercise_words(protocol: str) -> str:
+    """A protocol in a few words (the window's words: context ``ProgressView``); another by its name."""
+    words = {"fist_clench": "fist clench", "index_point": "index point", "range_of_motion": "range of motion"}
+    return translate("ProgressView", words[protocol]) if protocol in words else protocol.replace("_", " ")
 
 
 # --- drawing tables -------------------------------------------------------------------------------------
@@ -191,16 +228,22 @@ def _new_page(title: str, subtitle: str = "") -> Page:
 
 # --- pages ----------------------------------------------------------------------------------------------
 
-HOW_TO_READ = (
-    "How to read this report. Success counts the repetitions where a movement was detected; the range after "
-    "it is the 95 % confidence interval of the success rate (Wilson score interval), wide when there are few "
-    "repetitions. Repetitions with no movement detected are counted apart and enter no average. TAM (Total "
-    "Active Motion, MCP + PIP + DIP flexion minus extension deficits) is a percentage of the norm named beside "
-    "it; ASSH grades: " + ", ".join(f"{g} from {lo:.0f} %" for lo, g in ASSH_GRADES if lo > 0) + ", poor below. "
-    "A number shown as \"about X +/- Y deg (estimated)\" or marked ~ is an estimate: its uncertainty (one "
-    "standard deviation) exceeds the threshold at which the glove measures that joint; do not read it as a "
-    f"measurement. Sessions recorded before uncertainties were stored say \"{NOT_RECORDED}\"."
-)
+def how_to_read() -> str:
+    """The first page's note on reading the report, in the report's language."""
+    grades = ", ".join(translate("Report", "{grade} from {percent} %").format(grade=g, percent=f"{lo:.0f}")
+                       for lo, g in ASSH_GRADES if lo > 0)
+    return translate("Report", "How to read this report. Success counts the repetitions where a movement was "
+                     "detected; the range after it is the 95 % confidence interval of the success rate (Wilson "
+                     "score interval), wide when there are few repetitions. Repetitions with no movement detected "
+                     "are counted apart and enter no average. TAM (Total Active Motion, MCP + PIP + DIP flexion "
+                     "minus extension deficits) is a percentage of the norm named beside it; ASSH grades: "
+                     "{grades}, poor below. A number shown as \"about X +/- Y deg (estimated)\" or marked ~ is an "
+                     "estimate: its uncertainty (one standard deviation) exceeds the threshold at which the glove "
+                     "measures that joint; do not read it as a measurement. Sessions recorded before uncertainties "
+                     "were stored say \"{not_recorded}\".").format(grades=grades, not_recorded=NOT_RECORDED)
+
+
+HOW_TO_READ = how_to_read()  # in English, as it was (the report draws :func:`how_to_read` in its language)
 
 
 def _session_rows(sessions: list[SessionSummary]) -> tuple[list[list[str]], list[bool]]:
@@ -210,12 +253,17 @@ def _session_rows(sessions: list[SessionSummary]) -> tuple[list[list[str]], list
         if any(f.tam.estimated for f in s.fingers.values()):
             tam = "~" + tam
         q = s.quality
-        quality = (f"{q.lost_frames} lost frames ({q.lost_s:.1f} s), {q.reconnections} reconnections, "
-                   f"{q.magnetic_disturbance_s:.0f} s magnetic disturbance")
+        quality = translate("Report", "{lost} lost frames ({seconds} s), {reconnections} reconnections, "
+                            "{magnetic} s magnetic disturbance").format(
+            lost=q.lost_frames, seconds=_number(f"{q.lost_s:.1f}"), reconnections=q.reconnections,
+            magnetic=f"{q.magnetic_disturbance_s:.0f}")
         if s.info.status != "complete":
-            quality = f"{s.info.status}: {s.info.status_message or 'ended early'}. " + quality
-        rows.append([_datetime(s.info.started_utc), f"{s.info.protocol.replace('_', ' ')}, {s.hand_words}",
-                     f"{s.layout} ({s.info.glove.n_imus} IMUs)", describe_success(s.success), tam,
+            why = s.info.status_message or translate("Report", "ended early")
+            quality = f"{s.info.status}: {why}. " + quality
+        rows.append([_datetime(s.info.started_utc), f"{exercise_words(s.info.protocol)}, {s.hand_words}",
+                     translate("Report", "{layout} ({n} IMUs)").format(layout=_layout(s.layout),
+                                                                         n=s.info.glove.n_imus),
+                     describe_success(s.success), tam,
                      ("⚠ " if q.warnings else "") + quality])
         shade.append(bool(q.warnings))
     return rows, shade
@@ -223,28 +271,33 @@ def _session_rows(sessions: list[SessionSummary]) -> tuple[list[list[str]], list
 
 def _sessions_pages(patient: str, sessions: list[SessionSummary], generated: str) -> list[Page]:
     if sessions:
-        period = f"{_date(sessions[0].info.started_utc)} to {_date(sessions[-1].info.started_utc)}"
+        period = translate("Report", "{first} to {last}").format(first=_date(sessions[0].info.started_utc),
+                                                                last=_date(sessions[-1].info.started_utc))
     else:
-        period = "no sessions yet"
-    page = _new_page(f"Glove Rehab progress report: {patient}",
-                     f"{len(sessions)} session(s), {period} (times UTC). Generated {generated}.")
-    page.text(HOW_TO_READ, size=8, color="0.15", gap=0.2)
+        period = translate("Report", "no sessions yet")
+    page = _new_page(translate("Report", "Glove Rehab progress report: {patient}").format(patient=patient),
+                     translate("Report", "{n} session(s), {period} (times UTC). Generated {generated}.").format(
+                         n=len(sessions), period=period, generated=generated))
+    page.text(how_to_read(), size=8, color="0.15", gap=0.2)
     pages = [page]
     if not sessions:
-        page.text("No sessions recorded yet.", size=10)
+        page.text(translate("Report", "No sessions recorded yet."), size=10)
         return pages
-    page.text("Sessions", size=11, weight="bold")
-    header = ["date (UTC)", "exercise, hand", "glove layout", "success (95 % CI)", "mean TAM", "data quality"]
+    page.text(translate("Report", "Sessions"), size=11, weight="bold")
+    header = [translate("Report", "date (UTC)"), translate("Report", "exercise, hand"),
+              translate("Report", "glove layout"), translate("Report", "success (95 % CI)"),
+              translate("Report", "mean TAM"), translate("Report", "data quality")]
     widths = [0.95, 1.1, 0.85, 1.55, 0.7, 2.02]
     rows, shade = _session_rows(sessions)
     left = _table(page, header, rows, widths, shade=shade)
     while left:
-        page = _new_page("Sessions (continued)")
+        page = _new_page(translate("Report", "Sessions (continued)"))
         pages.append(page)
         done = len(rows) - len(left)
         left = _table(page, header, left, widths, shade=shade[done:])
-    page.text("Shaded: a session with a data-quality warning (frames lost, the glove reconnected, more than "
-              "a second of magnetic disturbance, or ended early).", size=7.5, color="0.3")
+    page.text(translate("Report", "Shaded: a session with a data-quality warning (frames lost, the glove "
+                        "reconnected, more than a second of magnetic disturbance, or ended early)."),
+              size=7.5, color="0.3")
     return pages
 
 
@@ -255,9 +308,11 @@ def _progress_page(sessions: list[SessionSummary]):
     from assessment.summaries import trend_series
 
     fig = Figure(figsize=A4_IN)
-    fig.text(MARGIN_IN / A4_IN[0], 1 - TOP_IN / A4_IN[1], "Progress over time", fontsize=15, weight="bold")
+    fig.text(MARGIN_IN / A4_IN[0], 1 - TOP_IN / A4_IN[1], translate("Report", "Progress over time"), fontsize=15,
+             weight="bold")
     fig.text(MARGIN_IN / A4_IN[0], 1 - (TOP_IN + 0.22) / A4_IN[1],
-             "One point per session, at its date. Hollow points: estimated (see page 1).", fontsize=9, color="0.3")
+             translate("Report", "One point per session, at its date. Hollow points: estimated (see page 1)."),
+             fontsize=9, color="0.3")
     dates = [s.started.replace(tzinfo=None) if s.started.tzinfo is None else
              s.started.astimezone(timezone.utc).replace(tzinfo=None) for s in sessions]
     x = mdates.date2num(dates)
@@ -272,12 +327,14 @@ def _progress_page(sessions: list[SessionSummary]):
     styles = {h: ("-", "--", ":")[k] for k, h in enumerate(hands)}
     words = {h: next(s.hand_words for s in sessions if s.hand == h) for h in hands}
 
+    line_words = (translate("Report", "solid"), translate("Report", "dashed"), translate("Report", "dotted"))
+
     def per_hand(label: str, h: str) -> str:
         return label if len(hands) < 2 else f"{label}, {h}"
 
     if len(hands) > 1:  # which line is which hand, in words under the title
         fig.text(MARGIN_IN / A4_IN[0], 1 - (TOP_IN + 0.42) / A4_IN[1],
-                 "; ".join(f"{('solid', 'dashed', 'dotted')[k]}: {words[h]}" for k, h in enumerate(hands)) + ".",
+                 "; ".join(f"{line_words[k]}: {words[h]}" for k, h in enumerate(hands)) + ".",
                  fontsize=9, color="0.3")
 
     def points(ax, xv, yv, est, label, marker, color, ls="-"):
@@ -301,10 +358,10 @@ def _progress_page(sessions: list[SessionSummary]):
         tam = trend_series(sessions, "tam", hand=h)
         for k, f in enumerate(FINGERS):
             est = np.array([bool(s.fingers[f].tam.estimated) if f in s.fingers else False for s in sessions])
-            points(ax, x, tam[f], est, per_hand(f, h), "osd^"[k], f"C{k}", styles[h])
-    ax.set_ylabel("TAM, % of norm")
+            points(ax, x, tam[f], est, per_hand(digit_words(f), h), "osd^"[k], f"C{k}", styles[h])
+    ax.set_ylabel(translate("Report", "TAM, % of norm"))
     ax.set_ylim(0, 130)
-    ax.set_title("Total Active Motion per finger (ASSH grade bands)", fontsize=9, loc="left")
+    ax.set_title(translate("Report", "Total Active Motion per finger (ASSH grade bands)"), fontsize=9, loc="left")
     if ax.get_legend_handles_labels()[1]:  # a patient with no measured session yet has none
         ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.11, 1.0), frameon=False)
 
@@ -322,14 +379,16 @@ def _progress_page(sessions: list[SessionSummary]):
         yerr = np.maximum(0.0, [rate[ok] - lo[ok], hi[ok] - rate[ok]])
         ax.errorbar(x[ok], rate[ok], yerr=yerr, fmt="o", ms=4, capsize=3, color=f"C{k}")
         ax.plot(x[ok], rate[ok], color=f"C{k}", lw=1.2, ls=styles[h], marker="o", ms=4,
-                label=per_hand("successful\n(95 % CI)", h))
+                label=per_hand(translate("Report", "successful\n(95 % CI)"), h))
     nomove = np.array([s.success.no_movement for s in sessions])
     for xi, n in zip(x, nomove):
         if n:
-            ax.annotate(f"{n} no mvt", (xi, 3), fontsize=6.5, ha="center", color="C3")
-    ax.set_ylabel("% of repetitions\nwith movement")
+            ax.annotate(translate("Report", "{n} no mvt").format(n=n), (xi, 3), fontsize=6.5, ha="center",
+                        color="C3")
+    ax.set_ylabel(translate("Report", "% of repetitions\nwith movement"))
     ax.set_ylim(0, 105)
-    ax.set_title("Success (repetitions with no movement counted apart, red)", fontsize=9, loc="left")
+    ax.set_title(translate("Report", "Success (repetitions with no movement counted apart, red)"), fontsize=9,
+                 loc="left")
     if ax.get_legend_handles_labels()[1]:  # a patient with no measured session yet has none
         ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
 
@@ -340,10 +399,10 @@ def _progress_page(sessions: list[SessionSummary]):
         for k, d in enumerate(DIGITS):
             flex = [j for j in JOINT_NAMES if j.startswith(d) and j.endswith("_flex")]
             est = np.array([any(s.joints[j].arom.estimated for j in flex if j in s.joints) for s in sessions])
-            points(ax, x, arom[d], est, per_hand(d, h), "osd^v"[k], f"C{k}", styles[h])
-    ax.set_ylabel("mean AROM of\nflexion joints, °")
-    ax.set_title("Active range of motion per digit, mean of its flexion joints (hollow: one of them estimated)",
-                 fontsize=9, loc="left")
+            points(ax, x, arom[d], est, per_hand(digit_words(d), h), "osd^v"[k], f"C{k}", styles[h])
+    ax.set_ylabel(translate("Report", "mean AROM of\nflexion joints, °"))
+    ax.set_title(translate("Report", "Active range of motion per digit, mean of its flexion joints (hollow: one "
+                           "of them estimated)"), fontsize=9, loc="left")
     if ax.get_legend_handles_labels()[1]:  # a patient with no measured session yet has none
         ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
     ax.set_ylim(bottom=0)
@@ -355,34 +414,57 @@ def _progress_page(sessions: list[SessionSummary]):
     for h in hands:
         mine = np.array([s.hand == h for s in sessions])
         points(ax, x, trend_series(sessions, "reaction", hand=h)["mean of repetitions"], none,
-               per_hand("reaction time, s", h), "o", "C0", styles[h])
+               per_hand(translate("Report", "reaction time, s"), h), "o", "C0", styles[h])
         mt = np.array([s.rep_means.get("movement_time_s", np.nan) if m else np.nan for s, m in zip(sessions, mine)])
-        points(ax, x, mt, none, per_hand("movement time, s", h), "s", "C2", styles[h])
+        points(ax, x, mt, none, per_hand(translate("Report", "movement time, s"), h), "s", "C2", styles[h])
         points(ax2, x, trend_series(sessions, "peak_speed", hand=h)["mean of repetitions"], none,
-               per_hand("peak speed, °/s (right axis)", h), "d", "C3", styles[h])
-    ax.set_ylabel("s (mean)")
+               per_hand(translate("Report", "peak speed, °/s (right axis)"), h), "d", "C3", styles[h])
+    ax.set_ylabel(translate("Report", "s (mean)"))
     ax.set_ylim(bottom=0)
-    ax2.set_ylabel("peak speed, °/s", color="C3")
+    ax2.set_ylabel(translate("Report", "peak speed, °/s"), color="C3")
     ax2.set_ylim(bottom=0)
     h1, l1 = ax.get_legend_handles_labels()
     h2, l2 = ax2.get_legend_handles_labels()
     ax.legend(h1 + h2, l1 + l2, fontsize=7, loc="lower left", framealpha=0.85)
-    ax.set_title("Speed and timing (means over repetitions with movement)", fontsize=9, loc="left")
+    ax.set_title(translate("Report", "Speed and timing (means over repetitions with movement)"), fontsize=9,
+                 loc="left")
 
     locator = mdates.AutoDateLocator(minticks=3, maxticks=8)
     ax.xaxis.set_major_locator(locator)
     # Day and month at each tick, the year (and the day, when the ticks are hours) once at the axis' corner.
-    ax.xaxis.set_major_formatter(mdates.ConciseDateFormatter(
-        locator, formats=["%Y", "%b", "%d %b", "%H:%M", "%H:%M", "%S.%f"],
-        zero_formats=["", "%Y", "%b %Y", "%d %b", "%H:%M", "%H:%M"],
-        offset_formats=["", "%Y", "%Y", "%d %b %Y", "%d %b %Y", "%d %b %Y %H:%M"]))
+    if _CATALOG.get().language == SOURCE_LANGUAGE:
+        ax.xaxis.set_major_formatter(mdates.ConciseDateFormatter(
+            locator, formats=["%Y", "%b", "%d %b", "%H:%M", "%H:%M", "%S.%f"],
+            zero_formats=["", "%Y", "%b %Y", "%d %b", "%H:%M", "%H:%M"],
+            offset_formats=["", "%Y", "%Y", "%d %b %Y", "%d %b %Y", "%d %b %Y %H:%M"]))
+    else:  # in numbers (matplotlib's month names are English): day.month, month.year
+        ax.xaxis.set_major_formatter(mdates.ConciseDateFormatter(
+            locator, formats=["%Y", "%m.%Y", "%d.%m.", "%H:%M", "%H:%M", "%S.%f"],
+            zero_formats=["", "%Y", "%m.%Y", "%d.%m.", "%H:%M", "%H:%M"],
+            offset_formats=["", "%Y", "%Y", "%d.%m.%Y", "%d.%m.%Y", "%d.%m.%Y %H:%M"]))
     ax.set_xlim(x.min() - pad, x.max() + pad)
-    ax.set_xlabel("session date")
+    ax.set_xlabel(translate("Report", "session date"))
+    if _CATALOG.get().language != SOURCE_LANGUAGE:
+        _decimal_ticks(list(axes) + [ax2])
     for a in axes:
         a.grid(axis="y", alpha=0.3)
         a.tick_params(labelsize=7.5)
     ax2.tick_params(labelsize=7.5)
     return fig
+
+
+def _decimal_ticks(axes) -> None:
+    """The value axes' tick labels with the report language's decimal separator (matplotlib writes a point)."""
+    from matplotlib.ticker import FuncFormatter
+
+    sep = _CATALOG.get().number(0.5, 1)[1]  # now: the labels are drawn when the PDF is written, later
+    for a in axes:
+        a.yaxis.set_major_formatter(FuncFormatter(lambda v, _pos: f"{v:g}".replace(".", sep)))
+
+
+def _layout(layout: str) -> str:
+    """A glove layout in the report's language."""
+    return {"full": translate("Report", "full"), "reduced": translate("Report", "reduced")}.get(layout, layout)
 
 
 def _joint_rows(s: SessionSummary) -> tuple[list[list[str]], list[bool]]:
@@ -403,7 +485,8 @@ def _finger_rows(s: SessionSummary) -> tuple[list[list[str]], list[bool]]:
         t = s.fingers.get(f)
         if t is None:
             continue
-        rows.append([f, describe_angle(t.tam), _fmt(t.percent_of_normal, "{:.0f} %"), describe_grade(t), t.norm_source])
+        rows.append([digit_words(f), describe_angle(t.tam), _fmt(t.percent_of_normal, "{:.0f} %"), describe_grade(t),
+                     t.norm_source])
         shade.append(bool(t.tam.estimated))
     return rows, shade
 
@@ -411,48 +494,56 @@ def _finger_rows(s: SessionSummary) -> tuple[list[list[str]], list[bool]]:
 def _latest_pages(s: SessionSummary) -> list[Page]:
     info = s.info
     q = s.quality
-    of = f" of the {s.hand_words}" if s.hand in ("left", "right") else ""
-    page = _new_page(f"Latest session{of}: {_datetime(info.started_utc)} UTC",
-                     f"{info.protocol.replace('_', ' ')}, {info.status}; glove {info.glove.serial_number}, "
-                     f"{s.layout} layout ({info.glove.n_imus} IMUs). Success: {describe_success(s.success)}. "
-                     f"Norm: {s.norm}.")
-    page.text(f"Data quality: {q.frames} frames stored, {q.lost_frames} lost ({q.lost_s:.1f} s), "
-              f"{q.reconnections} reconnections, {q.magnetic_disturbance_s:.1f} s under magnetic disturbance"
-              + (". ⚠ " + "; ".join(q.warnings) if q.warnings else ": good."), size=8.5, gap=0.2)
+    when = _datetime(info.started_utc)
+    title = (translate("Report", "Latest session of the {hand}: {when} UTC").format(hand=s.hand_words, when=when)
+             if s.hand in ("left", "right") else translate("Report", "Latest session: {when} UTC").format(when=when))
+    page = _new_page(title, translate("Report", "{exercise}, {status}; glove {serial}, {layout} layout ({n} IMUs). "
+                                      "Success: {success}. Norm: {norm}.").format(
+        exercise=exercise_words(info.protocol), status=info.status, serial=info.glove.serial_number,
+        layout=_layout(s.layout), n=info.glove.n_imus, success=describe_success(s.success), norm=s.norm))
+    page.text(translate("Report", "Data quality: {frames} frames stored, {lost} lost ({seconds} s), {reconnections} "
+                        "reconnections, {magnetic} s under magnetic disturbance").format(
+        frames=q.frames, lost=q.lost_frames, seconds=_number(f"{q.lost_s:.1f}"), reconnections=q.reconnections,
+        magnetic=_number(f"{q.magnetic_disturbance_s:.1f}"))
+              + (". ⚠ " + "; ".join(q.warnings) if q.warnings else translate("Report", ": good.")), size=8.5, gap=0.2)
     pages = [page]
-    page.text("Active range of motion per joint", size=11, weight="bold")
-    page.text("Arc between the most flexed and the most extended posture the patient held, beside the joint's "
-              "published average normal active range (negative: hyperextension; where a source gives only the "
-              "total arc, the arc), or the arc of the patient's unaffected hand where it was measured (norm "
-              "source). Shaded: estimated.", size=7.5, color="0.3")
+    page.text(translate("Report", "Active range of motion per joint"), size=11, weight="bold")
+    page.text(translate("Report", "Arc between the most flexed and the most extended posture the patient held, "
+                        "beside the joint's published average normal active range (negative: hyperextension; where "
+                        "a source gives only the total arc, the arc), or the arc of the patient's unaffected hand "
+                        "where it was measured (norm source). Shaded: estimated."), size=7.5, color="0.3")
     rows, shade = _joint_rows(s)
     if rows:
-        header = ["joint", "active range (+/- 1 SD)", "normal active range, deg", "of normal arc", "norm source"]
+        header = [translate("Report", "joint"), translate("Report", "active range (+/- 1 SD)"),
+                  translate("Report", "normal active range, deg"), translate("Report", "of normal arc"),
+                  translate("Report", "norm source")]
         widths = [1.55, 1.95, 1.5, 0.72, 1.45]  # room for "the unaffected right hand, session 12"
         left = _table(page, header, rows, widths, shade=shade)
         while left:
-            page = _new_page("Active range of motion per joint (continued)")
+            page = _new_page(translate("Report", "Active range of motion per joint (continued)"))
             pages.append(page)
             left = _table(page, header, left, widths, shade=shade[len(rows) - len(left):])
         cited = sorted({a.norm.source for a in s.joints.values()
                         if a.norm is not None and not _own_norm(a.norm.source)})
         if cited:
             sources = _citations()
-            page.text("Sources of the norms: " + "; ".join(
+            page.text(translate("Report", "Sources of the norms:") + " " + "; ".join(
                 f"{_source_key(c)} ({c.partition(',')[2].strip()}): {_reference(sources.get(_source_key(c), c))}"
                 for c in cited) + ".", size=7, color="0.3", gap=0.15)
     else:
-        page.text("No active range recorded in this session.", size=9, gap=0.2)
+        page.text(translate("Report", "No active range recorded in this session."), size=9, gap=0.2)
     if page.free_in < 2.0:
-        page = _new_page("Latest session (continued)")
+        page = _new_page(translate("Report", "Latest session (continued)"))
         pages.append(page)
-    page.text("Total Active Motion and ASSH grade per finger", size=11, weight="bold")
+    page.text(translate("Report", "Total Active Motion and ASSH grade per finger"), size=11, weight="bold")
     rows, shade = _finger_rows(s)
     if rows:
-        _table(page, ["finger", "TAM (+/- 1 SD)", "of norm", "ASSH grade", "norm used"], rows,
-               [0.7, 2.4, 0.65, 1.8, 1.62], shade=shade)
+        _table(page, [translate("Report", "finger"), translate("Report", "TAM (+/- 1 SD)"),
+                      translate("Report", "of norm"), translate("Report", "ASSH grade"),
+                      translate("Report", "norm used")], rows, [0.7, 2.4, 0.65, 1.8, 1.62], shade=shade)
     else:
-        page.text("No TAM stored for this session (TAM is taken in the exercises that close the fist).", size=9)
+        page.text(translate("Report", "No TAM stored for this session (TAM is taken in the exercises that close the "
+                            "fist)."), size=9)
     return pages
 
 
@@ -488,44 +579,61 @@ def _reference(text: str) -> str:
 
 def _rep_row(s: SessionSummary, r, with_date: bool) -> list[str]:
     m = r.metrics
-    rec = "-" if r.recognised is None else f"{r.recognised.replace('_', ' ')} ({100 * r.confidence:.0f} %)"
-    row = [str(r.index + 1), r.gesture.replace("_", " "), describe_outcome(r), rec,
+    rec = "-" if r.recognised is None else f"{_gesture(r.recognised)} ({100 * r.confidence:.0f} %)"
+    row = [str(r.index + 1), _gesture(r.gesture), describe_outcome(r), rec,
            _fmt_metric(m, "reaction_time_s"), _fmt_metric(m, "peak_speed_rad_s", "{:.0f}", DEG),
            _fmt_metric(m, "attainment", "{:.0f}", 100.0), _fmt(m["hold_s"].value if "hold_s" in m else None, "{:.1f}")]
     return ([_date(s.info.started_utc)] if with_date else []) + row
 
 
+GESTURE_WORDS = {"fist_clench": QT_TRANSLATE_NOOP("Report", "fist clench"),
+                 "index_point": QT_TRANSLATE_NOOP("Report", "index point"),
+                 "open_hand": QT_TRANSLATE_NOOP("Report", "open hand"),
+                 "pinch": QT_TRANSLATE_NOOP("Report", "pinch"),
+                 "thumbs_up": QT_TRANSLATE_NOOP("Report", "thumbs up"),
+                 "rest": QT_TRANSLATE_NOOP("Report", "rest")}
+
+
+def _gesture(gesture: str) -> str:
+    """A gesture in words of the report's language; another by its name."""
+    return translate("Report", GESTURE_WORDS[gesture]) if gesture in GESTURE_WORDS else gesture.replace("_", " ")
+
+
 def _repetition_pages(sessions: list[SessionSummary]) -> list[Page]:
     latest = sessions[-1]
-    page = _new_page("Repetitions", "Shaded: not successful or no movement detected, with why. ±: one SD; "
-                                    "~: an estimate (see page 1).")
+    page = _new_page(translate("Report", "Repetitions"),
+                     translate("Report", "Shaded: not successful or no movement detected, with why. ±: one SD; "
+                               "~: an estimate (see page 1)."))
     pages = [page]
-    header = ["rep", "gesture", "outcome", "recognised (confidence)", "reaction s", "peak °/s", "reached %",
-              "hold s"]
+    header = [translate("Report", "rep"), translate("Report", "gesture"), translate("Report", "outcome"),
+              translate("Report", "recognised (confidence)"), translate("Report", "reaction s"),
+              translate("Report", "peak °/s"), translate("Report", "reached %"), translate("Report", "hold s")]
     widths = [0.35, 0.9, 2.45, 1.08, 0.72, 0.64, 0.55, 0.45]
 
     def fill(title, hdr, rows, shade, w):
         nonlocal page
         if page.free_in < 1.0:
-            page = _new_page("Repetitions (continued)")
+            page = _new_page(translate("Report", "Repetitions (continued)"))
             pages.append(page)
         page.text(title, size=11, weight="bold")
         left = _table(page, hdr, rows, w, shade=shade)
         while left:
-            page = _new_page("Repetitions (continued)")
+            page = _new_page(translate("Report", "Repetitions (continued)"))
             pages.append(page)
             left = _table(page, hdr, left, w, shade=shade[len(rows) - len(left):])
 
     reps = latest.repetitions
     if reps:
-        fill(f"Latest session, {_datetime(latest.info.started_utc)}: every repetition", header,
+        fill(translate("Report", "Latest session, {when}: every repetition").format(
+            when=_datetime(latest.info.started_utc)), header,
              [_rep_row(latest, r, False) for r in reps], [not r.success for r in reps], widths)
     else:
-        page.text("The latest session has no repetition.", size=9)
+        page.text(translate("Report", "The latest session has no repetition."), size=9)
     earlier = [(s, r) for s in sessions[:-1] for r in s.failed]
     if earlier:
         earlier = earlier[::-1]  # newest first
-        fill("Earlier sessions: repetitions that did not succeed, newest first", ["date"] + header,
+        fill(translate("Report", "Earlier sessions: repetitions that did not succeed, newest first"),
+             [translate("Report", "date")] + header,
              [_rep_row(s, r, True) for s, r in earlier], [True] * len(earlier),
              [0.8] + [0.3, 0.8, 2.35, 0.92, 0.72, 0.64, 0.52, 0.4])
     return pages
@@ -534,24 +642,33 @@ def _repetition_pages(sessions: list[SessionSummary]) -> list[Page]:
 def _program_pages(section) -> list[Page]:
     from assessment.programs.report import PROGRAM_HEADER, WEEK_HEADER
 
-    page = _new_page("Home program and adherence")
+    page = _new_page(translate("Report", "Home program and adherence"))
     pages = [page]
     for paragraph in section.summary:
         page.text(paragraph, size=8.5, gap=0.12)
     for title, header, rows, widths in (
-            ("Programs set", PROGRAM_HEADER, section.programs, [0.8, 0.8, 2.97, 1.3, 1.3]),
-            ("Adherence per week", WEEK_HEADER, section.weeks, [1.0, 1.6, 0.9, 1.4, 2.27])):
+            (translate("Report", "Programs set"), PROGRAM_HEADER, section.programs, [0.8, 0.8, 2.97, 1.3, 1.3]),
+            (translate("Report", "Adherence per week"), WEEK_HEADER, section.weeks, [1.0, 1.6, 0.9, 1.4, 2.27])):
         page.text(title, size=11, weight="bold")
         left = _table(page, header, rows, widths)
         while left:
-            page = _new_page(f"{title} (continued)")
+            page = _new_page(translate("Report", "{title} (continued)").format(title=title))
             pages.append(page)
             left = _table(page, header, left, widths)
     return pages
 
 
-def report_figures(db, patient: str) -> list:
-    """The report's pages as :class:`matplotlib.figure.Figure` objects (``ValueError``: no such patient)."""
+def report_figures(db, patient: str, language: str = SOURCE_LANGUAGE) -> list:
+    """The report's pages as :class:`matplotlib.figure.Figure` objects (``ValueError``: no such patient), in
+    ``language`` (a code of :data:`assessment.translations.LANGUAGES`: its texts, numbers and dates)."""
+    token = _CATALOG.set(catalog(language))
+    try:
+        return _report_figures(db, patient)
+    finally:
+        _CATALOG.reset(token)
+
+
+def _report_figures(db, patient: str) -> list:
     from assessment.programs.report import program_section
 
     sessions = patient_history(db, patient)
@@ -566,12 +683,13 @@ def report_figures(db, patient: str) -> list:
             pages += [p.fig for p in _latest_pages([s for s in sessions if s.hand == hand][-1])]
         pages += [p.fig for p in _repetition_pages(sessions)]
     for k, fig in enumerate(pages):
-        fig.text(0.5, 0.25 / A4_IN[1], f"{patient}, page {k + 1} of {len(pages)}", fontsize=7, ha="center", color="0.4")
+        fig.text(0.5, 0.25 / A4_IN[1], translate("Report", "{patient}, page {k} of {n}").format(
+            patient=patient, k=k + 1, n=len(pages)), fontsize=7, ha="center", color="0.4")
     return pages
 
 
-def write_report(db, patient: str, out: str | os.PathLike) -> Path:
-    """Write the progress report of ``patient`` to the PDF ``out``; returns its path.
+def write_report(db, patient: str, out: str | os.PathLike, language: str = SOURCE_LANGUAGE) -> Path:
+    """Write the progress report of ``patient`` to the PDF ``out`` in ``language``; returns its path.
 
     Raises ``ValueError`` when there is no such patient.
     """
@@ -579,10 +697,11 @@ def write_report(db, patient: str, out: str | os.PathLike) -> Path:
     # uses matplotlib elsewhere keeps its own, and no window toolkit is ever loaded here.
     from matplotlib.backends.backend_pdf import PdfPages
 
-    pages = report_figures(db, patient)
+    pages = report_figures(db, patient, language)
+    title = catalog(language).translate("Report", "Glove Rehab progress report: {patient}").format(patient=patient)
 
     def write(f) -> None:
-        with PdfPages(f, metadata={"Title": f"Glove Rehab progress report: {patient}",
+        with PdfPages(f, metadata={"Title": title,
                                    "Creator": "glove-rehab"}) as pdf:
             for fig in pages:
                 pdf.savefig(fig)

@@ -44,7 +44,7 @@ from app import data
 from app.background import run_in_background
 from app.context import AppContext
 from app.engine import StatusSnapshot
-from app.i18n import number
+from app.i18n import current_language, number
 from app.views.live_joints import digit_word, joint_label
 from app.views.session import closing_deg
 from app.widgets.adherence_table import AdherenceTable
@@ -705,7 +705,9 @@ class ProgressView(QWidget):
             self.report_button.setEnabled(True)
             self._error(self.tr("The report could not be written: {reason}").format(reason=message))
 
-        run_in_background(lambda: data.write_progress_report(db_path, name, Path(path)), done, failed, context=self)
+        language = current_language()  # the window's: the report reads as the view does
+        run_in_background(lambda: data.write_progress_report(db_path, name, Path(path), language), done, failed,
+                          context=self)
 
     def refresh(self, _snap: StatusSnapshot) -> None:
         pass

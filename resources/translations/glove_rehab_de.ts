@@ -1099,6 +1099,375 @@ Norm</translation>
     </message>
 </context>
 <context>
+    <name>Report</name>
+    <message>
+        <source>{grade} from {percent} %</source>
+        <translation>{grade} ab {percent} %</translation>
+    </message>
+    <message>
+        <source>How to read this report. Success counts the repetitions where a movement was detected; the range after it is the 95 % confidence interval of the success rate (Wilson score interval), wide when there are few repetitions. Repetitions with no movement detected are counted apart and enter no average. TAM (Total Active Motion, MCP + PIP + DIP flexion minus extension deficits) is a percentage of the norm named beside it; ASSH grades: {grades}, poor below. A number shown as &quot;about X +/- Y deg (estimated)&quot; or marked ~ is an estimate: its uncertainty (one standard deviation) exceeds the threshold at which the glove measures that joint; do not read it as a measurement. Sessions recorded before uncertainties were stored say &quot;{not_recorded}&quot;.</source>
+        <translation>So lesen Sie diesen Bericht. Der Erfolg zählt die Wiederholungen, in denen eine Bewegung erkannt wurde; der Bereich dahinter ist das 95-%-Konfidenzintervall der Erfolgsrate (Wilson-Intervall), breit bei wenigen Wiederholungen. Wiederholungen ohne erkannte Bewegung werden getrennt gezählt und gehen in keinen Mittelwert ein. TAM (Total Active Motion, Beugung in MCP + PIP + DIP abzüglich der Streckdefizite) ist ein Prozentsatz der daneben genannten Norm; ASSH-Stufen: {grades}, darunter poor. Eine Zahl in der Form &quot;about X +/- Y deg (estimated)&quot; oder mit ~ ist eine Schätzung: Ihre Unsicherheit (eine Standardabweichung) liegt über der Schwelle, bis zu der der Handschuh dieses Gelenk misst; lesen Sie sie nicht als Messung. Sitzungen, die vor der Speicherung der Unsicherheiten aufgezeichnet wurden, zeigen &quot;{not_recorded}&quot;.</translation>
+    </message>
+    <message>
+        <source>{lost} lost frames ({seconds} s), {reconnections} reconnections, {magnetic} s magnetic disturbance</source>
+        <translation>{lost} Messungen verloren ({seconds} s), {reconnections} neue Verbindungen, {magnetic} s magnetische Störung</translation>
+    </message>
+    <message>
+        <source>ended early</source>
+        <translation>früh beendet</translation>
+    </message>
+    <message>
+        <source>{layout} ({n} IMUs)</source>
+        <translation>{layout} ({n} IMUs)</translation>
+    </message>
+    <message>
+        <source>{first} to {last}</source>
+        <translation>{first} bis {last}</translation>
+    </message>
+    <message>
+        <source>no sessions yet</source>
+        <translation>noch keine Sitzungen</translation>
+    </message>
+    <message>
+        <source>Glove Rehab progress report: {patient}</source>
+        <translation>Glove Rehab Fortschrittsbericht: {patient}</translation>
+    </message>
+    <message>
+        <source>{n} session(s), {period} (times UTC). Generated {generated}.</source>
+        <translation>{n} Sitzung(en), {period} (Zeiten in UTC). Erstellt am {generated}.</translation>
+    </message>
+    <message>
+        <source>No sessions recorded yet.</source>
+        <translation>Noch keine Sitzungen aufgezeichnet.</translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation>Sitzungen</translation>
+    </message>
+    <message>
+        <source>date (UTC)</source>
+        <translation>Datum (UTC)</translation>
+    </message>
+    <message>
+        <source>exercise, hand</source>
+        <translation>Übung, Hand</translation>
+    </message>
+    <message>
+        <source>glove layout</source>
+        <translation>Aufbau des Handschuhs</translation>
+    </message>
+    <message>
+        <source>success (95 % CI)</source>
+        <translation>Erfolg (95-%-KI)</translation>
+    </message>
+    <message>
+        <source>mean TAM</source>
+        <translation>mittlere TAM</translation>
+    </message>
+    <message>
+        <source>data quality</source>
+        <translation>Datenqualität</translation>
+    </message>
+    <message>
+        <source>Sessions (continued)</source>
+        <translation>Sitzungen (Fortsetzung)</translation>
+    </message>
+    <message>
+        <source>Shaded: a session with a data-quality warning (frames lost, the glove reconnected, more than a second of magnetic disturbance, or ended early).</source>
+        <translation>Grau hinterlegt: eine Sitzung mit einer Warnung zur Datenqualität (Messungen verloren, der Handschuh neu verbunden, mehr als eine Sekunde magnetische Störung, oder früh beendet).</translation>
+    </message>
+    <message>
+        <source>Progress over time</source>
+        <translation>Fortschritt im Verlauf</translation>
+    </message>
+    <message>
+        <source>One point per session, at its date. Hollow points: estimated (see page 1).</source>
+        <translation>Ein Punkt pro Sitzung, an ihrem Datum. Hohle Punkte: geschätzt (siehe Seite 1).</translation>
+    </message>
+    <message>
+        <source>solid</source>
+        <translation>durchgezogen</translation>
+    </message>
+    <message>
+        <source>dashed</source>
+        <translation>gestrichelt</translation>
+    </message>
+    <message>
+        <source>dotted</source>
+        <translation>gepunktet</translation>
+    </message>
+    <message>
+        <source>TAM, % of norm</source>
+        <translation>TAM, % der Norm</translation>
+    </message>
+    <message>
+        <source>Total Active Motion per finger (ASSH grade bands)</source>
+        <translation>Aktive Gesamtbeweglichkeit pro Finger (ASSH-Stufen)</translation>
+    </message>
+    <message>
+        <source>successful
+(95 % CI)</source>
+        <translation>erfolgreich
+(95-%-KI)</translation>
+    </message>
+    <message>
+        <source>{n} no mvt</source>
+        <translation>{n} o. Bew.</translation>
+    </message>
+    <message>
+        <source>% of repetitions
+with movement</source>
+        <translation>% der Wiederholungen
+mit Bewegung</translation>
+    </message>
+    <message>
+        <source>Success (repetitions with no movement counted apart, red)</source>
+        <translation>Erfolg (Wiederholungen ohne Bewegung getrennt gezählt, rot)</translation>
+    </message>
+    <message>
+        <source>mean AROM of
+flexion joints, °</source>
+        <translation>mittlerer AROM der
+Beugegelenke, °</translation>
+    </message>
+    <message>
+        <source>Active range of motion per digit, mean of its flexion joints (hollow: one of them estimated)</source>
+        <translation>Aktiver Bewegungsumfang pro Finger, Mittel seiner Beugegelenke (hohl: eines davon geschätzt)</translation>
+    </message>
+    <message>
+        <source>reaction time, s</source>
+        <translation>Reaktionszeit, s</translation>
+    </message>
+    <message>
+        <source>movement time, s</source>
+        <translation>Bewegungszeit, s</translation>
+    </message>
+    <message>
+        <source>peak speed, °/s (right axis)</source>
+        <translation>Höchstgeschwindigkeit, °/s (rechte Achse)</translation>
+    </message>
+    <message>
+        <source>s (mean)</source>
+        <translation>s (Mittel)</translation>
+    </message>
+    <message>
+        <source>peak speed, °/s</source>
+        <translation>Höchstgeschwindigkeit, °/s</translation>
+    </message>
+    <message>
+        <source>Speed and timing (means over repetitions with movement)</source>
+        <translation>Geschwindigkeit und Zeiten (Mittel über Wiederholungen mit Bewegung)</translation>
+    </message>
+    <message>
+        <source>session date</source>
+        <translation>Datum der Sitzung</translation>
+    </message>
+    <message>
+        <source>full</source>
+        <translation>voll</translation>
+    </message>
+    <message>
+        <source>reduced</source>
+        <translation>reduziert</translation>
+    </message>
+    <message>
+        <source>Latest session of the {hand}: {when} UTC</source>
+        <translation>Letzte Sitzung, {hand}: {when} UTC</translation>
+    </message>
+    <message>
+        <source>Latest session: {when} UTC</source>
+        <translation>Letzte Sitzung: {when} UTC</translation>
+    </message>
+    <message>
+        <source>{exercise}, {status}; glove {serial}, {layout} layout ({n} IMUs). Success: {success}. Norm: {norm}.</source>
+        <translation>{exercise}, {status}; Handschuh {serial}, Aufbau {layout} ({n} IMUs). Erfolg: {success}. Norm: {norm}.</translation>
+    </message>
+    <message>
+        <source>Data quality: {frames} frames stored, {lost} lost ({seconds} s), {reconnections} reconnections, {magnetic} s under magnetic disturbance</source>
+        <translation>Datenqualität: {frames} Messungen gespeichert, {lost} verloren ({seconds} s), {reconnections} neue Verbindungen, {magnetic} s unter magnetischer Störung</translation>
+    </message>
+    <message>
+        <source>: good.</source>
+        <translation>: gut.</translation>
+    </message>
+    <message>
+        <source>Active range of motion per joint</source>
+        <translation>Aktiver Bewegungsumfang pro Gelenk</translation>
+    </message>
+    <message>
+        <source>Arc between the most flexed and the most extended posture the patient held, beside the joint&apos;s published average normal active range (negative: hyperextension; where a source gives only the total arc, the arc), or the arc of the patient&apos;s unaffected hand where it was measured (norm source). Shaded: estimated.</source>
+        <translation>Bogen zwischen der am stärksten gebeugten und der am stärksten gestreckten gehaltenen Haltung, neben dem veröffentlichten mittleren normalen aktiven Umfang des Gelenks (negativ: Überstreckung; wo eine Quelle nur den Gesamtbogen nennt, der Bogen), oder dem Bogen der nicht betroffenen Hand des Patienten, wo er gemessen wurde (Quelle der Norm). Grau hinterlegt: geschätzt.</translation>
+    </message>
+    <message>
+        <source>joint</source>
+        <translation>Gelenk</translation>
+    </message>
+    <message>
+        <source>active range (+/- 1 SD)</source>
+        <translation>aktiver Umfang (+/- 1 SD)</translation>
+    </message>
+    <message>
+        <source>normal active range, deg</source>
+        <translation>normaler aktiver Umfang, Grad</translation>
+    </message>
+    <message>
+        <source>of normal arc</source>
+        <translation>vom normalen Bogen</translation>
+    </message>
+    <message>
+        <source>norm source</source>
+        <translation>Quelle der Norm</translation>
+    </message>
+    <message>
+        <source>Active range of motion per joint (continued)</source>
+        <translation>Aktiver Bewegungsumfang pro Gelenk (Fortsetzung)</translation>
+    </message>
+    <message>
+        <source>Sources of the norms:</source>
+        <translation>Quellen der Normen:</translation>
+    </message>
+    <message>
+        <source>No active range recorded in this session.</source>
+        <translation>In dieser Sitzung wurde kein aktiver Umfang aufgezeichnet.</translation>
+    </message>
+    <message>
+        <source>Latest session (continued)</source>
+        <translation>Letzte Sitzung (Fortsetzung)</translation>
+    </message>
+    <message>
+        <source>Total Active Motion and ASSH grade per finger</source>
+        <translation>Aktive Gesamtbeweglichkeit und ASSH-Stufe pro Finger</translation>
+    </message>
+    <message>
+        <source>finger</source>
+        <translation>Finger</translation>
+    </message>
+    <message>
+        <source>TAM (+/- 1 SD)</source>
+        <translation>TAM (+/- 1 SD)</translation>
+    </message>
+    <message>
+        <source>of norm</source>
+        <translation>von der Norm</translation>
+    </message>
+    <message>
+        <source>ASSH grade</source>
+        <translation>ASSH-Stufe</translation>
+    </message>
+    <message>
+        <source>norm used</source>
+        <translation>verwendete Norm</translation>
+    </message>
+    <message>
+        <source>No TAM stored for this session (TAM is taken in the exercises that close the fist).</source>
+        <translation>Für diese Sitzung ist keine TAM gespeichert (TAM wird in den Übungen gemessen, die die Faust schließen).</translation>
+    </message>
+    <message>
+        <source>fist clench</source>
+        <translation>Faust</translation>
+    </message>
+    <message>
+        <source>index point</source>
+        <translation>Zeigefinger zeigen</translation>
+    </message>
+    <message>
+        <source>open hand</source>
+        <translation>offene Hand</translation>
+    </message>
+    <message>
+        <source>pinch</source>
+        <translation>Zangengriff</translation>
+    </message>
+    <message>
+        <source>thumbs up</source>
+        <translation>Daumen hoch</translation>
+    </message>
+    <message>
+        <source>rest</source>
+        <translation>Ruhe</translation>
+    </message>
+    <message>
+        <source>Repetitions</source>
+        <translation>Wiederholungen</translation>
+    </message>
+    <message>
+        <source>Shaded: not successful or no movement detected, with why. ±: one SD; ~: an estimate (see page 1).</source>
+        <translation>Grau hinterlegt: nicht erfolgreich oder keine Bewegung erkannt, mit Grund. ±: eine SD; ~: eine Schätzung (siehe Seite 1).</translation>
+    </message>
+    <message>
+        <source>rep</source>
+        <translation>Wdh.</translation>
+    </message>
+    <message>
+        <source>gesture</source>
+        <translation>Geste</translation>
+    </message>
+    <message>
+        <source>outcome</source>
+        <translation>Ergebnis</translation>
+    </message>
+    <message>
+        <source>recognised (confidence)</source>
+        <translation>erkannt (Sicherheit)</translation>
+    </message>
+    <message>
+        <source>reaction s</source>
+        <translation>Reaktion s</translation>
+    </message>
+    <message>
+        <source>peak °/s</source>
+        <translation>Spitze °/s</translation>
+    </message>
+    <message>
+        <source>reached %</source>
+        <translation>erreicht %</translation>
+    </message>
+    <message>
+        <source>hold s</source>
+        <translation>Halten s</translation>
+    </message>
+    <message>
+        <source>Repetitions (continued)</source>
+        <translation>Wiederholungen (Fortsetzung)</translation>
+    </message>
+    <message>
+        <source>Latest session, {when}: every repetition</source>
+        <translation>Letzte Sitzung, {when}: jede Wiederholung</translation>
+    </message>
+    <message>
+        <source>The latest session has no repetition.</source>
+        <translation>Die letzte Sitzung hat keine Wiederholung.</translation>
+    </message>
+    <message>
+        <source>Earlier sessions: repetitions that did not succeed, newest first</source>
+        <translation>Frühere Sitzungen: nicht erfolgreiche Wiederholungen, die neuesten zuerst</translation>
+    </message>
+    <message>
+        <source>date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <source>Home program and adherence</source>
+        <translation>Heimprogramm und Therapietreue</translation>
+    </message>
+    <message>
+        <source>Programs set</source>
+        <translation>Festgelegte Programme</translation>
+    </message>
+    <message>
+        <source>Adherence per week</source>
+        <translation>Therapietreue pro Woche</translation>
+    </message>
+    <message>
+        <source>{title} (continued)</source>
+        <translation>{title} (Fortsetzung)</translation>
+    </message>
+    <message>
+        <source>{patient}, page {k} of {n}</source>
+        <translation>{patient}, Seite {k} von {n}</translation>
+    </message>
+</context>
+<context>
     <name>SessionView</name>
     <message>
         <source>Exercise</source>

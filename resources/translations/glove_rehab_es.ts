@@ -1099,6 +1099,375 @@ norma</translation>
     </message>
 </context>
 <context>
+    <name>Report</name>
+    <message>
+        <source>{grade} from {percent} %</source>
+        <translation>{grade} desde el {percent} %</translation>
+    </message>
+    <message>
+        <source>How to read this report. Success counts the repetitions where a movement was detected; the range after it is the 95 % confidence interval of the success rate (Wilson score interval), wide when there are few repetitions. Repetitions with no movement detected are counted apart and enter no average. TAM (Total Active Motion, MCP + PIP + DIP flexion minus extension deficits) is a percentage of the norm named beside it; ASSH grades: {grades}, poor below. A number shown as &quot;about X +/- Y deg (estimated)&quot; or marked ~ is an estimate: its uncertainty (one standard deviation) exceeds the threshold at which the glove measures that joint; do not read it as a measurement. Sessions recorded before uncertainties were stored say &quot;{not_recorded}&quot;.</source>
+        <translation>Cómo leer este informe. El éxito cuenta las repeticiones en las que se detectó un movimiento; el rango detrás es el intervalo de confianza del 95 % de la tasa de éxito (intervalo de Wilson), ancho cuando hay pocas repeticiones. Las repeticiones sin movimiento detectado se cuentan aparte y no entran en ninguna media. El TAM (Total Active Motion, flexión de MCP + PIP + DIP menos los déficits de extensión) es un porcentaje de la norma indicada a su lado; grados ASSH: {grades}, poor por debajo. Un número mostrado como &quot;about X +/- Y deg (estimated)&quot; o marcado con ~ es una estimación: su incertidumbre (una desviación estándar) supera el umbral hasta el que el guante mide esa articulación; no lo lea como una medida. Las sesiones grabadas antes de guardar las incertidumbres indican &quot;{not_recorded}&quot;.</translation>
+    </message>
+    <message>
+        <source>{lost} lost frames ({seconds} s), {reconnections} reconnections, {magnetic} s magnetic disturbance</source>
+        <translation>{lost} muestras perdidas ({seconds} s), {reconnections} reconexiones, {magnetic} s de perturbación magnética</translation>
+    </message>
+    <message>
+        <source>ended early</source>
+        <translation>terminada antes</translation>
+    </message>
+    <message>
+        <source>{layout} ({n} IMUs)</source>
+        <translation>{layout} ({n} IMU)</translation>
+    </message>
+    <message>
+        <source>{first} to {last}</source>
+        <translation>del {first} al {last}</translation>
+    </message>
+    <message>
+        <source>no sessions yet</source>
+        <translation>aún sin sesiones</translation>
+    </message>
+    <message>
+        <source>Glove Rehab progress report: {patient}</source>
+        <translation>Glove Rehab, informe de progreso: {patient}</translation>
+    </message>
+    <message>
+        <source>{n} session(s), {period} (times UTC). Generated {generated}.</source>
+        <translation>{n} sesión(es), {period} (horas en UTC). Generado el {generated}.</translation>
+    </message>
+    <message>
+        <source>No sessions recorded yet.</source>
+        <translation>Aún no hay sesiones grabadas.</translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation>Sesiones</translation>
+    </message>
+    <message>
+        <source>date (UTC)</source>
+        <translation>fecha (UTC)</translation>
+    </message>
+    <message>
+        <source>exercise, hand</source>
+        <translation>ejercicio, mano</translation>
+    </message>
+    <message>
+        <source>glove layout</source>
+        <translation>disposición del guante</translation>
+    </message>
+    <message>
+        <source>success (95 % CI)</source>
+        <translation>éxito (IC 95 %)</translation>
+    </message>
+    <message>
+        <source>mean TAM</source>
+        <translation>TAM medio</translation>
+    </message>
+    <message>
+        <source>data quality</source>
+        <translation>calidad de los datos</translation>
+    </message>
+    <message>
+        <source>Sessions (continued)</source>
+        <translation>Sesiones (continuación)</translation>
+    </message>
+    <message>
+        <source>Shaded: a session with a data-quality warning (frames lost, the glove reconnected, more than a second of magnetic disturbance, or ended early).</source>
+        <translation>Sombreado: una sesión con un aviso de calidad de datos (muestras perdidas, el guante se reconectó, más de un segundo de perturbación magnética, o terminada antes).</translation>
+    </message>
+    <message>
+        <source>Progress over time</source>
+        <translation>Progreso en el tiempo</translation>
+    </message>
+    <message>
+        <source>One point per session, at its date. Hollow points: estimated (see page 1).</source>
+        <translation>Un punto por sesión, en su fecha. Puntos huecos: estimados (vea la página 1).</translation>
+    </message>
+    <message>
+        <source>solid</source>
+        <translation>continua</translation>
+    </message>
+    <message>
+        <source>dashed</source>
+        <translation>discontinua</translation>
+    </message>
+    <message>
+        <source>dotted</source>
+        <translation>punteada</translation>
+    </message>
+    <message>
+        <source>TAM, % of norm</source>
+        <translation>TAM, % de la norma</translation>
+    </message>
+    <message>
+        <source>Total Active Motion per finger (ASSH grade bands)</source>
+        <translation>Movimiento activo total por dedo (bandas de grado ASSH)</translation>
+    </message>
+    <message>
+        <source>successful
+(95 % CI)</source>
+        <translation>con éxito
+(IC 95 %)</translation>
+    </message>
+    <message>
+        <source>{n} no mvt</source>
+        <translation>{n} sin mov.</translation>
+    </message>
+    <message>
+        <source>% of repetitions
+with movement</source>
+        <translation>% de repeticiones
+con movimiento</translation>
+    </message>
+    <message>
+        <source>Success (repetitions with no movement counted apart, red)</source>
+        <translation>Éxito (repeticiones sin movimiento contadas aparte, en rojo)</translation>
+    </message>
+    <message>
+        <source>mean AROM of
+flexion joints, °</source>
+        <translation>AROM medio de las
+articulaciones de flexión, °</translation>
+    </message>
+    <message>
+        <source>Active range of motion per digit, mean of its flexion joints (hollow: one of them estimated)</source>
+        <translation>Amplitud activa de movimiento por dedo, media de sus articulaciones de flexión (hueco: una estimada)</translation>
+    </message>
+    <message>
+        <source>reaction time, s</source>
+        <translation>tiempo de reacción, s</translation>
+    </message>
+    <message>
+        <source>movement time, s</source>
+        <translation>tiempo de movimiento, s</translation>
+    </message>
+    <message>
+        <source>peak speed, °/s (right axis)</source>
+        <translation>velocidad máxima, °/s (eje derecho)</translation>
+    </message>
+    <message>
+        <source>s (mean)</source>
+        <translation>s (media)</translation>
+    </message>
+    <message>
+        <source>peak speed, °/s</source>
+        <translation>velocidad máxima, °/s</translation>
+    </message>
+    <message>
+        <source>Speed and timing (means over repetitions with movement)</source>
+        <translation>Velocidad y tiempos (medias de las repeticiones con movimiento)</translation>
+    </message>
+    <message>
+        <source>session date</source>
+        <translation>fecha de la sesión</translation>
+    </message>
+    <message>
+        <source>full</source>
+        <translation>completo</translation>
+    </message>
+    <message>
+        <source>reduced</source>
+        <translation>reducido</translation>
+    </message>
+    <message>
+        <source>Latest session of the {hand}: {when} UTC</source>
+        <translation>Última sesión, {hand}: {when} UTC</translation>
+    </message>
+    <message>
+        <source>Latest session: {when} UTC</source>
+        <translation>Última sesión: {when} UTC</translation>
+    </message>
+    <message>
+        <source>{exercise}, {status}; glove {serial}, {layout} layout ({n} IMUs). Success: {success}. Norm: {norm}.</source>
+        <translation>{exercise}, {status}; guante {serial}, disposición {layout} ({n} IMU). Éxito: {success}. Norma: {norm}.</translation>
+    </message>
+    <message>
+        <source>Data quality: {frames} frames stored, {lost} lost ({seconds} s), {reconnections} reconnections, {magnetic} s under magnetic disturbance</source>
+        <translation>Calidad de los datos: {frames} muestras guardadas, {lost} perdidas ({seconds} s), {reconnections} reconexiones, {magnetic} s con perturbación magnética</translation>
+    </message>
+    <message>
+        <source>: good.</source>
+        <translation>: buena.</translation>
+    </message>
+    <message>
+        <source>Active range of motion per joint</source>
+        <translation>Amplitud activa de movimiento por articulación</translation>
+    </message>
+    <message>
+        <source>Arc between the most flexed and the most extended posture the patient held, beside the joint&apos;s published average normal active range (negative: hyperextension; where a source gives only the total arc, the arc), or the arc of the patient&apos;s unaffected hand where it was measured (norm source). Shaded: estimated.</source>
+        <translation>Arco entre la postura más flexionada y la más extendida que mantuvo el paciente, junto a la amplitud activa normal media publicada de la articulación (negativo: hiperextensión; cuando una fuente solo da el arco total, el arco), o el arco de la mano no afectada del paciente cuando se midió (fuente de la norma). Sombreado: estimado.</translation>
+    </message>
+    <message>
+        <source>joint</source>
+        <translation>articulación</translation>
+    </message>
+    <message>
+        <source>active range (+/- 1 SD)</source>
+        <translation>amplitud activa (+/- 1 DE)</translation>
+    </message>
+    <message>
+        <source>normal active range, deg</source>
+        <translation>amplitud activa normal, grados</translation>
+    </message>
+    <message>
+        <source>of normal arc</source>
+        <translation>del arco normal</translation>
+    </message>
+    <message>
+        <source>norm source</source>
+        <translation>fuente de la norma</translation>
+    </message>
+    <message>
+        <source>Active range of motion per joint (continued)</source>
+        <translation>Amplitud activa de movimiento por articulación (continuación)</translation>
+    </message>
+    <message>
+        <source>Sources of the norms:</source>
+        <translation>Fuentes de las normas:</translation>
+    </message>
+    <message>
+        <source>No active range recorded in this session.</source>
+        <translation>En esta sesión no se grabó ninguna amplitud activa.</translation>
+    </message>
+    <message>
+        <source>Latest session (continued)</source>
+        <translation>Última sesión (continuación)</translation>
+    </message>
+    <message>
+        <source>Total Active Motion and ASSH grade per finger</source>
+        <translation>Movimiento activo total y grado ASSH por dedo</translation>
+    </message>
+    <message>
+        <source>finger</source>
+        <translation>dedo</translation>
+    </message>
+    <message>
+        <source>TAM (+/- 1 SD)</source>
+        <translation>TAM (+/- 1 DE)</translation>
+    </message>
+    <message>
+        <source>of norm</source>
+        <translation>de la norma</translation>
+    </message>
+    <message>
+        <source>ASSH grade</source>
+        <translation>grado ASSH</translation>
+    </message>
+    <message>
+        <source>norm used</source>
+        <translation>norma usada</translation>
+    </message>
+    <message>
+        <source>No TAM stored for this session (TAM is taken in the exercises that close the fist).</source>
+        <translation>No hay TAM guardado en esta sesión (el TAM se toma en los ejercicios que cierran el puño).</translation>
+    </message>
+    <message>
+        <source>fist clench</source>
+        <translation>puño</translation>
+    </message>
+    <message>
+        <source>index point</source>
+        <translation>señalar con el índice</translation>
+    </message>
+    <message>
+        <source>open hand</source>
+        <translation>mano abierta</translation>
+    </message>
+    <message>
+        <source>pinch</source>
+        <translation>pinza</translation>
+    </message>
+    <message>
+        <source>thumbs up</source>
+        <translation>pulgar arriba</translation>
+    </message>
+    <message>
+        <source>rest</source>
+        <translation>reposo</translation>
+    </message>
+    <message>
+        <source>Repetitions</source>
+        <translation>Repeticiones</translation>
+    </message>
+    <message>
+        <source>Shaded: not successful or no movement detected, with why. ±: one SD; ~: an estimate (see page 1).</source>
+        <translation>Sombreado: sin éxito o sin movimiento detectado, con el motivo. ±: una DE; ~: una estimación (vea la página 1).</translation>
+    </message>
+    <message>
+        <source>rep</source>
+        <translation>rep.</translation>
+    </message>
+    <message>
+        <source>gesture</source>
+        <translation>gesto</translation>
+    </message>
+    <message>
+        <source>outcome</source>
+        <translation>resultado</translation>
+    </message>
+    <message>
+        <source>recognised (confidence)</source>
+        <translation>reconocido (confianza)</translation>
+    </message>
+    <message>
+        <source>reaction s</source>
+        <translation>reacción s</translation>
+    </message>
+    <message>
+        <source>peak °/s</source>
+        <translation>pico °/s</translation>
+    </message>
+    <message>
+        <source>reached %</source>
+        <translation>alcanzado %</translation>
+    </message>
+    <message>
+        <source>hold s</source>
+        <translation>mantener s</translation>
+    </message>
+    <message>
+        <source>Repetitions (continued)</source>
+        <translation>Repeticiones (continuación)</translation>
+    </message>
+    <message>
+        <source>Latest session, {when}: every repetition</source>
+        <translation>Última sesión, {when}: todas las repeticiones</translation>
+    </message>
+    <message>
+        <source>The latest session has no repetition.</source>
+        <translation>La última sesión no tiene ninguna repetición.</translation>
+    </message>
+    <message>
+        <source>Earlier sessions: repetitions that did not succeed, newest first</source>
+        <translation>Sesiones anteriores: repeticiones sin éxito, las más recientes primero</translation>
+    </message>
+    <message>
+        <source>date</source>
+        <translation>fecha</translation>
+    </message>
+    <message>
+        <source>Home program and adherence</source>
+        <translation>Programa en casa y adherencia</translation>
+    </message>
+    <message>
+        <source>Programs set</source>
+        <translation>Programas fijados</translation>
+    </message>
+    <message>
+        <source>Adherence per week</source>
+        <translation>Adherencia por semana</translation>
+    </message>
+    <message>
+        <source>{title} (continued)</source>
+        <translation>{title} (continuación)</translation>
+    </message>
+    <message>
+        <source>{patient}, page {k} of {n}</source>
+        <translation>{patient}, página {k} de {n}</translation>
+    </message>
+</context>
+<context>
     <name>SessionView</name>
     <message>
         <source>Exercise</source>
