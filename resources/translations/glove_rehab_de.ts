@@ -194,29 +194,29 @@ verordnet</translation>
         <source>Sessions
 this week</source>
         <translation>Sitzungen
-diese Woche</translation>
+(Woche)</translation>
     </message>
     <message>
         <source>Adherence
 this week</source>
-        <translation>Therapietreue
-diese Woche</translation>
+        <translation>Treue
+(Woche)</translation>
     </message>
     <message>
         <source>TAM, last 7 days
 (% of norm)</source>
-        <translation>TAM, letzte 7 Tage
-(% der Norm)</translation>
+        <translation>TAM, 7 Tage
+(% Norm)</translation>
     </message>
     <message>
         <source>TAM trend,
 last 4 weeks</source>
         <translation>TAM-Verlauf,
-letzte 4 Wochen</translation>
+4 Wochen</translation>
     </message>
     <message>
         <source>Needs attention</source>
-        <translation>Braucht Aufmerksamkeit</translation>
+        <translation>Zu beachten</translation>
     </message>
     <message>
         <source>declining</source>

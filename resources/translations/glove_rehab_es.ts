@@ -194,29 +194,29 @@ prescritas</translation>
         <source>Sessions
 this week</source>
         <translation>Sesiones
-esta semana</translation>
+(semana)</translation>
     </message>
     <message>
         <source>Adherence
 this week</source>
         <translation>Adherencia
-esta semana</translation>
+(semana)</translation>
     </message>
     <message>
         <source>TAM, last 7 days
 (% of norm)</source>
-        <translation>TAM, últimos 7 días
-(% de la norma)</translation>
+        <translation>TAM, 7 días
+(% norma)</translation>
     </message>
     <message>
         <source>TAM trend,
 last 4 weeks</source>
         <translation>Tendencia TAM,
-últimas 4 semanas</translation>
+4 semanas</translation>
     </message>
     <message>
         <source>Needs attention</source>
-        <translation>Requiere atención</translation>
+        <translation>Atención</translation>
     </message>
     <message>
         <source>declining</source>

@@ -95,11 +95,16 @@ def test_the_committed_qm_file_is_the_compiled_ts_file(code, tmp_path):
 
 @pytest.fixture
 def language(qapp):
-    """``language(code)``: install the translators and locale of ``code``; English again afterwards."""
+    """``language(code)``: install the translators and locale of ``code``; English and the locale of before
+    afterwards (the other tests read English texts and the default locale)."""
+    from PySide6.QtCore import QLocale
+
     from app.i18n import apply_language
 
+    before = QLocale()
     yield apply_language
     apply_language(SOURCE_LANGUAGE)
+    QLocale.setDefault(before)
 
 
 def _texts(widget) -> set[str]:
@@ -145,6 +150,27 @@ def test_numbers_and_dates_follow_the_locale(language):
     language("en")
     assert number(12.5) == "12.5" and short_date(date(2026, 12, 5)) == "12/5/26"
     assert any("0.5 s after “Go”" in line for line in summary_lines(summary))
+
+
+def test_the_command_line_takes_the_language_of_the_window_and_of_the_report():
+    from app.cli import build_parser
+
+    assert build_parser(["--language", "de"]).parse_args(["--language", "de"]).language == "de"
+    assert build_parser([]).parse_args([]).language is None  # the setting's, else the system's
+    args = build_parser(["report"]).parse_args(["report", "--patient", "A", "--out", "a.pdf", "--language", "es"])
+    assert args.language == "es"
+    with pytest.raises(SystemExit):
+        build_parser(["--language", "xx"]).parse_args(["--language", "xx"])
+
+
+def test_the_reports_formats_are_the_windows(language):
+    from app.i18n import number, short_date
+    from assessment.translations import format_date, format_number
+
+    for code in LANGUAGES:
+        language(code)
+        assert format_number(1234.56, 1, code) == number(1234.56, 1)
+        assert format_date(date(2026, 12, 5), code) == short_date(date(2026, 12, 5))
 
 
 def test_the_language_comes_from_the_setting_else_the_system(settings_path):
@@ -275,4 +301,33 @@ def test_every_view_in_german_and_spanish_fits_1280_by_800(code, language, make_
     window.show_about()
     qtbot.waitExposed(window.about_dialog)
     screenshot(window.about_dialog, f"i18n-{code}-6-about")
+    window.about_dialog.close()
+    # The therapist's dialog and window: the home program editor, the clinic overview (rows as the server gives).
+    from tests.app.test_programs_gui import open_editor
+
+    window.show_view(0)
+    editor = open_editor(window, qtbot)
+    editor.resize(1000, 760)
+    qtbot.wait(50)
+    screenshot(editor, f"i18n-{code}-7-program-editor")
+    problems += _cut_off(editor)
+    editor.reject()
+    from app.views.clinic_overview import ClinicOverviewView
+
+    row = {"code": "P-1", "name": "Ana Ejemplo", "last_session_utc": "2026-12-14T09:30:00+00:00",
+           "as_of_utc": "2026-12-15T12:00:00+00:00", "sessions_this_week": 3, "adherence_this_week": 0.75,
+           "program_sessions_done": 3, "program_sessions_prescribed": 4, "tam_trend_percent_per_week": -3.1,
+           "tam_recent_percent": 62.5, "flags": ["declining", "missed sessions"]}
+    clinic = ClinicOverviewView(lambda: [row])
+    qtbot.addWidget(clinic)
+    clinic.resize(1400, 800)
+    clinic.show()
+    clinic.show_rows([row])
+    qtbot.waitExposed(clinic)
+    screenshot(clinic, f"i18n-{code}-8-clinic-overview")
+    problems += _cut_off(clinic)
+    cells = [clinic.table.item(0, c).text() for c in range(clinic.table.columnCount())]
+    if code != SOURCE_LANGUAGE:
+        assert translations[("ClinicOverviewView", "declining")] in cells[6]
+        assert "3,1" in cells[5]  # the slope with the locale's decimal comma
     assert not problems, problems
