@@ -277,7 +277,19 @@ class SessionView(QWidget):
         self.shape_label.setText("✖")
         self.cue_label.setText(self.tr("This glove cannot be used") if "This glove is for" in message
                                else self.tr("Something went wrong"))
-        self.instruction_label.setText(message)
+        self.instruction_label.setText(self._wrong_glove(message))
+
+    def _wrong_glove(self, message: str) -> str:
+        """The refusal of a glove for the other hand (:func:`glove.handedness.wrong_glove_message`) in the window's
+        language; any other message as it came."""
+        for glove_hand, today in (("left", "right"), ("right", "left")):
+            if message.startswith(f"This glove is for the {glove_hand} hand. Today's exercise is for the {today}"):
+                if glove_hand == "left":
+                    return self.tr("This glove is for the left hand. Today's exercise is for the right hand: put on "
+                                   "the right-hand glove, or choose the left hand.")
+                return self.tr("This glove is for the right hand. Today's exercise is for the left hand: put on "
+                               "the left-hand glove, or choose the right hand.")
+        return message
 
     def _hand_answered(self, side: str) -> None:
         """The patient said which hand wears the glove: start again if it is today's hand, else say why not."""
@@ -286,7 +298,7 @@ class SessionView(QWidget):
         except WrongGlove as exc:
             self.shape_label.setText("✖")
             self.cue_label.setText(self.tr("This glove cannot be used"))
-            self.instruction_label.setText(str(exc))
+            self.instruction_label.setText(self._wrong_glove(str(exc)))
             return
         if self.ctx.engine.running:
             self.ctx.engine.stop()  # the refused stream may still be closing: let it end first

@@ -1590,6 +1590,14 @@ Beugegelenke, °</translation>
         <translation>Etwas ist schiefgegangen</translation>
     </message>
     <message>
+        <source>This glove is for the left hand. Today&apos;s exercise is for the right hand: put on the right-hand glove, or choose the left hand.</source>
+        <translation>Dieser Handschuh ist für die linke Hand. Die Übung heute ist für die rechte Hand. Ziehen Sie den Handschuh für die rechte Hand an, oder wählen Sie die linke Hand.</translation>
+    </message>
+    <message>
+        <source>This glove is for the right hand. Today&apos;s exercise is for the left hand: put on the left-hand glove, or choose the right hand.</source>
+        <translation>Dieser Handschuh ist für die rechte Hand. Die Übung heute ist für die linke Hand. Ziehen Sie den Handschuh für die linke Hand an, oder wählen Sie die rechte Hand.</translation>
+    </message>
+    <message>
         <source>Repetition {n} of {total}</source>
         <translation>Wiederholung {n} von {total}</translation>
     </message>

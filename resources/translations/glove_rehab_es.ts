@@ -1590,6 +1590,14 @@ articulaciones de flexión, °</translation>
         <translation>Algo salió mal</translation>
     </message>
     <message>
+        <source>This glove is for the left hand. Today&apos;s exercise is for the right hand: put on the right-hand glove, or choose the left hand.</source>
+        <translation>Este guante es para la mano izquierda. El ejercicio de hoy es para la mano derecha: póngase el guante de la mano derecha o elija la mano izquierda.</translation>
+    </message>
+    <message>
+        <source>This glove is for the right hand. Today&apos;s exercise is for the left hand: put on the left-hand glove, or choose the right hand.</source>
+        <translation>Este guante es para la mano derecha. El ejercicio de hoy es para la mano izquierda: póngase el guante de la mano izquierda o elija la mano derecha.</translation>
+    </message>
+    <message>
         <source>Repetition {n} of {total}</source>
         <translation>Repetición {n} de {total}</translation>
     </message>

@@ -331,3 +331,18 @@ def test_every_view_in_german_and_spanish_fits_1280_by_800(code, language, make_
         assert translations[("ClinicOverviewView", "declining")] in cells[6]
         assert "3,1" in cells[5]  # the slope with the locale's decimal comma
     assert not problems, problems
+
+
+def test_the_refusal_of_a_glove_for_the_other_hand_is_said_in_the_language(language, make_window):
+    from glove.handedness import wrong_glove_message
+
+    window = make_window()
+    view = window.session_view
+    for glove_hand, today in (("left", "right"), ("right", "left")):
+        message = wrong_glove_message(glove_hand, today)
+        assert view._wrong_glove(message) == message  # English: the message as the pipeline says it
+    language("de")
+    window = make_window()
+    said = window.session_view._wrong_glove(wrong_glove_message("left", "right"))
+    assert said.startswith("Dieser Handschuh ist für die linke Hand. Die Übung heute ist für die rechte Hand.")
+    assert window.session_view._wrong_glove("the port is busy") == "the port is busy"  # others as they came
