@@ -15,7 +15,7 @@ from datetime import date, datetime
 from PySide6.QtCore import QCoreApplication, QDate, QLibraryInfo, QLocale, QSettings, QTranslator
 
 from app import settings as keys
-from assessment.translations import LANGUAGES, SOURCE_LANGUAGE, TRANSLATIONS_FOLDER
+from assessment.translations import LANGUAGES, SOURCE_LANGUAGE, TRANSLATIONS_FOLDER, set_language
 from resources import path as resource_path
 
 __all__ = ["LANGUAGES", "apply_language", "chosen_language", "current_language", "number", "short_date",
@@ -74,6 +74,7 @@ def apply_language(language: str) -> str:
             _installed.append(translator)
     QLocale.setDefault(_locale(language))
     _current[0] = language
+    set_language(language)  # the words the Qt-free layer writes for the window (assessment.summaries)
     return language
 
 

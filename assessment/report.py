@@ -40,7 +40,6 @@ from __future__ import annotations
 
 import os
 import textwrap
-from contextvars import ContextVar
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
@@ -49,7 +48,6 @@ import numpy as np
 
 from assessment.metrics import ASSH_GRADES
 from assessment.summaries import (
-    NOT_RECORDED,
     SessionSummary,
     describe_angle,
     describe_grade,
@@ -58,7 +56,15 @@ from assessment.summaries import (
     hands_of,
     patient_history,
 )
-from assessment.translations import QT_TRANSLATE_NOOP, SOURCE_LANGUAGE, Catalog, catalog
+from assessment.translations import (
+    QT_TRANSLATE_NOOP,
+    SOURCE_LANGUAGE,
+    catalog,
+    current_language,
+    translate,
+    use_language,
+)
+from assessment.translations import number as _number
 from glove.joints import DIGITS, FINGERS, JOINT_NAMES
 from glove.private_files import write_private
 
@@ -67,21 +73,6 @@ MARGIN_IN = 0.55
 TOP_IN = 0.6  # from the top edge to the title's baseline
 FOOT_IN = 0.5  # kept free at the bottom (page number)
 DEG = float(np.degrees(1.0))
-
-# The report's language while its pages are drawn (:func:`report_figures` sets it): its texts, numbers and dates.
-_CATALOG: ContextVar[Catalog] = ContextVar("report_catalog", default=catalog(SOURCE_LANGUAGE))
-
-
-def translate(context: str, text: str) -> str:
-    """``text`` (marked in ``context``; lupdate extracts these calls) in the report's language."""
-    return _CATALOG.get().translate(context, text)
-
-
-def _number(text: str) -> str:
-    """A formatted number (or a text of them) with the report language's decimal separator."""
-    sep = _CATALOG.get().number(0.5, 1)[1]
-    return text if sep == "." else text.replace(".", sep)
-
 
 # Dates stay ISO 8601 (2026-12-15) in every language: a clinical document read across borders, where 05.12.26
 # and 12/5/26 are two different days.
@@ -240,7 +231,8 @@ def how_to_read() -> str:
                      "{grades}, poor below. A number shown as \"about X +/- Y deg (estimated)\" or marked ~ is an "
                      "estimate: its uncertainty (one standard deviation) exceeds the threshold at which the glove "
                      "measures that joint; do not read it as a measurement. Sessions recorded before uncertainties "
-                     "were stored say \"{not_recorded}\".").format(grades=grades, not_recorded=NOT_RECORDED)
+                     "were stored say \"{not_recorded}\".").format(
+        grades=grades, not_recorded=translate("summaries", "not recorded"))
 
 
 HOW_TO_READ = how_to_read()  # in English, as it was (the report draws :func:`how_to_read` in its language)
@@ -259,7 +251,7 @@ def _session_rows(sessions: list[SessionSummary]) -> tuple[list[list[str]], list
             magnetic=f"{q.magnetic_disturbance_s:.0f}")
         if s.info.status != "complete":
             why = s.info.status_message or translate("Report", "ended early")
-            quality = f"{s.info.status}: {why}. " + quality
+            quality = f"{_status(s.info.status)}: {why}. " + quality
         rows.append([_datetime(s.info.started_utc), f"{exercise_words(s.info.protocol)}, {s.hand_words}",
                      translate("Report", "{layout} ({n} IMUs)").format(layout=_layout(s.layout),
                                                                          n=s.info.glove.n_imus),
@@ -432,7 +424,7 @@ def _progress_page(sessions: list[SessionSummary]):
     locator = mdates.AutoDateLocator(minticks=3, maxticks=8)
     ax.xaxis.set_major_locator(locator)
     # Day and month at each tick, the year (and the day, when the ticks are hours) once at the axis' corner.
-    if _CATALOG.get().language == SOURCE_LANGUAGE:
+    if current_language() == SOURCE_LANGUAGE:
         ax.xaxis.set_major_formatter(mdates.ConciseDateFormatter(
             locator, formats=["%Y", "%b", "%d %b", "%H:%M", "%H:%M", "%S.%f"],
             zero_formats=["", "%Y", "%b %Y", "%d %b", "%H:%M", "%H:%M"],
@@ -444,7 +436,7 @@ def _progress_page(sessions: list[SessionSummary]):
             offset_formats=["", "%Y", "%Y", "%d.%m.%Y", "%d.%m.%Y", "%d.%m.%Y %H:%M"]))
     ax.set_xlim(x.min() - pad, x.max() + pad)
     ax.set_xlabel(translate("Report", "session date"))
-    if _CATALOG.get().language != SOURCE_LANGUAGE:
+    if current_language() != SOURCE_LANGUAGE:
         _decimal_ticks(list(axes) + [ax2])
     for a in axes:
         a.grid(axis="y", alpha=0.3)
@@ -457,9 +449,15 @@ def _decimal_ticks(axes) -> None:
     """The value axes' tick labels with the report language's decimal separator (matplotlib writes a point)."""
     from matplotlib.ticker import FuncFormatter
 
-    sep = _CATALOG.get().number(0.5, 1)[1]  # now: the labels are drawn when the PDF is written, later
+    sep = _number(".")  # now: the labels are drawn when the PDF is written, later
     for a in axes:
         a.yaxis.set_major_formatter(FuncFormatter(lambda v, _pos: f"{v:g}".replace(".", sep)))
+
+
+def _status(status: str) -> str:
+    """A session's status in the report's language (the window's words, context ``ProgressView``)."""
+    known = ("complete", "incomplete", "failed", "recording")
+    return translate("ProgressView", status) if status in known else status
 
 
 def _layout(layout: str) -> str:
@@ -499,7 +497,7 @@ def _latest_pages(s: SessionSummary) -> list[Page]:
              if s.hand in ("left", "right") else translate("Report", "Latest session: {when} UTC").format(when=when))
     page = _new_page(title, translate("Report", "{exercise}, {status}; glove {serial}, {layout} layout ({n} IMUs). "
                                       "Success: {success}. Norm: {norm}.").format(
-        exercise=exercise_words(info.protocol), status=info.status, serial=info.glove.serial_number,
+        exercise=exercise_words(info.protocol), status=_status(info.status), serial=info.glove.serial_number,
         layout=_layout(s.layout), n=info.glove.n_imus, success=describe_success(s.success), norm=s.norm))
     page.text(translate("Report", "Data quality: {frames} frames stored, {lost} lost ({seconds} s), {reconnections} "
                         "reconnections, {magnetic} s under magnetic disturbance").format(
@@ -540,7 +538,7 @@ def _latest_pages(s: SessionSummary) -> list[Page]:
     if rows:
         _table(page, [translate("Report", "finger"), translate("Report", "TAM (+/- 1 SD)"),
                       translate("Report", "of norm"), translate("Report", "ASSH grade"),
-                      translate("Report", "norm used")], rows, [0.7, 2.4, 0.65, 1.8, 1.62], shade=shade)
+                      translate("Report", "norm used")], rows, [1.0, 2.1, 0.65, 1.8, 1.62], shade=shade)
     else:
         page.text(translate("Report", "No TAM stored for this session (TAM is taken in the exercises that close the "
                             "fist)."), size=9)
@@ -661,11 +659,8 @@ def _program_pages(section) -> list[Page]:
 def report_figures(db, patient: str, language: str = SOURCE_LANGUAGE) -> list:
     """The report's pages as :class:`matplotlib.figure.Figure` objects (``ValueError``: no such patient), in
     ``language`` (a code of :data:`assessment.translations.LANGUAGES`: its texts, numbers and dates)."""
-    token = _CATALOG.set(catalog(language))
-    try:
+    with use_language(language):  # the summaries' words too (assessment.summaries translates them)
         return _report_figures(db, patient)
-    finally:
-        _CATALOG.reset(token)
 
 
 def _report_figures(db, patient: str) -> list:

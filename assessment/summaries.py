@@ -39,7 +39,8 @@ import numpy as np
 
 from assessment.metrics import OUTCOMES, PUBLISHED_NORM, TAM_NORM_RAD, assh_grade, success_rate
 from assessment.metrics.norms import JointNorm, PatientNorms, joint_norms, norm_words, stored_norms
-from assessment.translations import QT_TRANSLATE_NOOP
+from assessment.translations import QT_TRANSLATE_NOOP, translate
+from assessment.translations import number as _number
 from glove.joints import DIGIT_JOINTS, DIGITS, FINGERS, JOINT_NAMES
 
 PUBLISHED_NORM_SOURCE = PUBLISHED_NORM.source  # what sessions before the norm was stored were graded against
@@ -127,10 +128,11 @@ class JointSummary:
         """``"0 to 90 (arc 90)"``, ``"arc 53"`` where only the arc is published, or ``"no published norm"``."""
         n = self.norm
         if n is None:
-            return "no published norm"
+            return translate("summaries", "no published norm")
         if not (np.isfinite(n.min_rad) and np.isfinite(n.max_rad)):
-            return f"arc {np.degrees(n.arc_rad):.0f}"
-        return f"{np.degrees(n.min_rad):.0f} to {np.degrees(n.max_rad):.0f} (arc {np.degrees(n.arc_rad):.0f})"
+            return translate("summaries", "arc {arc}").format(arc=f"{np.degrees(n.arc_rad):.0f}")
+        return translate("summaries", "{low} to {high} (arc {arc})").format(
+            low=f"{np.degrees(n.min_rad):.0f}", high=f"{np.degrees(n.max_rad):.0f}", arc=f"{np.degrees(n.arc_rad):.0f}")
 
 
 @dataclass(frozen=True)
@@ -286,16 +288,20 @@ def _finished_payload(events) -> dict:
 def quality_warnings(info) -> tuple[str, ...]:
     """Plain data-quality warnings of a session: status, lost frames, reconnections, magnetic disturbance."""
     out = []
+    # The status message is the session's own (stored in English), shown as it is.
     if info.status == "incomplete":
-        out.append(f"incomplete: {info.status_message or 'ended early'}")
+        out.append(translate("summaries", "incomplete: {why}").format(
+            why=info.status_message or translate("summaries", "ended early")))
     elif info.status == "failed":
-        out.append(f"failed: {info.status_message}")
+        out.append(translate("summaries", "failed: {why}").format(why=info.status_message))
     if info.lost_frames:
-        out.append(f"{info.lost_frames} frames lost ({info.lost_frames / info.rate_hz:.1f} s)")
+        out.append(translate("summaries", "{n} frames lost ({seconds} s)").format(
+            n=info.lost_frames, seconds=_number(f"{info.lost_frames / info.rate_hz:.1f}")))
     if info.reconnections:
-        out.append(f"glove reconnected {info.reconnections}×")
+        out.append(translate("summaries", "glove reconnected {n}×").format(n=info.reconnections))
     if info.magnetic_disturbance_s > MAGNETIC_WARNING_S:
-        out.append(f"{info.magnetic_disturbance_s:.0f} s of magnetic disturbance")
+        out.append(translate("summaries", "{seconds} s of magnetic disturbance").format(
+            seconds=f"{info.magnetic_disturbance_s:.0f}"))
     return tuple(out)
 
 
@@ -489,8 +495,13 @@ def describe_hand(side: str, role: str) -> str:
     """``"left hand (affected)"``, ``"right hand (unaffected)"``, ``"right hand"`` (role unknown),
     ``"hand not recorded"``."""
     if side not in ("left", "right"):
-        return "hand not recorded"
-    return f"{side} hand" + (f" ({role})" if role in ("affected", "unaffected") else "")
+        return translate("summaries", "hand not recorded")
+    hand = translate("summaries", "left hand") if side == "left" else translate("summaries", "right hand")
+    if role == "affected":
+        return translate("summaries", "{hand} (affected)").format(hand=hand)
+    if role == "unaffected":
+        return translate("summaries", "{hand} (unaffected)").format(hand=hand)
+    return hand
 
 
 def describe_angle(v: Value | None, digits: int = 0) -> str:
@@ -498,33 +509,39 @@ def describe_angle(v: Value | None, digits: int = 0) -> str:
     ``"72 deg (SD not recorded)"`` for a session stored without uncertainties; ``"-"`` when absent."""
     if v is None or not np.isfinite(v.value):
         return "-"
-    x = f"{np.degrees(v.value):.{digits}f}"
+    x = _number(f"{np.degrees(v.value):.{digits}f}")
     if v.sd is None:
-        return f"{x} deg (SD {NOT_RECORDED})"
-    sd = f"{np.degrees(v.sd):.{digits}f}"
+        return translate("summaries", "{x} deg (SD not recorded)").format(x=x)
+    sd = _number(f"{np.degrees(v.sd):.{digits}f}")
     if v.estimated:
-        return f"about {x} +/- {sd} deg (estimated)"
-    return f"{x} +/- {sd} deg"
+        return translate("summaries", "about {x} +/- {sd} deg (estimated)").format(x=x, sd=sd)
+    return translate("summaries", "{x} +/- {sd} deg").format(x=x, sd=sd)
 
 
 def describe_success(s: SuccessSummary) -> str:
     """``"7 of 9 (78 %, 95 % CI 45-94 %); 1 without movement"``."""
     if not s.attempts:
-        text = "no repetition with movement"
+        text = translate("summaries", "no repetition with movement")
     else:
-        text = f"{s.successes} of {s.attempts} ({100 * s.rate:.0f} %, 95 % CI {100 * s.low:.0f}-{100 * s.high:.0f} %)"
+        text = translate("summaries", "{k} of {n} ({rate} %, 95 % CI {low}-{high} %)").format(
+            k=s.successes, n=s.attempts, rate=f"{100 * s.rate:.0f}", low=f"{100 * s.low:.0f}",
+            high=f"{100 * s.high:.0f}")
     if s.no_movement:
-        text += f"; {s.no_movement} without movement"
+        text += "; " + translate("summaries", "{n} without movement").format(n=s.no_movement)
     return text
 
 
 def describe_outcome(r: RepetitionSummary) -> str:
     """The outcome in words with its reason: ``"not successful: held 0.4 s of 1.0 s"``."""
-    words = {"success": "success", "not_successful": "not successful", "no_movement": "no movement detected"}[r.outcome]
+    english = {"success": "success", "not_successful": "not successful",
+               "no_movement": "no movement detected"}[r.outcome]
+    words = {"success": translate("summaries", "success"), "not_successful": translate("summaries", "not successful"),
+             "no_movement": translate("summaries", "no movement detected")}[r.outcome]
     if r.outcome == "success":
         return words
-    reason = r.failure_reason if r.failure_reason else f"reason {NOT_RECORDED}"
-    if reason.strip().rstrip(".").lower() == words:
+    # The stored reason is the recogniser's English sentence (stored in the database): shown as it is.
+    reason = r.failure_reason if r.failure_reason else translate("summaries", "reason not recorded")
+    if reason.strip().rstrip(".").lower() == english:
         return words
     return f"{words}: {reason}"
 
@@ -532,7 +549,8 @@ def describe_outcome(r: RepetitionSummary) -> str:
 def describe_grade(f: FingerSummary) -> str:
     """The ASSH grade as it applies: ``"good"``, ``"(not graded: ...)"``, or the grade with a caveat."""
     if f.graded is False:
-        return "not graded (the exercise does not ask for both full flexion and full extension)"
+        return translate("summaries", "not graded (the exercise does not ask for both full flexion and full "
+                                      "extension)")
     if f.graded is None:
-        return f"{f.grade} (grading {NOT_RECORDED})"
+        return translate("summaries", "{grade} (grading not recorded)").format(grade=f.grade)
     return f.grade

@@ -14,6 +14,8 @@ the same as Qt's default locale for that language in the window (``QLocale("de")
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
+from collections.abc import Iterator
+from contextlib import contextmanager
 from datetime import date, datetime
 from functools import lru_cache
 from pathlib import Path
@@ -91,6 +93,48 @@ class Catalog:
 def catalog(language: str = SOURCE_LANGUAGE) -> Catalog:
     """The (cached) :class:`Catalog` of ``language``."""
     return Catalog(language)
+
+
+# The language this layer writes its texts in (the report's, the summaries' words): English unless the window
+# (app.i18n.apply_language) or a report (:func:`use_language`) says otherwise. A plain module value, not a context
+# variable: the window's background jobs run in pool threads and must write the window's language.
+_active = [SOURCE_LANGUAGE]
+
+
+def set_language(language: str) -> None:
+    """Make ``language`` (a code of :data:`LANGUAGES`) the one :func:`translate` writes."""
+    if language not in LANGUAGES:
+        raise ValueError(f"unknown language {language!r}: choose one of {', '.join(LANGUAGES)}")
+    _active[0] = language
+
+
+def current_language() -> str:
+    """The language :func:`translate` writes now."""
+    return _active[0]
+
+
+@contextmanager
+def use_language(language: str) -> Iterator[Catalog]:
+    """``with use_language("de"):`` texts, numbers of :func:`translate` and :func:`number` in German; the language
+    of before afterwards."""
+    before = _active[0]
+    set_language(language)
+    try:
+        yield catalog(language)
+    finally:
+        _active[0] = before
+
+
+def translate(context: str, text: str) -> str:
+    """``text`` (marked in ``context``: lupdate extracts ``translate("Context", "text")``) in the current
+    language (:func:`current_language`)."""
+    return catalog(_active[0]).translate(context, text)
+
+
+def number(text: str) -> str:
+    """A number already formatted (``"12.5"``, ``"12.5 %"``) with the current language's decimal separator."""
+    sep = _DECIMAL.get(_active[0], ".")
+    return text if sep == "." else text.replace(".", sep)
 
 
 def format_number(value: float, decimals: int, language: str = SOURCE_LANGUAGE) -> str:

@@ -768,20 +768,20 @@ qualität</translation>
     <message>
         <source>Active range
 (± 1 SD)</source>
-        <translation>Aktiver Umfang
+        <translation>Aktiv
 (± 1 SD)</translation>
     </message>
     <message>
         <source>Normal active
 range (°)</source>
-        <translation>Normaler aktiver
-Umfang (°)</translation>
+        <translation>Norm-
+bereich (°)</translation>
     </message>
     <message>
         <source>Of normal
 arc</source>
-        <translation>Vom normalen
-Bogen</translation>
+        <translation>Vom
+Normbogen</translation>
     </message>
     <message>
         <source>Finger</source>
@@ -1043,7 +1043,7 @@ Norm</translation>
     </message>
     <message>
         <source>no joint angles recorded</source>
-        <translation>keine Gelenkwinkel aufgezeichnet</translation>
+        <translation>keine Gelenkwinkel</translation>
     </message>
     <message>
         <source>Session {id}, {when} UTC: {exercise}, {hand}, {layout} ({n} IMUs), {duration}.</source>
@@ -1059,7 +1059,7 @@ Norm</translation>
     </message>
     <message>
         <source>Data: {lost} frames lost, {reconnections} reconnections, {seconds} s magnetic disturbance</source>
-        <translation>Daten: {lost} Messungen verloren, {reconnections} neue Verbindungen, {seconds} s magnetische Störung</translation>
+        <translation>Daten: {lost} verloren, {reconnections} neu verbunden, {seconds} s Magnetstörung</translation>
     </message>
     <message>
         <source>Replay: {seconds} s</source>
@@ -1106,7 +1106,7 @@ Norm</translation>
     </message>
     <message>
         <source>How to read this report. Success counts the repetitions where a movement was detected; the range after it is the 95 % confidence interval of the success rate (Wilson score interval), wide when there are few repetitions. Repetitions with no movement detected are counted apart and enter no average. TAM (Total Active Motion, MCP + PIP + DIP flexion minus extension deficits) is a percentage of the norm named beside it; ASSH grades: {grades}, poor below. A number shown as &quot;about X +/- Y deg (estimated)&quot; or marked ~ is an estimate: its uncertainty (one standard deviation) exceeds the threshold at which the glove measures that joint; do not read it as a measurement. Sessions recorded before uncertainties were stored say &quot;{not_recorded}&quot;.</source>
-        <translation>So lesen Sie diesen Bericht. Der Erfolg zählt die Wiederholungen, in denen eine Bewegung erkannt wurde; der Bereich dahinter ist das 95-%-Konfidenzintervall der Erfolgsrate (Wilson-Intervall), breit bei wenigen Wiederholungen. Wiederholungen ohne erkannte Bewegung werden getrennt gezählt und gehen in keinen Mittelwert ein. TAM (Total Active Motion, Beugung in MCP + PIP + DIP abzüglich der Streckdefizite) ist ein Prozentsatz der daneben genannten Norm; ASSH-Stufen: {grades}, darunter poor. Eine Zahl in der Form &quot;about X +/- Y deg (estimated)&quot; oder mit ~ ist eine Schätzung: Ihre Unsicherheit (eine Standardabweichung) liegt über der Schwelle, bis zu der der Handschuh dieses Gelenk misst; lesen Sie sie nicht als Messung. Sitzungen, die vor der Speicherung der Unsicherheiten aufgezeichnet wurden, zeigen &quot;{not_recorded}&quot;.</translation>
+        <translation>So lesen Sie diesen Bericht. Der Erfolg zählt die Wiederholungen, in denen eine Bewegung erkannt wurde; der Bereich dahinter ist das 95-%-Konfidenzintervall der Erfolgsrate (Wilson-Intervall), breit bei wenigen Wiederholungen. Wiederholungen ohne erkannte Bewegung werden getrennt gezählt und gehen in keinen Mittelwert ein. TAM (Total Active Motion, Beugung in MCP + PIP + DIP abzüglich der Streckdefizite) ist ein Prozentsatz der daneben genannten Norm; ASSH-Stufen: {grades}, darunter poor. Eine Zahl in der Form &quot;etwa X +/- Y Grad (geschätzt)&quot; oder mit ~ ist eine Schätzung: Ihre Unsicherheit (eine Standardabweichung) liegt über der Schwelle, bis zu der der Handschuh dieses Gelenk misst; lesen Sie sie nicht als Messung. Sitzungen, die vor der Speicherung der Unsicherheiten aufgezeichnet wurden, zeigen &quot;{not_recorded}&quot;.</translation>
     </message>
     <message>
         <source>{lost} lost frames ({seconds} s), {reconnections} reconnections, {magnetic} s magnetic disturbance</source>
@@ -1308,11 +1308,11 @@ Beugegelenke, °</translation>
     </message>
     <message>
         <source>normal active range, deg</source>
-        <translation>normaler aktiver Umfang, Grad</translation>
+        <translation>Normbereich, Grad</translation>
     </message>
     <message>
         <source>of normal arc</source>
-        <translation>vom normalen Bogen</translation>
+        <translation>vom Normbogen</translation>
     </message>
     <message>
         <source>norm source</source>
@@ -2167,6 +2167,42 @@ Beugegelenke, °</translation>
 <context>
     <name>summaries</name>
     <message>
+        <source>no published norm</source>
+        <translation>keine veröffentlichte Norm</translation>
+    </message>
+    <message>
+        <source>arc {arc}</source>
+        <translation>Bogen {arc}</translation>
+    </message>
+    <message>
+        <source>{low} to {high} (arc {arc})</source>
+        <translation>{low} bis {high} (Bogen {arc})</translation>
+    </message>
+    <message>
+        <source>incomplete: {why}</source>
+        <translation>unvollständig: {why}</translation>
+    </message>
+    <message>
+        <source>ended early</source>
+        <translation>früh beendet</translation>
+    </message>
+    <message>
+        <source>failed: {why}</source>
+        <translation>fehlgeschlagen: {why}</translation>
+    </message>
+    <message>
+        <source>{n} frames lost ({seconds} s)</source>
+        <translation>{n} Messungen verloren ({seconds} s)</translation>
+    </message>
+    <message>
+        <source>glove reconnected {n}×</source>
+        <translation>Handschuh {n}× neu verbunden</translation>
+    </message>
+    <message>
+        <source>{seconds} s of magnetic disturbance</source>
+        <translation>{seconds} s magnetische Störung</translation>
+    </message>
+    <message>
         <source>Total active motion</source>
         <translation>Aktive Gesamtbeweglichkeit (TAM)</translation>
     </message>
@@ -2193,6 +2229,78 @@ Beugegelenke, °</translation>
     <message>
         <source>Reaction time</source>
         <translation>Reaktionszeit</translation>
+    </message>
+    <message>
+        <source>hand not recorded</source>
+        <translation>Hand nicht erfasst</translation>
+    </message>
+    <message>
+        <source>left hand</source>
+        <translation>linke Hand</translation>
+    </message>
+    <message>
+        <source>right hand</source>
+        <translation>rechte Hand</translation>
+    </message>
+    <message>
+        <source>{hand} (affected)</source>
+        <translation>{hand} (betroffen)</translation>
+    </message>
+    <message>
+        <source>{hand} (unaffected)</source>
+        <translation>{hand} (nicht betroffen)</translation>
+    </message>
+    <message>
+        <source>{x} deg (SD not recorded)</source>
+        <translation>{x} Grad (SD nicht erfasst)</translation>
+    </message>
+    <message>
+        <source>about {x} +/- {sd} deg (estimated)</source>
+        <translation>etwa {x} +/- {sd} Grad (geschätzt)</translation>
+    </message>
+    <message>
+        <source>{x} +/- {sd} deg</source>
+        <translation>{x} +/- {sd} Grad</translation>
+    </message>
+    <message>
+        <source>no repetition with movement</source>
+        <translation>keine Wiederholung mit Bewegung</translation>
+    </message>
+    <message>
+        <source>{k} of {n} ({rate} %, 95 % CI {low}-{high} %)</source>
+        <translation>{k} von {n} ({rate} %, 95-%-KI {low}-{high} %)</translation>
+    </message>
+    <message>
+        <source>{n} without movement</source>
+        <translation>{n} ohne Bewegung</translation>
+    </message>
+    <message>
+        <source>success</source>
+        <translation>Erfolg</translation>
+    </message>
+    <message>
+        <source>not successful</source>
+        <translation>nicht erfolgreich</translation>
+    </message>
+    <message>
+        <source>no movement detected</source>
+        <translation>keine Bewegung erkannt</translation>
+    </message>
+    <message>
+        <source>reason not recorded</source>
+        <translation>Grund nicht erfasst</translation>
+    </message>
+    <message>
+        <source>not graded (the exercise does not ask for both full flexion and full extension)</source>
+        <translation>nicht eingestuft (die Übung verlangt nicht volle Beugung und volle Streckung)</translation>
+    </message>
+    <message>
+        <source>{grade} (grading not recorded)</source>
+        <translation>{grade} (Einstufung nicht erfasst)</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>nicht erfasst</translation>
     </message>
 </context>
 </TS>

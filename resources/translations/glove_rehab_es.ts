@@ -768,13 +768,13 @@ los (s)</translation>
     <message>
         <source>Active range
 (± 1 SD)</source>
-        <translation>Amplitud activa
+        <translation>Activa
 (± 1 DE)</translation>
     </message>
     <message>
         <source>Normal active
 range (°)</source>
-        <translation>Amplitud activa
+        <translation>Rango
 normal (°)</translation>
     </message>
     <message>
@@ -1043,7 +1043,7 @@ norma</translation>
     </message>
     <message>
         <source>no joint angles recorded</source>
-        <translation>sin ángulos articulares grabados</translation>
+        <translation>sin ángulos</translation>
     </message>
     <message>
         <source>Session {id}, {when} UTC: {exercise}, {hand}, {layout} ({n} IMUs), {duration}.</source>
@@ -1059,7 +1059,7 @@ norma</translation>
     </message>
     <message>
         <source>Data: {lost} frames lost, {reconnections} reconnections, {seconds} s magnetic disturbance</source>
-        <translation>Datos: {lost} muestras perdidas, {reconnections} reconexiones, {seconds} s de perturbación magnética</translation>
+        <translation>Datos: {lost} perdidas, {reconnections} reconexiones, {seconds} s de interferencia magnética</translation>
     </message>
     <message>
         <source>Replay: {seconds} s</source>
@@ -1106,7 +1106,7 @@ norma</translation>
     </message>
     <message>
         <source>How to read this report. Success counts the repetitions where a movement was detected; the range after it is the 95 % confidence interval of the success rate (Wilson score interval), wide when there are few repetitions. Repetitions with no movement detected are counted apart and enter no average. TAM (Total Active Motion, MCP + PIP + DIP flexion minus extension deficits) is a percentage of the norm named beside it; ASSH grades: {grades}, poor below. A number shown as &quot;about X +/- Y deg (estimated)&quot; or marked ~ is an estimate: its uncertainty (one standard deviation) exceeds the threshold at which the glove measures that joint; do not read it as a measurement. Sessions recorded before uncertainties were stored say &quot;{not_recorded}&quot;.</source>
-        <translation>Cómo leer este informe. El éxito cuenta las repeticiones en las que se detectó un movimiento; el rango detrás es el intervalo de confianza del 95 % de la tasa de éxito (intervalo de Wilson), ancho cuando hay pocas repeticiones. Las repeticiones sin movimiento detectado se cuentan aparte y no entran en ninguna media. El TAM (Total Active Motion, flexión de MCP + PIP + DIP menos los déficits de extensión) es un porcentaje de la norma indicada a su lado; grados ASSH: {grades}, poor por debajo. Un número mostrado como &quot;about X +/- Y deg (estimated)&quot; o marcado con ~ es una estimación: su incertidumbre (una desviación estándar) supera el umbral hasta el que el guante mide esa articulación; no lo lea como una medida. Las sesiones grabadas antes de guardar las incertidumbres indican &quot;{not_recorded}&quot;.</translation>
+        <translation>Cómo leer este informe. El éxito cuenta las repeticiones en las que se detectó un movimiento; el rango detrás es el intervalo de confianza del 95 % de la tasa de éxito (intervalo de Wilson), ancho cuando hay pocas repeticiones. Las repeticiones sin movimiento detectado se cuentan aparte y no entran en ninguna media. El TAM (Total Active Motion, flexión de MCP + PIP + DIP menos los déficits de extensión) es un porcentaje de la norma indicada a su lado; grados ASSH: {grades}, poor por debajo. Un número mostrado como &quot;aprox. X +/- Y grados (estimado)&quot; o marcado con ~ es una estimación: su incertidumbre (una desviación estándar) supera el umbral hasta el que el guante mide esa articulación; no lo lea como una medida. Las sesiones grabadas antes de guardar las incertidumbres indican &quot;{not_recorded}&quot;.</translation>
     </message>
     <message>
         <source>{lost} lost frames ({seconds} s), {reconnections} reconnections, {magnetic} s magnetic disturbance</source>
@@ -1308,7 +1308,7 @@ articulaciones de flexión, °</translation>
     </message>
     <message>
         <source>normal active range, deg</source>
-        <translation>amplitud activa normal, grados</translation>
+        <translation>rango normal, grados</translation>
     </message>
     <message>
         <source>of normal arc</source>
@@ -2167,6 +2167,42 @@ articulaciones de flexión, °</translation>
 <context>
     <name>summaries</name>
     <message>
+        <source>no published norm</source>
+        <translation>sin norma publicada</translation>
+    </message>
+    <message>
+        <source>arc {arc}</source>
+        <translation>arco {arc}</translation>
+    </message>
+    <message>
+        <source>{low} to {high} (arc {arc})</source>
+        <translation>{low} a {high} (arco {arc})</translation>
+    </message>
+    <message>
+        <source>incomplete: {why}</source>
+        <translation>incompleta: {why}</translation>
+    </message>
+    <message>
+        <source>ended early</source>
+        <translation>terminada antes</translation>
+    </message>
+    <message>
+        <source>failed: {why}</source>
+        <translation>fallida: {why}</translation>
+    </message>
+    <message>
+        <source>{n} frames lost ({seconds} s)</source>
+        <translation>{n} muestras perdidas ({seconds} s)</translation>
+    </message>
+    <message>
+        <source>glove reconnected {n}×</source>
+        <translation>guante reconectado {n}×</translation>
+    </message>
+    <message>
+        <source>{seconds} s of magnetic disturbance</source>
+        <translation>{seconds} s de perturbación magnética</translation>
+    </message>
+    <message>
         <source>Total active motion</source>
         <translation>Movimiento activo total (TAM)</translation>
     </message>
@@ -2193,6 +2229,78 @@ articulaciones de flexión, °</translation>
     <message>
         <source>Reaction time</source>
         <translation>Tiempo de reacción</translation>
+    </message>
+    <message>
+        <source>hand not recorded</source>
+        <translation>mano no registrada</translation>
+    </message>
+    <message>
+        <source>left hand</source>
+        <translation>mano izquierda</translation>
+    </message>
+    <message>
+        <source>right hand</source>
+        <translation>mano derecha</translation>
+    </message>
+    <message>
+        <source>{hand} (affected)</source>
+        <translation>{hand} (afectada)</translation>
+    </message>
+    <message>
+        <source>{hand} (unaffected)</source>
+        <translation>{hand} (no afectada)</translation>
+    </message>
+    <message>
+        <source>{x} deg (SD not recorded)</source>
+        <translation>{x} grados (DE no registrada)</translation>
+    </message>
+    <message>
+        <source>about {x} +/- {sd} deg (estimated)</source>
+        <translation>aprox. {x} +/- {sd} grados (estimado)</translation>
+    </message>
+    <message>
+        <source>{x} +/- {sd} deg</source>
+        <translation>{x} +/- {sd} grados</translation>
+    </message>
+    <message>
+        <source>no repetition with movement</source>
+        <translation>ninguna repetición con movimiento</translation>
+    </message>
+    <message>
+        <source>{k} of {n} ({rate} %, 95 % CI {low}-{high} %)</source>
+        <translation>{k} de {n} ({rate} %, IC 95 % {low}-{high} %)</translation>
+    </message>
+    <message>
+        <source>{n} without movement</source>
+        <translation>{n} sin movimiento</translation>
+    </message>
+    <message>
+        <source>success</source>
+        <translation>éxito</translation>
+    </message>
+    <message>
+        <source>not successful</source>
+        <translation>sin éxito</translation>
+    </message>
+    <message>
+        <source>no movement detected</source>
+        <translation>ningún movimiento detectado</translation>
+    </message>
+    <message>
+        <source>reason not recorded</source>
+        <translation>motivo no registrado</translation>
+    </message>
+    <message>
+        <source>not graded (the exercise does not ask for both full flexion and full extension)</source>
+        <translation>sin grado (el ejercicio no pide flexión y extensión completas)</translation>
+    </message>
+    <message>
+        <source>{grade} (grading not recorded)</source>
+        <translation>{grade} (grado no registrado)</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>no registrado</translation>
     </message>
 </context>
 </TS>

@@ -346,3 +346,33 @@ def test_the_refusal_of_a_glove_for_the_other_hand_is_said_in_the_language(langu
     said = window.session_view._wrong_glove(wrong_glove_message("left", "right"))
     assert said.startswith("Dieser Handschuh ist für die linke Hand. Die Übung heute ist für die rechte Hand.")
     assert window.session_view._wrong_glove("the port is busy") == "the port is busy"  # others as they came
+
+
+@pytest.mark.parametrize("code", TRANSLATED)
+def test_the_progress_view_with_sessions_in_german_and_spanish(code, language, make_window, qtbot, db_path,
+                                                               screenshot):
+    """Six seeded sessions: the table's words and numbers in the language (the summaries' words too, from the
+    Qt-free layer), each tab looked at."""
+    from tests.assessment import report_seed as seed
+
+    seed.seed(db_path)
+    language(code)
+    window = make_window()
+    qtbot.waitUntil(lambda: window.start_view.patients.count() == 1, timeout=5000)
+    window.start_view.patients.setCurrentRow(0)
+    window.show_view(4)
+    view = window.progress_view
+    qtbot.waitUntil(lambda: view.table.rowCount() == len(seed.DAYS), timeout=5000)
+    qtbot.waitUntil(lambda: view.detail is not None and view.reps_table.rowCount() > 0, timeout=5000)
+    translations = read_ts(FOLDER / f"glove_rehab_{code}.ts")
+    cells = [view.table.item(1, j).text() for j in range(view.table.columnCount())]
+    assert cells[2].startswith(translations[("ProgressView", "fist clench")])
+    assert translations[("ProgressView", "{ok} of {n}")].format(ok=3, n=5) in cells[4]
+    assert translations[("summaries", "{n} without movement")].format(n=1) in view.detail_label.text()
+    problems = []
+    for tab in range(view.detail_tabs.count()):
+        view.detail_tabs.setCurrentIndex(tab)
+        qtbot.wait(30)
+        screenshot(window, f"i18n-{code}-5-progress-tab{tab + 1}")
+        problems += _cut_off(window)
+    assert not problems, problems

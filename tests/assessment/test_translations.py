@@ -58,9 +58,11 @@ def seeded(tmp_path_factory):
 
 @pytest.mark.parametrize("code, words", [
     ("de", ("Fortschrittsbericht", "Sitzungen", "So lesen Sie diesen Bericht", "Fortschritt im Verlauf",
-            "Aktiver Bewegungsumfang pro Gelenk", "Zeigefinger PIP Beugung", "Seite 1 von")),
+            "Aktiver Bewegungsumfang pro Gelenk", "Zeigefinger PIP Beugung", "Seite 1 von",
+            "Grad (geschätzt)", "keine Bewegung erkannt", "Faust schließen, vollständig")),
     ("es", ("informe de progreso", "Sesiones", "Cómo leer este informe", "Progreso en el tiempo",
-            "Amplitud activa de movimiento por articulación", "índice PIP flexión", "página 1 de")),
+            "Amplitud activa de movimiento por articulación", "índice PIP flexión", "página 1 de",
+            "grados (estimado)", "ningún movimiento detectado", "cerrar el puño, completa")),
 ])
 def test_the_report_in_german_and_spanish_has_its_words_and_decimal_commas(seeded, code, words):
     with Database.open(seeded) as db:
@@ -75,3 +77,8 @@ def test_the_report_in_german_and_spanish_has_its_words_and_decimal_commas(seede
     assert re.findall(r"\((\d+\.\d) s\)", english)
     # Dates stay ISO 8601 in every language.
     assert seed.session_date(0).strftime("%Y-%m-%d") in text
+    # The summaries' words were the report's only while it was drawn: the history command's stay English.
+    from assessment.summaries import describe_hand
+    from assessment.translations import current_language
+
+    assert current_language() == "en" and describe_hand("left", "affected") == "left hand (affected)"
