@@ -27,8 +27,9 @@ never as a measurement; a session stored without uncertainties says "not recorde
 The report is written in English, German or Spanish (``language``; ``glove-rehab report --language de``): its
 headings, tables and plots from the same translation files as the window (:mod:`assessment.translations`,
 ``translate("Report", ...)``), numbers with the language's decimal separator, dates ISO 8601 in every language.
-The phrases of :mod:`assessment.summaries` (``describe_*``, norms, hands, data-quality warnings) and of the home
-program's section are not translated yet: they stay English.
+The phrases of :mod:`assessment.summaries` follow (they translate while :func:`report_figures` draws); what was
+stored as a sentence (failure reasons, status messages), the ASSH grade names, the norms' sources and the home
+program's section stay English.
 
 Only :class:`matplotlib.figure.Figure` objects are made (never ``pyplot``): nothing global is left open,
 and no GUI backend can be picked up; the PDF backend writes the pages. Tables are drawn cell by cell with
