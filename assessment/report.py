@@ -646,8 +646,10 @@ def _program_pages(section) -> list[Page]:
     for paragraph in section.summary:
         page.text(paragraph, size=8.5, gap=0.12)
     for title, header, rows, widths in (
-            (translate("Report", "Programs set"), PROGRAM_HEADER, section.programs, [0.8, 0.8, 2.97, 1.3, 1.3]),
-            (translate("Report", "Adherence per week"), WEEK_HEADER, section.weeks, [1.0, 1.6, 0.9, 1.4, 2.27])):
+            (translate("Report", "Programs set"), [translate("programs", h) for h in PROGRAM_HEADER],
+             section.programs, [0.8, 0.8, 2.97, 1.3, 1.3]),
+            (translate("Report", "Adherence per week"), [translate("programs", h) for h in WEEK_HEADER],
+             section.weeks, [1.0, 1.6, 0.9, 1.4, 2.27])):
         page.text(title, size=11, weight="bold")
         left = _table(page, header, rows, widths)
         while left:

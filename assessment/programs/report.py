@@ -1,5 +1,7 @@
 """The report's home-program section as plain text and table rows (:mod:`assessment.report` draws them):
-the program in force with its targets, the earlier programs, and the adherence per week."""
+the program in force with its targets, the earlier programs, and the adherence per week; in the current language
+of :mod:`assessment.translations` (English unless a report or the window says otherwise; context ``programs``).
+The targets' comparison (:mod:`assessment.programs.targets`) stays English."""
 
 from __future__ import annotations
 
@@ -8,9 +10,15 @@ from dataclasses import dataclass
 
 from assessment.programs.model import Program
 from assessment.programs.store import StoredWeek, format_rate, patient_adherence, patient_timezone, programs
+from assessment.translations import QT_TRANSLATE_NOOP, translate
 
-WEEK_HEADER = ["week (Monday)", "sessions done / prescribed", "adherence", "stopped early (not counted)", "note"]
-PROGRAM_HEADER = ["from", "to", "exercises (sets x repetitions, targets)", "sessions", "state"]
+# Marked here; translated where drawn (translate("programs", header)).
+WEEK_HEADER = [QT_TRANSLATE_NOOP("programs", "week (Monday)"),
+               QT_TRANSLATE_NOOP("programs", "sessions done / prescribed"), QT_TRANSLATE_NOOP("programs", "adherence"),
+               QT_TRANSLATE_NOOP("programs", "stopped early (not counted)"), QT_TRANSLATE_NOOP("programs", "note")]
+PROGRAM_HEADER = [QT_TRANSLATE_NOOP("programs", "from"), QT_TRANSLATE_NOOP("programs", "to"),
+                  QT_TRANSLATE_NOOP("programs", "exercises (sets x repetitions, targets)"),
+                  QT_TRANSLATE_NOOP("programs", "sessions"), QT_TRANSLATE_NOOP("programs", "state")]
 
 
 @dataclass(frozen=True)
@@ -27,11 +35,13 @@ def exercises_text(p: Program) -> str:
     """``"Fist clench 2 x 10, target TAM 200 deg; Index point 10"``: the exercises, doses and targets."""
     parts = []
     for e in p.exercises:
-        words = f"{e.title()} {e.dose()}"
+        words = f"{translate('protocols', e.title())} {e.dose()}"
         if e.target_tam_rad is not None:
-            words += f", target TAM {math.degrees(e.target_tam_rad):.0f} deg"
+            words += ", " + translate("programs", "target TAM {deg} deg").format(
+                deg=f"{math.degrees(e.target_tam_rad):.0f}")
         if e.target_success_rate is not None:
-            words += f", target success {100 * e.target_success_rate:.0f} %"
+            words += ", " + translate("programs", "target success {percent} %").format(
+                percent=f"{100 * e.target_success_rate:.0f}")
         parts.append(words)
     return "; ".join(parts)
 
@@ -40,16 +50,19 @@ def state(progs: list[Program], p: Program) -> str:
     """``"set 2026-12-01 by T. at the clinic; replaced from 2026-12-09"``, or withdrawn."""
     from assessment.programs.adherence import replaced_from
 
-    words = f"withdrawn {p.withdrawn_utc[:10]}" if p.withdrawn_utc else f"set {p.created_utc[:10]}"
-    words += (f" by {p.author}" if p.author else "") + (" at the clinic" if p.origin == "clinic" else "")
+    words = (translate("programs", "withdrawn {date}").format(date=p.withdrawn_utc[:10]) if p.withdrawn_utc
+             else translate("programs", "set {date}").format(date=p.created_utc[:10]))
+    words += (" " + translate("programs", "by {author}").format(author=p.author) if p.author else "") + (
+        " " + translate("programs", "at the clinic") if p.origin == "clinic" else "")
     replaced = None if p.withdrawn_utc else replaced_from(progs, p)
-    return words + (f"; replaced from {replaced}" if replaced is not None else "")
+    return words + ("; " + translate("programs", "replaced from {date}").format(date=replaced)
+                    if replaced is not None else "")
 
 
 def _week_row(w: StoredWeek) -> list[str]:
-    notes = [] if w.final else ["this week, so far"]
+    notes = [] if w.final else [translate("programs", "this week, so far")]
     if w.revised:
-        notes.append("revised (the earlier figure is kept in the database)")
+        notes.append(translate("programs", "revised (the earlier figure is kept in the database)"))
     return [w.week_start.isoformat(), f"{w.sessions_done} / {w.sessions_prescribed}", format_rate(w.rate),
             str(w.sessions_partial), "; ".join(notes)]
 
@@ -63,25 +76,32 @@ def program_section(db, patient_name: str) -> ProgramSection | None:
     weeks, current = patient_adherence(db, patient_name)
     zone_name = patient_timezone(db, pid)
     if current is None:
-        summary = ["No program is in force today."]
+        summary = [translate("programs", "No program is in force today.")]
     else:
-        summary = [f"Program in force since {current.start}" + (f" until {current.end}" if current.end else "")
-                   + f": {exercises_text(current)}; {current.sessions_per_day} session(s) of each a day, "
-                   f"{current.days_per_week} day(s) a week." + (f" Notes: {current.notes}" if current.notes else "")]
+        since = (translate("programs", "Program in force since {start} until {end}").format(
+            start=current.start, end=current.end) if current.end
+                 else translate("programs", "Program in force since {start}").format(start=current.start))
+        summary = [since + ": " + translate("programs", "{exercises}; {per_day} session(s) of each a day, {days} "
+                                                        "day(s) a week.").format(
+            exercises=exercises_text(current), per_day=current.sessions_per_day, days=current.days_per_week)
+                   + (" " + translate("programs", "Notes: {notes}").format(notes=current.notes)
+                      if current.notes else "")]
     if current is not None:
         from assessment.programs.calendar import today
         from assessment.programs.targets import target_checks
 
         checks = target_checks(db, pid, current, zone_name, today(zone_name))
         if checks:
-            summary.append("Targets, against what the glove measured: " + " ".join(f"{c.text()}." for c in checks))
-    summary.append(
-        f"Adherence per week, Monday to Sunday in the patient's calendar ({zone_name}): sessions done of the "
+            summary.append(translate("programs", "Targets, against what the glove measured:") + " "
+                           + " ".join(f"{c.text()}." for c in checks))
+    summary.append(translate(
+        "programs", "Adherence per week, Monday to Sunday in the patient's calendar ({zone}): sessions done of the "
         "sessions prescribed. A session is done when it ran the prescribed exercise to its end with at least the "
         "prescribed sets x repetitions in which the glove measured a movement; each day counts at most the "
         "sessions prescribed for it, each week at most its days per week. A session stopped early, or with fewer "
-        "repetitions, is counted apart and not as done.")
+        "repetitions, is counted apart and not as done.").format(zone=zone_name))
     rows = [[p.start.isoformat(), "-" if p.end is None else p.end.isoformat(), exercises_text(p),
-             f"{p.sessions_per_day} a day, {p.days_per_week} days a week",
+             translate("programs", "{per_day} a day, {days} days a week").format(per_day=p.sessions_per_day,
+                                                                               days=p.days_per_week),
              state(progs, p)] for p in progs]
     return ProgramSection(summary, rows, [_week_row(w) for w in weeks])

@@ -2110,6 +2110,117 @@ Beugegelenke, °</translation>
     </message>
 </context>
 <context>
+    <name>programs</name>
+    <message>
+        <source>week (Monday)</source>
+        <translation>Woche (Montag)</translation>
+    </message>
+    <message>
+        <source>sessions done / prescribed</source>
+        <translation>Sitzungen gemacht / verordnet</translation>
+    </message>
+    <message>
+        <source>adherence</source>
+        <translation>Therapietreue</translation>
+    </message>
+    <message>
+        <source>stopped early (not counted)</source>
+        <translation>früh beendet (nicht gezählt)</translation>
+    </message>
+    <message>
+        <source>note</source>
+        <translation>Hinweis</translation>
+    </message>
+    <message>
+        <source>from</source>
+        <translation>von</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <source>exercises (sets x repetitions, targets)</source>
+        <translation>Übungen (Sätze x Wiederholungen, Ziele)</translation>
+    </message>
+    <message>
+        <source>sessions</source>
+        <translation>Sitzungen</translation>
+    </message>
+    <message>
+        <source>state</source>
+        <translation>Stand</translation>
+    </message>
+    <message>
+        <source>target TAM {deg} deg</source>
+        <translation>Ziel-TAM {deg} Grad</translation>
+    </message>
+    <message>
+        <source>target success {percent} %</source>
+        <translation>Ziel-Erfolg {percent} %</translation>
+    </message>
+    <message>
+        <source>withdrawn {date}</source>
+        <translation>zurückgezogen am {date}</translation>
+    </message>
+    <message>
+        <source>set {date}</source>
+        <translation>festgelegt am {date}</translation>
+    </message>
+    <message>
+        <source>by {author}</source>
+        <translation>von {author}</translation>
+    </message>
+    <message>
+        <source>at the clinic</source>
+        <translation>in der Klinik</translation>
+    </message>
+    <message>
+        <source>replaced from {date}</source>
+        <translation>ersetzt ab {date}</translation>
+    </message>
+    <message>
+        <source>this week, so far</source>
+        <translation>diese Woche, bis jetzt</translation>
+    </message>
+    <message>
+        <source>revised (the earlier figure is kept in the database)</source>
+        <translation>geändert (der frühere Wert bleibt in der Datenbank)</translation>
+    </message>
+    <message>
+        <source>No program is in force today.</source>
+        <translation>Heute gilt kein Programm.</translation>
+    </message>
+    <message>
+        <source>Program in force since {start} until {end}</source>
+        <translation>Programm gültig vom {start} bis {end}</translation>
+    </message>
+    <message>
+        <source>Program in force since {start}</source>
+        <translation>Programm gültig seit {start}</translation>
+    </message>
+    <message>
+        <source>{exercises}; {per_day} session(s) of each a day, {days} day(s) a week.</source>
+        <translation>{exercises}; {per_day} Sitzung(en) je Übung pro Tag, {days} Tag(e) pro Woche.</translation>
+    </message>
+    <message>
+        <source>Notes: {notes}</source>
+        <translation>Hinweise: {notes}</translation>
+    </message>
+    <message>
+        <source>Targets, against what the glove measured:</source>
+        <translation>Ziele, verglichen mit dem, was der Handschuh gemessen hat:</translation>
+    </message>
+    <message>
+        <source>Adherence per week, Monday to Sunday in the patient&apos;s calendar ({zone}): sessions done of the sessions prescribed. A session is done when it ran the prescribed exercise to its end with at least the prescribed sets x repetitions in which the glove measured a movement; each day counts at most the sessions prescribed for it, each week at most its days per week. A session stopped early, or with fewer repetitions, is counted apart and not as done.</source>
+        <translation>Therapietreue pro Woche, Montag bis Sonntag im Kalender des Patienten ({zone}): gemachte von den verordneten Sitzungen. Eine Sitzung ist gemacht, wenn die verordnete Übung bis zum Ende lief, mit mindestens den verordneten Sätzen x Wiederholungen, in denen der Handschuh eine Bewegung gemessen hat; jeder Tag zählt höchstens die für ihn verordneten Sitzungen, jede Woche höchstens ihre Tage pro Woche. Eine früh beendete Sitzung, oder eine mit weniger Wiederholungen, wird getrennt gezählt und nicht als gemacht.</translation>
+    </message>
+    <message>
+        <source>{per_day} a day, {days} days a week</source>
+        <translation>{per_day} pro Tag, {days} Tage pro Woche</translation>
+    </message>
+</context>
+<context>
     <name>protocols</name>
     <message>
         <source>Fist clench</source>

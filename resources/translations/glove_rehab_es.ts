@@ -2110,6 +2110,117 @@ articulaciones de flexión, °</translation>
     </message>
 </context>
 <context>
+    <name>programs</name>
+    <message>
+        <source>week (Monday)</source>
+        <translation>semana (lunes)</translation>
+    </message>
+    <message>
+        <source>sessions done / prescribed</source>
+        <translation>sesiones hechas / prescritas</translation>
+    </message>
+    <message>
+        <source>adherence</source>
+        <translation>adherencia</translation>
+    </message>
+    <message>
+        <source>stopped early (not counted)</source>
+        <translation>paradas antes (no cuentan)</translation>
+    </message>
+    <message>
+        <source>note</source>
+        <translation>nota</translation>
+    </message>
+    <message>
+        <source>from</source>
+        <translation>desde</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>hasta</translation>
+    </message>
+    <message>
+        <source>exercises (sets x repetitions, targets)</source>
+        <translation>ejercicios (series x repeticiones, objetivos)</translation>
+    </message>
+    <message>
+        <source>sessions</source>
+        <translation>sesiones</translation>
+    </message>
+    <message>
+        <source>state</source>
+        <translation>estado</translation>
+    </message>
+    <message>
+        <source>target TAM {deg} deg</source>
+        <translation>TAM objetivo {deg} grados</translation>
+    </message>
+    <message>
+        <source>target success {percent} %</source>
+        <translation>éxito objetivo {percent} %</translation>
+    </message>
+    <message>
+        <source>withdrawn {date}</source>
+        <translation>retirado el {date}</translation>
+    </message>
+    <message>
+        <source>set {date}</source>
+        <translation>fijado el {date}</translation>
+    </message>
+    <message>
+        <source>by {author}</source>
+        <translation>por {author}</translation>
+    </message>
+    <message>
+        <source>at the clinic</source>
+        <translation>en la clínica</translation>
+    </message>
+    <message>
+        <source>replaced from {date}</source>
+        <translation>sustituido desde el {date}</translation>
+    </message>
+    <message>
+        <source>this week, so far</source>
+        <translation>esta semana, hasta ahora</translation>
+    </message>
+    <message>
+        <source>revised (the earlier figure is kept in the database)</source>
+        <translation>revisado (la cifra anterior se conserva en la base de datos)</translation>
+    </message>
+    <message>
+        <source>No program is in force today.</source>
+        <translation>Hoy no hay ningún programa vigente.</translation>
+    </message>
+    <message>
+        <source>Program in force since {start} until {end}</source>
+        <translation>Programa vigente del {start} al {end}</translation>
+    </message>
+    <message>
+        <source>Program in force since {start}</source>
+        <translation>Programa vigente desde el {start}</translation>
+    </message>
+    <message>
+        <source>{exercises}; {per_day} session(s) of each a day, {days} day(s) a week.</source>
+        <translation>{exercises}; {per_day} sesión(es) de cada uno al día, {days} día(s) a la semana.</translation>
+    </message>
+    <message>
+        <source>Notes: {notes}</source>
+        <translation>Notas: {notes}</translation>
+    </message>
+    <message>
+        <source>Targets, against what the glove measured:</source>
+        <translation>Objetivos, frente a lo que midió el guante:</translation>
+    </message>
+    <message>
+        <source>Adherence per week, Monday to Sunday in the patient&apos;s calendar ({zone}): sessions done of the sessions prescribed. A session is done when it ran the prescribed exercise to its end with at least the prescribed sets x repetitions in which the glove measured a movement; each day counts at most the sessions prescribed for it, each week at most its days per week. A session stopped early, or with fewer repetitions, is counted apart and not as done.</source>
+        <translation>Adherencia por semana, de lunes a domingo en el calendario del paciente ({zone}): sesiones hechas de las prescritas. Una sesión está hecha cuando hizo el ejercicio prescrito hasta el final, con al menos las series x repeticiones prescritas en las que el guante midió un movimiento; cada día cuenta como mucho las sesiones prescritas para él, cada semana como mucho sus días por semana. Una sesión parada antes, o con menos repeticiones, se cuenta aparte y no como hecha.</translation>
+    </message>
+    <message>
+        <source>{per_day} a day, {days} days a week</source>
+        <translation>{per_day} al día, {days} días a la semana</translation>
+    </message>
+</context>
+<context>
     <name>protocols</name>
     <message>
         <source>Fist clench</source>

@@ -66,3 +66,16 @@ def test_the_program_page_puts_the_targets_beside_what_was_measured(tmp_path):
         text = page_text(report_figures(db, "Ann")[1])
     assert (f"Targets, against what the glove measured: Fist clench, {day} to {day}: no session, nothing to "
             "compare with the targets.") in text
+
+
+def test_the_program_page_in_german(tmp_path):
+    path = tmp_path / "db.sqlite3"
+    with Database.open(path) as db:
+        pid = db.add_patient("Ann")
+        save_program(db, pid, Program((Exercise("fist_clench", 10, 2, target_tam_rad=3.4907),), sessions_per_day=2,
+                                      days_per_week=5, start=date(2026, 11, 30), author="T. Therapist",
+                                      created_utc="2026-11-29T10:00:00+00:00"), zone_name="Europe/Berlin")
+        text = " ".join(page_text(p) for p in report_figures(db, "Ann", "de"))
+    assert "Heimprogramm und Therapietreue" in text and "Programm gültig seit 2026-11-30" in text
+    assert "Faust schließen 2 x 10, Ziel-TAM 200 Grad" in text and "festgelegt am 2026-11-29 von T. Therapist" in text
+    assert "Woche (Montag)" in text and "Program in force" not in text
