@@ -43,3 +43,18 @@ def test_built_program_reconstructs_a_simulated_recording(tmp_path):
     out = run("reconstruct", "--in", str(rec), "--out", str(angles), tmp_path=tmp_path)
     assert out.returncode == 0, out.stderr[-3000:]
     assert angles.exists()
+
+
+def test_built_program_carries_the_translations_and_writes_the_report_in_german(tmp_path):
+    bundle = PROGRAM.parent
+    for name in ("glove_rehab_de.qm", "glove_rehab_es.qm", "glove_rehab_de.ts", "glove_rehab_es.ts",
+                 "qtbase_de.qm", "qtbase_es.qm"):  # ours (window and report) and Qt's own (standard buttons)
+        assert any(bundle.rglob(name)), name
+    db = tmp_path / "sessions.db"
+    out = run("session", "--headless", "--patient", "Smoke Test", "--protocol", "fist_clench", "--reps", "1",
+              "--source", "sim://?layout=reduced&seed=3", "--db", str(db), tmp_path=tmp_path)
+    assert out.returncode == 0, out.stderr[-3000:]
+    out = run("report", "--patient", "Smoke Test", "--db", str(db), "--out", str(tmp_path / "r.pdf"), "--language",
+              "de", tmp_path=tmp_path)
+    assert out.returncode == 0, out.stderr[-3000:]
+    assert (tmp_path / "r.pdf").stat().st_size > 10_000
