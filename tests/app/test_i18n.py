@@ -7,6 +7,7 @@ files, so a text added without its translation, or one left behind after its cod
 
 from __future__ import annotations
 
+import os
 import re
 import shutil
 import subprocess
@@ -376,3 +377,25 @@ def test_the_progress_view_with_sessions_in_german_and_spanish(code, language, m
         screenshot(window, f"i18n-{code}-5-progress-tab{tab + 1}")
         problems += _cut_off(window)
     assert not problems, problems
+
+
+def test_glove_rehab_language_de_opens_the_window_in_german(tmp_path):
+    """``glove-rehab --language de`` end to end in a subprocess: the window's title and first view in German."""
+    code = (
+        "import sys\n"
+        "from PySide6.QtCore import QTimer\n"
+        "from PySide6.QtWidgets import QApplication\n"
+        "app = QApplication(sys.argv[:1])\n"
+        "def look():\n"
+        "    w = next(w for w in app.topLevelWidgets() if w.objectName() == '' and hasattr(w, 'views'))\n"
+        "    print('TITLES', '|'.join(v.title for v in w.views))\n"
+        "    app.quit()\n"
+        "QTimer.singleShot(1500, look)\n"
+        "from app.cli import main\n"
+        f"sys.exit(main(['--db', {str(tmp_path / 'db.sqlite3')!r}, '--language', 'de']))\n"
+    )
+    env = {**os.environ, "GLOVE_REHAB_SETTINGS": str(tmp_path / "s.ini")}
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=env, capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    assert "TITLES Start|Kalibrieren|Übung|Gelenke live|Fortschritt" in out.stdout, out.stdout
+    assert "ui/language" not in (tmp_path / "s.ini").read_text()  # --language is for this run only
