@@ -73,9 +73,28 @@ def apply_language(language: str) -> str:
                 app.installTranslator(translator)
             _installed.append(translator)
     QLocale.setDefault(_locale(language))
+    _localize_plot_ticks()
     _current[0] = language
     set_language(language)  # the words the Qt-free layer writes for the window (assessment.summaries)
     return language
+
+
+def _localize_plot_ticks() -> None:
+    """pyqtgraph writes its axes' numbers with a point whatever the locale: its tick labels get the default
+    locale's decimal separator (read at each redraw, so a language chosen later applies). Installed once."""
+    import pyqtgraph as pg
+
+    if getattr(pg.AxisItem.tickStrings, "_localized", False):
+        return
+    plain = pg.AxisItem.tickStrings
+
+    def tick_strings(self, values, scale, spacing):
+        strings = plain(self, values, scale, spacing)
+        point = QLocale().decimalPoint()
+        return strings if point == "." else [s.replace(".", point) for s in strings]
+
+    tick_strings._localized = True
+    pg.AxisItem.tickStrings = tick_strings
 
 
 def current_language() -> str:

@@ -399,3 +399,13 @@ def test_glove_rehab_language_de_opens_the_window_in_german(tmp_path):
     assert out.returncode == 0, out.stderr
     assert "TITLES Start|Kalibrieren|Übung|Gelenke live|Fortschritt" in out.stdout, out.stdout
     assert "ui/language" not in (tmp_path / "s.ini").read_text()  # --language is for this run only
+
+
+def test_the_plots_numbers_have_the_locales_decimal_separator(language, qtbot):
+    import pyqtgraph as pg
+
+    language("de")
+    axis = pg.AxisItem("left")
+    assert axis.tickStrings([0.2, 0.4], 1.0, 0.2) == ["0,2", "0,4"]
+    language("en")
+    assert axis.tickStrings([0.2, 0.4], 1.0, 0.2) == ["0.2", "0.4"]
