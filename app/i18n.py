@@ -80,7 +80,7 @@ def apply_language(language: str) -> str:
 
 
 def _localize_plot_ticks() -> None:
-    """pyqtgraph writes its axes' numbers with a point whatever the locale: its tick labels get the default
+    """Pyqtgraph writes its axes' numbers with a point whatever the locale: its tick labels get the default
     locale's decimal separator (read at each redraw, so a language chosen later applies). Installed once."""
     import pyqtgraph as pg
 
