@@ -80,8 +80,8 @@ def apply_language(language: str) -> str:
 
 
 def _localize_plot_ticks() -> None:
-    """Pyqtgraph writes its axes' numbers with a point whatever the locale: its tick labels get the default
-    locale's decimal separator (read at each redraw, so a language chosen later applies). Installed once."""
+    """The plots' tick labels with the default locale's decimal separator: pyqtgraph writes a point whatever the
+    locale (read at each redraw, so a language chosen later applies). Installed once."""
     import pyqtgraph as pg
 
     if getattr(pg.AxisItem.tickStrings, "_localized", False):
