@@ -8,7 +8,9 @@ At the end the whole recording goes to :func:`glove.calibration_session.calibrat
 the pipeline's reference-pose check (:func:`reference_verdict`), and a calibration without hard failures is
 stored for the glove. Each problem's step comes from its code (:class:`glove.calibration.problems.ProblemCode`),
 never from its words. Verdicts are in plain words for the patient: a sensor is named by where it sits on the
-hand ("your thumb and all four fingers"), never by the model's segment names.
+hand ("your thumb and all four fingers"), never by the model's segment names, in the window's language
+(:func:`assessment.translations.translate`, context ``calibration``; the sensors' own fit problems, from
+:mod:`glove.calibration`, stay English).
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ from app.engine.status import EngineStatus
 from app.engine.tasks import EngineTask
 from assessment.session import CALIBRATION_KIND
 from assessment.storage import Database
+from assessment.translations import QT_TRANSLATE_NOOP, number, translate
 from glove.calibration.problems import STEPS, CalibrationError, CalibrationProblem, ProblemCode
 from glove.calibration.wizard_steps import WizardSteps
 from glove.calibration_session import calibrate_session
@@ -28,7 +31,7 @@ from glove.device import GloveInfo
 from glove.hand import Hand, default_hand
 from glove.pipeline import Pipeline, PipelineError
 
-NOT_HELD_AT_END = "the hand was not held flat and still long enough at the end"
+NOT_HELD_AT_END = QT_TRANSLATE_NOOP("calibration", "the hand was not held flat and still long enough at the end")
 
 
 class CalibrationTask(EngineTask):
@@ -75,7 +78,7 @@ class CalibrationTask(EngineTask):
 
     def end(self, reason: str) -> list[EngineEvent]:
         if self.glove is None or not self.chunks:
-            problem = CalibrationProblem(ProblemCode.NO_DATA, "no data came from the glove")
+            problem = CalibrationProblem(ProblemCode.NO_DATA, translate("calibration", "no data came from the glove"))
             return [CalibrationDone(ok=False, stored=False, problems=(problem.text,), reason=reason)]
         from glove.recording import Recording
 
@@ -113,8 +116,11 @@ class CalibrationTask(EngineTask):
 
 # --- plain words for the patient ----------------------------------------------------------------------------
 
-_DIGIT_WORDS = {"thumb": "thumb", "index": "index finger", "middle": "middle finger", "ring": "ring finger",
-                "little": "little finger"}
+_DIGIT_WORDS = {"thumb": QT_TRANSLATE_NOOP("calibration", "your thumb"),
+                "index": QT_TRANSLATE_NOOP("calibration", "your index finger"),
+                "middle": QT_TRANSLATE_NOOP("calibration", "your middle finger"),
+                "ring": QT_TRANSLATE_NOOP("calibration", "your ring finger"),
+                "little": QT_TRANSLATE_NOOP("calibration", "your little finger")}
 
 
 def hand_parts(segments) -> str:
@@ -125,15 +131,15 @@ def hand_parts(segments) -> str:
         digit = "palm" if seg == "palm" else seg.split("_", 1)[0]
         if digit not in digits:
             digits.append(digit)
-    words = ["the back of your hand" if d == "palm" else _DIGIT_WORDS.get(d, d) for d in digits]
+    words = [translate("calibration", "the back of your hand") if d == "palm"
+             else translate("calibration", _DIGIT_WORDS[d]) if d in _DIGIT_WORDS else d for d in digits]
     fingers = [d for d in digits if d in _DIGIT_WORDS and d != "thumb"]
     if len(fingers) == 4:  # "your index finger, your middle finger, ..." reads long: say it once
         words = [w for d, w in zip(digits, words) if d not in fingers]
-        words.append("all four fingers")
-    words = [w if w.startswith(("the ", "all ")) else f"your {w}" for w in words]
+        words.append(translate("calibration", "all four fingers"))
     if len(words) <= 1:
         return "".join(words)
-    return ", ".join(words[:-1]) + " and " + words[-1]
+    return ", ".join(words[:-1]) + translate("calibration", " and ") + words[-1]
 
 
 def plain_calibration_problem(problem: CalibrationProblem) -> str:
@@ -142,7 +148,8 @@ def plain_calibration_problem(problem: CalibrationProblem) -> str:
     if not problem.segment:
         return problem.text
     _, sep, rest = problem.text.partition(": ")
-    return f"the sensor on {hand_parts([problem.segment])}: {rest}" if sep else problem.text
+    return translate("calibration", "the sensor on {part}: {problem}").format(
+        part=hand_parts([problem.segment]), problem=rest) if sep else problem.text
 
 
 def reference_problems(quality, segments) -> list[str]:
@@ -153,18 +160,21 @@ def reference_problems(quality, segments) -> list[str]:
     segs = tuple(segments)
     out = []
     if quality.duration_s < MIN_REFERENCE_S:
-        out.append(f"Hold your hand still for longer (you held it {quality.duration_s:.1f} s; "
-                   f"{MIN_REFERENCE_S:.0f} s are needed).")
+        out.append(translate("calibration", "Hold your hand still for longer (you held it {held} s; {needed} s are "
+                                            "needed).").format(held=number(f"{quality.duration_s:.1f}"),
+                                                               needed=f"{MIN_REFERENCE_S:.0f}"))
     moving = [segs[i] for i in np.flatnonzero(np.asarray(quality.spread_deg) > MAX_REFERENCE_SPREAD_DEG)]
     if moving:
-        out.append(f"Keep your hand still: {hand_parts(moving)} moved.")
+        out.append(translate("calibration", "Keep your hand still: {parts} moved.").format(parts=hand_parts(moving)))
     if quality.palm_tilt_deg > MAX_PALM_TILT_DEG:
-        out.append(f"Lay your hand flat on the table: the back of your hand was tilted "
-                   f"{quality.palm_tilt_deg:.0f} degrees.")
+        out.append(translate("calibration", "Lay your hand flat on the table: the back of your hand was tilted "
+                                            "{degrees} degrees.").format(degrees=f"{quality.palm_tilt_deg:.0f}"))
     bent = [segs[i] for i in np.flatnonzero(np.asarray(quality.segment_tilt_deg) > MAX_SEGMENT_TILT_DEG)]
     if bent:
-        out.append(f"Straighten your fingers and lay them flat: {hand_parts(bent)} "
-                   f"{'was' if len(set(s.split('_', 1)[0] for s in bent)) == 1 else 'were'} bent.")
+        one = len(set(s.split("_", 1)[0] for s in bent)) == 1
+        out.append((translate("calibration", "Straighten your fingers and lay them flat: {parts} was bent.") if one
+                    else translate("calibration", "Straighten your fingers and lay them flat: {parts} were bent."))
+                   .format(parts=hand_parts(bent)))
     return out
 
 
@@ -176,7 +186,7 @@ def reference_verdict(rec, hand: Hand, calibration, start_frame: int | None) -> 
     that pose as a session's pipeline would judge the pose at its start (its orientation filter starts there
     from the accelerometer and magnetometer). ``None``: the wizard never reached that step.
     """
-    not_held = [CalibrationProblem(ProblemCode.REFERENCE_NOT_HELD, NOT_HELD_AT_END)]
+    not_held = [CalibrationProblem(ProblemCode.REFERENCE_NOT_HELD, translate("calibration", NOT_HELD_AT_END))]
     if start_frame is None:
         return not_held
     s = slice(int(start_frame), None)

@@ -1921,6 +1921,73 @@ Beugegelenke, °</translation>
     </message>
 </context>
 <context>
+    <name>calibration</name>
+    <message>
+        <source>the hand was not held flat and still long enough at the end</source>
+        <translation>Am Ende lag die Hand nicht lange genug flach und ruhig</translation>
+    </message>
+    <message>
+        <source>no data came from the glove</source>
+        <translation>vom Handschuh kamen keine Daten</translation>
+    </message>
+    <message>
+        <source>your thumb</source>
+        <translation>Ihr Daumen</translation>
+    </message>
+    <message>
+        <source>your index finger</source>
+        <translation>Ihr Zeigefinger</translation>
+    </message>
+    <message>
+        <source>your middle finger</source>
+        <translation>Ihr Mittelfinger</translation>
+    </message>
+    <message>
+        <source>your ring finger</source>
+        <translation>Ihr Ringfinger</translation>
+    </message>
+    <message>
+        <source>your little finger</source>
+        <translation>Ihr kleiner Finger</translation>
+    </message>
+    <message>
+        <source>the back of your hand</source>
+        <translation>Ihr Handrücken</translation>
+    </message>
+    <message>
+        <source>all four fingers</source>
+        <translation>alle vier Finger</translation>
+    </message>
+    <message>
+        <source> and </source>
+        <translation> und </translation>
+    </message>
+    <message>
+        <source>the sensor on {part}: {problem}</source>
+        <translation>Sensor – {part}: {problem}</translation>
+    </message>
+    <message>
+        <source>Hold your hand still for longer (you held it {held} s; {needed} s are needed).</source>
+        <translation>Halten Sie die Hand länger ruhig (Sie hielten sie {held}&#xa0;s; nötig sind {needed}&#xa0;s).</translation>
+    </message>
+    <message>
+        <source>Keep your hand still: {parts} moved.</source>
+        <translation>Halten Sie die Hand ruhig. Bewegt hat sich: {parts}.</translation>
+    </message>
+    <message>
+        <source>Lay your hand flat on the table: the back of your hand was tilted {degrees} degrees.</source>
+        <translation>Legen Sie die Hand flach auf den Tisch. Ihr Handrücken war um {degrees} Grad geneigt.</translation>
+    </message>
+    <message>
+        <source>Straighten your fingers and lay them flat: {parts} was bent.</source>
+        <translation>Strecken Sie die Finger und legen Sie sie flach. Gebeugt war: {parts}.</translation>
+    </message>
+    <message>
+        <source>Straighten your fingers and lay them flat: {parts} were bent.</source>
+        <translation>Strecken Sie die Finger und legen Sie sie flach. Gebeugt waren: {parts}.</translation>
+    </message>
+</context>
+<context>
     <name>cues</name>
     <message>
         <source>make a fist</source>

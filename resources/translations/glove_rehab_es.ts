@@ -1921,6 +1921,73 @@ articulaciones de flexión, °</translation>
     </message>
 </context>
 <context>
+    <name>calibration</name>
+    <message>
+        <source>the hand was not held flat and still long enough at the end</source>
+        <translation>al final la mano no estuvo plana y quieta el tiempo suficiente</translation>
+    </message>
+    <message>
+        <source>no data came from the glove</source>
+        <translation>no llegaron datos del guante</translation>
+    </message>
+    <message>
+        <source>your thumb</source>
+        <translation>su pulgar</translation>
+    </message>
+    <message>
+        <source>your index finger</source>
+        <translation>su dedo índice</translation>
+    </message>
+    <message>
+        <source>your middle finger</source>
+        <translation>su dedo corazón</translation>
+    </message>
+    <message>
+        <source>your ring finger</source>
+        <translation>su dedo anular</translation>
+    </message>
+    <message>
+        <source>your little finger</source>
+        <translation>su dedo meñique</translation>
+    </message>
+    <message>
+        <source>the back of your hand</source>
+        <translation>el dorso de la mano</translation>
+    </message>
+    <message>
+        <source>all four fingers</source>
+        <translation>los cuatro dedos</translation>
+    </message>
+    <message>
+        <source> and </source>
+        <translation> y </translation>
+    </message>
+    <message>
+        <source>the sensor on {part}: {problem}</source>
+        <translation>el sensor de {part}: {problem}</translation>
+    </message>
+    <message>
+        <source>Hold your hand still for longer (you held it {held} s; {needed} s are needed).</source>
+        <translation>Mantenga la mano quieta más tiempo (la mantuvo {held}&#xa0;s; hacen falta {needed}&#xa0;s).</translation>
+    </message>
+    <message>
+        <source>Keep your hand still: {parts} moved.</source>
+        <translation>Mantenga la mano quieta: hubo movimiento en {parts}.</translation>
+    </message>
+    <message>
+        <source>Lay your hand flat on the table: the back of your hand was tilted {degrees} degrees.</source>
+        <translation>Ponga la mano plana sobre la mesa: el dorso de la mano estaba inclinado {degrees} grados.</translation>
+    </message>
+    <message>
+        <source>Straighten your fingers and lay them flat: {parts} was bent.</source>
+        <translation>Estire los dedos y apóyelos planos: {parts} estaba doblado.</translation>
+    </message>
+    <message>
+        <source>Straighten your fingers and lay them flat: {parts} were bent.</source>
+        <translation>Estire los dedos y apóyelos planos: {parts} estaban doblados.</translation>
+    </message>
+</context>
+<context>
     <name>cues</name>
     <message>
         <source>make a fist</source>

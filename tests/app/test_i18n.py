@@ -409,3 +409,20 @@ def test_the_plots_numbers_have_the_locales_decimal_separator(language, qtbot):
     assert axis.tickStrings([0.2, 0.4], 1.0, 0.2) == ["0,2", "0,4"]
     language("en")
     assert axis.tickStrings([0.2, 0.4], 1.0, 0.2) == ["0.2", "0.4"]
+
+
+def test_the_calibration_verdicts_words_in_german(language):
+    from types import SimpleNamespace
+
+    from app.engine.calibration_task import hand_parts, reference_problems
+
+    segments = ("palm", "thumb_proximal", "index_middle")
+    quality = SimpleNamespace(duration_s=0.5, spread_deg=[0.0, 0.0, 0.0], palm_tilt_deg=0.0,
+                              segment_tilt_deg=[0.0, 40.0, 40.0])
+    english = reference_problems(quality, segments)
+    assert "Straighten your fingers and lay them flat: your thumb and your index finger were bent." in english
+    language("de")
+    assert hand_parts(["thumb_proximal", "index_middle"]) == "Ihr Daumen und Ihr Zeigefinger"
+    german = reference_problems(quality, segments)
+    assert german[0].startswith("Halten Sie die Hand länger ruhig (Sie hielten sie 0,5\u00a0s")
+    assert "Gebeugt waren: Ihr Daumen und Ihr Zeigefinger." in german[1]
