@@ -452,7 +452,7 @@ last 4 weeks</source>
     <name>LiveJointsView</name>
     <message>
         <source>Live joints</source>
-        <translation>Dedos en vivo</translation>
+        <translation>En vivo</translation>
     </message>
     <message>
         <source>joints to plot</source>

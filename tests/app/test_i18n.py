@@ -230,6 +230,7 @@ def _cut_off(window) -> list[str]:
     """The visible one-line texts (buttons, radio buttons, check boxes, plain labels that do not wrap) wider than
     the room their widget has: a text Qt cuts or elides."""
     from PySide6.QtCore import Qt
+    from PySide6.QtGui import QFont, QFontMetrics
     from PySide6.QtWidgets import QAbstractButton, QCheckBox, QLabel, QListWidget, QRadioButton, QTabBar
 
     cut = []
@@ -244,7 +245,12 @@ def _cut_off(window) -> list[str]:
             # The room for the text: a check or radio button's indicator and a push button's frame taken off.
             frame = 24 if isinstance(w, (QRadioButton, QCheckBox)) else 4 if isinstance(w, QAbstractButton) else 0
             room = w.contentsRect().width() - frame
-            need = w.fontMetrics().horizontalAdvance(text)
+            metrics = w.fontMetrics()
+            if isinstance(w, QAbstractButton) and w.isCheckable() and w.objectName() == "nav":
+                bold = QFont(w.font())  # the checked navigation button is drawn bold (app/style.py)
+                bold.setBold(True)
+                metrics = QFontMetrics(bold)
+            need = metrics.horizontalAdvance(text)
             if need > room:
                 cut.append(f"{type(w).__name__} {text!r}: needs {need} px, has {room}")
     for box in window.findChildren(QListWidget):  # a list's items: cut at the list's right edge
