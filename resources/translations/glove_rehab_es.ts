@@ -1499,7 +1499,7 @@ articulaciones de flexión, °</translation>
     </message>
     <message>
         <source>Press Start when you are ready</source>
-        <translation>Pulse Empezar cuando esté listo</translation>
+        <translation>Pulse Empezar cuando quiera</translation>
     </message>
     <message>
         <source>cue</source>
@@ -1511,7 +1511,7 @@ articulaciones de flexión, °</translation>
     </message>
     <message>
         <source>Sit comfortably with your forearm on the table and the glove on.</source>
-        <translation>Siéntese cómodo, con el antebrazo sobre la mesa y el guante puesto.</translation>
+        <translation>Siéntese cómodamente, con el antebrazo sobre la mesa y el guante puesto.</translation>
     </message>
     <message>
         <source>repetition counter</source>
@@ -2023,7 +2023,7 @@ articulaciones de flexión, °</translation>
     </message>
     <message>
         <source>Hold</source>
-        <translation>Mantenga</translation>
+        <translation>Mantenga así</translation>
     </message>
     <message>
         <source>Rest</source>
