@@ -53,8 +53,14 @@ def rate_fraction(step: int) -> float:
 
 
 def speech_language(settings) -> str:
-    """The language cues are spoken in: ``UI_LANGUAGE``, or the locale's (``de_DE``) when it is empty."""
+    """The language cues are spoken in: the window's (:func:`app.i18n.current_language`, which ``--language``
+    may set for one run), else ``UI_LANGUAGE``, else the locale's (``de_DE``)."""
+    from app.i18n import current_language
+
+    shown = current_language()
     code = keys.read(settings, keys.UI_LANGUAGE)
+    if shown and shown != "en":
+        return shown
     return code or QLocale().name()
 
 

@@ -96,6 +96,13 @@ class PreferencesDialog(QDialog):
         self.form.addRow("", self.test_button)
         self.form.addRow("Text size:", self.text_scale_spin)
         self.form.addRow("Contrast:", self.contrast_check)
+        # The window's language: choosing one builds the window again in it (MainWindow.change_language); the
+        # dialog closes first, since it belongs to the window that goes.
+        from app.widgets.language_choice import LanguageChoice
+
+        self.language_choice = LanguageChoice(s)
+        self.form.addRow(self.tr("&Language:"), self.language_choice)
+        self.language_choice.language_chosen.connect(self._language_chosen)
         buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Close)
         buttons.rejected.connect(self.reject)
         self.close_button = buttons.button(QDialogButtonBox.StandardButton.Close)
@@ -119,6 +126,12 @@ class PreferencesDialog(QDialog):
         h.addWidget(slider, 1)
         h.addWidget(label)
         return row
+
+    def _language_chosen(self, code: str) -> None:
+        self.accept()
+        window = self.parent()
+        if window is not None and hasattr(window, "change_language"):
+            window.change_language(code)
 
     def _show_values(self) -> None:
         on = self.speech_check.isChecked()
