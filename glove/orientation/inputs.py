@@ -45,6 +45,12 @@ class Status(enum.IntFlag):
     REST = 1 << 9
     NOT_INITIALISED = 1 << 10
     MAG_NEW_FIELD = 1 << 11
+    #: Set by the pipeline, not the filter: this IMU's heading came from the hand model at the reference pose and
+    #: its magnetometer is not used for the session (``glove.pipeline.heading_anchor``).
+    HEADING_FROM_MODEL = 1 << 12
+    #: Set by the pipeline: this IMU's heading relative to its parent segment is corrected by a joint's
+    #: kinematic constraint (``glove.solver.heading_constraints``).
+    HEADING_CONSTRAINED = 1 << 13
 
 
 @dataclass

@@ -29,12 +29,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from glove.alignment import Alignment, reference_alignment, refine_palm_yaw
+from glove.alignment import Alignment, mean_quaternion, reference_alignment, refine_palm_yaw
 from glove.calibration import GloveCalibration
 from glove.device import STATUS_MISSING, GloveInfo
 from glove.hand import Hand
 from glove.handedness import mirror_quaternions, wrong_glove_message
 from glove.orientation import OrientationFilter, OrientationSettings, Status
+from glove.orientation.mag_screen import MagScreen, MagScreenSettings, consensus_dip
+from glove.pipeline.heading_anchor import anchor_offsets, turn_about_vertical
 from glove.pipeline.reference import ReferenceSettings, causal_still, find_reference
 from glove.quaternion import to_matrix
 from glove.solver.heading_constraints import HeadingConstraints, HeadingConstraintSettings
@@ -57,6 +59,12 @@ class PipelineSettings:
     refine_after_frames : finger-frames of such flexion needed before refining.
     heading_constraints : correct relative headings from the joints' kinematic constraints
         (:mod:`glove.solver.heading_constraints`), or None (off: the headings as the filter gives them).
+    mag_screen : test every magnetometer sample against the calibrated local field before the filter
+        (:mod:`glove.orientation.mag_screen`) and give the filter only the undisturbed ones; None: the filter's
+        own test only.
+    model_headings : an IMU with no trusted field at the reference pose (disturbed there, or no magnetometer
+        calibration) takes its heading from the hand model there and runs without its magnetometer for the
+        session (:mod:`glove.pipeline.heading_anchor`); False: its heading as the filter gives it.
     """
 
     orientation: OrientationSettings = field(default_factory=OrientationSettings)
@@ -65,6 +73,8 @@ class PipelineSettings:
     refine_min_flexion_deg: float = 25.0
     refine_after_frames: int = 200
     heading_constraints: HeadingConstraintSettings | None = None
+    mag_screen: MagScreenSettings | None = field(default_factory=MagScreenSettings)
+    model_headings: bool = True
 
 
 @dataclass(frozen=True)
@@ -80,7 +90,11 @@ class PipelineOutput:
         canonical (right-hand) model: for a left hand, the mirror ``F R F`` of its own (``docs/hands.md``).
     angles_rad : (K, 20) joint angles, or None when the pipeline has no solver.
     refined : (K,) bool, the palm IMU's yaw had been refined for this frame.
-    orientation_status : (K, S) uint16, what the orientation filter did (:class:`glove.orientation.Status`).
+    orientation_status : (K, S) uint16, what the orientation filter did (:class:`glove.orientation.Status`),
+        with the pipeline's own bits: ``MAG_DISTURBED`` where the field screen rejected the sample,
+        ``HEADING_FROM_MODEL`` for an IMU whose heading came from the hand model, ``HEADING_CONSTRAINED`` for an
+        IMU corrected by a joint constraint (:func:`glove.pipeline.heading_status.joint_heading_sources` turns
+        them into which joints lean on which).
     angles_sd_rad : (K, 20) 1-SD uncertainty of each joint angle (rad), present whenever ``angles_rad`` is
         (``docs/joint-uncertainty.md``); NaN for a solver that gives none.
     """
@@ -169,9 +183,19 @@ class Pipeline:
         self._flexed_frames = 0
         self._refine_buffer: list[np.ndarray] = []
         self._constraints = None
+        self._constrained = np.zeros(glove.n_imus, dtype=bool)
         if settings.heading_constraints is not None:
             self._constraints = HeadingConstraints(self._model_hand, glove.sensor_segments, glove.rate_hz,
                                                    settings.heading_constraints)
+            self._constrained[[c.child for c in self._constraints.constraints]] = True
+        self._screen = None
+        if self.use_mag and settings.mag_screen is not None:
+            fields = [imu.mag.field_uT for imu in calibration.imus]
+            self._screen = MagScreen(np.asarray(fields, dtype=float), glove.rate_hz, settings.mag_screen)
+        #: (S,) bool, the IMUs whose heading came from the hand model at the reference pose (set with it).
+        self.model_heading = np.zeros(glove.n_imus, dtype=bool)
+        #: (S,) rad, the turn about the vertical given to each IMU's (canonical) orientation for that.
+        self.heading_offsets_rad = np.zeros(glove.n_imus)
 
     # -- stage 1 -------------------------------------------------------------------------------------------
     def _to_si(self, raw_gyr, raw_acc, raw_mag, imu_status):
@@ -225,24 +249,58 @@ class Pipeline:
         self.reference_window = window
         # What the gyroscopes read while still is their bias now (it changes from one power-up to the next).
         self._bias = np.nanmean(gyr[window], axis=0)
-        q, status = self._orient(gyr, acc, mag)
+        disturbed = None
+        if self._screen is not None:
+            feat = self._screen.features(gyr - self._bias, acc, mag)
+            self._screen.set_reference_dip(consensus_dip(feat, window, self._screen.settings.norm_tolerance))
+            disturbed = self._screen.classify(feat)
+        if self.settings.model_headings:
+            if not self.use_mag:
+                self.model_heading = np.ones(self.glove.n_imus, dtype=bool)
+            elif disturbed is not None:
+                self.model_heading = disturbed[window].mean(axis=0) > self._screen.settings.anchor_fraction
+        q, status = self._orient(gyr, acc, mag, disturbed)
         # The filter settles during the first part of the still pose; align on its second half.
         mid = window.start + (window.stop - window.start) // 2
-        self.alignment = reference_alignment(
-            self._canonical(q), self.glove.sensor_segments, self._model_hand, slice(mid, window.stop), rate
-        )
+        align = slice(mid, window.stop)
+        canonical = self._canonical(q)
+        if self.model_heading.any():
+            self.heading_offsets_rad = anchor_offsets(mean_quaternion(canonical[align]), self.glove.sensor_segments,
+                                                      self._model_hand, self.model_heading)
+            canonical = turn_about_vertical(canonical, self.heading_offsets_rad)
+        self.alignment = reference_alignment(canonical, self.glove.sensor_segments, self._model_hand, align, rate)
         return self._finish(q, status, ts, 0)
 
     def _canonical(self, q: np.ndarray) -> np.ndarray:
         """Measured orientations (..., S, 4) in the canonical hand model: mirrored for a left hand."""
         return mirror_quaternions(q) if self._mirror else q
 
-    def _orient(self, gyr, acc, mag) -> tuple[np.ndarray, np.ndarray]:
-        result = self._filter.run(gyr - self._bias, acc, mag if self.use_mag else None)
-        return result.quaternion, result.status
+    def _orient(self, gyr, acc, mag, disturbed=None) -> tuple[np.ndarray, np.ndarray]:
+        """The filter on (n, S, 3) SI samples, the magnetometer withheld where ``disturbed`` (n, S) or for the IMUs
+        whose heading comes from the model; returns orientations (n, S, 4) and status (n, S) with the
+        pipeline's bits."""
+        if not self.use_mag:
+            result = self._filter.run(gyr - self._bias, acc, None)
+            status = result.status
+        else:
+            withheld = np.broadcast_to(self.model_heading, mag.shape[:2])
+            if disturbed is not None:
+                withheld = withheld | disturbed
+            valid = np.all(np.isfinite(mag), axis=-1)
+            result = self._filter.run(gyr - self._bias, acc, np.where(withheld[..., None], np.nan, mag))
+            status = result.status.copy()
+            # A sample withheld here is a disturbed one, not an invalid one (the filter saw a NaN).
+            hidden = withheld & valid
+            status[hidden] &= np.uint16(~Status.MAG_INVALID & 0xFFFF)
+            if disturbed is not None:
+                status[disturbed & valid] |= np.uint16(Status.MAG_DISTURBED)
+        status = status | (self.model_heading * np.uint16(Status.HEADING_FROM_MODEL)).astype(np.uint16)
+        status |= (self._constrained * np.uint16(Status.HEADING_CONSTRAINED)).astype(np.uint16)
+        return result.quaternion, status
 
     def _track(self, gyr, acc, mag, ts, first) -> PipelineOutput:
-        q, status = self._orient(gyr, acc, mag)
+        disturbed = self._screen.block(gyr - self._bias, acc, mag) if self._screen is not None else None
+        q, status = self._orient(gyr, acc, mag, disturbed)
         return self._finish(q, status, ts, first)
 
     def _finish(self, q: np.ndarray, status: np.ndarray, ts: np.ndarray, first: int) -> PipelineOutput:
@@ -252,6 +310,8 @@ class Pipeline:
         """
         n = q.shape[0]
         measured, q = q, self._canonical(q)
+        if self.model_heading.any():
+            q = turn_about_vertical(q, self.heading_offsets_rad)
         rel = self.alignment.relative_to_palm(q)
         palm_q = self._palm_quats(self.alignment, q) if self._constraints is not None else None
         refined = np.full(n, self._refined)

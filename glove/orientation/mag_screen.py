@@ -1,0 +1,197 @@
+"""Which magnetometers are disturbed, per IMU and per frame, before the orientation filter sees them.
+
+The filter's own test (:mod:`glove.orientation.magnetic`) compares each sensor's field with the field *it*
+saw first, so a phone or a steel table that is there from the start becomes that sensor's reference. Here
+the reference is the local field the glove's calibration measured (``MagCalibration.field_uT``, the norm of
+the earth's field where the glove was calibrated), which no later source can fake:
+
+- **norm**: ``| |m| - F | > norm_tolerance * F``, ``F`` the calibrated norm of that IMU;
+- **dip**: the angle of the field below the horizontal, against the dip of the glove's undisturbed IMUs at
+  the reference pose (the calibration stores no dip). The up direction is the accelerometer's, so the dip
+  is tested only in frames where the sensor is nearly unaccelerated and turning slowly (else a hand's
+  acceleration would fake a disturbance); in the others the last verdict of this test stands;
+- **rate of change**: the norm of the field is the same in every orientation in a uniform field, so a norm
+  that *changes* (smoothed over ``rate_tau_s``) faster than ``rate_uT_s`` is a field gradient the sensor is
+  moving through, even while it is still within the tolerance.
+
+A sensor failing any test is flagged for at least ``hold_s`` after the last failure. Everything is causal with
+its state carried between blocks, so a stream fed frame by frame is flagged exactly as the whole recording.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.signal import lfilter
+
+
+@dataclass(frozen=True)
+class MagScreenSettings:
+    """Tolerances of :class:`MagScreen`.
+
+    The defaults were chosen on CyberGlove subjects s1-s3 with ``bench disturbance`` (held-out subjects s4,
+    s5 unused; ``docs/simulator-disturbance.md``).
+
+    Attributes
+    ----------
+    norm_tolerance : allowed departure of the field's norm from the calibrated one, as a fraction of it.
+    dip_tolerance_rad : allowed departure of the dip from the reference dip, rad.
+    rate_uT_s : largest smoothed rate of change of the norm, uT/s (``math.inf``: no rate test).
+    rate_tau_s : time constant of the smoothing of that rate, s.
+    hold_s : a flagged sensor stays flagged this long after its last failed test, s.
+    still_acc_m_s2, still_gyr_rad_s : the dip is tested only where ``| |a| - g |`` and the rate of turn are
+        below these (m/s^2, rad/s).
+    anchor_fraction : a sensor flagged in more than this fraction of the reference pose's frames takes no
+        heading from its magnetometer for the whole session (``glove.pipeline.heading_anchor``).
+    """
+
+    norm_tolerance: float = 0.04
+    dip_tolerance_rad: float = math.radians(4.0)
+    rate_uT_s: float = math.inf
+    rate_tau_s: float = 0.25
+    hold_s: float = 1.0
+    still_acc_m_s2: float = 0.3
+    still_gyr_rad_s: float = math.radians(30.0)
+    anchor_fraction: float = 0.5
+    gravity_m_s2: float = 9.81
+
+    def __post_init__(self) -> None:
+        for name in ("norm_tolerance", "dip_tolerance_rad", "rate_uT_s", "rate_tau_s", "still_acc_m_s2",
+                     "still_gyr_rad_s", "gravity_m_s2"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and v > 0):
+                raise ValueError(f"{name} must be a positive number, got {v!r}")
+        if not (self.hold_s >= 0 and 0.0 <= self.anchor_fraction <= 1.0):
+            raise ValueError(f"hold_s must be >= 0 and anchor_fraction in [0, 1], got {self}")
+
+
+@dataclass(frozen=True)
+class FieldFeatures:
+    """What the tests look at, per frame and sensor (all (N, S)).
+
+    Attributes
+    ----------
+    ok : the sample is finite and nonzero.
+    norm_dev : ``(|m| - F) / F``, the norm's relative departure from the calibrated norm.
+    dip_rad : the field's angle below the horizontal from the accelerometer's up (NaN where not quasi-still).
+    rate_uT_s : the smoothed rate of change of the norm, uT/s.
+    """
+
+    ok: np.ndarray
+    norm_dev: np.ndarray
+    dip_rad: np.ndarray
+    rate_uT_s: np.ndarray
+
+
+def field_dip(acc_m_s2: np.ndarray, mag_uT: np.ndarray) -> np.ndarray:
+    """Dip (...) rad of the field ``mag_uT`` (..., 3) below the horizontal, with up along ``acc_m_s2`` (..., 3).
+
+    At rest an accelerometer reads +g along up, so ``sin(dip) = -(m . a) / (|m| |a|)`` (positive in the northern
+    hemisphere, where the field points down).
+    """
+    num = -np.sum(mag_uT * acc_m_s2, axis=-1)
+    den = np.linalg.norm(mag_uT, axis=-1) * np.linalg.norm(acc_m_s2, axis=-1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.arcsin(np.clip(num / den, -1.0, 1.0))
+
+
+class MagScreen:
+    """Causal per-frame disturbance flags of S magnetometers.
+
+    Parameters
+    ----------
+    field_uT : (S,) calibrated field norm of each IMU, uT; 0 (or NaN) for a sensor without a magnetometer
+        calibration, which is then always flagged.
+    rate_hz : frame rate, Hz.
+    settings : tolerances.
+
+    Attributes
+    ----------
+    reference_dip_rad : the dip the dip test compares with (NaN until :meth:`set_reference_dip`; no dip test
+        meanwhile).
+    """
+
+    def __init__(self, field_uT: np.ndarray, rate_hz: float, settings: MagScreenSettings = MagScreenSettings()):
+        self.field_uT = np.asarray(field_uT, dtype=float).reshape(-1)
+        self.calibrated = np.isfinite(self.field_uT) & (self.field_uT > 0)
+        self.n_sensors = self.field_uT.size
+        self.settings = settings
+        self.dt_s = 1.0 / float(rate_hz)
+        self.hold_frames = int(round(settings.hold_s * rate_hz))
+        lam = math.exp(-self.dt_s / settings.rate_tau_s)
+        self._rate_b, self._rate_a = np.array([1.0 - lam]), np.array([1.0, -lam])
+        self._rate_zi = np.zeros((1, self.n_sensors))
+        self._last_norm = np.full(self.n_sensors, np.nan)
+        self._dip_bad = np.zeros(self.n_sensors, dtype=bool)  # the dip test's last verdict
+        self._since_bad = np.full(self.n_sensors, np.iinfo(np.int64).max // 2, dtype=np.int64)
+        self.reference_dip_rad = math.nan
+
+    def features(self, gyr_rad_s: np.ndarray, acc_m_s2: np.ndarray, mag_uT: np.ndarray) -> FieldFeatures:
+        """The tests' inputs for N frames (N, S, 3) (rad/s, m/s^2, uT); advances the rate filter's state."""
+        mag = np.asarray(mag_uT, dtype=float)
+        norm = np.linalg.norm(mag, axis=-1)
+        ok = np.isfinite(norm) & (norm > 0)
+        f = np.where(self.calibrated, self.field_uT, 1.0)
+        norm_dev = np.where(ok, norm / f - 1.0, 0.0)
+        # Rate of change of the norm: a missing sample counts as no change (it carries the last good norm on).
+        filled = np.where(ok, norm, np.nan)
+        prev = np.vstack((self._last_norm[None], filled[:-1]))
+        step = np.abs(filled - prev) / self.dt_s
+        step = np.where(np.isfinite(step), step, 0.0)
+        rate, self._rate_zi = lfilter(self._rate_b, self._rate_a, step, axis=0, zi=self._rate_zi)
+        if filled.shape[0]:
+            # The last good norm of each sensor, for the first difference of the next block.
+            seen = np.where(ok, np.arange(ok.shape[0])[:, None], -1).max(axis=0)
+            cols = np.arange(self.n_sensors)
+            self._last_norm = np.where(seen >= 0, filled[np.maximum(seen, 0), cols], self._last_norm)
+        s = self.settings
+        acc = np.asarray(acc_m_s2, dtype=float)
+        quiet = (np.abs(np.linalg.norm(acc, axis=-1) - s.gravity_m_s2) < s.still_acc_m_s2) & (
+            np.linalg.norm(np.asarray(gyr_rad_s, dtype=float), axis=-1) < s.still_gyr_rad_s)
+        dip = np.where(ok & quiet, field_dip(acc, mag), np.nan)
+        return FieldFeatures(ok, norm_dev, dip, rate)
+
+    def set_reference_dip(self, dip_rad: float) -> None:
+        """The dip the dip test compares with from now on, rad (NaN: no dip test)."""
+        self.reference_dip_rad = float(dip_rad)
+
+    def classify(self, feat: FieldFeatures) -> np.ndarray:
+        """(N, S) bool, the sensor's field is disturbed in that frame; advances the hold state."""
+        s = self.settings
+        bad = feat.ok & ((np.abs(feat.norm_dev) > s.norm_tolerance) | (feat.rate_uT_s > s.rate_uT_s))
+        bad |= ~self.calibrated[None]
+        n = bad.shape[0]
+        if math.isfinite(self.reference_dip_rad) and n:
+            # The dip verdict holds between the frames where it can be tested.
+            tested = np.isfinite(feat.dip_rad)
+            verdict = np.abs(feat.dip_rad - self.reference_dip_rad) > s.dip_tolerance_rad
+            idx = np.where(tested, np.arange(n)[:, None], -1)
+            last = np.maximum.accumulate(idx, axis=0)
+            cols = np.arange(self.n_sensors)[None]
+            dip_bad = np.where(last >= 0, verdict[np.maximum(last, 0), cols], self._dip_bad[None])
+            self._dip_bad = dip_bad[-1].copy()
+            bad |= dip_bad & feat.ok
+        # Frames since the last failure, carried across blocks; flagged while within the hold.
+        idx = np.arange(1, n + 1)[:, None]
+        last_bad = np.maximum.accumulate(np.where(bad, idx, 0), axis=0)
+        since = np.where(last_bad == 0, self._since_bad[None] + idx, idx - last_bad)
+        if n:
+            self._since_bad = since[-1].copy()
+        return since <= self.hold_frames
+
+    def block(self, gyr_rad_s: np.ndarray, acc_m_s2: np.ndarray, mag_uT: np.ndarray) -> np.ndarray:
+        """:meth:`features` then :meth:`classify` of N frames: (N, S) bool disturbed."""
+        return self.classify(self.features(gyr_rad_s, acc_m_s2, mag_uT))
+
+
+def consensus_dip(feat: FieldFeatures, window: slice, norm_tolerance: float) -> float:
+    """The reference dip, rad: the median dip over the window of the sensors whose norm passes there
+    (of all sensors when none does); NaN when no dip could be measured."""
+    d = feat.dip_rad[window]
+    good = np.abs(feat.norm_dev[window]) <= norm_tolerance
+    pick = d[good & np.isfinite(d)]
+    if pick.size == 0:
+        pick = d[np.isfinite(d)]
+    return float(np.median(pick)) if pick.size else math.nan
