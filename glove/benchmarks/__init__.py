@@ -17,5 +17,6 @@ BENCHMARKS: dict[str, tuple[str, str]] = {
     "solvers": ("glove.benchmarks.solvers", "per-joint RMSE of every joint solver from true orientations"),
     "rehab-postures": ("glove.benchmarks.rehab_postures",
                        "peak flexion per finger on protocol gestures of held-out simulated patients"),
+    "magscreen": ("glove.benchmarks.mag_screen", "fraction of real BROAD frames the magnetometer screen flags"),
     "prior-cv": ("glove.benchmarks.prior_cv", "cross-validation of the reduced layout's prior (choice of the mixture)"),
 }

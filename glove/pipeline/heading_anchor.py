@@ -25,6 +25,7 @@ from __future__ import annotations
 import numpy as np
 
 from glove import quaternion as quat
+from glove.alignment import Alignment
 from glove.hand import Hand
 from glove.joints import FINGERS, N_JOINTS, SEGMENT_INDEX
 from glove.kinematics import forward
@@ -123,3 +124,54 @@ def turn_about_vertical(q_wxyz: np.ndarray, eps_rad: np.ndarray) -> np.ndarray:
     """Orientations (..., S, 4) earth <- sensor turned by ``Rz(eps_rad)`` (S,) in the earth frame."""
     r = quat.from_axis_angle(_Z, np.asarray(eps_rad, dtype=float))  # (S, 4)
     return quat.normalize(quat.multiply(r, q_wxyz))
+
+
+def refine_model_twists(alignment: Alignment, sensor_wxyz: np.ndarray, hand: Hand, which: np.ndarray,
+                        min_flexion_deg: float = 25.0, min_frames: int = 20) -> tuple[Alignment, np.ndarray]:
+    """Measure the mounting twist of the finger IMUs in ``which`` from their flexion axes, and correct for it.
+
+    An IMU given its heading by :func:`anchor_offsets` assumed a mounting twist of zero; with a true twist
+    ``phi`` every flexion of its segment shows, in the palm frame, about an axis turned by ``-phi`` from the
+    model's (the palm's y axis turned by the finger's splay), which is what :func:`glove.alignment.refine_palm_yaw`
+    reads for the palm. Here each IMU reads its own: ``phi`` is minus the median heading error of its rotation
+    axis over the frames flexed more than ``min_flexion_deg``, and the IMU's mounting becomes ``Rz(phi) M``
+    (segment frame) while its heading turns by ``phi`` about the vertical, which leaves the reference pose as it
+    was and turns the flexions back onto the model's axes.
+
+    Parameters
+    ----------
+    alignment : the alignment after the palm's yaw was refined.
+    sensor_wxyz : (N, S, 4) orientations (canonical model, already turned by the anchor offsets) over a stretch
+        with finger flexion.
+    hand : the hand model.
+    which : (S,) bool, the IMUs whose twist to measure (thumb and palm IMUs are skipped).
+    min_flexion_deg, min_frames : a frame counts when the segment turned more than this from its rest pose;
+        an IMU with fewer such frames is left as it was.
+
+    Returns
+    -------
+    The new alignment and the (S,) turn rad to add to each IMU's anchor offset (0 where unchanged).
+    """
+    segs = alignment.sensor_segments
+    hand = hand.with_side("right")
+    rel = alignment.relative_to_palm(np.asarray(sensor_wxyz, dtype=float))
+    splay = hand.mcp_splay_rad
+    phi = np.zeros(len(segs))
+    for i, seg in enumerate(segs):
+        finger = seg.split("_", 1)[0]
+        if not which[i] or finger not in FINGERS:
+            continue
+        c, s = np.cos(splay[finger]), np.sin(splay[finger])
+        rest = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        rv = quat.to_rotation_vector(quat.from_matrix(rel[:, i] @ rest.T))
+        angle = np.linalg.norm(rv, axis=-1)
+        use = angle > np.radians(min_flexion_deg)
+        if np.count_nonzero(use) < min_frames:
+            continue
+        axis = rv[use] / angle[use, None]
+        phi[i] = -float(np.median(_wrap(np.arctan2(-axis[:, 0], axis[:, 1]) - splay[finger])))
+    if not phi.any():
+        return alignment, phi
+    twist = quat.from_axis_angle(_Z, phi)  # (S, 4), about each segment's own z
+    mounting = quat.positive_w(quat.multiply(twist, alignment.mounting_wxyz))
+    return Alignment(segs, mounting, alignment.quality, alignment.palm_yaw_correction_rad, alignment.notes), phi

@@ -36,7 +36,7 @@ from glove.hand import Hand
 from glove.handedness import mirror_quaternions, wrong_glove_message
 from glove.orientation import OrientationFilter, OrientationSettings, Status
 from glove.orientation.mag_screen import MagScreen, MagScreenSettings, consensus_dip
-from glove.pipeline.heading_anchor import anchor_offsets, turn_about_vertical
+from glove.pipeline.heading_anchor import anchor_offsets, refine_model_twists, turn_about_vertical
 from glove.pipeline.reference import ReferenceSettings, causal_still, find_reference
 from glove.quaternion import to_matrix
 from glove.solver.heading_constraints import HeadingConstraints, HeadingConstraintSettings
@@ -329,6 +329,14 @@ class Pipeline:
                     self.alignment, np.concatenate(self._refine_buffer), self._model_hand,
                     self.settings.refine_min_flexion_deg,
                 )
+                if self.model_heading.any():
+                    # The IMUs whose heading came from the model: their own mounting twists, from the same flexion.
+                    self.alignment, turn = refine_model_twists(
+                        self.alignment, np.concatenate(self._refine_buffer), self._model_hand, self.model_heading,
+                        self.settings.refine_min_flexion_deg,
+                    )
+                    self.heading_offsets_rad = self.heading_offsets_rad + turn
+                    q[last + 1 :] = turn_about_vertical(q[last + 1 :], turn)
                 self._refine_buffer = []
                 self._refined = True
                 rel[last + 1 :] = self.alignment.relative_to_palm(q[last + 1 :])

@@ -1,0 +1,67 @@
+"""How often the magnetometer screen flags real recordings (``bench magscreen``).
+
+:class:`glove.orientation.mag_screen.MagScreen` on the BROAD trials (one real IMU each, 286 Hz brought to 95 Hz
+as ``bench orientation`` does): the fraction of frames flagged as disturbed, which on the undisturbed trials is
+the false-alarm rate and on the disturbed ones (tapping, a vibrating phone, a stationary magnet the sensor
+passes, a magnet attached at 1 cm) how much of the trial it rejects. BROAD gives no calibrated field norm or
+dip, so both are taken as the median over the trial's first ``--reference-s`` seconds (the trials start at
+rest, undisturbed), as a calibration in the same room would give them. The screen's settings are the
+pipeline's defaults (``PipelineSettings.mag_screen``), chosen on simulated sessions, not on these trials.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+import numpy as np
+
+from glove.cli.options import bounded_float
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--broad", default="../shared/data/broad", help="folder of BROAD .npz trials")
+    p.add_argument("--reference-s", type=bounded_float(1.0, 60.0), default=5.0,
+                   help="seconds at the start giving the reference norm and dip (default 5)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+
+
+def measure(folder, reference_s: float = 5.0) -> dict:
+    """Per trial: fraction of frames flagged (all frames, and moving frames only)."""
+    from glove.benchmarks.broad import load_trial, trial_paths
+    from glove.orientation.mag_screen import MagScreen, MagScreenSettings, consensus_dip
+
+    settings = MagScreenSettings()
+    out = {}
+    for path in trial_paths(folder):
+        t = load_trial(path)
+        k = max(2, int(round(reference_s * t.rate_hz)))
+        field = float(np.median(np.linalg.norm(t.mag_uT[:k], axis=-1)))
+        screen = MagScreen(np.array([field]), t.rate_hz, settings)
+        gyr, acc, mag = (a[:, None, :] for a in (t.gyr_rad_s, t.acc_m_s2, t.mag_uT))
+        feat = screen.features(gyr, acc, mag)
+        screen.set_reference_dip(consensus_dip(feat, slice(0, k), settings.norm_tolerance))
+        flagged = screen.classify(feat)[:, 0]
+        out[t.name] = {"flagged": round(float(flagged.mean()), 4),
+                       "flagged_moving": round(float(flagged[t.movement].mean()), 4) if t.movement.any() else None,
+                       "duration_s": round(t.mag_uT.shape[0] / t.rate_hz, 1)}
+    return out
+
+
+def run(args: argparse.Namespace) -> int:
+    res = measure(args.broad, args.reference_s)
+    if not res:
+        print(f"bench magscreen: no BROAD trials in {args.broad}")
+        return 2
+    if args.json:
+        print(json.dumps(res))
+        return 0
+    clean = [r["flagged"] for n, r in res.items() if "undisturbed" in n]
+    print(f"magnetometer screen on BROAD (reference: the first {args.reference_s:g} s), fraction of frames flagged")
+    for name, r in res.items():
+        moving = "" if r["flagged_moving"] is None else f", while moving {100 * r['flagged_moving']:5.1f} %"
+        print(f"  {name:<45} {100 * r['flagged']:5.1f} %{moving}  ({r['duration_s']:.0f} s)")
+    if clean:
+        print(f"  false-alarm rate over the {len(clean)} undisturbed trials: mean {100 * np.mean(clean):.1f} %, "
+              f"worst {100 * max(clean):.1f} %")
+    return 0
