@@ -4,9 +4,9 @@
 as ``bench orientation`` does): the fraction of frames flagged as disturbed, which on the undisturbed trials is
 the false-alarm rate and on the disturbed ones (tapping, a vibrating phone, a stationary magnet the sensor
 passes, a magnet attached at 1 cm) how much of the trial it rejects. BROAD gives no calibrated field norm or
-dip, so both are taken as the median over the trial's first ``--reference-s`` seconds (the trials start at
-rest, undisturbed), as a calibration in the same room would give them. The screen's settings are the
-pipeline's defaults (``PipelineSettings.mag_screen``), chosen on simulated sessions, not on these trials.
+dip: the norm is taken as the trial's median norm (what a calibration's fit over all orientations gives), the
+dip as the median over its first ``--reference-s`` seconds (the trials start at rest, undisturbed). The
+screen's settings are :class:`MagScreenSettings`' defaults, chosen on simulated sessions, not on these trials.
 """
 
 from __future__ import annotations
@@ -36,7 +36,8 @@ def measure(folder, reference_s: float = 5.0) -> dict:
     for path in trial_paths(folder):
         t = load_trial(path)
         k = max(2, int(round(reference_s * t.rate_hz)))
-        field = float(np.median(np.linalg.norm(t.mag_uT[:k], axis=-1)))
+        # A calibration fits the norm over every orientation: the trial's median norm stands for it.
+        field = float(np.median(np.linalg.norm(t.mag_uT, axis=-1)))
         screen = MagScreen(np.array([field]), t.rate_hz, settings)
         gyr, acc, mag = (a[:, None, :] for a in (t.gyr_rad_s, t.acc_m_s2, t.mag_uT))
         feat = screen.features(gyr, acc, mag)

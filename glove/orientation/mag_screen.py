@@ -51,7 +51,7 @@ class MagScreenSettings:
     dip_tolerance_rad: float = math.radians(4.0)
     rate_uT_s: float = math.inf
     rate_tau_s: float = 0.25
-    hold_s: float = 1.0
+    hold_s: float = 0.2
     still_acc_m_s2: float = 0.3
     still_gyr_rad_s: float = math.radians(30.0)
     anchor_fraction: float = 0.5

@@ -30,6 +30,8 @@ from glove.hand import Hand
 from glove.joints import FINGERS, N_JOINTS, SEGMENT_INDEX
 from glove.kinematics import forward
 
+#: The largest mounting twist :func:`refine_model_twists` accepts, deg (the simulator's glove: up to 6 deg).
+MAX_TWIST_DEG = 15.0
 _GRID = np.radians(np.arange(-180.0, 180.0, 0.5))
 _Z = np.array([0.0, 0.0, 1.0])
 
@@ -169,7 +171,15 @@ def refine_model_twists(alignment: Alignment, sensor_wxyz: np.ndarray, hand: Han
         if np.count_nonzero(use) < min_frames:
             continue
         axis = rv[use] / angle[use, None]
-        phi[i] = -float(np.median(_wrap(np.arctan2(-axis[:, 0], axis[:, 1]) - splay[finger])))
+        err = _wrap(np.arctan2(-axis[:, 0], axis[:, 1]) - splay[finger])
+        # Only flexions (not an extension's reversed axis) and only axes near the model's count; a twist beyond
+        # what glove fabric allows means the flexion was not a hinge-like turn, and is left unmeasured.
+        err = err[np.abs(err) < np.radians(45.0)]
+        if err.size < min_frames:
+            continue
+        estimate = -float(np.median(err))
+        if abs(estimate) <= np.radians(MAX_TWIST_DEG):
+            phi[i] = estimate
     if not phi.any():
         return alignment, phi
     twist = quat.from_axis_angle(_Z, phi)  # (S, 4), about each segment's own z

@@ -61,7 +61,8 @@ class PipelineSettings:
         (:mod:`glove.solver.heading_constraints`), or None (off: the headings as the filter gives them).
     mag_screen : test every magnetometer sample against the calibrated local field before the filter
         (:mod:`glove.orientation.mag_screen`) and give the filter only the undisturbed ones; None: the filter's
-        own test only.
+        own test only (the default: on real BROAD trials and clean simulated sessions the screen still raises
+        false alarms, ``docs/simulator-disturbance.md``).
     model_headings : an IMU with no trusted field at the reference pose (disturbed there, or no magnetometer
         calibration) takes its heading from the hand model there and runs without its magnetometer for the
         session (:mod:`glove.pipeline.heading_anchor`); False: its heading as the filter gives it.
@@ -73,7 +74,7 @@ class PipelineSettings:
     refine_min_flexion_deg: float = 25.0
     refine_after_frames: int = 200
     heading_constraints: HeadingConstraintSettings | None = None
-    mag_screen: MagScreenSettings | None = field(default_factory=MagScreenSettings)
+    mag_screen: MagScreenSettings | None = None
     model_headings: bool = True
 
 
@@ -189,6 +190,7 @@ class Pipeline:
                                                    settings.heading_constraints)
             self._constrained[[c.child for c in self._constraints.constraints]] = True
         self._screen = None
+        self._disturbed: np.ndarray | None = None  # (n, S) the screen's flags of the frames being oriented
         if self.use_mag and settings.mag_screen is not None:
             fields = [imu.mag.field_uT for imu in calibration.imus]
             self._screen = MagScreen(np.asarray(fields, dtype=float), glove.rate_hz, settings.mag_screen)
@@ -259,7 +261,8 @@ class Pipeline:
                 self.model_heading = np.ones(self.glove.n_imus, dtype=bool)
             elif disturbed is not None:
                 self.model_heading = disturbed[window].mean(axis=0) > self._screen.settings.anchor_fraction
-        q, status = self._orient(gyr, acc, mag, disturbed)
+        self._disturbed = disturbed
+        q, status = self._orient(gyr, acc, mag)
         # The filter settles during the first part of the still pose; align on its second half.
         mid = window.start + (window.stop - window.start) // 2
         align = slice(mid, window.stop)
@@ -275,10 +278,11 @@ class Pipeline:
         """Measured orientations (..., S, 4) in the canonical hand model: mirrored for a left hand."""
         return mirror_quaternions(q) if self._mirror else q
 
-    def _orient(self, gyr, acc, mag, disturbed=None) -> tuple[np.ndarray, np.ndarray]:
-        """The filter on (n, S, 3) SI samples, the magnetometer withheld where ``disturbed`` (n, S) or for the IMUs
-        whose heading comes from the model; returns orientations (n, S, 4) and status (n, S) with the
-        pipeline's bits."""
+    def _orient(self, gyr, acc, mag) -> tuple[np.ndarray, np.ndarray]:
+        """The filter on (n, S, 3) SI samples, the magnetometer withheld where the screen flagged it
+        (``self._disturbed``, (n, S) or None) or for the IMUs whose heading comes from the model; returns
+        orientations (n, S, 4) and status (n, S) with the pipeline's bits."""
+        disturbed = self._disturbed
         if not self.use_mag:
             result = self._filter.run(gyr - self._bias, acc, None)
             status = result.status
@@ -299,8 +303,8 @@ class Pipeline:
         return result.quaternion, status
 
     def _track(self, gyr, acc, mag, ts, first) -> PipelineOutput:
-        disturbed = self._screen.block(gyr - self._bias, acc, mag) if self._screen is not None else None
-        q, status = self._orient(gyr, acc, mag, disturbed)
+        self._disturbed = self._screen.block(gyr - self._bias, acc, mag) if self._screen is not None else None
+        q, status = self._orient(gyr, acc, mag)
         return self._finish(q, status, ts, first)
 
     def _finish(self, q: np.ndarray, status: np.ndarray, ts: np.ndarray, first: int) -> PipelineOutput:

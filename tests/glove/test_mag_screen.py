@@ -1,0 +1,165 @@
+"""Which magnetometers are disturbed (glove.orientation.mag_screen), model headings (glove.pipeline.heading_anchor)
+and the per-joint heading sources (glove.pipeline.heading_status), on simulated sources and real BROAD trials."""
+
+import numpy as np
+import pytest
+
+from glove import quaternion as quat
+from glove.calibration_session import calibrate_session
+from glove.hand import hand_from_size
+from glove.joints import JOINT_INDEX, N_JOINTS, SEGMENT_INDEX
+from glove.kinematics import forward
+from glove.layouts import layout_segments
+from glove.orientation import Status
+from glove.orientation.mag_screen import MagScreen, MagScreenSettings, consensus_dip
+from glove.pipeline import Pipeline, PipelineOutput, PipelineSettings, reconstruct
+from glove.pipeline.heading_anchor import anchor_offsets, mounting_twists, turn_about_vertical
+from glove.pipeline.heading_status import GYRO, MAGNETOMETER, disturbed_imus, joint_heading_sources
+from glove.simulator.scenario import Scenario, run_scenario
+from glove.solver import FullLayoutSolver
+
+SCREEN = PipelineSettings(mag_screen=MagScreenSettings())  # the screen is opt-in
+
+
+@pytest.fixture(scope="module")
+def calibration():
+    return calibrate_session(run_scenario(Scenario(motion="calibration", layout="full", seed=3))).calibration
+
+
+def _flags(rec, cal):
+    """(N, S) the screen's flags over a whole simulated recording, its dip reference from the first second."""
+    hand = hand_from_size(180.0)
+    p = Pipeline(rec.glove, hand, cal)
+    gyr, acc, mag = p._to_si(rec.raw_gyr, rec.raw_acc, rec.raw_mag, rec.imu_status)
+    screen = MagScreen(np.array([i.mag.field_uT for i in cal.imus]), rec.glove.rate_hz)
+    feat = screen.features(gyr, acc, mag)
+    screen.set_reference_dip(consensus_dip(feat, slice(0, 100), screen.settings.norm_tolerance))
+    return screen.classify(feat)
+
+
+def _session(**sources):
+    return run_scenario(Scenario(motion="fist_clench", layout="full", reps=2, seed=3, **sources))
+
+
+def test_undisturbed_simulated_session_flags_nothing(calibration):
+    flags = _flags(_session(), calibration)
+    assert flags.mean() < 0.05, flags.mean(axis=0)  # measured: 3.0 % of the frames (seed 3)
+
+
+def test_a_watch_flags_the_palm_not_the_fingertips(calibration):
+    rec = _session(watch=True)
+    flags = _flags(rec, calibration).mean(axis=0)
+    segs = rec.glove.sensor_segments
+    assert flags[segs.index("palm")] > 0.9
+    tips = [flags[segs.index(f"{f}_middle")] for f in ("index", "middle", "ring", "little")]
+    assert np.mean(tips) < 0.3, dict(zip(segs, flags.round(2)))
+
+
+def test_a_steel_table_flags_every_imu_near_it(calibration):
+    rec = _session(steel_table=True)
+    flags = _flags(rec, calibration).mean(axis=0)
+    assert np.mean(flags) > 0.7, dict(zip(rec.glove.sensor_segments, flags.round(2)))
+
+
+def test_chunks_give_the_batch_flags(calibration):
+    rec = _session(phone_cm=10.0, moving_sources=True)
+    hand = hand_from_size(180.0)
+    p = Pipeline(rec.glove, hand, calibration)
+    gyr, acc, mag = p._to_si(rec.raw_gyr, rec.raw_acc, rec.raw_mag, rec.imu_status)
+    fields = np.array([i.mag.field_uT for i in calibration.imus])
+    settings = MagScreenSettings(rate_uT_s=100.0)  # every test exercised
+    dip = consensus_dip(MagScreen(fields, rec.glove.rate_hz).features(gyr, acc, mag), slice(0, 100), 0.04)
+
+    def screen():
+        s = MagScreen(fields, rec.glove.rate_hz, settings)
+        s.set_reference_dip(dip)
+        return s
+
+    batch = screen().block(gyr, acc, mag)
+    s, parts, k = screen(), [], 0
+    rng = np.random.default_rng(1)
+    while k < gyr.shape[0]:
+        sl = slice(k, k + int(rng.integers(1, 50)))
+        parts.append(s.block(gyr[sl], acc[sl], mag[sl]))
+        k = sl.stop
+    np.testing.assert_array_equal(np.concatenate(parts), batch)
+    assert 0.0 < batch.mean() < 1.0
+
+
+def test_model_headings_undo_heading_errors_at_the_reference_pose():
+    hand = hand_from_size(180.0)
+    segs = layout_segments("full")
+    rest = forward(hand, np.zeros(N_JOINTS)).segment_rotation[0]
+    palm = quat.from_axis_angle(np.array([0.0, 0.0, 1.0]), np.radians(37.0))
+    true = quat.multiply(palm[None], quat.from_matrix(rest[[SEGMENT_INDEX[s] for s in segs]]))  # mounting = I
+    rng = np.random.default_rng(2)
+    err = np.radians(rng.uniform(-30.0, 30.0, len(segs)))
+    err[segs.index("palm")] = 0.0
+    measured = turn_about_vertical(true, err)
+    anchored = np.ones(len(segs), dtype=bool)
+    eps = anchor_offsets(measured, segs, hand, anchored)
+    np.testing.assert_allclose(eps[1:], -err[1:], atol=1e-6)
+    np.testing.assert_allclose(mounting_twists(measured, segs, hand, eps), 0.0, atol=1e-6)
+    # A disturbed palm is turned to agree with the undisturbed fingers instead.
+    err[segs.index("palm")] = np.radians(12.0)
+    anchored = np.zeros(len(segs), dtype=bool)
+    anchored[segs.index("palm")] = True
+    eps = anchor_offsets(turn_about_vertical(true, np.where(anchored, err, 0.0)), segs, hand, anchored)
+    assert abs(eps[segs.index("palm")] + err[segs.index("palm")]) < np.radians(0.1)
+
+
+@pytest.fixture(scope="module")
+def phone_session():
+    cal = calibrate_session(run_scenario(Scenario(motion="calibration", layout="full", seed=4))).calibration
+    rec = run_scenario(Scenario(motion="fist_clench", layout="full", reps=3, seed=4, phone_cm=10.0))
+    return cal, rec
+
+
+def _rmse(out, rec):
+    scored = rec.truth.phase_labels != "reference"
+    d = out.angles_rad[scored] - rec.truth.angles_rad[scored]
+    dip = [JOINT_INDEX[f"{f}_dip_flex"] for f in ("index", "middle", "ring", "little")]
+    return np.degrees(np.sqrt(np.mean(d * d, axis=0)))[[j for j in range(N_JOINTS) if j not in dip]]
+
+
+def test_a_phone_at_10_cm_costs_little_with_the_screen(phone_session):
+    cal, rec = phone_session
+    hand = hand_from_size(180.0)
+    segs = rec.glove.sensor_segments
+    clean = run_scenario(Scenario(motion="fist_clench", layout="full", reps=3, seed=4))
+    base = _rmse(reconstruct(clean, hand, cal, SCREEN, solver=FullLayoutSolver(hand, segs)), clean)
+    old = _rmse(reconstruct(rec, hand, cal, PipelineSettings(),
+                            solver=FullLayoutSolver(hand, segs)), rec)
+    out = reconstruct(rec, hand, cal, SCREEN, solver=FullLayoutSolver(hand, segs))
+    new = _rmse(out, rec)
+    assert new.max() - base.max() < 3.0 and new.max() < old.max(), (base.max(), old.max(), new.max())
+    # The status says so: the IMUs near the phone were flagged and run on the gyroscope.
+    flagged = disturbed_imus(out.orientation_status).mean(axis=0)
+    assert flagged[segs.index("palm")] > 0.9
+    src = joint_heading_sources(out.orientation_status, segs)
+    assert np.all(src[:, JOINT_INDEX["little_mcp_abd"]] == GYRO)
+    clean_src = joint_heading_sources(
+        reconstruct(clean, hand, cal, SCREEN, solver=FullLayoutSolver(hand, segs)).orientation_status, segs)
+    assert np.mean(clean_src == MAGNETOMETER) > 0.7  # measured 0.79: each joint leans on up to 4 IMUs
+
+
+def test_pipeline_with_the_screen_live_equals_batch(phone_session):
+    cal, rec = phone_session
+    hand = hand_from_size(180.0)
+    n = 900  # through the reference pose, its release and the palm-yaw (and twist) refinement
+    p = Pipeline(rec.glove, hand, cal, SCREEN, FullLayoutSolver(hand, rec.glove.sensor_segments))
+    batch = p.feed(rec.raw_gyr[:n], rec.raw_acc[:n], rec.raw_mag[:n], rec.imu_status[:n],
+                   rec.device_timestamp_us[:n])
+    p = Pipeline(rec.glove, hand, cal, SCREEN, FullLayoutSolver(hand, rec.glove.sensor_segments))
+    rng = np.random.default_rng(0)
+    parts, k = [], 0
+    while k < n:
+        sl = slice(k, min(n, k + int(rng.integers(1, 40))))
+        parts.append(p.feed(rec.raw_gyr[sl], rec.raw_acc[sl], rec.raw_mag[sl], rec.imu_status[sl],
+                            rec.device_timestamp_us[sl]))
+        k = sl.stop
+    live = PipelineOutput.concatenate(parts)
+    assert live.refined[-1] and p.model_heading.any()
+    np.testing.assert_allclose(live.angles_rad, batch.angles_rad, atol=1e-9)
+    np.testing.assert_array_equal(live.orientation_status, batch.orientation_status)
+    assert np.any(batch.orientation_status & np.uint16(Status.HEADING_FROM_MODEL))
