@@ -1,12 +1,14 @@
 """How often the magnetometer screen flags real recordings (``bench magscreen``).
 
-:class:`glove.orientation.mag_screen.MagScreen` on the BROAD trials (one real IMU each, 286 Hz brought to 95 Hz
-as ``bench orientation`` does): the fraction of frames flagged as disturbed, which on the undisturbed trials is
+:class:`glove.orientation.mag_screen.MagScreen` on the BROAD trials (one real IMU, 286 Hz brought to 95 Hz as
+``bench orientation`` does): the fraction of frames flagged as disturbed, which on the undisturbed trials is
 the false-alarm rate and on the disturbed ones (tapping, a vibrating phone, a stationary magnet the sensor
-passes, a magnet attached at 1 cm) how much of the trial it rejects. BROAD gives no calibrated field norm or
-dip: the norm is taken as the trial's median norm (what a calibration's fit over all orientations gives), the
-dip as the median over its first ``--reference-s`` seconds (the trials start at rest, undisturbed). The
-screen's settings are :class:`MagScreenSettings`' defaults, chosen on simulated sessions, not on these trials.
+passes, a magnet attached at 1 cm) how much of the trial it rejects. BROAD gives no calibrated field, so the
+undisturbed trials stand for a calibration of that IMU in that lab: the field norm is the median norm over all
+their samples and the residual the RMS of the norm about it (one figure for every trial, as one calibration of a
+glove is used for all its sessions); the dip is each trial's median over its first ``--reference-s`` seconds
+(the trials start at rest). The screen's settings are :class:`MagScreenSettings`' defaults, chosen on
+simulated sessions, not on these trials.
 """
 
 from __future__ import annotations
@@ -27,39 +29,43 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def measure(folder, reference_s: float = 5.0) -> dict:
-    """Per trial: fraction of frames flagged (all frames, and moving frames only)."""
+    """The pooled field and residual, and per trial the fraction of frames flagged (all, and moving only)."""
     from glove.benchmarks.broad import load_trial, trial_paths
     from glove.orientation.mag_screen import MagScreen, MagScreenSettings, consensus_dip
 
     settings = MagScreenSettings()
     out = {}
-    for path in trial_paths(folder):
-        t = load_trial(path)
+    trials = [load_trial(p) for p in trial_paths(folder)]
+    clean = [np.linalg.norm(t.mag_uT, axis=-1) for t in trials if "undisturbed" in t.name]
+    pooled = np.concatenate(clean) if clean else np.ones(1)
+    field = float(np.median(pooled))
+    residual = float(np.sqrt(np.mean((pooled - field) ** 2)))
+    for t in trials:
         k = max(2, int(round(reference_s * t.rate_hz)))
-        # A calibration fits the norm over every orientation: the trial's median norm stands for it.
-        field = float(np.median(np.linalg.norm(t.mag_uT, axis=-1)))
-        screen = MagScreen(np.array([field]), t.rate_hz, settings)
+        screen = MagScreen(np.array([field]), t.rate_hz, settings, np.array([residual]))
         gyr, acc, mag = (a[:, None, :] for a in (t.gyr_rad_s, t.acc_m_s2, t.mag_uT))
         feat = screen.features(gyr, acc, mag)
-        screen.set_reference_dip(consensus_dip(feat, slice(0, k), settings.norm_tolerance))
+        screen.set_reference_dip(consensus_dip(feat, slice(0, k), screen.norm_band))
         flagged = screen.classify(feat)[:, 0]
         out[t.name] = {"flagged": round(float(flagged.mean()), 4),
                        "flagged_moving": round(float(flagged[t.movement].mean()), 4) if t.movement.any() else None,
                        "duration_s": round(t.mag_uT.shape[0] / t.rate_hz, 1)}
-    return out
+    return {"field_uT": round(field, 2), "residual_uT": round(residual, 2), "trials": out}
 
 
 def run(args: argparse.Namespace) -> int:
     res = measure(args.broad, args.reference_s)
-    if not res:
+    if not res["trials"]:
         print(f"bench magscreen: no BROAD trials in {args.broad}")
         return 2
     if args.json:
         print(json.dumps(res))
         return 0
-    clean = [r["flagged"] for n, r in res.items() if "undisturbed" in n]
-    print(f"magnetometer screen on BROAD (reference: the first {args.reference_s:g} s), fraction of frames flagged")
-    for name, r in res.items():
+    clean = [r["flagged"] for n, r in res["trials"].items() if "undisturbed" in n]
+    print(f"magnetometer screen on BROAD, fraction of frames flagged (field {res['field_uT']:.1f} uT, residual "
+          f"{res['residual_uT']:.2f} uT from the undisturbed trials;"
+          f" dip from each trial's first {args.reference_s:g} s)")
+    for name, r in res["trials"].items():
         moving = "" if r["flagged_moving"] is None else f", while moving {100 * r['flagged_moving']:5.1f} %"
         print(f"  {name:<45} {100 * r['flagged']:5.1f} %{moving}  ({r['duration_s']:.0f} s)")
     if clean:

@@ -5,11 +5,15 @@ saw first, so a phone or a steel table that is there from the start becomes that
 the reference is the local field the glove's calibration measured (``MagCalibration.field_uT``, the norm of
 the earth's field where the glove was calibrated), which no later source can fake:
 
-- **norm**: ``| |m| - F | > norm_tolerance * F``, ``F`` the calibrated norm of that IMU;
+- **norm**: ``| |m| - F | > max(norm_tolerance * F, residual_factor * r)``, ``F`` the calibrated norm of that
+  IMU and ``r`` its calibration's residual (the RMS of ``|m| - F`` over the calibration's own samples: a
+  magnetometer whose correction left the norm varying with orientation by a few per cent needs a wider band);
 - **dip**: the angle of the field below the horizontal, against the dip of the glove's undisturbed IMUs at
   the reference pose (the calibration stores no dip). The up direction is the accelerometer's, so the dip
-  is tested only in frames where the sensor is nearly unaccelerated and turning slowly (else a hand's
-  acceleration would fake a disturbance); in the others the last verdict of this test stands;
+  is tested only in frames where the sensor is nearly still: turning slowly, its acceleration's norm near g
+  and the acceleration itself near its running mean (a horizontal acceleration hardly changes the norm but
+  tilts the apparent up: 2 m/s^2 by 12 deg); a failure counts for ``dip_hold_s``, which carries it over the
+  moving frames in between;
 - **rate of change**: the norm of the field is the same in every orientation in a uniform field, so a norm
   that *changes* (smoothed over ``rate_tau_s``) faster than ``rate_uT_s`` is a field gradient the sensor is
   moving through, even while it is still within the tolerance.
@@ -37,33 +41,39 @@ class MagScreenSettings:
     Attributes
     ----------
     norm_tolerance : allowed departure of the field's norm from the calibrated one, as a fraction of it.
+    residual_factor : ... or this many times the calibration's residual (uT), whichever is wider.
     dip_tolerance_rad : allowed departure of the dip from the reference dip, rad.
     rate_uT_s : largest smoothed rate of change of the norm, uT/s (``math.inf``: no rate test).
     rate_tau_s : time constant of the smoothing of that rate, s.
-    hold_s : a flagged sensor stays flagged this long after its last failed test, s.
-    still_acc_m_s2, still_gyr_rad_s : the dip is tested only where ``| |a| - g |`` and the rate of turn are
-        below these (m/s^2, rad/s).
+    hold_s : a flagged sensor stays flagged this long after its last failed norm or rate test, s.
+    dip_hold_s : ... and this long after its last failed dip test, s.
+    still_acc_m_s2, still_gyr_rad_s : the dip is tested only where ``| |a| - g |``, ``|a - mean(a)|`` (running
+        mean, time constant ``still_tau_s``) and the rate of turn are below these (m/s^2, rad/s).
+    still_tau_s : time constant of that running mean, s.
     anchor_fraction : a sensor flagged in more than this fraction of the reference pose's frames takes no
         heading from its magnetometer for the whole session (``glove.pipeline.heading_anchor``).
     """
 
     norm_tolerance: float = 0.04
+    residual_factor: float = 3.0
     dip_tolerance_rad: float = math.radians(4.0)
     rate_uT_s: float = math.inf
     rate_tau_s: float = 0.25
     hold_s: float = 0.2
+    dip_hold_s: float = 1.0
     still_acc_m_s2: float = 0.3
-    still_gyr_rad_s: float = math.radians(30.0)
+    still_gyr_rad_s: float = math.radians(10.0)
+    still_tau_s: float = 0.5
     anchor_fraction: float = 0.5
     gravity_m_s2: float = 9.81
 
     def __post_init__(self) -> None:
-        for name in ("norm_tolerance", "dip_tolerance_rad", "rate_uT_s", "rate_tau_s", "still_acc_m_s2",
-                     "still_gyr_rad_s", "gravity_m_s2"):
+        for name in ("norm_tolerance", "residual_factor", "dip_tolerance_rad", "rate_uT_s", "rate_tau_s",
+                     "still_acc_m_s2", "still_gyr_rad_s", "still_tau_s", "gravity_m_s2"):
             v = getattr(self, name)
             if not (isinstance(v, (int, float)) and v > 0):
                 raise ValueError(f"{name} must be a positive number, got {v!r}")
-        if not (self.hold_s >= 0 and 0.0 <= self.anchor_fraction <= 1.0):
+        if not (self.hold_s >= 0 and self.dip_hold_s >= 0 and 0.0 <= self.anchor_fraction <= 1.0):
             raise ValueError(f"hold_s must be >= 0 and anchor_fraction in [0, 1], got {self}")
 
 
@@ -106,6 +116,7 @@ class MagScreen:
         calibration, which is then always flagged.
     rate_hz : frame rate, Hz.
     settings : tolerances.
+    residual_uT : (S,) each calibration's residual, uT (None: 0, the fractional tolerance alone).
 
     Attributes
     ----------
@@ -113,19 +124,29 @@ class MagScreen:
         meanwhile).
     """
 
-    def __init__(self, field_uT: np.ndarray, rate_hz: float, settings: MagScreenSettings = MagScreenSettings()):
+    def __init__(self, field_uT: np.ndarray, rate_hz: float, settings: MagScreenSettings = MagScreenSettings(),
+                 residual_uT: np.ndarray | None = None):
         self.field_uT = np.asarray(field_uT, dtype=float).reshape(-1)
         self.calibrated = np.isfinite(self.field_uT) & (self.field_uT > 0)
         self.n_sensors = self.field_uT.size
+        r = np.zeros(self.n_sensors) if residual_uT is None else np.asarray(residual_uT, dtype=float).reshape(-1)
+        f = np.where(self.calibrated, self.field_uT, 1.0)
+        #: (S,) the norm test's band, as a fraction of each calibrated norm.
+        self.norm_band = np.maximum(settings.norm_tolerance, settings.residual_factor * np.nan_to_num(r) / f)
         self.settings = settings
         self.dt_s = 1.0 / float(rate_hz)
         self.hold_frames = int(round(settings.hold_s * rate_hz))
+        self.dip_hold_frames = int(round(settings.dip_hold_s * rate_hz))
         lam = math.exp(-self.dt_s / settings.rate_tau_s)
         self._rate_b, self._rate_a = np.array([1.0 - lam]), np.array([1.0, -lam])
         self._rate_zi = np.zeros((1, self.n_sensors))
+        lam = math.exp(-self.dt_s / settings.still_tau_s)
+        self._acc_b, self._acc_a = np.array([1.0 - lam]), np.array([1.0, -lam])
+        self._acc_zi: np.ndarray | None = None  # (1, S, 3) once started
         self._last_norm = np.full(self.n_sensors, np.nan)
-        self._dip_bad = np.zeros(self.n_sensors, dtype=bool)  # the dip test's last verdict
-        self._since_bad = np.full(self.n_sensors, np.iinfo(np.int64).max // 2, dtype=np.int64)
+        never = np.iinfo(np.int64).max // 2
+        self._since_bad = np.full(self.n_sensors, never, dtype=np.int64)  # frames since the last failure
+        self._since_dip_bad = np.full(self.n_sensors, never, dtype=np.int64)
         self.reference_dip_rad = math.nan
 
     def features(self, gyr_rad_s: np.ndarray, acc_m_s2: np.ndarray, mag_uT: np.ndarray) -> FieldFeatures:
@@ -148,8 +169,17 @@ class MagScreen:
             self._last_norm = np.where(seen >= 0, filled[np.maximum(seen, 0), cols], self._last_norm)
         s = self.settings
         acc = np.asarray(acc_m_s2, dtype=float)
-        quiet = (np.abs(np.linalg.norm(acc, axis=-1) - s.gravity_m_s2) < s.still_acc_m_s2) & (
-            np.linalg.norm(np.asarray(gyr_rad_s, dtype=float), axis=-1) < s.still_gyr_rad_s)
+        # Running mean of the accelerometer (a missing sample holds it), started at the first sample.
+        held = np.where(np.isfinite(acc), acc, np.nan)
+        if self._acc_zi is None:
+            first = held[:1] if held.shape[0] else np.zeros((1, self.n_sensors, 3))
+            self._acc_zi = (1.0 - self._acc_b[0]) * np.nan_to_num(first, nan=0.0)
+        mean, self._acc_zi = lfilter(self._acc_b, self._acc_a, np.nan_to_num(held, nan=0.0), axis=0,
+                                     zi=self._acc_zi)
+        with np.errstate(invalid="ignore"):
+            quiet = ((np.abs(np.linalg.norm(acc, axis=-1) - s.gravity_m_s2) < s.still_acc_m_s2)
+                     & (np.linalg.norm(acc - mean, axis=-1) < s.still_acc_m_s2)
+                     & (np.linalg.norm(np.asarray(gyr_rad_s, dtype=float), axis=-1) < s.still_gyr_rad_s))
         dip = np.where(ok & quiet, field_dip(acc, mag), np.nan)
         return FieldFeatures(ok, norm_dev, dip, rate)
 
@@ -160,37 +190,36 @@ class MagScreen:
     def classify(self, feat: FieldFeatures) -> np.ndarray:
         """(N, S) bool, the sensor's field is disturbed in that frame; advances the hold state."""
         s = self.settings
-        bad = feat.ok & ((np.abs(feat.norm_dev) > s.norm_tolerance) | (feat.rate_uT_s > s.rate_uT_s))
+        bad = feat.ok & ((np.abs(feat.norm_dev) > self.norm_band) | (feat.rate_uT_s > s.rate_uT_s))
         bad |= ~self.calibrated[None]
-        n = bad.shape[0]
-        if math.isfinite(self.reference_dip_rad) and n:
-            # The dip verdict holds between the frames where it can be tested.
-            tested = np.isfinite(feat.dip_rad)
-            verdict = np.abs(feat.dip_rad - self.reference_dip_rad) > s.dip_tolerance_rad
-            idx = np.where(tested, np.arange(n)[:, None], -1)
-            last = np.maximum.accumulate(idx, axis=0)
-            cols = np.arange(self.n_sensors)[None]
-            dip_bad = np.where(last >= 0, verdict[np.maximum(last, 0), cols], self._dip_bad[None])
-            self._dip_bad = dip_bad[-1].copy()
-            bad |= dip_bad & feat.ok
-        # Frames since the last failure, carried across blocks; flagged while within the hold.
-        idx = np.arange(1, n + 1)[:, None]
-        last_bad = np.maximum.accumulate(np.where(bad, idx, 0), axis=0)
-        since = np.where(last_bad == 0, self._since_bad[None] + idx, idx - last_bad)
-        if n:
-            self._since_bad = since[-1].copy()
-        return since <= self.hold_frames
+        dip_bad = np.zeros_like(bad)
+        if math.isfinite(self.reference_dip_rad):
+            with np.errstate(invalid="ignore"):
+                dip_bad = feat.ok & (np.abs(feat.dip_rad - self.reference_dip_rad) > s.dip_tolerance_rad)
+        flagged, self._since_bad = _held(bad, self._since_bad, self.hold_frames)
+        dip_flagged, self._since_dip_bad = _held(dip_bad, self._since_dip_bad, self.dip_hold_frames)
+        return flagged | dip_flagged
 
     def block(self, gyr_rad_s: np.ndarray, acc_m_s2: np.ndarray, mag_uT: np.ndarray) -> np.ndarray:
         """:meth:`features` then :meth:`classify` of N frames: (N, S) bool disturbed."""
         return self.classify(self.features(gyr_rad_s, acc_m_s2, mag_uT))
 
 
-def consensus_dip(feat: FieldFeatures, window: slice, norm_tolerance: float) -> float:
-    """The reference dip, rad: the median dip over the window of the sensors whose norm passes there
-    (of all sensors when none does); NaN when no dip could be measured."""
+def _held(bad: np.ndarray, since: np.ndarray, hold: int) -> tuple[np.ndarray, np.ndarray]:
+    """(N, S) flags: within ``hold`` frames of a failure in ``bad`` (N, S), counting on from ``since`` (S,)
+    frames since the last failure before the block; returns the flags and the new ``since``."""
+    n = bad.shape[0]
+    idx = np.arange(1, n + 1)[:, None]
+    last_bad = np.maximum.accumulate(np.where(bad, idx, 0), axis=0)
+    count = np.where(last_bad == 0, since[None] + idx, idx - last_bad)
+    return count <= hold, (count[-1].copy() if n else since)
+
+
+def consensus_dip(feat: FieldFeatures, window: slice, norm_band) -> float:
+    """The reference dip, rad: the median dip over the window of the sensors whose norm passes there (within
+    ``norm_band``, a fraction, scalar or (S,); of all sensors when none does); NaN when no dip could be measured."""
     d = feat.dip_rad[window]
-    good = np.abs(feat.norm_dev[window]) <= norm_tolerance
+    good = np.abs(feat.norm_dev[window]) <= norm_band
     pick = d[good & np.isfinite(d)]
     if pick.size == 0:
         pick = d[np.isfinite(d)]

@@ -29,6 +29,7 @@ from glove.alignment import Alignment
 from glove.hand import Hand
 from glove.joints import FINGERS, N_JOINTS, SEGMENT_INDEX
 from glove.kinematics import forward
+from glove.solver.geometry import digit_geometry
 
 #: The largest mounting twist :func:`refine_model_twists` accepts, deg (the simulator's glove: up to 6 deg).
 MAX_TWIST_DEG = 15.0
@@ -72,6 +73,34 @@ def mounting_twists(mean_wxyz: np.ndarray, sensor_segments, hand: Hand, eps_rad:
     mean = np.asarray(mean_wxyz, dtype=float)
     psi = float(_yaw_of_x(quat.multiply(quat.from_axis_angle(_Z, eps[p]), mean[p])))
     return _twists(mean, _rest_quats(segs, hand), psi, eps)
+
+
+def implausible_headings(mean_wxyz: np.ndarray, sensor_segments, hand: Hand, anchored: np.ndarray,
+                         limit_rad: float) -> np.ndarray:
+    """(S,) bool: the IMUs not ``anchored`` whose heading at the reference pose disagrees with the hand model.
+
+    At the reference pose the joints hold every segment at a known heading relative to the palm, so the
+    mounting twist an IMU's measured heading implies (:func:`mounting_twists`) is that of the glove's fabric, a
+    few degrees, plus the palm IMU's own yaw, common to all. A twist further than ``limit_rad`` from the median
+    of the finger IMUs taken as undisturbed (zero, the palm's, with fewer than three of them and an undisturbed
+    palm) is a field the screen did not see bent (its norm and dip happen to
+    match): such an IMU is to take its heading from the model too. Thumb IMUs count only against the palm (their
+    rest pose is tilted, where a heading error is not a pure twist).
+    """
+    segs = tuple(sensor_segments)
+    anchored = np.asarray(anchored, dtype=bool)
+    p = segs.index("palm")
+    tw = mounting_twists(mean_wxyz, segs, hand, np.zeros(len(segs)))
+    free = [i for i in range(len(segs)) if i != p and not anchored[i]]
+    if not free:
+        return np.zeros(len(segs), dtype=bool)
+    fingers = [i for i in free if segs[i].split("_", 1)[0] in FINGERS]
+    # The palm IMU's own yaw on the hand (unknown until refined) turns every other twist alike: the fingers'
+    # median is the centre whenever there are enough of them to have one.
+    centre = float(np.median(tw[fingers])) if len(fingers) >= 3 or (anchored[p] and fingers) else 0.0
+    out = np.zeros(len(segs), dtype=bool)
+    out[free] = np.abs(_wrap(tw[free] - centre)) > limit_rad
+    return out
 
 
 def anchor_offsets(mean_wxyz: np.ndarray, sensor_segments, hand: Hand, anchored: np.ndarray) -> np.ndarray:
@@ -128,60 +157,96 @@ def turn_about_vertical(q_wxyz: np.ndarray, eps_rad: np.ndarray) -> np.ndarray:
     return quat.normalize(quat.multiply(r, q_wxyz))
 
 
-def refine_model_twists(alignment: Alignment, sensor_wxyz: np.ndarray, hand: Hand, which: np.ndarray,
-                        min_flexion_deg: float = 25.0, min_frames: int = 20) -> tuple[Alignment, np.ndarray]:
-    """Measure the mounting twist of the finger IMUs in ``which`` from their flexion axes, and correct for it.
+class TwistRefiner:
+    """Measures, once per IMU, the mounting twist of the finger IMUs whose heading came from the model.
 
-    An IMU given its heading by :func:`anchor_offsets` assumed a mounting twist of zero; with a true twist
-    ``phi`` every flexion of its segment shows, in the palm frame, about an axis turned by ``-phi`` from the
-    model's (the palm's y axis turned by the finger's splay), which is what :func:`glove.alignment.refine_palm_yaw`
-    reads for the palm. Here each IMU reads its own: ``phi`` is minus the median heading error of its rotation
-    axis over the frames flexed more than ``min_flexion_deg``, and the IMU's mounting becomes ``Rz(phi) M``
-    (segment frame) while its heading turns by ``phi`` about the vertical, which leaves the reference pose as it
-    was and turns the flexions back onto the model's axes.
+    :func:`anchor_offsets` assumed a mounting twist of zero. With a true twist ``phi`` the IMU's segment, seen from
+    the palm, is ``Rz(-phi) R Rz(phi)`` instead of ``R`` (a flat hand: the vertical is the palm's z), so its
+    flexion axis leaves the plane the finger's MCP allows: for a 2-DoF MCP (abduction about an axis ``b`` fixed
+    in the palm, then flexions about an axis ``f`` fixed in the segments, Laidig et al. 2019) ``b . (R f) = 0`` in
+    every pose, whatever the abduction. Each IMU keeps its frames flexed more than ``min_flexion_deg`` (where
+    ``phi`` shows, as ``sin(flexion) sin(phi)``) until it has ``frames_needed``; then ``phi`` is the least-squares
+    solution of ``b . (Rz(phi) R Rz(-phi) f) = 0`` over them (a grid of 0.1 deg within :data:`MAX_TWIST_DEG`), and
+    the caller turns the IMU's mounting to ``Rz(phi) M`` (segment frame) and its heading by ``phi`` about the
+    vertical from the next frame on, which leaves the reference pose as it was. A minimum at the grid's edge is
+    not applied (the flexions did not show a twist a glove allows).
 
     Parameters
     ----------
-    alignment : the alignment after the palm's yaw was refined.
-    sensor_wxyz : (N, S, 4) orientations (canonical model, already turned by the anchor offsets) over a stretch
-        with finger flexion.
-    hand : the hand model.
-    which : (S,) bool, the IMUs whose twist to measure (thumb and palm IMUs are skipped).
-    min_flexion_deg, min_frames : a frame counts when the segment turned more than this from its rest pose;
-        an IMU with fewer such frames is left as it was.
-
-    Returns
-    -------
-    The new alignment and the (S,) turn rad to add to each IMU's anchor offset (0 where unchanged).
+    sensor_segments : the segment of each IMU.
+    hand : the hand model (the digits' axes).
+    which : (S,) bool, the IMUs to measure (palm and thumb IMUs are skipped).
+    min_flexion_deg : a frame counts when its segment turned more than this from its rest pose.
+    frames_needed : counting frames per IMU before its twist is taken.
     """
-    segs = alignment.sensor_segments
-    hand = hand.with_side("right")
-    rel = alignment.relative_to_palm(np.asarray(sensor_wxyz, dtype=float))
-    splay = hand.mcp_splay_rad
-    phi = np.zeros(len(segs))
-    for i, seg in enumerate(segs):
-        finger = seg.split("_", 1)[0]
-        if not which[i] or finger not in FINGERS:
-            continue
-        c, s = np.cos(splay[finger]), np.sin(splay[finger])
-        rest = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-        rv = quat.to_rotation_vector(quat.from_matrix(rel[:, i] @ rest.T))
-        angle = np.linalg.norm(rv, axis=-1)
-        use = angle > np.radians(min_flexion_deg)
-        if np.count_nonzero(use) < min_frames:
-            continue
-        axis = rv[use] / angle[use, None]
-        err = _wrap(np.arctan2(-axis[:, 0], axis[:, 1]) - splay[finger])
-        # Only flexions (not an extension's reversed axis) and only axes near the model's count; a twist beyond
-        # what glove fabric allows means the flexion was not a hinge-like turn, and is left unmeasured.
-        err = err[np.abs(err) < np.radians(45.0)]
-        if err.size < min_frames:
-            continue
-        estimate = -float(np.median(err))
-        if abs(estimate) <= np.radians(MAX_TWIST_DEG):
-            phi[i] = estimate
-    if not phi.any():
-        return alignment, phi
-    twist = quat.from_axis_angle(_Z, phi)  # (S, 4), about each segment's own z
-    mounting = quat.positive_w(quat.multiply(twist, alignment.mounting_wxyz))
-    return Alignment(segs, mounting, alignment.quality, alignment.palm_yaw_correction_rad, alignment.notes), phi
+
+    def __init__(self, sensor_segments, hand: Hand, which: np.ndarray, min_flexion_deg: float = 25.0,
+                 frames_needed: int = 150) -> None:
+        segs = tuple(sensor_segments)
+        geometry = digit_geometry(hand.with_side("right"))
+        self.min_cos = float(np.cos(np.radians(min_flexion_deg)))
+        self.frames_needed = int(frames_needed)
+        self._axes = {}
+        for i, seg in enumerate(segs):
+            digit = seg.split("_", 1)[0]
+            if which[i] and digit in FINGERS:
+                g = geometry[digit]
+                self._axes[i] = (g.base[:, 2].copy(), g.to_segment.T @ _Z)
+        self._rest = _rest_matrices(segs, hand)
+        self._frames: dict[int, list[np.ndarray]] = {i: [] for i in self._axes}
+        self._count = dict.fromkeys(self._axes, 0)
+        #: (S,) rad, the twist taken for each IMU (0 until taken, or when rejected).
+        self.twist_rad = np.zeros(len(segs))
+
+    @property
+    def pending(self) -> bool:
+        return bool(self._frames)
+
+    def feed(self, rel_rot: np.ndarray, active: np.ndarray) -> list[tuple[int, int, float]]:
+        """Frames (n, S, 3, 3) palm <- segment, ``active`` (n,) bool the frames that may count.
+
+        Returns ``(imu, k, phi)`` for every IMU whose twist was taken at frame ``k`` of this block (apply it from
+        frame ``k + 1`` on); ``phi`` is 0 for a twist rejected at the grid's edge.
+        """
+        out = []
+        for i in list(self._frames):
+            r = rel_rot[:, i]
+            # cos of the angle turned from the rest pose: (trace(R0^T R) - 1) / 2.
+            cos_turn = (np.einsum("ij,nij->n", self._rest[i], r) - 1.0) / 2.0
+            idx = np.flatnonzero((cos_turn < self.min_cos) & active)
+            need = self.frames_needed - self._count[i]
+            if idx.size < need:
+                self._frames[i].append(r[idx])
+                self._count[i] += idx.size
+                continue
+            self._frames[i].append(r[idx[:need]])
+            phi = self._solve(i, np.concatenate(self._frames[i]))
+            self.twist_rad[i] = phi
+            del self._frames[i]
+            out.append((i, int(idx[need - 1]), phi))
+        return out
+
+    def _solve(self, i: int, r: np.ndarray) -> float:
+        b, f = self._axes[i]
+        grid = np.radians(np.arange(-MAX_TWIST_DEG, MAX_TWIST_DEG + 1e-9, 0.1))
+        c, s = np.cos(grid), np.sin(grid)
+        rz = np.zeros((grid.size, 3, 3))
+        rz[:, 0, 0], rz[:, 0, 1], rz[:, 1, 0], rz[:, 1, 1], rz[:, 2, 2] = c, -s, s, c, 1.0
+        bp = np.einsum("i,gij->gj", b, rz)  # b^T Rz(phi)
+        fs = np.einsum("gji,j->gi", rz, f)  # Rz(-phi) f = Rz(phi)^T f
+        cost = np.sum(np.einsum("gj,njk,gk->gn", bp, r, fs) ** 2, axis=1)
+        k = int(np.argmin(cost))
+        return 0.0 if k in (0, grid.size - 1) else float(grid[k])
+
+
+def _rest_matrices(sensor_segments, hand: Hand) -> np.ndarray:
+    rest = forward(hand.with_side("right"), np.zeros(N_JOINTS)).segment_rotation[0]
+    return rest[[SEGMENT_INDEX[s] for s in sensor_segments]]
+
+
+def with_twist(alignment: Alignment, imu: int, phi_rad: float) -> Alignment:
+    """``alignment`` with IMU ``imu``'s mounting turned to ``Rz(phi) M`` about its segment's z."""
+    m = alignment.mounting_wxyz.copy()
+    m[imu] = quat.positive_w(quat.multiply(quat.from_axis_angle(_Z, phi_rad), m[imu]))
+    return Alignment(alignment.sensor_segments, m, alignment.quality, alignment.palm_yaw_correction_rad,
+                     alignment.notes)

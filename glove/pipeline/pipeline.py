@@ -36,7 +36,13 @@ from glove.hand import Hand
 from glove.handedness import mirror_quaternions, wrong_glove_message
 from glove.orientation import OrientationFilter, OrientationSettings, Status
 from glove.orientation.mag_screen import MagScreen, MagScreenSettings, consensus_dip
-from glove.pipeline.heading_anchor import anchor_offsets, refine_model_twists, turn_about_vertical
+from glove.pipeline.heading_anchor import (
+    TwistRefiner,
+    anchor_offsets,
+    implausible_headings,
+    turn_about_vertical,
+    with_twist,
+)
 from glove.pipeline.reference import ReferenceSettings, causal_still, find_reference
 from glove.quaternion import to_matrix
 from glove.solver.heading_constraints import HeadingConstraints, HeadingConstraintSettings
@@ -66,6 +72,11 @@ class PipelineSettings:
     model_headings : an IMU with no trusted field at the reference pose (disturbed there, or no magnetometer
         calibration) takes its heading from the hand model there and runs without its magnetometer for the
         session (:mod:`glove.pipeline.heading_anchor`); False: its heading as the filter gives it.
+    model_twist_frames : such an IMU's mounting twist is measured from this many frames of its flexion (after
+        the palm-yaw refinement) and applied from then on (``heading_anchor.TwistRefiner``); 0: never.
+    model_heading_limit_deg : with the screen on, an IMU it passed whose heading at the reference pose implies a
+        mounting twist further than this from the others' (``heading_anchor.implausible_headings``) takes its
+        heading from the model too; 0: no such check.
     """
 
     orientation: OrientationSettings = field(default_factory=OrientationSettings)
@@ -76,6 +87,8 @@ class PipelineSettings:
     heading_constraints: HeadingConstraintSettings | None = None
     mag_screen: MagScreenSettings | None = None
     model_headings: bool = True
+    model_twist_frames: int = 150
+    model_heading_limit_deg: float = 10.0
 
 
 @dataclass(frozen=True)
@@ -190,10 +203,12 @@ class Pipeline:
                                                    settings.heading_constraints)
             self._constrained[[c.child for c in self._constraints.constraints]] = True
         self._screen = None
+        self._twists: TwistRefiner | None = None
         self._disturbed: np.ndarray | None = None  # (n, S) the screen's flags of the frames being oriented
         if self.use_mag and settings.mag_screen is not None:
-            fields = [imu.mag.field_uT for imu in calibration.imus]
-            self._screen = MagScreen(np.asarray(fields, dtype=float), glove.rate_hz, settings.mag_screen)
+            fields = np.array([imu.mag.field_uT for imu in calibration.imus], dtype=float)
+            residuals = np.array([imu.mag.residual_uT for imu in calibration.imus], dtype=float)
+            self._screen = MagScreen(fields, glove.rate_hz, settings.mag_screen, residuals)
         #: (S,) bool, the IMUs whose heading came from the hand model at the reference pose (set with it).
         self.model_heading = np.zeros(glove.n_imus, dtype=bool)
         #: (S,) rad, the turn about the vertical given to each IMU's (canonical) orientation for that.
@@ -254,7 +269,7 @@ class Pipeline:
         disturbed = None
         if self._screen is not None:
             feat = self._screen.features(gyr - self._bias, acc, mag)
-            self._screen.set_reference_dip(consensus_dip(feat, window, self._screen.settings.norm_tolerance))
+            self._screen.set_reference_dip(consensus_dip(feat, window, self._screen.norm_band))
             disturbed = self._screen.classify(feat)
         if self.settings.model_headings:
             if not self.use_mag:
@@ -267,10 +282,23 @@ class Pipeline:
         mid = window.start + (window.stop - window.start) // 2
         align = slice(mid, window.stop)
         canonical = self._canonical(q)
+        if self._screen is not None and self.settings.model_headings and self.settings.model_heading_limit_deg > 0:
+            # A field bent where the screen cannot see it shows as a heading the joints do not allow.
+            odd = implausible_headings(mean_quaternion(canonical[align]), self.glove.sensor_segments,
+                                       self._model_hand, self.model_heading,
+                                       np.radians(self.settings.model_heading_limit_deg))
+            if odd.any():
+                self.model_heading = self.model_heading | odd
+                self._filter = OrientationFilter(self.glove.n_imus, rate, self.settings.orientation)
+                q, status = self._orient(gyr, acc, mag)
+                canonical = self._canonical(q)
         if self.model_heading.any():
             self.heading_offsets_rad = anchor_offsets(mean_quaternion(canonical[align]), self.glove.sensor_segments,
                                                       self._model_hand, self.model_heading)
             canonical = turn_about_vertical(canonical, self.heading_offsets_rad)
+            if self.settings.model_twist_frames > 0:
+                self._twists = TwistRefiner(self.glove.sensor_segments, self._model_hand, self.model_heading,
+                                            self.settings.refine_min_flexion_deg, self.settings.model_twist_frames)
         self.alignment = reference_alignment(canonical, self.glove.sensor_segments, self._model_hand, align, rate)
         return self._finish(q, status, ts, 0)
 
@@ -333,20 +361,20 @@ class Pipeline:
                     self.alignment, np.concatenate(self._refine_buffer), self._model_hand,
                     self.settings.refine_min_flexion_deg,
                 )
-                if self.model_heading.any():
-                    # The IMUs whose heading came from the model: their own mounting twists, from the same flexion.
-                    self.alignment, turn = refine_model_twists(
-                        self.alignment, np.concatenate(self._refine_buffer), self._model_hand, self.model_heading,
-                        self.settings.refine_min_flexion_deg,
-                    )
-                    self.heading_offsets_rad = self.heading_offsets_rad + turn
-                    q[last + 1 :] = turn_about_vertical(q[last + 1 :], turn)
                 self._refine_buffer = []
                 self._refined = True
                 rel[last + 1 :] = self.alignment.relative_to_palm(q[last + 1 :])
                 if palm_q is not None:
                     palm_q[last + 1 :] = self._palm_quats(self.alignment, q[last + 1 :])
                 refined[last + 1 :] = True
+        if self._twists is not None and self._twists.pending:
+            # The IMUs whose heading came from the model: their own mounting twists, from flexions seen once the
+            # palm's yaw is refined; each applies from the frame after the one that completed its measurement.
+            for i, k, phi in self._twists.feed(rel, refined):
+                self.alignment = with_twist(self.alignment, i, phi)
+                self.heading_offsets_rad[i] += phi
+                q[k + 1 :, i] = turn_about_vertical(q[k + 1 :, i : i + 1], np.array([phi]))[:, 0]
+                rel[k + 1 :, i] = self.alignment.relative_to_palm(q[k + 1 :])[:, i]
         if self._constraints is not None:
             rel = self._constraints.correct(to_matrix(palm_q), rel)
         angles = sd = None
