@@ -56,7 +56,7 @@ class MagScreenSettings:
 
     norm_tolerance: float = 0.04
     residual_factor: float = 3.0
-    dip_tolerance_rad: float = math.radians(4.0)
+    dip_tolerance_rad: float = math.radians(6.0)
     rate_uT_s: float = math.inf
     rate_tau_s: float = 0.25
     hold_s: float = 0.2

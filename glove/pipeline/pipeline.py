@@ -67,8 +67,7 @@ class PipelineSettings:
         (:mod:`glove.solver.heading_constraints`), or None (off: the headings as the filter gives them).
     mag_screen : test every magnetometer sample against the calibrated local field before the filter
         (:mod:`glove.orientation.mag_screen`) and give the filter only the undisturbed ones; None: the filter's
-        own test only (the default: on real BROAD trials and clean simulated sessions the screen still raises
-        false alarms, ``docs/simulator-disturbance.md``).
+        own test only.
     model_headings : an IMU with no trusted field at the reference pose (disturbed there, or no magnetometer
         calibration) takes its heading from the hand model there and runs without its magnetometer for the
         session (:mod:`glove.pipeline.heading_anchor`); False: its heading as the filter gives it.
@@ -85,7 +84,7 @@ class PipelineSettings:
     refine_min_flexion_deg: float = 25.0
     refine_after_frames: int = 200
     heading_constraints: HeadingConstraintSettings | None = None
-    mag_screen: MagScreenSettings | None = None
+    mag_screen: MagScreenSettings | None = field(default_factory=MagScreenSettings)
     model_headings: bool = True
     model_twist_frames: int = 150
     model_heading_limit_deg: float = 10.0

@@ -18,7 +18,8 @@ from glove.pipeline.heading_status import GYRO, MAGNETOMETER, disturbed_imus, jo
 from glove.simulator.scenario import Scenario, run_scenario
 from glove.solver import FullLayoutSolver
 
-SCREEN = PipelineSettings(mag_screen=MagScreenSettings())  # the screen is opt-in
+SCREEN = PipelineSettings()  # the screen and model headings are on by default
+OFF = PipelineSettings(mag_screen=None, model_headings=False)  # the filter's own test only, as before
 
 
 @pytest.fixture(scope="module")
@@ -128,11 +129,12 @@ def test_a_phone_at_10_cm_costs_little_with_the_screen(phone_session):
     segs = rec.glove.sensor_segments
     clean = run_scenario(Scenario(motion="fist_clench", layout="full", reps=3, seed=4))
     base = _rmse(reconstruct(clean, hand, cal, SCREEN, solver=FullLayoutSolver(hand, segs)), clean)
-    old = _rmse(reconstruct(rec, hand, cal, PipelineSettings(),
+    old = _rmse(reconstruct(rec, hand, cal, OFF,
                             solver=FullLayoutSolver(hand, segs)), rec)
     out = reconstruct(rec, hand, cal, SCREEN, solver=FullLayoutSolver(hand, segs))
     new = _rmse(out, rec)
-    assert new.max() - base.max() < 3.0 and new.max() < old.max(), (base.max(), old.max(), new.max())
+    # Measured (seed 4): worst joint 1.91 clean, 1.97 with the phone, 4.10 with the phone and no screen.
+    assert new.max() - base.max() < 1.0 and new.max() < old.max() - 2.0, (base.max(), old.max(), new.max())
     # The status says so: the IMUs near the phone were flagged and run on the gyroscope.
     flagged = disturbed_imus(out.orientation_status).mean(axis=0)
     assert flagged[segs.index("palm")] > 0.9
