@@ -11,9 +11,9 @@ condition with the same seeds, so that a condition's difference from the clean r
 - ``uncalibrated``: no calibration at all (raw sensors: the magnetometers are then not used; the headings at the
   reference pose come from the hand model, :mod:`glove.pipeline.heading_anchor`).
 
-``--mag-screen on`` screens every magnetometer sample against the calibrated field
-(:mod:`glove.orientation.mag_screen`): IMUs disturbed at the reference pose take their heading from the hand
-model and run on the gyroscope, the others drop their disturbed samples.
+The pipeline screens every magnetometer sample against the calibrated field (:mod:`glove.orientation.mag_screen`):
+IMUs disturbed at the reference pose take their heading from the hand model and run on the gyroscope, the
+others drop their disturbed samples; ``--mag-screen off`` runs without both, as before.
 
 Each IMU sees the field at its own position (``docs/simulator-disturbance.md``), so these bend the joint angles,
 not just the heading. Printed per layout and condition: the median and the worst joint's RMSE over the joints
@@ -30,6 +30,7 @@ does not use) and fewer conditions.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import time
 from pathlib import Path
@@ -71,8 +72,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="time constant (s) of the constraints' averages (default: the settings' default)")
     p.add_argument("--constraint-prior", type=bounded_float(0.0, 100.0), default=None,
                    help="pull of the heading offsets towards 0 (default: the settings' default)")
-    p.add_argument("--mag-screen", choices=("off", "on"), default="off",
-                   help="screen the magnetometers against the calibrated field (glove.orientation.mag_screen)")
+    p.add_argument("--mag-screen", choices=("off", "on"), default="on",
+                   help="on (default): screen the magnetometers against the calibrated field and take the headings "
+                        "of IMUs without a trusted field from the hand model; off: neither (the pipeline before)")
     p.add_argument("--subjects", default=None,
                    help="comma-separated CyberGlove subjects (default: those the synergy model holds out)")
     p.add_argument("--conditions", default=None, help="comma-separated conditions (default: all)")
@@ -85,10 +87,10 @@ def _rmse_deg(sq: np.ndarray, n: int) -> np.ndarray:
 
 def measure(folder: Path, repetitions: int, layouts: tuple[str, ...], constraints=None,
             subjects: list[str] | None = None, conditions: tuple[str, ...] | None = None,
-            mag_screen=None) -> dict:
+            mag_screen: bool = True) -> dict:
     """The figures of ``bench disturbance``; ``constraints`` a
-    :class:`~glove.solver.heading_constraints.HeadingConstraintSettings` or None (off), ``mag_screen`` a
-    :class:`~glove.orientation.mag_screen.MagScreenSettings` or None (off)."""
+    :class:`~glove.solver.heading_constraints.HeadingConstraintSettings` or None (off); ``mag_screen`` False
+    runs without the magnetometer screen and the model headings."""
     from glove.benchmarks.reconstruction import _calibrate, _trials
     from glove.cyberglove import read_repetitions
     from glove.hand import hand_from_size
@@ -103,14 +105,16 @@ def measure(folder: Path, repetitions: int, layouts: tuple[str, ...], constraint
     unknown = [c for c in names if c not in CONDITIONS]
     if unknown:
         raise ValueError(f"unknown conditions {unknown}; known: {', '.join(CONDITIONS)}")
-    settings = PipelineSettings(heading_constraints=constraints, mag_screen=mag_screen)
+    settings = PipelineSettings(heading_constraints=constraints)
+    if not mag_screen:
+        settings = dataclasses.replace(settings, mag_screen=None, model_headings=False)
     files = _trials(folder, subjects)
     if not files:
         raise ValueError(f"no reach_grasp trials of subjects {subjects} in {folder}")
     jobs = [(f, r) for f in files for r in range(len(read_repetitions(f)))][:repetitions]
     out: dict = {"subjects": subjects, "repetitions": len(jobs), "layouts": {},
                  "constraints": None if constraints is None else vars(constraints),
-                 "mag_screen": mag_screen is not None}
+                 "mag_screen": bool(mag_screen)}
     for layout in layouts:
         cals = {g: _calibrate(layout, g) for g in range(2)}
         res = {}
@@ -166,9 +170,7 @@ def run(args: argparse.Namespace) -> int:
     conditions = tuple(x for x in args.conditions.split(",") if x) if args.conditions else None
     t0 = time.perf_counter()
     try:
-        from glove.orientation.mag_screen import MagScreenSettings
-
-        screen = MagScreenSettings() if args.mag_screen == "on" else None
+        screen = args.mag_screen == "on"
         res = measure(Path(args.motion_data), args.repetitions, layouts, constraints, subjects, conditions, screen)
     except ValueError as exc:
         print(f"bench disturbance: {exc}")
