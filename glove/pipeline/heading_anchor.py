@@ -160,13 +160,16 @@ def turn_about_vertical(q_wxyz: np.ndarray, eps_rad: np.ndarray) -> np.ndarray:
 class TwistRefiner:
     """Measures, once per IMU, the mounting twist of the finger IMUs whose heading came from the model.
 
-    :func:`anchor_offsets` assumed a mounting twist of zero. With a true twist ``phi`` the IMU's segment, seen from
-    the palm, is ``Rz(-phi) R Rz(phi)`` instead of ``R`` (a flat hand: the vertical is the palm's z), so its
-    flexion axis leaves the plane the finger's MCP allows: for a 2-DoF MCP (abduction about an axis ``b`` fixed
-    in the palm, then flexions about an axis ``f`` fixed in the segments, Laidig et al. 2019) ``b . (R f) = 0`` in
-    every pose, whatever the abduction. Each IMU keeps its frames flexed more than ``min_flexion_deg`` (where
-    ``phi`` shows, as ``sin(flexion) sin(phi)``) until it has ``frames_needed``; then ``phi`` is the least-squares
-    solution of ``b . (Rz(phi) R Rz(-phi) f) = 0`` over them (a grid of 0.1 deg within :data:`MAX_TWIST_DEG`), and
+    :func:`anchor_offsets` assumed a mounting twist of zero. With a true twist ``phi`` the anchor turned the IMU
+    by ``-phi`` about the earth's vertical, so its segment, seen from the palm, is ``R_u(-phi) R Rz(phi)`` instead
+    of ``R``, ``u`` the vertical in the palm's frame (its z only while the hand lies flat: modelling it as the
+    palm's z biases ``phi`` by a third on reach-and-grasp motion, where the palm tilts by 20 deg) and ``Rz(phi)``
+    about the segment's own z. Its flexion axis then leaves the plane the finger's MCP allows: for a 2-DoF MCP
+    (abduction about an axis ``b`` fixed in the palm, then flexions about an axis ``f`` fixed in the segments,
+    Laidig et al. 2019) ``b . (R f) = 0`` in every pose, whatever the abduction. Each IMU keeps its frames
+    flexed more than ``min_flexion_deg`` (where ``phi`` shows, as ``sin(flexion) sin(phi)``) until it has
+    ``frames_needed``; then ``phi`` is the least-squares solution of ``b . (R_u(phi) R Rz(-phi) f) = 0`` over
+    them (a grid of 0.1 deg within :data:`MAX_TWIST_DEG`), and
     the caller turns the IMU's mounting to ``Rz(phi) M`` (segment frame) and its heading by ``phi`` about the
     vertical from the next frame on, which leaves the reference pose as it was. A minimum at the grid's edge is
     not applied (the flexions did not show a twist a glove allows).
@@ -181,11 +184,12 @@ class TwistRefiner:
     """
 
     def __init__(self, sensor_segments, hand: Hand, which: np.ndarray, min_flexion_deg: float = 25.0,
-                 frames_needed: int = 150) -> None:
+                 frames_needed: int = 150, stages: int = 1) -> None:
         segs = tuple(sensor_segments)
         geometry = digit_geometry(hand.with_side("right"))
         self.min_cos = float(np.cos(np.radians(min_flexion_deg)))
-        self.frames_needed = int(frames_needed)
+        #: the counting-frame totals at which an IMU's twist is (re-)estimated: ``frames_needed`` doubled each stage.
+        self.checkpoints = tuple(int(frames_needed) * 2**j for j in range(max(1, int(stages))))
         self._axes = {}
         for i, seg in enumerate(segs):
             digit = seg.split("_", 1)[0]
@@ -193,20 +197,23 @@ class TwistRefiner:
                 g = geometry[digit]
                 self._axes[i] = (g.base[:, 2].copy(), g.to_segment.T @ _Z)
         self._rest = _rest_matrices(segs, hand)
-        self._frames: dict[int, list[np.ndarray]] = {i: [] for i in self._axes}
+        # Per IMU: chunks (palm <- segment, vertical in the palm, the twist already applied to them).
+        self._frames: dict[int, list[tuple[np.ndarray, np.ndarray, float]]] = {i: [] for i in self._axes}
         self._count = dict.fromkeys(self._axes, 0)
-        #: (S,) rad, the twist taken for each IMU (0 until taken, or when rejected).
+        self._stage = dict.fromkeys(self._axes, 0)
+        #: (S,) rad, the twist applied so far to each IMU.
         self.twist_rad = np.zeros(len(segs))
 
     @property
     def pending(self) -> bool:
         return bool(self._frames)
 
-    def feed(self, rel_rot: np.ndarray, active: np.ndarray) -> list[tuple[int, int, float]]:
-        """Frames (n, S, 3, 3) palm <- segment, ``active`` (n,) bool the frames that may count.
+    def feed(self, rel_rot: np.ndarray, up_palm: np.ndarray, active: np.ndarray) -> list[tuple[int, int, float]]:
+        """Frames (n, S, 3, 3) palm <- segment, the earth's vertical (n, 3) in the palm's frame, ``active`` (n,)
+        bool the frames that may count.
 
-        Returns ``(imu, k, phi)`` for every IMU whose twist was taken at frame ``k`` of this block (apply it from
-        frame ``k + 1`` on); ``phi`` is 0 for a twist rejected at the grid's edge.
+        Returns ``(imu, k, delta)`` for every IMU whose twist was (re-)estimated at frame ``k`` of this block:
+        turn it by ``delta`` more from frame ``k + 1`` on (0 for an estimate rejected at the grid's edge).
         """
         out = []
         for i in list(self._frames):
@@ -214,29 +221,65 @@ class TwistRefiner:
             # cos of the angle turned from the rest pose: (trace(R0^T R) - 1) / 2.
             cos_turn = (np.einsum("ij,nij->n", self._rest[i], r) - 1.0) / 2.0
             idx = np.flatnonzero((cos_turn < self.min_cos) & active)
-            need = self.frames_needed - self._count[i]
-            if idx.size < need:
-                self._frames[i].append(r[idx])
-                self._count[i] += idx.size
-                continue
-            self._frames[i].append(r[idx[:need]])
-            phi = self._solve(i, np.concatenate(self._frames[i]))
-            self.twist_rad[i] = phi
-            del self._frames[i]
-            out.append((i, int(idx[need - 1]), phi))
+            start = 0
+            while True:
+                need = self.checkpoints[self._stage[i]] - self._count[i]
+                take = idx[start : start + need]
+                self._frames[i].append((r[take], up_palm[take], float(self.twist_rad[i])))
+                self._count[i] += take.size
+                if take.size < need:
+                    break
+                k = int(take[-1])
+                phi = self._solve(i)
+                delta = 0.0 if phi is None else phi - float(self.twist_rad[i])
+                self.twist_rad[i] += delta
+                out.append((i, k, delta))
+                start += need
+                self._stage[i] += 1
+                if self._stage[i] == len(self.checkpoints):
+                    del self._frames[i]
+                    break
+                # Frames after k are seen with the new twist applied (the caller turns them from k + 1 on).
+                rest = idx[start:]
+                if rest.size:
+                    self._frames[i].append((np.zeros((0, 3, 3)), np.zeros((0, 3)), 0.0))
+                    r = r.copy()
+                    r[rest] = _retwist(r[rest], up_palm[rest], delta)
         return out
 
-    def _solve(self, i: int, r: np.ndarray) -> float:
+    def _solve(self, i: int) -> float | None:
+        """The least-squares twist over the frames kept, rad (None at the grid's edge)."""
         b, f = self._axes[i]
         grid = np.radians(np.arange(-MAX_TWIST_DEG, MAX_TWIST_DEG + 1e-9, 0.1))
-        c, s = np.cos(grid), np.sin(grid)
-        rz = np.zeros((grid.size, 3, 3))
-        rz[:, 0, 0], rz[:, 0, 1], rz[:, 1, 0], rz[:, 1, 1], rz[:, 2, 2] = c, -s, s, c, 1.0
-        bp = np.einsum("i,gij->gj", b, rz)  # b^T Rz(phi)
-        fs = np.einsum("gji,j->gi", rz, f)  # Rz(-phi) f = Rz(phi)^T f
-        cost = np.sum(np.einsum("gj,njk,gk->gn", bp, r, fs) ** 2, axis=1)
+        cost = np.zeros(grid.size)
+        for r, up, applied in self._frames[i]:
+            if r.shape[0] == 0:
+                continue
+            # The frames carry the twist already applied to them: what is left to find is phi - applied.
+            res = grid - applied
+            c, s = np.cos(res), np.sin(res)
+            rz = np.zeros((grid.size, 3, 3))
+            rz[:, 0, 0], rz[:, 0, 1], rz[:, 1, 0], rz[:, 1, 1], rz[:, 2, 2] = c, -s, s, c, 1.0
+            fs = np.einsum("gji,j->gi", rz, f)  # Rz(-res) f = Rz(res)^T f
+            # b^T R_u(res) = (R_u(-res) b)^T by Rodrigues, for every grid point and frame: (G, n, 3).
+            u = up / np.linalg.norm(up, axis=-1, keepdims=True)
+            ub = u @ b
+            cross = np.cross(u, b)
+            bp = (c[:, None, None] * b[None, None] - s[:, None, None] * cross[None]
+                  + (1.0 - c)[:, None, None] * (ub[:, None] * u)[None])
+            cost += np.sum(np.einsum("gnj,njk,gk->gn", bp, r, fs) ** 2, axis=1)
         k = int(np.argmin(cost))
-        return 0.0 if k in (0, grid.size - 1) else float(grid[k])
+        return None if k in (0, grid.size - 1) else float(grid[k])
+
+
+def _retwist(r: np.ndarray, up: np.ndarray, delta: float) -> np.ndarray:
+    """Frames (n, 3, 3) palm <- segment as they are once the IMU is turned by ``delta`` more:
+    ``R_u(delta) R Rz(-delta)``."""
+    u = up / np.linalg.norm(up, axis=-1, keepdims=True)
+    left = quat.to_matrix(quat.from_axis_angle(u, np.full(u.shape[0], delta)))
+    c, s = np.cos(delta), np.sin(delta)
+    rz = np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])  # Rz(-delta)
+    return left @ r @ rz
 
 
 def _rest_matrices(sensor_segments, hand: Hand) -> np.ndarray:

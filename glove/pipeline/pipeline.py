@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from glove import quaternion as quat
 from glove.alignment import Alignment, mean_quaternion, reference_alignment, refine_palm_yaw
 from glove.calibration import GloveCalibration
 from glove.device import STATUS_MISSING, GloveInfo
@@ -73,6 +74,8 @@ class PipelineSettings:
         session (:mod:`glove.pipeline.heading_anchor`); False: its heading as the filter gives it.
     model_twist_frames : such an IMU's mounting twist is measured from this many frames of its flexion (after
         the palm-yaw refinement) and applied from then on (``heading_anchor.TwistRefiner``); 0: never.
+    model_twist_stages : ... and re-estimated from all its frames so far at twice, four times ... that many,
+        this many estimates in all.
     model_heading_limit_deg : with the screen on, an IMU it passed whose heading at the reference pose implies a
         mounting twist further than this from the others' (``heading_anchor.implausible_headings``) takes its
         heading from the model too; 0: no such check.
@@ -86,7 +89,8 @@ class PipelineSettings:
     heading_constraints: HeadingConstraintSettings | None = None
     mag_screen: MagScreenSettings | None = field(default_factory=MagScreenSettings)
     model_headings: bool = True
-    model_twist_frames: int = 150
+    model_twist_frames: int = 75
+    model_twist_stages: int = 5
     model_heading_limit_deg: float = 10.0
 
 
@@ -158,7 +162,8 @@ class Pipeline:
     hand : the patient's hand model; ``hand.side`` is the hand that wears the glove. A glove that says it is
         for the other hand is refused (``PipelineError``); one that cannot say (``glove.hand == 'unknown'``)
         is processed as ``hand.side``.
-    calibration : the glove's stored calibration, or None (raw sensors, 6-axis: heading drifts).
+    calibration : the glove's stored calibration, or None (raw sensors, 6-axis: every heading comes from the hand
+        model at the reference pose and then from the gyroscope, with a slow drift).
     solver : an object with ``step(seg_rot_palm (S, 3, 3)) -> (20,)`` and ``solve((K, S, 3, 3)) -> (K, 20)``
         that continue the same state, and their ``step_with_sd``/``solve_with_sd`` twins that also return each
         angle's SD (the pipeline calls those when the solver has them); or None to stop at segment orientations.
@@ -239,6 +244,13 @@ class Pipeline:
     def aligned(self) -> bool:
         return self.alignment is not None
 
+    @property
+    def gyr_bias_rad_s(self) -> np.ndarray:
+        """(S, 3) the gyroscope biases now, rad/s, on top of any calibration: the mean rate over the still
+        reference pose plus what the filter has learnt since (at rest and from gravity). Zero before the
+        reference pose."""
+        return self._bias + self._filter.gyr_bias_rad_s
+
     def end_of_stream(self) -> PipelineOutput:
         """The stream has ended: a still pose held up to its last frame is taken as the reference.
 
@@ -297,7 +309,8 @@ class Pipeline:
             canonical = turn_about_vertical(canonical, self.heading_offsets_rad)
             if self.settings.model_twist_frames > 0:
                 self._twists = TwistRefiner(self.glove.sensor_segments, self._model_hand, self.model_heading,
-                                            self.settings.refine_min_flexion_deg, self.settings.model_twist_frames)
+                                            self.settings.refine_min_flexion_deg, self.settings.model_twist_frames,
+                                            self.settings.model_twist_stages)
         self.alignment = reference_alignment(canonical, self.glove.sensor_segments, self._model_hand, align, rate)
         return self._finish(q, status, ts, 0)
 
@@ -369,7 +382,8 @@ class Pipeline:
         if self._twists is not None and self._twists.pending:
             # The IMUs whose heading came from the model: their own mounting twists, from flexions seen once the
             # palm's yaw is refined; each applies from the frame after the one that completed its measurement.
-            for i, k, phi in self._twists.feed(rel, refined):
+            up = quat.rotate_inverse(self._palm_quats(self.alignment, q), np.array([0.0, 0.0, 1.0]))
+            for i, k, phi in self._twists.feed(rel, up, refined):
                 self.alignment = with_twist(self.alignment, i, phi)
                 self.heading_offsets_rad[i] += phi
                 q[k + 1 :, i] = turn_about_vertical(q[k + 1 :, i : i + 1], np.array([phi]))[:, 0]

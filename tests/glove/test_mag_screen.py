@@ -165,3 +165,45 @@ def test_pipeline_with_the_screen_live_equals_batch(phone_session):
     np.testing.assert_allclose(live.angles_rad, batch.angles_rad, atol=1e-9)
     np.testing.assert_array_equal(live.orientation_status, batch.orientation_status)
     assert np.any(batch.orientation_status & np.uint16(Status.HEADING_FROM_MODEL))
+
+
+def test_gyroscope_biases_of_an_uncalibrated_glove_against_the_simulator():
+    from glove.simulator import imu_errors_of
+
+    rec = run_scenario(Scenario(motion="fist_clench", layout="full", reps=4, seed=7))
+    p = Pipeline(rec.glove, hand_from_size(180.0), None)
+    p.feed(rec.raw_gyr, rec.raw_acc, rec.raw_mag, rec.imu_status, rec.device_timestamp_us)
+    true = np.array([e.gyr_bias_rad_s for e in imu_errors_of(rec)])
+    assert np.degrees(np.abs(true)).max() > 3.0  # up to 5 deg/s uncalibrated
+    # Measured 0.19 deg/s at worst (0.13 from the reference pose alone: the hand drifts 0.12 deg/s there).
+    assert np.degrees(np.abs(p.gyr_bias_rad_s - true)).max() < 0.25
+
+
+def test_mounting_twists_come_back_from_the_mcp_constraint_on_a_tilting_palm():
+    from glove.pipeline.heading_anchor import TwistRefiner
+
+    hand = hand_from_size(180.0)
+    segs = layout_segments("full")
+    rng = np.random.default_rng(0)
+    n = 600
+    ang = np.zeros((n, N_JOINTS))
+    for f in ("index", "middle", "ring", "little"):
+        ang[:, JOINT_INDEX[f + "_mcp_flex"]] = rng.uniform(0.3, 1.4, n)
+        ang[:, JOINT_INDEX[f + "_pip_flex"]] = rng.uniform(0.0, 1.4, n)
+        ang[:, JOINT_INDEX[f + "_mcp_abd"]] = rng.uniform(-0.2, 0.2, n)  # abduction does not bias it
+    rel = forward(hand, ang).segment_rotation[:, [SEGMENT_INDEX[s] for s in segs]]
+    tilt = rng.uniform(-0.5, 0.5, (n, 2))  # the palm tilts by up to 30 deg
+    up = np.stack([np.sin(tilt[:, 0]), np.sin(tilt[:, 1]), np.ones(n)], axis=1)
+    up /= np.linalg.norm(up, axis=1, keepdims=True)
+    phi = np.radians(rng.uniform(-8.0, 8.0, len(segs)))
+    # A twist phi on the segment, and the anchor's turn by -phi about the earth's vertical.
+    shape = (n, len(segs))
+    left = quat.to_matrix(quat.from_axis_angle(np.broadcast_to(up[:, None], shape + (3,)),
+                                               np.broadcast_to(-phi[None], shape)))  # (n, S, 3, 3)
+    right = quat.to_matrix(quat.from_axis_angle(np.array([0.0, 0.0, 1.0]), phi))  # (S, 3, 3)
+    measured = left @ rel @ right[None]
+    fingers = [i for i, s in enumerate(segs) if s.split("_")[0] in ("index", "middle", "ring", "little")]
+    refiner = TwistRefiner(segs, hand, np.ones(len(segs), dtype=bool), 25.0, 100, stages=1)
+    refiner.feed(measured, up, np.ones(n, dtype=bool))
+    np.testing.assert_allclose(refiner.twist_rad[fingers], phi[fingers], atol=np.radians(0.06))
+    assert not refiner.twist_rad[[i for i in range(len(segs)) if i not in fingers]].any()
