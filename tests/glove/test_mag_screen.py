@@ -207,3 +207,16 @@ def test_mounting_twists_come_back_from_the_mcp_constraint_on_a_tilting_palm():
     refiner.feed(measured, up, np.ones(n, dtype=bool))
     np.testing.assert_allclose(refiner.twist_rad[fingers], phi[fingers], atol=np.radians(0.06))
     assert not refiner.twist_rad[[i for i in range(len(segs)) if i not in fingers]].any()
+
+
+@pytest.mark.shared_data
+def test_false_alarms_on_real_undisturbed_broad_trials(shared_data):
+    from glove.benchmarks.mag_screen import measure
+
+    res = measure(shared_data / "broad")["trials"]
+    clean = [r["flagged"] for name, r in res.items() if "undisturbed" in name]
+    assert len(clean) == 8
+    # Measured: 0.1 % of the frames on average, 0.5 % at worst (docs/simulator-disturbance.md).
+    assert np.mean(clean) < 0.01 and max(clean) < 0.02, res
+    # A magnet attached at 1 cm is flagged in most of the frames it moves in (measured 60 %).
+    assert res["32_disturbed_attached_magnet_1cm"]["flagged_moving"] > 0.4
