@@ -44,7 +44,7 @@ def _session(**sources):
 
 def test_undisturbed_simulated_session_flags_nothing(calibration):
     flags = _flags(_session(), calibration)
-    assert flags.mean() < 0.05, flags.mean(axis=0)  # measured: 3.0 % of the frames (seed 3)
+    assert flags.mean() < 0.01, flags.mean(axis=0)  # measured: none (seed 3)
 
 
 def test_a_watch_flags_the_palm_not_the_fingertips(calibration):
@@ -52,14 +52,15 @@ def test_a_watch_flags_the_palm_not_the_fingertips(calibration):
     flags = _flags(rec, calibration).mean(axis=0)
     segs = rec.glove.sensor_segments
     assert flags[segs.index("palm")] > 0.9
+    # Measured: palm 1.0, the finger middle phalanges 0.13-0.28, the thumb's tip 0.03.
     tips = [flags[segs.index(f"{f}_middle")] for f in ("index", "middle", "ring", "little")]
-    assert np.mean(tips) < 0.3, dict(zip(segs, flags.round(2)))
+    assert np.mean(tips) < 0.3 and flags[segs.index("thumb_distal")] < 0.1, dict(zip(segs, flags.round(2)))
 
 
 def test_a_steel_table_flags_every_imu_near_it(calibration):
     rec = _session(steel_table=True)
     flags = _flags(rec, calibration).mean(axis=0)
-    assert np.mean(flags) > 0.7, dict(zip(rec.glove.sensor_segments, flags.round(2)))
+    assert flags.min() > 0.6, dict(zip(rec.glove.sensor_segments, flags.round(2)))  # measured 0.71-1.0
 
 
 def test_chunks_give_the_batch_flags(calibration):
