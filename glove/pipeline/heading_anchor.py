@@ -242,7 +242,6 @@ class TwistRefiner:
                 # Frames after k are seen with the new twist applied (the caller turns them from k + 1 on).
                 rest = idx[start:]
                 if rest.size:
-                    self._frames[i].append((np.zeros((0, 3, 3)), np.zeros((0, 3)), 0.0))
                     r = r.copy()
                     r[rest] = _retwist(r[rest], up_palm[rest], delta)
         return out
