@@ -76,6 +76,7 @@ class PipelineSettings:
         the palm-yaw refinement) and applied from then on (``heading_anchor.TwistRefiner``); 0: never.
     model_twist_stages : ... and re-estimated from all its frames so far at twice, four times ... that many,
         this many estimates in all.
+    model_twist_min_flexion_deg : a frame counts towards a twist when its segment has turned this far from rest.
     model_heading_limit_deg : with the screen on, an IMU it passed whose heading at the reference pose implies a
         mounting twist further than this from the others' (``heading_anchor.implausible_headings``) takes its
         heading from the model too; 0: no such check.
@@ -91,6 +92,7 @@ class PipelineSettings:
     model_headings: bool = True
     model_twist_frames: int = 75
     model_twist_stages: int = 5
+    model_twist_min_flexion_deg: float = 15.0
     model_heading_limit_deg: float = 10.0
 
 
@@ -309,7 +311,7 @@ class Pipeline:
             canonical = turn_about_vertical(canonical, self.heading_offsets_rad)
             if self.settings.model_twist_frames > 0:
                 self._twists = TwistRefiner(self.glove.sensor_segments, self._model_hand, self.model_heading,
-                                            self.settings.refine_min_flexion_deg, self.settings.model_twist_frames,
+                                            self.settings.model_twist_min_flexion_deg, self.settings.model_twist_frames,
                                             self.settings.model_twist_stages)
         self.alignment = reference_alignment(canonical, self.glove.sensor_segments, self._model_hand, align, rate)
         return self._finish(q, status, ts, 0)

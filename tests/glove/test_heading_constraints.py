@@ -5,6 +5,8 @@ flexing digits), turn some IMUs' headings by a known offset, and check that the 
 back to the truth; the pipeline tests run the simulator with a steel table and a phone beside the hand.
 """
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -186,10 +188,15 @@ def test_hinges_under_a_steel_table_and_a_phone(steel_sessions):
         d = out.angles_rad[scored][:, cols] - rec.truth.angles_rad[scored][:, cols]
         return np.degrees(np.sqrt(np.mean(d * d, axis=0)))
 
-    off = rmse(PipelineSettings())
-    on = rmse(PipelineSettings(heading_constraints=HeadingConstraintSettings()))
+    # The headings as the filter bends them: without the magnetometer screen, which now catches these sources
+    # upstream (with it the PIPs are as good with the hinges as without, 1.43 deg mean on the left hand).
+    unscreened = PipelineSettings(mag_screen=None, model_headings=False)
+    off = rmse(unscreened)
+    on = rmse(dataclasses.replace(unscreened, heading_constraints=HeadingConstraintSettings()))
     assert on.max() < 3.0, (dict(zip(pips, off.round(2))), dict(zip(pips, on.round(2))))
     assert on.mean() < off.mean()
+    screened = rmse(PipelineSettings(heading_constraints=HeadingConstraintSettings()))
+    assert screened.max() < 3.0
 
 
 def test_pipeline_with_constraints_live_equals_batch(steel_sessions):
