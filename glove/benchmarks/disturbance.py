@@ -8,7 +8,12 @@ condition with the same seeds, so that a condition's difference from the clean r
 - ``phone 10 cm`` / ``phone 10 cm, moving``: a phone beside the palm's IMU, still, or brought in and taken away;
 - ``laptop 20 cm``, ``magnet 3 cm``, ``watch``: the other sources of :mod:`glove.simulator.field_sources`;
 - ``steel table``: the hand over a steel table top (mirror images and a patchy remanence);
-- ``uncalibrated``: no calibration at all (raw sensors: the magnetometers are then not used).
+- ``uncalibrated``: no calibration at all (raw sensors: the magnetometers are then not used; the headings at the
+  reference pose come from the hand model, :mod:`glove.pipeline.heading_anchor`).
+
+The pipeline screens every magnetometer sample against the calibrated field (:mod:`glove.orientation.mag_screen`):
+IMUs disturbed at the reference pose take their heading from the hand model and run on the gyroscope, the
+others drop their disturbed samples; ``--mag-screen off`` runs without both, as before.
 
 Each IMU sees the field at its own position (``docs/simulator-disturbance.md``), so these bend the joint angles,
 not just the heading. Printed per layout and condition: the median and the worst joint's RMSE over the joints
@@ -25,6 +30,7 @@ does not use) and fewer conditions.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import time
 from pathlib import Path
@@ -66,6 +72,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="time constant (s) of the constraints' averages (default: the settings' default)")
     p.add_argument("--constraint-prior", type=bounded_float(0.0, 100.0), default=None,
                    help="pull of the heading offsets towards 0 (default: the settings' default)")
+    p.add_argument("--mag-screen", choices=("off", "on"), default="on",
+                   help="on (default): screen the magnetometers against the calibrated field and take the headings "
+                        "of IMUs without a trusted field from the hand model; off: neither (the pipeline before)")
     p.add_argument("--subjects", default=None,
                    help="comma-separated CyberGlove subjects (default: those the synergy model holds out)")
     p.add_argument("--conditions", default=None, help="comma-separated conditions (default: all)")
@@ -77,9 +86,11 @@ def _rmse_deg(sq: np.ndarray, n: int) -> np.ndarray:
 
 
 def measure(folder: Path, repetitions: int, layouts: tuple[str, ...], constraints=None,
-            subjects: list[str] | None = None, conditions: tuple[str, ...] | None = None) -> dict:
+            subjects: list[str] | None = None, conditions: tuple[str, ...] | None = None,
+            mag_screen: bool = True) -> dict:
     """The figures of ``bench disturbance``; ``constraints`` a
-    :class:`~glove.solver.heading_constraints.HeadingConstraintSettings` or None (off)."""
+    :class:`~glove.solver.heading_constraints.HeadingConstraintSettings` or None (off); ``mag_screen`` False
+    runs without the magnetometer screen and the model headings."""
     from glove.benchmarks.reconstruction import _calibrate, _trials
     from glove.datasets.cyberglove import read_repetitions
     from glove.hand_model.hand import hand_from_size
@@ -95,12 +106,15 @@ def measure(folder: Path, repetitions: int, layouts: tuple[str, ...], constraint
     if unknown:
         raise ValueError(f"unknown conditions {unknown}; known: {', '.join(CONDITIONS)}")
     settings = PipelineSettings(heading_constraints=constraints)
+    if not mag_screen:
+        settings = dataclasses.replace(settings, mag_screen=None, model_headings=False)
     files = _trials(folder, subjects)
     if not files:
         raise ValueError(f"no reach_grasp trials of subjects {subjects} in {folder}")
     jobs = [(f, r) for f in files for r in range(len(read_repetitions(f)))][:repetitions]
     out: dict = {"subjects": subjects, "repetitions": len(jobs), "layouts": {},
-                 "constraints": None if constraints is None else vars(constraints)}
+                 "constraints": None if constraints is None else vars(constraints),
+                 "mag_screen": bool(mag_screen)}
     for layout in layouts:
         cals = {g: _calibrate(layout, g) for g in range(2)}
         res = {}
@@ -156,7 +170,8 @@ def run(args: argparse.Namespace) -> int:
     conditions = tuple(x for x in args.conditions.split(",") if x) if args.conditions else None
     t0 = time.perf_counter()
     try:
-        res = measure(Path(args.motion_data), args.repetitions, layouts, constraints, subjects, conditions)
+        screen = args.mag_screen == "on"
+        res = measure(Path(args.motion_data), args.repetitions, layouts, constraints, subjects, conditions, screen)
     except ValueError as exc:
         print(f"bench disturbance: {exc}")
         return 2
@@ -170,6 +185,7 @@ def run(args: argparse.Namespace) -> int:
     print("  heading constraints: " + ("off" if c is None else
           f"{'hinges and 2-DoF joints' if c['two_dof'] else 'hinges'}, window {c['window_s']:g} s, "
           f"prior {c['prior_weight']:g}"))
+    print(f"  magnetometer screen: {'on' if res['mag_screen'] else 'off'}")
     for layout, conditions in res["layouts"].items():
         print(f"  {layout} layout:")
         for name, r in conditions.items():

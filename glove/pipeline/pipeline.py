@@ -29,12 +29,21 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from glove import quaternion as quat
 from glove.calibration import GloveCalibration
 from glove.hand_model.hand import Hand
 from glove.hand_model.handedness import mirror_quaternions, wrong_glove_message
 from glove.hardware.device import STATUS_MISSING, GloveInfo
 from glove.orientation import OrientationFilter, OrientationSettings, Status
-from glove.pipeline.alignment import Alignment, reference_alignment, refine_palm_yaw
+from glove.orientation.mag_screen import MagScreen, MagScreenSettings, consensus_dip
+from glove.pipeline.alignment import Alignment, mean_quaternion, reference_alignment, refine_palm_yaw
+from glove.pipeline.heading_anchor import (
+    TwistRefiner,
+    anchor_offsets,
+    implausible_headings,
+    turn_about_vertical,
+    with_twist,
+)
 from glove.pipeline.reference import ReferenceSettings, causal_still, find_reference
 from glove.quaternion import to_matrix
 from glove.solver.heading_constraints import HeadingConstraints, HeadingConstraintSettings
@@ -57,6 +66,20 @@ class PipelineSettings:
     refine_after_frames : finger-frames of such flexion needed before refining.
     heading_constraints : correct relative headings from the joints' kinematic constraints
         (:mod:`glove.solver.heading_constraints`), or None (off: the headings as the filter gives them).
+    mag_screen : test every magnetometer sample against the calibrated local field before the filter
+        (:mod:`glove.orientation.mag_screen`) and give the filter only the undisturbed ones; None: the filter's
+        own test only.
+    model_headings : an IMU with no trusted field at the reference pose (disturbed there, or no magnetometer
+        calibration) takes its heading from the hand model there and runs without its magnetometer for the
+        session (:mod:`glove.pipeline.heading_anchor`); False: its heading as the filter gives it.
+    model_twist_frames : such an IMU's mounting twist is measured from this many frames of its flexion (after
+        the palm-yaw refinement) and applied from then on (``heading_anchor.TwistRefiner``); 0: never.
+    model_twist_stages : ... and re-estimated from all its frames so far at twice, four times ... that many,
+        this many estimates in all.
+    model_twist_min_flexion_deg : a frame counts towards a twist when its segment has turned this far from rest.
+    model_heading_limit_deg : with the screen on, an IMU it passed whose heading at the reference pose implies a
+        mounting twist further than this from the others' (``heading_anchor.implausible_headings``) takes its
+        heading from the model too; 0: no such check.
     """
 
     orientation: OrientationSettings = field(default_factory=OrientationSettings)
@@ -65,6 +88,12 @@ class PipelineSettings:
     refine_min_flexion_deg: float = 25.0
     refine_after_frames: int = 200
     heading_constraints: HeadingConstraintSettings | None = None
+    mag_screen: MagScreenSettings | None = field(default_factory=MagScreenSettings)
+    model_headings: bool = True
+    model_twist_frames: int = 75
+    model_twist_stages: int = 5
+    model_twist_min_flexion_deg: float = 15.0
+    model_heading_limit_deg: float = 10.0
 
 
 @dataclass(frozen=True)
@@ -80,7 +109,11 @@ class PipelineOutput:
         canonical (right-hand) model: for a left hand, the mirror ``F R F`` of its own (``docs/hands.md``).
     angles_rad : (K, 20) joint angles, or None when the pipeline has no solver.
     refined : (K,) bool, the palm IMU's yaw had been refined for this frame.
-    orientation_status : (K, S) uint16, what the orientation filter did (:class:`glove.orientation.Status`).
+    orientation_status : (K, S) uint16, what the orientation filter did (:class:`glove.orientation.Status`),
+        with the pipeline's own bits: ``MAG_DISTURBED`` where the field screen rejected the sample,
+        ``HEADING_FROM_MODEL`` for an IMU whose heading came from the hand model, ``HEADING_CONSTRAINED`` for an
+        IMU corrected by a joint constraint (:func:`glove.pipeline.heading_status.joint_heading_sources` turns
+        them into which joints lean on which).
     angles_sd_rad : (K, 20) 1-SD uncertainty of each joint angle (rad), present whenever ``angles_rad`` is
         (``docs/joint-uncertainty.md``); NaN for a solver that gives none.
     """
@@ -131,7 +164,8 @@ class Pipeline:
     hand : the patient's hand model; ``hand.side`` is the hand that wears the glove. A glove that says it is
         for the other hand is refused (``PipelineError``); one that cannot say (``glove.hand == 'unknown'``)
         is processed as ``hand.side``.
-    calibration : the glove's stored calibration, or None (raw sensors, 6-axis: heading drifts).
+    calibration : the glove's stored calibration, or None (raw sensors, 6-axis: every heading comes from the hand
+        model at the reference pose and then from the gyroscope, with a slow drift).
     solver : an object with ``step(seg_rot_palm (S, 3, 3)) -> (20,)`` and ``solve((K, S, 3, 3)) -> (K, 20)``
         that continue the same state, and their ``step_with_sd``/``solve_with_sd`` twins that also return each
         angle's SD (the pipeline calls those when the solver has them); or None to stop at segment orientations.
@@ -169,9 +203,22 @@ class Pipeline:
         self._flexed_frames = 0
         self._refine_buffer: list[np.ndarray] = []
         self._constraints = None
+        self._constrained = np.zeros(glove.n_imus, dtype=bool)
         if settings.heading_constraints is not None:
             self._constraints = HeadingConstraints(self._model_hand, glove.sensor_segments, glove.rate_hz,
                                                    settings.heading_constraints)
+            self._constrained[[c.child for c in self._constraints.constraints]] = True
+        self._screen = None
+        self._twists: TwistRefiner | None = None
+        self._disturbed: np.ndarray | None = None  # (n, S) the screen's flags of the frames being oriented
+        if self.use_mag and settings.mag_screen is not None:
+            fields = np.array([imu.mag.field_uT for imu in calibration.imus], dtype=float)
+            residuals = np.array([imu.mag.residual_uT for imu in calibration.imus], dtype=float)
+            self._screen = MagScreen(fields, glove.rate_hz, settings.mag_screen, residuals)
+        #: (S,) bool, the IMUs whose heading came from the hand model at the reference pose (set with it).
+        self.model_heading = np.zeros(glove.n_imus, dtype=bool)
+        #: (S,) rad, the turn about the vertical given to each IMU's (canonical) orientation for that.
+        self.heading_offsets_rad = np.zeros(glove.n_imus)
 
     # -- stage 1 -------------------------------------------------------------------------------------------
     def _to_si(self, raw_gyr, raw_acc, raw_mag, imu_status):
@@ -199,6 +246,13 @@ class Pipeline:
     def aligned(self) -> bool:
         return self.alignment is not None
 
+    @property
+    def gyr_bias_rad_s(self) -> np.ndarray:
+        """(S, 3) the gyroscope biases now, rad/s, on top of any calibration: the mean rate over the still
+        reference pose plus what the filter has learnt since (at rest and from gravity). Zero before the
+        reference pose."""
+        return self._bias + self._filter.gyr_bias_rad_s
+
     def end_of_stream(self) -> PipelineOutput:
         """The stream has ended: a still pose held up to its last frame is taken as the reference.
 
@@ -225,12 +279,41 @@ class Pipeline:
         self.reference_window = window
         # What the gyroscopes read while still is their bias now (it changes from one power-up to the next).
         self._bias = np.nanmean(gyr[window], axis=0)
+        disturbed = None
+        if self._screen is not None:
+            feat = self._screen.features(gyr - self._bias, acc, mag)
+            self._screen.set_reference_dip(consensus_dip(feat, window, self._screen.norm_band))
+            disturbed = self._screen.classify(feat)
+        if self.settings.model_headings:
+            if not self.use_mag:
+                self.model_heading = np.ones(self.glove.n_imus, dtype=bool)
+            elif disturbed is not None:
+                self.model_heading = disturbed[window].mean(axis=0) > self._screen.settings.anchor_fraction
+        self._disturbed = disturbed
         q, status = self._orient(gyr, acc, mag)
         # The filter settles during the first part of the still pose; align on its second half.
         mid = window.start + (window.stop - window.start) // 2
-        self.alignment = reference_alignment(
-            self._canonical(q), self.glove.sensor_segments, self._model_hand, slice(mid, window.stop), rate
-        )
+        align = slice(mid, window.stop)
+        canonical = self._canonical(q)
+        if self._screen is not None and self.settings.model_headings and self.settings.model_heading_limit_deg > 0:
+            # A field bent where the screen cannot see it shows as a heading the joints do not allow.
+            odd = implausible_headings(mean_quaternion(canonical[align]), self.glove.sensor_segments,
+                                       self._model_hand, self.model_heading,
+                                       np.radians(self.settings.model_heading_limit_deg))
+            if odd.any():
+                self.model_heading = self.model_heading | odd
+                self._filter = OrientationFilter(self.glove.n_imus, rate, self.settings.orientation)
+                q, status = self._orient(gyr, acc, mag)
+                canonical = self._canonical(q)
+        if self.model_heading.any():
+            self.heading_offsets_rad = anchor_offsets(mean_quaternion(canonical[align]), self.glove.sensor_segments,
+                                                      self._model_hand, self.model_heading)
+            canonical = turn_about_vertical(canonical, self.heading_offsets_rad)
+            if self.settings.model_twist_frames > 0:
+                self._twists = TwistRefiner(self.glove.sensor_segments, self._model_hand, self.model_heading,
+                                            self.settings.model_twist_min_flexion_deg, self.settings.model_twist_frames,
+                                            self.settings.model_twist_stages)
+        self.alignment = reference_alignment(canonical, self.glove.sensor_segments, self._model_hand, align, rate)
         return self._finish(q, status, ts, 0)
 
     def _canonical(self, q: np.ndarray) -> np.ndarray:
@@ -238,10 +321,31 @@ class Pipeline:
         return mirror_quaternions(q) if self._mirror else q
 
     def _orient(self, gyr, acc, mag) -> tuple[np.ndarray, np.ndarray]:
-        result = self._filter.run(gyr - self._bias, acc, mag if self.use_mag else None)
-        return result.quaternion, result.status
+        """The filter on (n, S, 3) SI samples, the magnetometer withheld where the screen flagged it
+        (``self._disturbed``, (n, S) or None) or for the IMUs whose heading comes from the model; returns
+        orientations (n, S, 4) and status (n, S) with the pipeline's bits."""
+        disturbed = self._disturbed
+        if not self.use_mag:
+            result = self._filter.run(gyr - self._bias, acc, None)
+            status = result.status
+        else:
+            withheld = np.broadcast_to(self.model_heading, mag.shape[:2])
+            if disturbed is not None:
+                withheld = withheld | disturbed
+            valid = np.all(np.isfinite(mag), axis=-1)
+            result = self._filter.run(gyr - self._bias, acc, np.where(withheld[..., None], np.nan, mag))
+            status = result.status.copy()
+            # A sample withheld here is a disturbed one, not an invalid one (the filter saw a NaN).
+            hidden = withheld & valid
+            status[hidden] &= np.uint16(~Status.MAG_INVALID & 0xFFFF)
+            if disturbed is not None:
+                status[disturbed & valid] |= np.uint16(Status.MAG_DISTURBED)
+        status = status | (self.model_heading * np.uint16(Status.HEADING_FROM_MODEL)).astype(np.uint16)
+        status |= (self._constrained * np.uint16(Status.HEADING_CONSTRAINED)).astype(np.uint16)
+        return result.quaternion, status
 
     def _track(self, gyr, acc, mag, ts, first) -> PipelineOutput:
+        self._disturbed = self._screen.block(gyr - self._bias, acc, mag) if self._screen is not None else None
         q, status = self._orient(gyr, acc, mag)
         return self._finish(q, status, ts, first)
 
@@ -252,6 +356,8 @@ class Pipeline:
         """
         n = q.shape[0]
         measured, q = q, self._canonical(q)
+        if self.model_heading.any():
+            q = turn_about_vertical(q, self.heading_offsets_rad)
         rel = self.alignment.relative_to_palm(q)
         palm_q = self._palm_quats(self.alignment, q) if self._constraints is not None else None
         refined = np.full(n, self._refined)
@@ -275,6 +381,15 @@ class Pipeline:
                 if palm_q is not None:
                     palm_q[last + 1 :] = self._palm_quats(self.alignment, q[last + 1 :])
                 refined[last + 1 :] = True
+        if self._twists is not None and self._twists.pending:
+            # The IMUs whose heading came from the model: their own mounting twists, from flexions seen once the
+            # palm's yaw is refined; each applies from the frame after the one that completed its measurement.
+            up = quat.rotate_inverse(self._palm_quats(self.alignment, q), np.array([0.0, 0.0, 1.0]))
+            for i, k, phi in self._twists.feed(rel, up, refined):
+                self.alignment = with_twist(self.alignment, i, phi)
+                self.heading_offsets_rad[i] += phi
+                q[k + 1 :, i] = turn_about_vertical(q[k + 1 :, i : i + 1], np.array([phi]))[:, 0]
+                rel[k + 1 :, i] = self.alignment.relative_to_palm(q[k + 1 :])[:, i]
         if self._constraints is not None:
             rel = self._constraints.correct(to_matrix(palm_q), rel)
         angles = sd = None
