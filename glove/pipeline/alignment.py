@@ -203,7 +203,10 @@ def refine_palm_yaw(
         axis = rv[use] / angle[use, None]
         # Flexion turns about +y (rotated by the splay); measure the axis's heading in the xy-plane.
         heading = np.arctan2(-axis[:, 0], axis[:, 1]) - splay[finger]
-        estimates.append(heading)
+        # The axis's sign says flexion (+y) or extension past the reference (-y), not the yaw: folded to within
+        # a quarter turn, so frames of a finger straighter than at the reference pose cannot turn the palm
+        # half round (every flexion then read as extension; CyberGlove s3's harness trials did).
+        estimates.append((heading + np.pi / 2) % np.pi - np.pi / 2)
     if not estimates:
         return Alignment(segs, alignment.mounting_wxyz, alignment.quality, alignment.palm_yaw_correction_rad,
                          alignment.notes + ("no finger flexion found: palm yaw not refined",))

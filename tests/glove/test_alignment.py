@@ -135,3 +135,26 @@ def test_a_left_hand_model_is_refused_with_the_way_to_align_it(fist):
     with pytest.raises(ValueError, match="mirror a left glove's orientations"):
         reference_alignment(fist.truth.sensor_quat_wxyz, fist.glove.sensor_segments, hand_from_size(172.0, side="left"),
                             slice(0, 250), RATE)
+
+
+def test_fingers_straighter_than_at_the_reference_do_not_turn_the_palm_half_round():
+    """Most flexed-enough frames are the fingers extended past the reference pose (their rotation axis is -y,
+    not +y): the palm's yaw still comes back, not half a turn off (a regression: every flexion then read as
+    extension, MCP errors of 85-139 deg on CyberGlove s3's harness trials)."""
+    from glove.hardware.layouts import layout_segments
+
+    hand = hand_from_size(180.0)
+    segs = layout_segments("full")
+    idx = [SEGMENT_INDEX[s] for s in segs]
+    angles = np.zeros((400, len(JOINT_INDEX)))
+    mcp = [JOINT_INDEX[f"{f}_mcp_flex"] for f in ("index", "middle", "ring", "little")]
+    angles[100:320, mcp] = np.radians(-35.0)  # extended past the reference, most of the frames
+    angles[320:, mcp] = np.radians(40.0)  # flexed, fewer
+    seg_rot = forward(hand, angles).segment_rotation[:, idx]  # (N, S, 3, 3) palm <- segment
+    yaw = np.radians(5.0)
+    mounts = np.tile(np.eye(3), (len(segs), 1, 1))
+    mounts[0] = quat.to_matrix(quat.from_axis_angle(np.array([0.0, 0.0, 1.0]), yaw))  # the palm IMU's unseen yaw
+    q = quat.from_matrix(seg_rot @ mounts)
+    ref = reference_alignment(q, segs, hand, slice(0, 100), RATE)
+    refined = refine_palm_yaw(ref, q, hand)
+    assert abs(refined.palm_yaw_correction_rad - yaw) < np.radians(0.5), np.degrees(refined.palm_yaw_correction_rad)
