@@ -1,15 +1,25 @@
-"""``glove-rehab bench gui``: the GUI's frame rate and worst GUI-thread stall while a full glove streams.
+"""``glove-rehab bench gui``: the GUI's frame rate, worst GUI-thread stall, GUI-thread CPU and view-switch
+pause while a full glove streams.
 
 The simulated full glove (12 IMUs) streams at 100 Hz in real time through the whole engine (pipeline with
 the joint solver, ring buffer) while the window shows, in turn, the live joints view with all 20 joints
 plotted and a guided session (protocol runner, recorder writing SQLite, 3D hand, curves). Measured on the
 GUI thread:
 
-- frame rate: the window's frame-timer redraws per second (the timer asks for 40);
+- frame rate: the window's frame-timer redraws per second;
 - stall: a 5 ms probe timer's longest gap beyond its interval, i.e. the longest time the GUI thread could
-  not react to input.
+  not react to input;
+- CPU: the GUI thread's own CPU time (``time.thread_time`` on it) over the wall time, in % of one core;
+- view switch: with the session still streaming, the window switches between every ordered pair of its
+  views (the navigation buttons' :meth:`MainWindow.show_view`); the pause is the time from the switch until
+  the new view is laid out and painted (the events the switch posted processed), worst and median.
 
-Targets: at least 30 frames/s, no stall over 50 ms.
+Targets (issue 18 and issue 17): 60 frames/s, no stall over 17 ms, the GUI thread under 25 % of a core,
+a view switch under 50 ms.
+
+``--against REV`` measures the tree of git revision ``REV`` of this checkout beside this one, each in a
+fresh process running *this* module's measurement (so both are measured the same way), one after the
+other: on a shared machine the ratio is what counts.
 """
 
 from __future__ import annotations
@@ -17,26 +27,35 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import statistics
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
 
 from glove.cli.options import bounded_float
 
-TARGET_FPS = 30.0
-TARGET_STALL_MS = 50.0
+ROOT = Path(__file__).resolve().parents[2]  # the checkout this module belongs to
+TARGET_FPS = 60.0
+TARGET_STALL_MS = 17.0
+TARGET_CPU_PERCENT = 25.0
+TARGET_SWITCH_MS = 50.0
 PROBE_MS = 5
+SETTLE_MS = 150  # between two measured switches: the previous view's deferred work done
+_TIMEOUT_S = 900.0
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seconds", type=bounded_float(0.0, 3600.0, low_open=True), default=10.0,
                    help="seconds measured per view (default 10)")
     p.add_argument("--layout", choices=("full", "reduced"), default="full", help="simulated glove layout")
+    p.add_argument("--against", metavar="REV", help="also measure the git revision REV of this checkout")
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
 def measure(seconds: float = 10.0, layout: str = "full") -> dict:
-    """Run the window against a real-time simulated glove; the figures per view."""
+    """Run the window against a real-time simulated glove; the figures per view and of the view switches."""
     if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
         os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
     from PySide6.QtCore import QElapsedTimer, QEventLoop, QTimer
@@ -64,6 +83,7 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
         window.resize(1280, 800)
         window.show()
         ctx.set_patient(pid, "Benchmark")
+        results["frame_timer_hz"] = 1000.0 / max(1, window.timer.interval())
         frames = {"n": 0}
         original = window.refresh
 
@@ -74,13 +94,16 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
         window.timer.timeout.disconnect()
         window.timer.timeout.connect(counted_refresh)
 
-        def run_view(name: str, start) -> None:
-            start()
-            loop = QEventLoop()
-            # Wait until joint angles flow (the reference pose takes its seconds), then measure.
+        def wait_for_angles(loop: QEventLoop) -> None:
+            # The reference pose takes its seconds before joint angles flow.
             deadline = time.monotonic() + 30.0
             while ctx.engine.angles.written == 0 and time.monotonic() < deadline:
                 loop.processEvents(QEventLoop.ProcessEventsFlag.AllEvents, 20)
+
+        def run_view(name: str, start) -> None:
+            start()
+            loop = QEventLoop()
+            wait_for_angles(loop)
             worst = {"gap_ms": 0.0}
             clock = QElapsedTimer()
             clock.start()
@@ -96,14 +119,15 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
             probe_timer.timeout.connect(probe)
             frames["n"] = 0
             written0 = ctx.engine.angles.written
-            t0 = time.monotonic()
+            t0, cpu0 = time.monotonic(), time.thread_time()
             probe_timer.start()
             QTimer.singleShot(int(seconds * 1000), loop.quit)
             loop.exec()
             probe_timer.stop()
-            elapsed = time.monotonic() - t0
+            elapsed, cpu = time.monotonic() - t0, time.thread_time() - cpu0
             results["views"][name] = {
                 "fps": frames["n"] / elapsed, "worst_stall_ms": max(0.0, worst["gap_ms"]),
+                "gui_cpu_percent": 100.0 * cpu / elapsed,
                 "samples_per_s": (ctx.engine.angles.written - written0) / elapsed,
                 "dropped_frames": ctx.engine.status.snapshot().dropped,
             }
@@ -119,33 +143,118 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
         def session():
             ctx.engine.stop()
             window.show_view(2)
-            window.session_view.reps_spin.setValue(10)
+            window.session_view.reps_spin.setValue(50)  # still running through the view switches below
             window.session_view.start_session()
 
         run_view("live_joints_20", live)
         run_view("guided_session", session)
+        results["view_switch"] = measure_view_switches(app, window)
         window.close()
     v = results["views"].values()
     results["fps_min"] = min(x["fps"] for x in v)
     results["worst_stall_ms"] = max(x["worst_stall_ms"] for x in v)
+    results["gui_cpu_percent_max"] = max(x["gui_cpu_percent"] for x in v)
     results["streamed"] = all(x["samples_per_s"] > 50.0 for x in v)  # the glove really streamed meanwhile
-    results["meets_targets"] = (results["streamed"] and results["fps_min"] >= TARGET_FPS
-                                and results["worst_stall_ms"] <= TARGET_STALL_MS)
+    results["meets_targets"] = (results["streamed"] and results["fps_min"] >= 0.97 * TARGET_FPS
+                                and results["worst_stall_ms"] <= TARGET_STALL_MS
+                                and results["gui_cpu_percent_max"] <= TARGET_CPU_PERCENT
+                                and results["view_switch"]["worst_ms"] <= TARGET_SWITCH_MS)
     return results
 
 
+def measure_view_switches(app, window) -> dict:
+    """Pause (ms) of switching from every view to every other one while the engine streams."""
+    from PySide6.QtCore import QEventLoop, QTimer
+
+    def settle(ms: int) -> None:
+        loop = QEventLoop()
+        QTimer.singleShot(ms, loop.quit)
+        loop.exec()
+
+    n = len(window.views)
+    # Every view shown once first: the first show of a page lays it out from nothing (a start-up cost,
+    # not a switch).
+    for i in range(n):
+        window.show_view(i)
+        settle(SETTLE_MS)
+    pauses = {}
+    for i in range(n):
+        for j in range(n):
+            if i == j:
+                continue
+            window.show_view(i)
+            settle(SETTLE_MS)
+            t0 = time.perf_counter()
+            window.show_view(j)
+            # Everything the switch posted (layout, the new page's paint, a GL window's expose) done.
+            app.processEvents()
+            app.processEvents()
+            pauses[f"{window.views[i].title} -> {window.views[j].title}"] = 1000.0 * (time.perf_counter() - t0)
+    worst = max(pauses, key=pauses.get)
+    return {"median_ms": statistics.median(pauses.values()), "worst_ms": pauses[worst], "worst_pair": worst,
+            "pairs": pauses}
+
+
+def _measure_in_child(tree: Path, seconds: float, layout: str) -> dict:
+    """:func:`measure` in a fresh Python process on the code of ``tree`` (this module's measurement, loaded
+    from its file, so that an older tree is measured the same way)."""
+    code = ("import importlib.util, json, sys\n"
+            f"spec = importlib.util.spec_from_file_location('_bench_gui', {str(Path(__file__))!r})\n"
+            "m = importlib.util.module_from_spec(spec); spec.loader.exec_module(m)\n"
+            f"print('RESULT' + json.dumps(m.measure({seconds!r}, {layout!r})))\n")
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    out = subprocess.run([sys.executable, "-c", code], cwd=tree, env=env, check=True, capture_output=True,
+                         text=True, timeout=_TIMEOUT_S).stdout
+    return json.loads(next(line for line in out.splitlines() if line.startswith("RESULT"))[len("RESULT"):])
+
+
+def measure_against(rev: str, seconds: float, layout: str) -> dict:
+    """The figures of the tree at git revision ``rev`` and of this checkout, each in its own process."""
+    from app.benchmarks.startup import extract_revision
+
+    with tempfile.TemporaryDirectory(prefix="glove-rehab-gui-") as tmp:
+        tree = extract_revision(rev, Path(tmp))
+        return {rev: _measure_in_child(tree, seconds, layout), "now": _measure_in_child(ROOT, seconds, layout)}
+
+
+def _row(name: str, x: dict) -> str:
+    return (f"  {name:<16} {x['fps']:5.1f} frames/s   worst stall {x['worst_stall_ms']:5.1f} ms   "
+            f"GUI thread {x['gui_cpu_percent']:5.1f} % of a core   {x['samples_per_s']:5.1f} joint samples/s   "
+            f"dropped {x['dropped_frames']}")
+
+
+def _print_one(r: dict, label: str) -> None:
+    print(f"{label}: frame timer {r.get('frame_timer_hz', 0):.0f} Hz")
+    for name, x in r["views"].items():
+        print(_row(name, x))
+    s = r["view_switch"]
+    print(f"  view switch      median {s['median_ms']:5.1f} ms   worst {s['worst_ms']:5.1f} ms "
+          f"({s['worst_pair']}, {len(s['pairs'])} switches)")
+    if not r["streamed"]:
+        print("  the simulated glove did not stream joint angles: the figures do not measure anything")
+
+
 def run(args: argparse.Namespace) -> int:
-    r = measure(args.seconds, args.layout)
+    if args.against:
+        both = measure_against(args.against, args.seconds, args.layout)
+        r = both["now"]
+    else:
+        both, r = None, measure(args.seconds, args.layout)
     if args.json:
-        print(json.dumps(r, indent=1))
+        print(json.dumps(both if both is not None else r, indent=1))
         return 0
     print(f"GUI benchmark: simulated {r['layout']} glove at 100 Hz, real time, Qt platform {r['platform']}, "
           f"{r['seconds_per_view']:g} s per view")
-    for name, x in r["views"].items():
-        print(f"  {name:<16} {x['fps']:5.1f} frames/s   worst stall {x['worst_stall_ms']:5.1f} ms   "
-              f"{x['samples_per_s']:5.1f} joint samples/s   dropped {x['dropped_frames']}")
-    if not r["streamed"]:
-        print("the simulated glove did not stream joint angles: the figures do not measure anything")
-    print(f"targets: >= {TARGET_FPS:.0f} frames/s, no stall > {TARGET_STALL_MS:.0f} ms: "
+    if both is not None:
+        _print_one(both[args.against], f"at {args.against}")
+    _print_one(r, "now")
+    if both is not None:
+        old = both[args.against]
+        print(f"ratio (at {args.against} / now): worst stall "
+              f"{old['worst_stall_ms'] / max(r['worst_stall_ms'], 0.1):.2f}x, GUI CPU "
+              f"{old['gui_cpu_percent_max'] / max(r['gui_cpu_percent_max'], 0.1):.2f}x, worst view switch "
+              f"{old['view_switch']['worst_ms'] / max(r['view_switch']['worst_ms'], 0.1):.2f}x")
+    print(f"targets: >= {TARGET_FPS:.0f} frames/s, no stall > {TARGET_STALL_MS:.0f} ms, GUI thread <= "
+          f"{TARGET_CPU_PERCENT:.0f} % of a core, view switch <= {TARGET_SWITCH_MS:.0f} ms: "
           f"{'met' if r['meets_targets'] else 'NOT met'}")
     return 0 if r["meets_targets"] else 1
