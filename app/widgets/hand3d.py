@@ -1,22 +1,28 @@
-"""A live 3D hand: the hand model's bones drawn from joint angles with :func:`glove.kinematics.forward`.
+"""A live 3D hand: the patient's hand model as a shaded skin, posed from joint angles with
+:func:`glove.kinematics.forward`.
 
-Bones are thick line segments from each segment's proximal joint to the next one (or the fingertip), joints
-are dots, and the palm is a filled plate from the wrist through the knuckles, so the back of the hand reads as
-a surface and a fist as fingers folded under it. Only the angles come from the engine; the geometry is the
-patient's hand model, so a bigger hand looks bigger, and the camera is fitted to it.
+The hand is a smooth-shaded triangle mesh (:mod:`app.widgets.hand_mesh`): a tapered capsule per phalanx
+with a nail on each fingertip, and a rounded, domed palm through the wrist, the ball of the thumb and the
+knuckles, lit by a key light from above the viewer and a weak fill (a shader of its own: diffuse, a soft
+highlight and a rim), so that it reads as a hand, not as a diagram. Only the angles come from the engine;
+the geometry is the patient's hand model (lengths and breadth), so a bigger hand looks bigger, and the
+camera is fitted to it.
 
 The hand drawn is the hand measured, as its owner sees it. :func:`glove.kinematics.forward` gives a left
-hand as the mirror image of the right one (the thumb on the palm frame's -y side, ``docs/hands.md``), and
-the camera is mirrored with it (:func:`camera_azimuth_deg`: the same angle on the other side of the palm's
-x-z plane): looking over the back of their own hand, palm down, fingers away, a patient sees a right hand
-with its thumb on the left of the screen and a left hand with its thumb on the right, each the mirror
-image of the other.
+hand as the mirror image of the right one (the thumb on the palm frame's -y side, ``docs/hands.md``), the
+mesh is mirrored the same way, and the camera is mirrored with it (:func:`camera_azimuth_deg`: the same
+angle on the other side of the palm's x-z plane): looking over the back of their own hand, palm down,
+fingers away, a patient sees a right hand with its thumb on the left of the screen and a left hand with its
+thumb on the right, each the mirror image of the other (the lights sit on the screen's vertical midline, so
+the shading mirrors too).
 
 Drawing cost. The OpenGL view is a :class:`QOpenGLWindow` in a window container, not a ``QOpenGLWidget``: a
 ``QOpenGLWidget`` anywhere in a window (even on a hidden page) makes Qt compose the *whole* window through
 OpenGL on every repaint, which under software OpenGL (Xvfb, remote desktops, old graphics drivers) cost the
 live-joints plot a quarter of its frame rate. The window container keeps the rest of the window on plain
-raster drawing. The geometry is a few dozen vertices updated in place on every frame.
+raster drawing. The mesh is one item, one draw call: a frame rewrites its vertex and normal arrays in place
+(a rigid transform per bone) and the GL buffers with them (same size, ``write``, never reallocated); faces
+and colours are uploaded once per hand.
 """
 
 from __future__ import annotations
@@ -28,6 +34,7 @@ from PySide6.QtCore import QPointF, Qt
 from PySide6.QtGui import QColor, QGuiApplication, QPainter, QPen, QPolygonF, QSurfaceFormat
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
+from app.widgets.hand_mesh import HandMesh
 from glove.hand import Hand, default_hand
 from glove.joints import DIGIT_SEGMENTS, DIGITS, SEGMENT_INDEX
 from glove.kinematics import forward
@@ -39,12 +46,12 @@ BACKGROUND_RGB = (246, 246, 242)
 
 # The camera: above the back of the hand, on the thumb side and a little towards the wrist, so the fingers
 # point away from the viewer and a fist shows the knuckles and the folded fingers rather than a pile of bones.
-CAMERA_ELEVATION_DEG = 45.0
+CAMERA_ELEVATION_DEG = 50.0
 # Around the palm z (dorsal) axis from its x (distal) axis: 90 is the thumb side, 180 the wrist (a right
 # hand's; a left hand's camera is its mirror image, -150).
-CAMERA_AZIMUTH_DEG = 150.0
-CAMERA_FOV_DEG = 45.0
-FIT_MARGIN = 0.72  # of the bounding sphere of the open and the closed hand (a loose bound): the hand fills the view
+CAMERA_AZIMUTH_DEG = 165.0
+CAMERA_FOV_DEG = 30.0  # narrow: less perspective, so the thumb nearest the camera is not drawn oversized
+FIT_MARGIN = 0.92  # of the bounding sphere of the open and the closed hand (a loose bound): the hand fills the view
 
 
 def hand_lines(hand: Hand, angles_rad: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -190,6 +197,76 @@ def _keep_until_destroyed(window, container: QWidget) -> None:
     container.destroyed.connect(lambda *_args, w=window: _LIVE_GL_WINDOWS.discard(w))
 
 
+# Lights in view space (x right, y up, z towards the viewer), on the screen's vertical midline so that a left
+# hand's picture is the right hand's mirror image, shading and all.
+_SKIN_VERTEX = """
+uniform mat4 u_mvp;
+uniform mat3 u_normal;
+attribute vec4 a_position;
+attribute vec3 a_normal;
+attribute vec4 a_color;
+varying vec4 v_color;
+varying vec3 v_normal;
+void main() {
+    v_normal = u_normal * a_normal;
+    v_color = a_color;
+    gl_Position = u_mvp * a_position;
+}
+"""
+_SKIN_FRAGMENT = """
+#ifdef GL_ES
+precision mediump float;
+#endif
+varying vec4 v_color;
+varying vec3 v_normal;
+void main() {
+    vec3 n = normalize(v_normal);
+    vec3 key = normalize(vec3(0.0, 0.75, 0.66));
+    vec3 fill = normalize(vec3(0.0, -0.5, 0.87));
+    float diffuse = 0.62 * max(dot(n, key), 0.0) + 0.22 * max(dot(n, fill), 0.0);
+    float highlight = 0.10 * pow(max(dot(n, normalize(key + vec3(0.0, 0.0, 1.0))), 0.0), 20.0);
+    float rim = 0.10 * pow(1.0 - max(n.z, 0.0), 3.0);
+    vec3 rgb = v_color.rgb * (0.34 + diffuse) + vec3(highlight + rim);
+    gl_FragColor = vec4(min(rgb, vec3(1.0)), v_color.a);
+}
+"""
+
+
+def _skin_item_class():
+    """A :class:`pyqtgraph.opengl.GLMeshItem` drawing a :class:`HandMesh` whose arrays it owns: posing
+    rewrites them in place and marks only positions and normals for upload (pyqtgraph's own
+    ``setMeshData`` would rebuild a MeshData and recompute normals in Python on every frame)."""
+    from pyqtgraph.opengl import GLMeshItem, shaders
+    from pyqtgraph.opengl.items.GLMeshItem import DirtyFlag
+
+    program = shaders.ShaderProgram("glove_rehab_skin", [
+        shaders.VertexShader(_SKIN_VERTEX), shaders.FragmentShader(_SKIN_FRAGMENT)])
+
+    class SkinItem(GLMeshItem):
+        def __init__(self, mesh: HandMesh):
+            super().__init__(smooth=True, computeNormals=False, shader=program, glOptions="opaque")
+            self.set_mesh(mesh)
+
+        def set_mesh(self, mesh: HandMesh) -> None:
+            """Draw ``mesh`` (another hand): every buffer uploaded again at the next paint."""
+            self.mesh = mesh
+            self.vertexes, self.normals = mesh.vertices, mesh.normals
+            self.faces, self.colors = mesh.faces, mesh.colors
+            self._dirty = DirtyFlag.POSITION | DirtyFlag.NORMAL | DirtyFlag.COLOR | DirtyFlag.FACES
+            self.update()
+
+        def pose(self, angles_rad: np.ndarray) -> None:
+            self.mesh.pose(angles_rad)
+            self._dirty |= DirtyFlag.POSITION | DirtyFlag.NORMAL
+            self.update()
+
+        def parseMeshData(self):
+            dirty, self._dirty = self._dirty, DirtyFlag(0)
+            return dirty
+
+    return SkinItem
+
+
 class Hand3DView(QWidget):
     """A 3D view of the hand; :meth:`set_angles` redraws it (call it from the GUI's frame timer)."""
 
@@ -208,8 +285,6 @@ class Hand3DView(QWidget):
                                        camera_azimuth_deg(self.hand))
             self.uses_opengl = False
         else:
-            import pyqtgraph.opengl as gl
-
             self.uses_opengl = True
             self.gl = _gl_window_class()()
             fmt = QSurfaceFormat.defaultFormat()
@@ -220,20 +295,8 @@ class Hand3DView(QWidget):
             self.view = QWidget.createWindowContainer(self.gl, self)
             _keep_until_destroyed(self.gl, self.view)
             self.view.setFocusPolicy(Qt.FocusPolicy.NoFocus)  # keyboard focus stays on the controls
-            self._palm = gl.GLMeshItem(vertexes=np.zeros((3, 3)), faces=np.array([[0, 1, 2]]), color=PALM_RGBA,
-                                       smooth=False, drawEdges=True, edgeColor=JOINT_RGBA, glOptions="translucent")
-            self._palm.setDepthValue(1)  # drawn after the bones, blended over those beneath it
-            self._bones = gl.GLLinePlotItem(mode="lines", width=12, color=BONE_RGBA, antialias=False,
-                                            glOptions="opaque")
-            from OpenGL import GL
-
-            # Joints on top of everything (no depth test), so every joint of a fist stays countable.
-            self._joints = gl.GLScatterPlotItem(size=10, color=JOINT_RGBA, pxMode=True,
-                                                glOptions={GL.GL_DEPTH_TEST: False, GL.GL_BLEND: True})
-            self._joints.setDepthValue(2)
-            for item in (self._palm, self._bones, self._joints):
-                self.gl.addItem(item)
-            self._faces = palm_faces(len(DIGITS) + 1)
+            self._skin = _skin_item_class()(HandMesh(self.hand))
+            self.gl.addItem(self._skin)
         self.view.setMinimumSize(320, 260)
         layout.addWidget(self.view, 1)
         layout.addWidget(self.caption)
@@ -256,6 +319,8 @@ class Hand3DView(QWidget):
     def set_hand(self, hand: Hand) -> None:
         """Draw ``hand`` from now on (a patient's own size and the side measured), the camera fitted to it."""
         self.hand = hand
+        if self.uses_opengl:
+            self._skin.set_mesh(HandMesh(hand))
         self._fit_camera()
         if self._last is not None:
             self.set_angles(self._last, force=True)
@@ -268,14 +333,10 @@ class Hand3DView(QWidget):
         if not force and self._last is not None and np.array_equal(a, self._last):
             return
         self._last = a.copy()
-        bones, palm, joints = hand_lines(self.hand, a)
         if not self.uses_opengl:
-            self.view.set_lines(bones, palm, joints)
+            self.view.set_lines(*hand_lines(self.hand, a))
             return
-        # A hair below the knuckles' plane, so that the bones on it are drawn over it, not through it.
-        self._palm.setMeshData(vertexes=palm - np.array([0.0, 0.0, 3.0]), faces=self._faces)
-        self._bones.setData(pos=bones)
-        self._joints.setData(pos=joints)
+        self._skin.pose(a)
 
     def grab_image(self):
         """What the view shows, as a QImage (the GL framebuffer where OpenGL draws it)."""
