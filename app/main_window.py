@@ -1,12 +1,18 @@
 """The main window: a navigation bar, one view at a time, the glove's state always in the status bar.
 
-One timer at a fixed frame rate pulls the engine's snapshot and asks the visible view to redraw from the
-ring buffer; closing the window stops the engine (with a time limit) and waits for background jobs.
+One timer at a fixed frame rate (60 Hz, issue 18) pulls the engine's snapshot and asks the visible view to
+redraw from the ring buffer; closing the window stops the engine (with a time limit) and waits for background
+jobs.
+
+Switching views does only what the new view needs: the progress view reloads its history (a query, its
+table, its trend plot, the selected session's replay) when sessions were stored since it last loaded, not on
+every show, and a hidden progress view does not reload at all when a session is stored: it is marked stale
+and reloads when it is next shown (a session stored mid-exercise no longer redraws a page nobody sees).
 """
 
 from __future__ import annotations
 
-from PySide6.QtCore import QTimer
+from PySide6.QtCore import Qt, QTimer
 from PySide6.QtGui import QCloseEvent, QKeySequence, QShortcut
 from PySide6.QtWidgets import (
     QButtonGroup,
@@ -32,7 +38,7 @@ from app.widgets.link_badge import LinkBadge
 from app.widgets.sync_status import SyncStatusLabel
 from glove.version import __version__
 
-FRAME_RATE_HZ = 40
+FRAME_RATE_HZ = 60
 STOP_TIMEOUT_S = 5.0
 
 
@@ -93,7 +99,8 @@ class MainWindow(QMainWindow):
         ctx.patient_changed.connect(self._patient_changed)
         ctx.engine.failed.connect(lambda m: self.message.setText(f"✖ {m}"))
         ctx.engine.started.connect(lambda: self.message.setText(""))
-        ctx.data_changed.connect(self.progress_view.reload)
+        self._progress_stale = True  # it has never loaded
+        ctx.data_changed.connect(self._data_changed)
         QShortcut(QKeySequence.StandardKey.Quit, self, self.close)
         help_menu = self.menuBar().addMenu("&Help")
         self.about_action = help_menu.addAction("&About Glove Rehab…")
@@ -102,7 +109,9 @@ class MainWindow(QMainWindow):
         self.about_dialog = None
 
         self.timer = QTimer(self)
-        self.timer.setInterval(int(1000 / FRAME_RATE_HZ))
+        # Precise: a coarse timer may slip by 5 % of its interval, which at 60 Hz drops frames.
+        self.timer.setTimerType(Qt.TimerType.PreciseTimer)
+        self.timer.setInterval(round(1000 / FRAME_RATE_HZ))
         self.timer.timeout.connect(self.refresh)
         self.timer.start()
         self._restore()
@@ -115,9 +124,20 @@ class MainWindow(QMainWindow):
         self.nav_buttons.button(index).setChecked(True)
         keys.write(self.ctx.settings, keys.WINDOW_VIEW, index)
         view = self.views[index]
-        if hasattr(view, "shown"):
+        if view is self.progress_view:
+            if self._progress_stale:
+                self._progress_stale = False
+                view.shown()
+        elif hasattr(view, "shown"):
             view.shown()
         self.refresh()
+
+    def _data_changed(self) -> None:
+        """Sessions or calibrations were stored: the progress view reloads now if it is shown, else when it is."""
+        if self.current_view() is self.progress_view:
+            self.progress_view.reload()
+        else:
+            self._progress_stale = True
 
     def show_about(self) -> None:
         """The About dialog (Help menu, F1): program, version, data folder, privacy."""

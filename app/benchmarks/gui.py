@@ -6,7 +6,8 @@ the joint solver, ring buffer) while the window shows, in turn, the live joints 
 plotted and a guided session (protocol runner, recorder writing SQLite, 3D hand, curves). Measured on the
 GUI thread:
 
-- frame rate: the window's frame-timer redraws per second;
+- frame rate: the window's frame-timer redraws per second, and the window's repaints per second (Qt's
+  update requests delivered to it: what reached the screen, the timer's redraws coalesced);
 - stall: a 5 ms probe timer's longest gap beyond its interval, i.e. the longest time the GUI thread could
   not react to input;
 - CPU: the GUI thread's own CPU time (``time.thread_time`` on it) over the wall time, in % of one core;
@@ -58,7 +59,7 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
     """Run the window against a real-time simulated glove; the figures per view and of the view switches."""
     if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
         os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-    from PySide6.QtCore import QElapsedTimer, QEventLoop, QTimer
+    from PySide6.QtCore import QElapsedTimer, QEvent, QEventLoop, QObject, QTimer
     from PySide6.QtWidgets import QApplication
 
     from app.context import AppContext
@@ -84,7 +85,7 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
         window.show()
         ctx.set_patient(pid, "Benchmark")
         results["frame_timer_hz"] = 1000.0 / max(1, window.timer.interval())
-        frames = {"n": 0}
+        frames = {"n": 0, "painted": 0}
         original = window.refresh
 
         def counted_refresh():
@@ -94,11 +95,21 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
         window.timer.timeout.disconnect()
         window.timer.timeout.connect(counted_refresh)
 
+        class RepaintCounter(QObject):
+            def eventFilter(self, _obj, event):
+                if event.type() == QEvent.Type.UpdateRequest:
+                    frames["painted"] += 1
+                return False
+
+        counter = RepaintCounter()
+        window.installEventFilter(counter)  # a top-level widget gets the update requests of its repaints
+
         def wait_for_angles(loop: QEventLoop) -> None:
             # The reference pose takes its seconds before joint angles flow.
             deadline = time.monotonic() + 30.0
             while ctx.engine.angles.written == 0 and time.monotonic() < deadline:
-                loop.processEvents(QEventLoop.ProcessEventsFlag.AllEvents, 20)
+                QTimer.singleShot(20, loop.quit)  # waits without spinning (the machine is shared)
+                loop.exec()
 
         def run_view(name: str, start) -> None:
             start()
@@ -117,7 +128,7 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
             probe_timer = QTimer()
             probe_timer.setInterval(PROBE_MS)
             probe_timer.timeout.connect(probe)
-            frames["n"] = 0
+            frames["n"], frames["painted"] = 0, 0
             written0 = ctx.engine.angles.written
             t0, cpu0 = time.monotonic(), time.thread_time()
             probe_timer.start()
@@ -126,7 +137,8 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
             probe_timer.stop()
             elapsed, cpu = time.monotonic() - t0, time.thread_time() - cpu0
             results["views"][name] = {
-                "fps": frames["n"] / elapsed, "worst_stall_ms": max(0.0, worst["gap_ms"]),
+                "fps": frames["n"] / elapsed, "repaints_per_s": frames["painted"] / elapsed,
+                "worst_stall_ms": max(0.0, worst["gap_ms"]),
                 "gui_cpu_percent": 100.0 * cpu / elapsed,
                 "samples_per_s": (ctx.engine.angles.written - written0) / elapsed,
                 "dropped_frames": ctx.engine.status.snapshot().dropped,
@@ -218,7 +230,8 @@ def measure_against(rev: str, seconds: float, layout: str) -> dict:
 
 
 def _row(name: str, x: dict) -> str:
-    return (f"  {name:<16} {x['fps']:5.1f} frames/s   worst stall {x['worst_stall_ms']:5.1f} ms   "
+    repaints = f" ({x['repaints_per_s']:4.1f} repaints/s)" if "repaints_per_s" in x else ""
+    return (f"  {name:<16} {x['fps']:5.1f} frames/s{repaints}   worst stall {x['worst_stall_ms']:5.1f} ms   "
             f"GUI thread {x['gui_cpu_percent']:5.1f} % of a core   {x['samples_per_s']:5.1f} joint samples/s   "
             f"dropped {x['dropped_frames']}")
 

@@ -1,10 +1,16 @@
 """Live joints: any of the 20 joints over a scrolling window, in degrees, from the ring buffer.
 
-Drawing is bounded whatever the stream: the timer copies only the window shown, curves clip to the view
-and downsample (peak mode keeps the extremes of a fast movement), and nothing is drawn when no new sample
-came. With 20 curves pyqtgraph's own auto-range (the bounds of every curve, every frame) cost more than the
-drawing, so the vertical range is set here from the samples already in hand, in steps of 10 degrees so that
-it does not twitch; the finite check is skipped when the window holds no missing sample.
+Drawing is bounded whatever the stream: the timer copies only the window shown (so nothing is left to clip
+to the view), curves downsample (peak mode keeps the extremes of a fast movement), and nothing is drawn when
+no new sample came. With 20 curves pyqtgraph's own auto-range (the bounds of every curve, every frame)
+cost more than the drawing, so the vertical range is set here from the samples already in hand, in steps of
+10 degrees so that it does not twitch; the finite check is skipped when the window holds no missing sample.
+
+The time axis stands still: it reads seconds before now (0 at the right, the newest sample), and each curve
+and band is drawn shifted by the newest sample's time (``setPos``) while its data keep their own times.
+A scrolling axis re-made its ticks, its grid and their texts on every frame, a third of the frame's cost
+under software rendering; the legend is drawn from a cached picture for the same reason. The names at the
+curves' ends are spread apart vertically where they would overlap (:mod:`app.widgets.curve_labels`).
 
 Every joint angle comes with its standard deviation (``angles_sd_rad``, carried by the ring buffer). A joint
 whose SD over the window shown (its median) exceeds :data:`glove.solver.uncertainty.ESTIMATED_SD_RAD` is an
@@ -21,6 +27,7 @@ import pyqtgraph as pg
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import (
     QComboBox,
+    QGraphicsItem,
     QHBoxLayout,
     QLabel,
     QListWidget,
@@ -33,6 +40,7 @@ from PySide6.QtWidgets import (
 from app import settings as keys
 from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
+from app.widgets.curve_labels import place_labels
 from glove.joints import DIGIT_JOINTS, DIGITS, JOINT_INDEX, JOINT_NAMES
 from glove.solver.uncertainty import is_estimated
 
@@ -100,11 +108,15 @@ class LiveJointsView(QWidget):
         self.plot = pg.PlotWidget()
         self.plot.setBackground("w")
         self.plot.setLabel("left", "angle", units="°")
-        self.plot.setLabel("bottom", "time", units="s")
+        self.plot.setLabel("bottom", "time before now", units="s")
         self.plot.showGrid(x=True, y=True, alpha=0.2)
-        self.plot.setClipToView(True)
+        # No clipping to the view: the data handed over are the window shown, and pyqtgraph's clipping
+        # ignores the curves' shift (setPos), so it would cut what is shown.
+        self.plot.setClipToView(False)
         self.plot.setDownsampling(auto=True, mode="peak")
         self.plot.addLegend(offset=(10, 5))
+        # Redrawn from a picture unless an entry changes (the curves under it change on every frame).
+        self.plot.getPlotItem().legend.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
         self.plot.setMouseEnabled(x=False, y=True)
         self.plot.enableAutoRange(x=False, y=False)
         self._y_range: tuple[float, float] | None = None
@@ -125,6 +137,7 @@ class LiveJointsView(QWidget):
         layout.addWidget(self.joint_list)
         layout.addLayout(right, 1)
         self._last_written = -1
+        self._fix_x()
         self._rebuild_curves()
 
     def _manual_y(self, *_args) -> None:
@@ -132,6 +145,20 @@ class LiveJointsView(QWidget):
 
     def _reset_y(self, *_args) -> None:
         self._auto_y, self._y_range, self._last_written = True, None, -1
+        self._fix_x()
+
+    def _fix_x(self) -> None:
+        """The time axis for the window chosen: from ``-window`` s to now, and room right of now for the
+        longest name at the curves' ends (at least 12 % of the window)."""
+        window = float(self.window_combo.currentData())
+        widest = max((label.boundingRect().width() for label in getattr(self, "labels", {}).values()), default=0.0)
+        plot_px = self.plot.getPlotItem().getViewBox().width()
+        room = widest + 8.0
+        margin = max(0.12 * window, window * room / max(plot_px - room, 1.0))
+        rng = (-window, margin)
+        if rng != getattr(self, "_x_range", None):
+            self._x_range = rng
+            self.plot.setXRange(*rng, padding=0)
 
     def _fit_y(self, deg: np.ndarray) -> None:
         """Vertical range from the plotted samples (n, k) degrees, rounded out to 10 degrees."""
@@ -173,10 +200,10 @@ class LiveJointsView(QWidget):
             self.plot.addItem(band)
             self.bands[name] = band
             curve = self.plot.plot(pen=pg.mkPen(colour, width=1), name=joint_label(name))
-            curve.setClipToView(True)
             curve.setDownsampling(auto=True, method="peak")
             self.curves[name] = curve
             label = pg.TextItem(short_label(name), color=colour, anchor=(0, 0.5))
+            label.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)  # moved every frame, not re-made
             self.plot.addItem(label)
             self.labels[name] = label
             self.estimated[name] = False
@@ -235,17 +262,21 @@ class LiveJointsView(QWidget):
         # A joint is estimated when its typical SD over the window exceeds the threshold (or is unknown).
         typical = np.median(sd[:, columns], axis=0)  # NaN when any SD is unknown: estimated
         step = max(1, -(-t.size // BAND_POINTS))  # ceil: at most BAND_POINTS (+ the newest) a side
+        now = float(t[-1])
+        ends = []
         for row, s_row, est, (name, curve) in zip(deg, sd_deg, is_estimated(typical), self.curves.items()):
             curve.setData(t, row, skipFiniteCheck=finite)
-            self.labels[name].setPos(float(t[-1]), float(row[-1]))
+            curve.setPos(-now, 0.0)  # drawn against the still axis: seconds before now
+            ends.append(float(row[-1]))
             self._mark_estimated(name, bool(est))
             if est:
                 self._draw_band(name, t, row, s_row, step)
-        self.plot.setXRange(max(0.0, t[-1] - window), max(window, t[-1]) + 0.12 * window, padding=0)
+                self.bands[name].setPos(-now, 0.0)
         bands = [deg] + [np.stack([row - s_row, row + s_row]) for row, s_row, (name, _c) in
                          zip(deg, sd_deg, self.curves.items()) if self.estimated[name]]
         self._fit_y(np.vstack(bands) if len(bands) > 1 else deg)  # a band in view too
-
+        self._fix_x()  # a name may have grown ("estimated") or the plot changed size
+        place_labels(self.plot.getPlotItem().getViewBox(), list(self.labels.values()), 0.0, ends)
 
     def _draw_band(self, name: str, t: np.ndarray, deg: np.ndarray, sd_deg: np.ndarray, step: int) -> None:
         """The +/- 1 SD band of one joint as one closed polygon, thinned to every ``step``-th sample (the last

@@ -28,6 +28,7 @@ from app.engine import EngineConfig, StatusSnapshot
 from app.engine.events import RecordingStopped, RepetitionDone, SessionEnded, SessionStarted
 from app.engine.guided_task import GuidedSessionTask
 from app.views.cues import SOUNDED_STEPS, headline, summary_lines
+from app.widgets.curve_labels import place_labels
 from app.widgets.hand3d import Hand3DView
 from app.widgets.which_hand import WhichHand
 from assessment.protocols import CalibrationFailed, CalibrationRestarted, Cue, load_protocol, protocol_names
@@ -330,11 +331,11 @@ class SessionView(QWidget):
         self.hand_view.set_angles(a[-1])
         fingers, thumb = closing_deg(a)
         finite = bool(np.isfinite(fingers).all() and np.isfinite(thumb).all())
-        for curve, y, label in ((self.fingers_curve, fingers, self.curve_labels[0]),
-                                (self.thumb_curve, thumb, self.curve_labels[1])):
+        for curve, y in ((self.fingers_curve, fingers), (self.thumb_curve, thumb)):
             curve.setData(t, y, skipFiniteCheck=finite)
-            label.setPos(float(t[-1]), float(np.clip(y[-1], -5.0, 95.0)))
         self.plot.setXRange(max(0.0, t[-1] - CURVE_WINDOW_S), max(CURVE_WINDOW_S, t[-1]), padding=0)
+        # The two names at the curves' ends, apart where the curves end close together.
+        place_labels(self.plot.getPlotItem().getViewBox(), self.curve_labels, float(t[-1]), [fingers[-1], thumb[-1]])
         if self.cue is not None and self.running:
             left = float(self.cue.until_s) - float(t[-1])
             self.countdown_label.setText(f"{int(np.ceil(left))}" if left > 0 else "")
