@@ -111,7 +111,7 @@ class MainWindow(QMainWindow):
         self.timer = QTimer(self)
         # Precise: a coarse timer may slip by 5 % of its interval, which at 60 Hz drops frames.
         self.timer.setTimerType(Qt.TimerType.PreciseTimer)
-        self.timer.setInterval(round(1000 / FRAME_RATE_HZ))
+        self.timer.setInterval(int(1000 / FRAME_RATE_HZ))  # 16 ms: 62.5 Hz, so that 60 frames/s are reached
         self.timer.timeout.connect(self.refresh)
         self.timer.start()
         self._restore()

@@ -11,6 +11,11 @@ GUI thread:
 - stall: a 5 ms probe timer's longest gap beyond its interval, i.e. the longest time the GUI thread could
   not react to input;
 - CPU: the GUI thread's own CPU time (``time.thread_time`` on it) over the wall time, in % of one core;
+- cost of a frame: the GUI thread's CPU time for one redraw of the view from the ring buffer and the
+  repaint it causes (median and 95th percentile of 60, the view made to redraw in full each
+  time); the figure that a loaded machine does not inflate, unlike the rates above. At 60 frames/s a
+  frame may cost 1000 / 60 * 25 % = 4.2 ms for the GUI thread to stay under a quarter of a core (the 3D
+  hand's own OpenGL window is drawn apart and is not in this figure);
 - view switch: with the session still streaming, the window switches between every ordered pair of its
   views (the navigation buttons' :meth:`MainWindow.show_view`); the pause is the time from the switch until
   the new view is laid out and painted (the events the switch posted processed), worst and median.
@@ -42,6 +47,8 @@ TARGET_FPS = 60.0
 TARGET_STALL_MS = 17.0
 TARGET_CPU_PERCENT = 25.0
 TARGET_SWITCH_MS = 50.0
+TARGET_FRAME_MS = 1000.0 / TARGET_FPS * TARGET_CPU_PERCENT / 100.0
+FRAME_COST_FRAMES = 60
 PROBE_MS = 5
 SETTLE_MS = 150  # between two measured switches: the previous view's deferred work done
 _TIMEOUT_S = 900.0
@@ -136,7 +143,9 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
             loop.exec()
             probe_timer.stop()
             elapsed, cpu = time.monotonic() - t0, time.thread_time() - cpu0
+            cost = frame_cost_ms(window)
             results["views"][name] = {
+                "frame_cost_ms": cost[0], "frame_cost_p95_ms": cost[1],
                 "fps": frames["n"] / elapsed, "repaints_per_s": frames["painted"] / elapsed,
                 "worst_stall_ms": max(0.0, worst["gap_ms"]),
                 "gui_cpu_percent": 100.0 * cpu / elapsed,
@@ -166,12 +175,37 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
     results["fps_min"] = min(x["fps"] for x in v)
     results["worst_stall_ms"] = max(x["worst_stall_ms"] for x in v)
     results["gui_cpu_percent_max"] = max(x["gui_cpu_percent"] for x in v)
+    results["frame_cost_ms_max"] = max(x["frame_cost_ms"] for x in v)
     results["streamed"] = all(x["samples_per_s"] > 50.0 for x in v)  # the glove really streamed meanwhile
     results["meets_targets"] = (results["streamed"] and results["fps_min"] >= 0.97 * TARGET_FPS
                                 and results["worst_stall_ms"] <= TARGET_STALL_MS
                                 and results["gui_cpu_percent_max"] <= TARGET_CPU_PERCENT
                                 and results["view_switch"]["worst_ms"] <= TARGET_SWITCH_MS)
     return results
+
+
+def frame_cost_ms(window, frames: int = FRAME_COST_FRAMES) -> tuple[float, float]:
+    """(median, 95th percentile) GUI-thread CPU ms of one full redraw of the window's view and the repaint
+    it causes (the events it posted processed), the frame timer held meanwhile."""
+    import numpy as np
+    from PySide6.QtWidgets import QApplication
+
+    app = QApplication.instance()
+    view = window.current_view()
+    window.timer.stop()
+    costs = []
+    try:
+        for _ in range(frames):
+            if hasattr(view, "_last_written"):
+                view._last_written = -1  # redraw from the ring buffer even when no sample came since the last frame
+            c0 = time.thread_time()
+            window.refresh()
+            app.processEvents()  # the scene's dirty items, then the window's update request: the paint
+            app.processEvents()
+            costs.append(1000.0 * (time.thread_time() - c0))
+    finally:
+        window.timer.start()
+    return float(np.median(costs)), float(np.percentile(costs, 95))
 
 
 def measure_view_switches(app, window) -> dict:
@@ -233,7 +267,9 @@ def _row(name: str, x: dict) -> str:
     repaints = f" ({x['repaints_per_s']:4.1f} repaints/s)" if "repaints_per_s" in x else ""
     return (f"  {name:<16} {x['fps']:5.1f} frames/s{repaints}   worst stall {x['worst_stall_ms']:5.1f} ms   "
             f"GUI thread {x['gui_cpu_percent']:5.1f} % of a core   {x['samples_per_s']:5.1f} joint samples/s   "
-            f"dropped {x['dropped_frames']}")
+            f"dropped {x['dropped_frames']}"
+            + (f"\n  {'':<16} a frame costs the GUI thread {x['frame_cost_ms']:5.2f} ms "
+               f"(95th percentile {x['frame_cost_p95_ms']:5.2f} ms)" if "frame_cost_ms" in x else ""))
 
 
 def _print_one(r: dict, label: str) -> None:
@@ -266,8 +302,10 @@ def run(args: argparse.Namespace) -> int:
         print(f"ratio (at {args.against} / now): worst stall "
               f"{old['worst_stall_ms'] / max(r['worst_stall_ms'], 0.1):.2f}x, GUI CPU "
               f"{old['gui_cpu_percent_max'] / max(r['gui_cpu_percent_max'], 0.1):.2f}x, worst view switch "
-              f"{old['view_switch']['worst_ms'] / max(r['view_switch']['worst_ms'], 0.1):.2f}x")
+              f"{old['view_switch']['worst_ms'] / max(r['view_switch']['worst_ms'], 0.1):.2f}x, frame cost "
+              f"{old['frame_cost_ms_max'] / max(r['frame_cost_ms_max'], 0.01):.2f}x")
     print(f"targets: >= {TARGET_FPS:.0f} frames/s, no stall > {TARGET_STALL_MS:.0f} ms, GUI thread <= "
-          f"{TARGET_CPU_PERCENT:.0f} % of a core, view switch <= {TARGET_SWITCH_MS:.0f} ms: "
+          f"{TARGET_CPU_PERCENT:.0f} % of a core (a frame <= {TARGET_FRAME_MS:.1f} ms), view switch <= "
+          f"{TARGET_SWITCH_MS:.0f} ms: "
           f"{'met' if r['meets_targets'] else 'NOT met'}")
     return 0 if r["meets_targets"] else 1

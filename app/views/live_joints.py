@@ -1,10 +1,14 @@
 """Live joints: any of the 20 joints over a scrolling window, in degrees, from the ring buffer.
 
 Drawing is bounded whatever the stream: the timer copies only the window shown (so nothing is left to clip
-to the view), curves downsample (peak mode keeps the extremes of a fast movement), and nothing is drawn when
-no new sample came. With 20 curves pyqtgraph's own auto-range (the bounds of every curve, every frame)
-cost more than the drawing, so the vertical range is set here from the samples already in hand, in steps of
-10 degrees so that it does not twitch; the finite check is skipped when the window holds no missing sample.
+to the view), the curves are thinned to one lowest and one highest sample per pixel column
+(:func:`peak_decimate`, all joints in one numpy pass, the extremes of a fast movement kept), and nothing is
+drawn when no new sample came. Each curve is a bare ``PlotCurveItem`` (a ``PlotDataItem``'s own downsampling
+and bookkeeping cost more than its drawing, twenty times a frame), and the scene keeps no spatial index
+(every curve's bounds change on every frame, so an index is rebuilt, never used). With 20 curves pyqtgraph's
+own auto-range (the bounds of every curve, every frame) cost more than the drawing, so the vertical range is
+set here from the samples already in hand, in steps of 10 degrees so that it does not twitch; the finite
+check is skipped when the window holds no missing sample.
 
 The time axis stands still: it reads seconds before now (0 at the right, the newest sample), and each curve
 and band is drawn shifted by the newest sample's time (``setPos``) while its data keep their own times.
@@ -28,6 +32,7 @@ from PySide6.QtCore import Qt
 from PySide6.QtWidgets import (
     QComboBox,
     QGraphicsItem,
+    QGraphicsScene,
     QHBoxLayout,
     QLabel,
     QListWidget,
@@ -66,6 +71,24 @@ def short_label(name: str) -> str:
     """``index_mcp_flex`` -> ``index MCP``; ``index_mcp_abd`` -> ``index MCP abd``."""
     parts = name.split("_")
     return f"{parts[0]} {parts[1].upper()}" + (" abd" if parts[-1] == "abd" else "")
+
+
+def peak_decimate(t: np.ndarray, values: np.ndarray, max_points: int) -> tuple[np.ndarray, np.ndarray]:
+    """At most about ``max_points`` samples of curves ``values`` (k, n) over times ``t`` (n,): where there
+    are more, each run of ``ds`` samples gives its lowest and its highest value (at the run's first and last
+    time), so that a curve drawn from them covers the same vertical extent per pixel column; the samples
+    after the last whole run are kept as they are. Returns ``(t (m,), values (k, m))``."""
+    n = t.size
+    if n <= max_points or max_points < 4:
+        return t, values
+    ds = -(-n // (max_points // 2))  # ceil
+    m = n // ds
+    whole = values[:, : m * ds].reshape(values.shape[0], m, ds)
+    pairs = np.empty((values.shape[0], m, 2))
+    pairs[:, :, 0] = whole.min(axis=2)
+    pairs[:, :, 1] = whole.max(axis=2)
+    runs = t[: m * ds].reshape(m, ds)[:, [0, -1]]
+    return np.r_[runs.ravel(), t[m * ds:]], np.hstack([pairs.reshape(values.shape[0], 2 * m), values[:, m * ds:]])
 
 
 class LiveJointsView(QWidget):
@@ -113,7 +136,7 @@ class LiveJointsView(QWidget):
         # No clipping to the view: the data handed over are the window shown, and pyqtgraph's clipping
         # ignores the curves' shift (setPos), so it would cut what is shown.
         self.plot.setClipToView(False)
-        self.plot.setDownsampling(auto=True, mode="peak")
+        self.plot.scene().setItemIndexMethod(QGraphicsScene.ItemIndexMethod.NoIndex)
         self.plot.addLegend(offset=(10, 5))
         # Redrawn from a picture unless an entry changes (the curves under it change on every frame).
         self.plot.getPlotItem().legend.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
@@ -124,7 +147,7 @@ class LiveJointsView(QWidget):
         self._auto_y = True
         self.plot.getViewBox().sigRangeChangedManually.connect(self._manual_y)
         self.window_combo.currentIndexChanged.connect(self._reset_y)
-        self.curves: dict[str, pg.PlotDataItem] = {}
+        self.curves: dict[str, pg.PlotCurveItem] = {}
         top = QHBoxLayout()
         top.addWidget(self.connect_button)
         top.addWidget(QLabel("Show:"))
@@ -199,8 +222,8 @@ class LiveJointsView(QWidget):
             band.setVisible(False)
             self.plot.addItem(band)
             self.bands[name] = band
-            curve = self.plot.plot(pen=pg.mkPen(colour, width=1), name=joint_label(name))
-            curve.setDownsampling(auto=True, method="peak")
+            curve = pg.PlotCurveItem(pen=pg.mkPen(colour, width=1), name=joint_label(name), antialias=False)
+            self.plot.addItem(curve)
             self.curves[name] = curve
             label = pg.TextItem(short_label(name), color=colour, anchor=(0, 0.5))
             label.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)  # moved every frame, not re-made
@@ -264,8 +287,10 @@ class LiveJointsView(QWidget):
         step = max(1, -(-t.size // BAND_POINTS))  # ceil: at most BAND_POINTS (+ the newest) a side
         now = float(t[-1])
         ends = []
-        for row, s_row, est, (name, curve) in zip(deg, sd_deg, is_estimated(typical), self.curves.items()):
-            curve.setData(t, row, skipFiniteCheck=finite)
+        t_drawn, deg_drawn = peak_decimate(t, deg, 2 * max(1, int(self.plot.getPlotItem().getViewBox().width())))
+        for row, drawn, s_row, est, (name, curve) in zip(deg, deg_drawn, sd_deg, is_estimated(typical),
+                                                        self.curves.items()):
+            curve.setData(t_drawn, drawn, skipFiniteCheck=finite)
             curve.setPos(-now, 0.0)  # drawn against the still axis: seconds before now
             ends.append(float(row[-1]))
             self._mark_estimated(name, bool(est))
