@@ -28,7 +28,7 @@ import numpy as np
 
 from glove import quaternion as quat
 from glove.hand import Hand
-from glove.joints import FINGERS, N_JOINTS, SEGMENT_INDEX
+from glove.joints import FINGERS, N_JOINTS, SEGMENT_INDEX, segment_display_name
 from glove.kinematics import forward
 
 # Quality limits of the reference pose (model choices, loose enough for real hands, tight enough to catch
@@ -158,12 +158,14 @@ def reference_alignment(
         problems.append(f"Hold the hand still for longer (held {duration:.1f} s, need {MIN_REFERENCE_S:.0f} s).")
     moving = [segs[i] for i in np.flatnonzero(spread > MAX_REFERENCE_SPREAD_DEG)]
     if moving:
-        problems.append("The hand moved during the reference pose (" + ", ".join(moving) + "). Keep it still.")
+        problems.append("The hand moved during the reference pose (" + "; ".join(map(segment_display_name, moving))
+                        + "): keep it still.")
     if palm_tilt > MAX_PALM_TILT_DEG:
-        problems.append(f"Lay the hand flat on the table (the back of the hand is tilted {palm_tilt:.0f} degrees).")
+        problems.append(f"Lay the hand flat on the table: the back of the hand is tilted {palm_tilt:.0f} degrees.")
     bent = [segs[i] for i in np.flatnonzero(seg_tilt > MAX_SEGMENT_TILT_DEG)]
     if bent:
-        problems.append("Straighten the fingers and lay them flat (" + ", ".join(bent) + ").")
+        problems.append("Straighten the fingers and lay them flat: " + "; ".join(map(segment_display_name, bent))
+                        + " not flat.")
     quality = AlignmentQuality(spread, palm_tilt, seg_tilt, duration, tuple(problems))
     return Alignment(segs, mounting, quality)
 

@@ -32,6 +32,7 @@ from glove.calibration.still import (  # the still thresholds, shared with the w
     STILL_WINDOW_S,
 )
 from glove.device import STATUS_MISSING, GloveInfo
+from glove.joints import segment_display_name
 from glove.private_files import write_private
 from glove.recording import Recording
 
@@ -47,7 +48,8 @@ class CalibrationReport:
 
     @property
     def problems(self) -> tuple[str, ...]:
-        """The problems' words ("index_middle magnetometer: ...")."""
+        """The problems' words, each sensor named by where it sits ("index finger, middle bone magnetometer:
+        ...", :func:`glove.joints.segment_display_name`)."""
         return tuple(p.text for p in self.issues)
 
     @property
@@ -122,7 +124,7 @@ def calibrate_session(rec: Recording) -> CalibrationReport:
         acc_cal = _fit(fit_accelerometer, poses, segment, "accelerometer")
         mag_cal = _fit(fit_magnetometer, mag[:, s], segment, "magnetometer")
         for step, result in (("gyroscope", gyr_cal), ("accelerometer", acc_cal), ("magnetometer", mag_cal)):
-            problems += [CalibrationProblem(SENSOR_CODES[step], f"{segment} {step}: {p}", segment)
+            problems += [CalibrationProblem(SENSOR_CODES[step], f"{segment_display_name(segment)} {step}: {p}", segment)
                          for p in result.problems]
         imus.append(ImuCalibration(gyr_cal, acc_cal, mag_cal))
     spans = tuple((p.start / rate, p.stop / rate) for p in periods)
@@ -137,7 +139,8 @@ def _fit(fit, samples, segment: str, sensor: str):
     except CalibrationError:
         raise
     except ValueError as exc:
-        raise CalibrationError(CalibrationProblem(SENSOR_CODES[sensor], f"{segment} {sensor}: {exc}", segment)) from exc
+        where = segment_display_name(segment)
+        raise CalibrationError(CalibrationProblem(SENSOR_CODES[sensor], f"{where} {sensor}: {exc}", segment)) from exc
 
 
 def save_calibration(path: str | os.PathLike, glove: GloveInfo, calibration: GloveCalibration) -> Path:

@@ -57,3 +57,20 @@ def indices(names) -> list[int]:
             raise KeyError(f"unknown joint {n!r}; known: {', '.join(JOINT_NAMES)}")
         out.append(JOINT_INDEX[n])
     return out
+
+
+# Plain words for each segment, for people (messages, reports, the CLI's tables): never the internal name.
+_DIGIT_WORDS = {"thumb": "thumb", "index": "index finger", "middle": "middle finger", "ring": "ring finger",
+                "little": "little finger"}
+_BONE_WORDS = {"metacarpal": "base in the palm", "proximal": "first bone", "middle": "middle bone",
+               "distal": "tip bone"}
+SEGMENT_DISPLAY_NAMES: dict[str, str] = {
+    "palm": "back of the hand",
+    **{s: f"{_DIGIT_WORDS[d]}, {_BONE_WORDS[s.split('_', 1)[1]]}" for d in DIGITS for s in DIGIT_SEGMENTS[d]},
+}
+
+
+def segment_display_name(segment: str) -> str:
+    """A segment in plain words: ``'index_middle'`` -> ``'index finger, middle bone'``, ``'thumb_proximal'``
+    -> ``'thumb, first bone'``, ``'palm'`` -> ``'back of the hand'``; an unknown name is returned as it is."""
+    return SEGMENT_DISPLAY_NAMES.get(segment, segment)

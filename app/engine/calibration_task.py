@@ -26,6 +26,7 @@ from glove.calibration.wizard_steps import WizardSteps
 from glove.calibration_session import calibrate_session
 from glove.device import GloveInfo
 from glove.hand import Hand, default_hand
+from glove.joints import segment_display_name
 from glove.pipeline import Pipeline, PipelineError
 
 NOT_HELD_AT_END = "the hand was not held flat and still long enough at the end"
@@ -137,12 +138,33 @@ def hand_parts(segments) -> str:
 
 
 def plain_calibration_problem(problem: CalibrationProblem) -> str:
-    """A problem of :func:`glove.calibration_session.calibrate_session` ("index_middle magnetometer: ...") with
-    the sensor named by where it sits on the hand."""
+    """A problem of :func:`glove.calibration_session.calibrate_session` ("index finger, middle bone
+    magnetometer: ...") with the sensor named by where it sits on the hand, as one sentence: "The sensor on
+    your index finger (middle bone): ..."."""
     if not problem.segment:
-        return problem.text
+        return sentence(problem.text)
     _, sep, rest = problem.text.partition(": ")
-    return f"the sensor on {hand_parts([problem.segment])}: {rest}" if sep else problem.text
+    if not sep:
+        return sentence(problem.text)
+    where = hand_parts([problem.segment])
+    bone = segment_display_name(problem.segment).partition(", ")[2]
+    return sentence(f"The sensor on {where}" + (f" ({bone})" if bone else "") + f": {rest}")
+
+
+def sentence(text: str) -> str:
+    """``text`` as one sentence: a capital first letter and one final full stop (none added after ``?``,
+    ``!`` or ``…``), so that sentences joined by :func:`sentences` read "... degrees. Keep ...", never
+    "degrees).;"."""
+    text = text.strip()
+    if not text:
+        return text
+    text = text[0].upper() + text[1:]
+    return text if text[-1] in ".?!…" else text + "."
+
+
+def sentences(texts) -> str:
+    """Several problems as sentences in a row (:func:`sentence` each, a space between)."""
+    return " ".join(sentence(t) for t in texts if t.strip())
 
 
 def reference_problems(quality, segments) -> list[str]:

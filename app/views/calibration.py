@@ -19,7 +19,7 @@ from PySide6.QtWidgets import (
 
 from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
-from app.engine.calibration_task import CalibrationTask
+from app.engine.calibration_task import CalibrationTask, sentences
 from app.engine.events import CalibrationDone, CalibrationStepBegan
 from app.style import MARKS
 from app.widgets.step_picture import StepPicture
@@ -67,7 +67,8 @@ class StepRow(QFrame):
             return
         key = "ok" if not problems else "problem"
         shape, word, colour = MARKS[key]
-        body = "" if not problems else ": " + "; ".join(problems[:3]) + (" …" if len(problems) > 3 else "")
+        # Each problem is a sentence: joined as sentences ("... 12 degrees. Keep ..."), never "degrees).;".
+        body = "" if not problems else ": " + sentences(problems[:3]) + (" …" if len(problems) > 3 else "")
         self.verdict.setText(f"<span style='color:{colour}; font-weight:bold'>{shape} {word}</span>{body}")
 
 
@@ -171,8 +172,8 @@ class CalibrationView(QWidget):
         elif done.stored:
             self.result.setText("⚠ Calibration stored, but some steps should be repeated when you can (see above).")
         else:
-            extra = "; ".join(done.problems)
-            self.result.setText("✖ Calibration not stored. " + (extra + ". " if extra else "")
+            extra = sentences(done.problems)
+            self.result.setText("✖ Calibration not stored. " + (extra + " " if extra else "")
                                 + "Repeat the steps marked Repeat, then press Start calibration.")
         self.ctx.data_changed.emit()
 

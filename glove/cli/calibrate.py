@@ -15,6 +15,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from glove.calibration_session import calibrate_session, save_calibration
+    from glove.joints import segment_display_name
     from glove.recording import RecordingError, load
 
     try:
@@ -49,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(f"wrote {args.out}: {'good' if report.ok else 'repeat the steps below'}")
         for imu in summary["imus"]:
-            print(f"  {imu['segment']:<18} gyro bias {imu['gyr_bias_dps']} deg/s, accel residual "
+            print(f"  {segment_display_name(imu['segment']):<28} gyro bias {imu['gyr_bias_dps']} deg/s, accel residual "
                   f"{imu['acc_residual_m_s2']} m/s², field residual {imu['mag_residual_uT']} µT")
         for p in report.problems:
             print(f"  problem: {p}")

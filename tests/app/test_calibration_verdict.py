@@ -150,4 +150,28 @@ def test_a_stuck_magnetometer_is_a_figure_eight_verdict_by_its_code(tmp_path):
     assert isinstance(done, CalibrationDone) and not done.ok and not done.stored
     assert done.verdicts["still"] == [] and done.verdicts["poses"] == [], done.verdicts
     (words,) = done.verdicts["figure_eight"]
-    assert words.startswith("the sensor on ") and "_" not in words.split(":")[0], words
+    assert words.startswith("The sensor on ") and "_" not in words, words
+    assert words.endswith(".") and ".;" not in words and ")." not in words[:-2], words
+
+
+def test_every_segment_has_a_plain_display_name_and_problems_read_as_sentences():
+    from app.engine.calibration_task import sentences
+    from glove.joints import SEGMENT_NAMES, segment_display_name
+
+    names = [segment_display_name(s) for s in SEGMENT_NAMES]
+    assert len(set(names)) == len(SEGMENT_NAMES) and not any("_" in n for n in names)
+    assert segment_display_name("thumb_proximal") == "thumb, first bone"
+    assert segment_display_name("index_middle") == "index finger, middle bone"
+    assert segment_display_name("palm") == "back of the hand"
+    # A finger's sensor is named with its bone.
+    from app.engine.calibration_task import plain_calibration_problem
+    from glove.calibration.problems import CalibrationProblem, ProblemCode
+
+    problem = CalibrationProblem(next(iter(ProblemCode)),
+                                 "index finger, middle bone magnetometer: cover more directions", "index_middle")
+    assert plain_calibration_problem(problem) == "The sensor on your index finger (middle bone): cover more directions."
+    joined = sentences(["Lay your hand flat on the table: the back of your hand was tilted 12 degrees.",
+                        "keep your hand still: your thumb moved"])
+    assert joined == ("Lay your hand flat on the table: the back of your hand was tilted 12 degrees. "
+                      "Keep your hand still: your thumb moved.")
+

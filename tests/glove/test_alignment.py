@@ -91,7 +91,8 @@ def test_quality_flags_a_bent_finger_a_moving_hand_and_a_short_hold():
     bent = posture_session({"ring_mcp_flex": 35, "ring_pip_flex": 30})
     qual = reference_alignment(bent.truth.sensor_quat_wxyz, bent.glove.sensor_segments, hand, slice(0, 250),
                                RATE).quality
-    assert not qual.ok and any("ring_" in p for p in qual.problems)
+    assert not qual.ok and any("ring finger" in p for p in qual.problems)
+    assert not any("_" in p for p in qual.problems)  # plain words, not internal segment names
     moving = posture_session(move_during_reference=True)
     qual = reference_alignment(moving.truth.sensor_quat_wxyz, moving.glove.sensor_segments, hand, slice(0, 250),
                                RATE).quality

@@ -8,6 +8,7 @@ from glove.calibration import still
 from glove.calibration.problems import STEPS, CalibrationError, ProblemCode
 from glove.calibration.wizard_steps import WizardSteps
 from glove.calibration_session import calibrate_session
+from glove.joints import segment_display_name
 from glove.simulator.calibration_motion import CalibrationTiming
 from glove.simulator.scenario import Scenario, run_scenario
 
@@ -99,7 +100,7 @@ def test_a_sensor_that_cannot_be_fitted_carries_its_sensor_code_and_segment(sess
     problem = caught.value.problem
     assert problem.code is ProblemCode.MAGNETOMETER and problem.code.step == "figure_eight"
     assert problem.segment == session.glove.sensor_segments[0]
-    assert problem.text.startswith(f"{problem.segment} magnetometer: ")
+    assert problem.text.startswith(f"{segment_display_name(problem.segment)} magnetometer: ")  # plain words
 
 
 def test_the_problems_of_a_good_session_are_none_and_words_follow_issues(session):
