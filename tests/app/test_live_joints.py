@@ -54,3 +54,21 @@ def test_estimated_joints_get_a_band_and_say_so(make_window, qtbot, screenshot):
     np.testing.assert_allclose(by[:n], up, atol=1e-6)
     assert n <= BAND_POINTS + 1
     screenshot(window, "4-live-joints-estimated")
+
+
+def test_peak_decimation_keeps_every_extreme_and_bounds_the_points():
+    from app.views.live_joints import peak_decimate
+
+    rng = np.random.default_rng(5)
+    t = np.arange(6001) * 0.01  # a 60 s window at 100 Hz
+    values = np.cumsum(rng.normal(size=(3, t.size)), axis=1)
+    values[1, 1234] = 500.0  # a one-sample spike must survive
+    td, vd = peak_decimate(t, values, 1800)
+    assert td.size == vd.shape[1] <= 1800
+    np.testing.assert_allclose(vd.max(axis=1), values.max(axis=1))
+    np.testing.assert_allclose(vd.min(axis=1), values.min(axis=1))
+    assert np.all(np.diff(td) >= 0) and td[0] == t[0] and td[-1] == t[-1]
+    # Few samples: untouched.
+    same_t, same_v = peak_decimate(t[:500], values[:, :500], 1800)
+    np.testing.assert_array_equal(same_t, t[:500])
+    np.testing.assert_array_equal(same_v, values[:, :500])
