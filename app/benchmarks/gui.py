@@ -9,7 +9,8 @@ GUI thread:
 - frame rate: the window's frame-timer redraws per second, and the window's repaints per second (Qt's
   update requests delivered to it: what reached the screen, the timer's redraws coalesced);
 - stall: a 5 ms probe timer's longest gap beyond its interval, i.e. the longest time the GUI thread could
-  not react to input;
+  not react to input, and its 99th percentile (on a machine whose cores are shared, the worst gap is as
+  often the operating system's scheduling as the program's);
 - CPU: the GUI thread's own CPU time (``time.thread_time`` on it) over the wall time, in % of one core;
 - cost of a frame: the GUI thread's CPU time for one redraw of the view from the ring buffer and the
   repaint it causes (median and 95th percentile of 60, the view made to redraw in full each
@@ -66,7 +67,7 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
     """Run the window against a real-time simulated glove; the figures per view and of the view switches."""
     if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
         os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-    from PySide6.QtCore import QElapsedTimer, QEvent, QEventLoop, QObject, QTimer
+    from PySide6.QtCore import QCoreApplication, QElapsedTimer, QEvent, QEventLoop, QObject, QTimer
     from PySide6.QtWidgets import QApplication
 
     from app.context import AppContext
@@ -123,6 +124,7 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
             loop = QEventLoop()
             wait_for_angles(loop)
             worst = {"gap_ms": 0.0}
+            gaps = []
             clock = QElapsedTimer()
             clock.start()
             last = {"t": clock.elapsed()}
@@ -130,6 +132,7 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
             def probe():
                 now = clock.elapsed()
                 worst["gap_ms"] = max(worst["gap_ms"], now - last["t"] - PROBE_MS)
+                gaps.append(now - last["t"] - PROBE_MS)
                 last["t"] = now
 
             probe_timer = QTimer()
@@ -148,6 +151,7 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
                 "frame_cost_ms": cost[0], "frame_cost_p95_ms": cost[1],
                 "fps": frames["n"] / elapsed, "repaints_per_s": frames["painted"] / elapsed,
                 "worst_stall_ms": max(0.0, worst["gap_ms"]),
+                "stall_p99_ms": max(0.0, float(statistics.quantiles(gaps, n=100)[98])) if len(gaps) > 1 else 0.0,
                 "gui_cpu_percent": 100.0 * cpu / elapsed,
                 "samples_per_s": (ctx.engine.angles.written - written0) / elapsed,
                 "dropped_frames": ctx.engine.status.snapshot().dropped,
@@ -171,6 +175,10 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
         run_view("guided_session", session)
         results["view_switch"] = measure_view_switches(app, window)
         window.close()
+        # Gone before its context and database folder are (and before a caller's QApplication is).
+        window.deleteLater()
+        QCoreApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)
+        app.processEvents()
     v = results["views"].values()
     results["fps_min"] = min(x["fps"] for x in v)
     results["worst_stall_ms"] = max(x["worst_stall_ms"] for x in v)
@@ -265,7 +273,8 @@ def measure_against(rev: str, seconds: float, layout: str) -> dict:
 
 def _row(name: str, x: dict) -> str:
     repaints = f" ({x['repaints_per_s']:4.1f} repaints/s)" if "repaints_per_s" in x else ""
-    return (f"  {name:<16} {x['fps']:5.1f} frames/s{repaints}   worst stall {x['worst_stall_ms']:5.1f} ms   "
+    p99 = f" (p99 {x['stall_p99_ms']:4.1f})" if "stall_p99_ms" in x else ""
+    return (f"  {name:<16} {x['fps']:5.1f} frames/s{repaints}   worst stall {x['worst_stall_ms']:5.1f} ms{p99}   "
             f"GUI thread {x['gui_cpu_percent']:5.1f} % of a core   {x['samples_per_s']:5.1f} joint samples/s   "
             f"dropped {x['dropped_frames']}"
             + (f"\n  {'':<16} a frame costs the GUI thread {x['frame_cost_ms']:5.2f} ms "
