@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QRectF, Qt
 from PySide6.QtWidgets import (
     QComboBox,
     QGraphicsItem,
@@ -91,6 +91,23 @@ def peak_decimate(t: np.ndarray, values: np.ndarray, max_points: int) -> tuple[n
     return np.r_[runs.ravel(), t[m * ds:]], np.hstack([pairs.reshape(values.shape[0], 2 * m), values[:, m * ds:]])
 
 
+class _Curve(pg.PlotCurveItem):
+    """A joint's curve whose bounding rectangle the view gives (every curve's extent from one numpy pass
+    over the window) instead of pyqtgraph working it out from the data, with pixel padding, several times
+    a frame per curve (a fifth of the live view's frame)."""
+
+    _extent = QRectF()
+
+    def set_extent(self, x0: float, x1: float, y0: float, y1: float) -> None:
+        """The data's extent (data units), before :meth:`setData`."""
+        self.prepareGeometryChange()  # the old extent repainted too
+        pad_x, pad_y = 0.01 * (x1 - x0) + 1e-6, 0.02 * (y1 - y0) + 0.5  # the pen's width, in data units
+        self._extent = QRectF(x0 - pad_x, y0 - pad_y, x1 - x0 + 2 * pad_x, y1 - y0 + 2 * pad_y)
+
+    def boundingRect(self) -> QRectF:
+        return self._extent
+
+
 class LiveJointsView(QWidget):
     """The live joints page: the chosen joints' angles over a scrolling window, estimated ones in an SD band."""
 
@@ -147,7 +164,7 @@ class LiveJointsView(QWidget):
         self._auto_y = True
         self.plot.getViewBox().sigRangeChangedManually.connect(self._manual_y)
         self.window_combo.currentIndexChanged.connect(self._reset_y)
-        self.curves: dict[str, pg.PlotCurveItem] = {}
+        self.curves: dict[str, _Curve] = {}
         top = QHBoxLayout()
         top.addWidget(self.connect_button)
         top.addWidget(QLabel("Show:"))
@@ -222,7 +239,7 @@ class LiveJointsView(QWidget):
             band.setVisible(False)
             self.plot.addItem(band)
             self.bands[name] = band
-            curve = pg.PlotCurveItem(pen=pg.mkPen(colour, width=1), name=joint_label(name), antialias=False)
+            curve = _Curve(pen=pg.mkPen(colour, width=1), name=joint_label(name), antialias=False)
             self.plot.addItem(curve)
             self.curves[name] = curve
             label = pg.TextItem(short_label(name), color=colour, anchor=(0, 0.5))
@@ -288,8 +305,11 @@ class LiveJointsView(QWidget):
         now = float(t[-1])
         ends = []
         t_drawn, deg_drawn = peak_decimate(t, deg, 2 * max(1, int(self.plot.getPlotItem().getViewBox().width())))
-        for row, drawn, s_row, est, (name, curve) in zip(deg, deg_drawn, sd_deg, is_estimated(typical),
-                                                        self.curves.items()):
+        with np.errstate(invalid="ignore"):  # an all-NaN joint: no extent, nothing drawn
+            lows, highs = np.nanmin(deg, axis=1), np.nanmax(deg, axis=1)
+        for row, drawn, s_row, est, low, high, (name, curve) in zip(deg, deg_drawn, sd_deg, is_estimated(typical),
+                                                                   lows, highs, self.curves.items()):
+            curve.set_extent(float(t[0]), float(t[-1]), float(low), float(high))
             curve.setData(t_drawn, drawn, skipFiniteCheck=finite)
             curve.setPos(-now, 0.0)  # drawn against the still axis: seconds before now
             ends.append(float(row[-1]))
