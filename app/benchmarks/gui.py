@@ -17,6 +17,8 @@ GUI thread:
   time); the figure that a loaded machine does not inflate, unlike the rates above. At 60 frames/s a
   frame may cost 1000 / 60 * 25 % = 4.2 ms for the GUI thread to stay under a quarter of a core (the 3D
   hand's own OpenGL window is drawn apart and is not in this figure);
+- the 3D hand: wall time of posing it and drawing it once (``set_angles`` on a changing posture, then its
+  OpenGL framebuffer rendered and read back), median of 60, in the guided session's view;
 - view switch: with the session still streaming, the window switches between every ordered pair of its
   views (the navigation buttons' :meth:`MainWindow.show_view`); the pause is the time from the switch until
   the new view is laid out and painted (the events the switch posted processed), worst and median.
@@ -173,6 +175,7 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
 
         run_view("live_joints_20", live)
         run_view("guided_session", session)
+        results["hand3d_frame_ms"] = hand_frame_ms(window.session_view.hand_view)
         results["view_switch"] = measure_view_switches(app, window)
         window.close()
         # Gone before its context and database folder are (and before a caller's QApplication is).
@@ -214,6 +217,25 @@ def frame_cost_ms(window, frames: int = FRAME_COST_FRAMES) -> tuple[float, float
     finally:
         window.timer.start()
     return float(np.median(costs)), float(np.percentile(costs, 95))
+
+
+def hand_frame_ms(view, frames: int = FRAME_COST_FRAMES) -> float | None:
+    """Median wall ms of posing the 3D hand and rendering it once (``None`` without OpenGL)."""
+    import numpy as np
+
+    from glove.joints import JOINT_NAMES
+
+    if not getattr(view, "uses_opengl", False):
+        return None
+    flex = np.array([n.endswith("_flex") for n in JOINT_NAMES], dtype=float)
+    view.grab_image()
+    times = []
+    for k in range(frames):
+        t0 = time.perf_counter()
+        view.set_angles(np.radians(40.0 + 35.0 * np.sin(k / 8.0)) * flex)
+        view.grab_image()
+        times.append(1000.0 * (time.perf_counter() - t0))
+    return float(np.median(times))
 
 
 def measure_view_switches(app, window) -> dict:
@@ -285,6 +307,8 @@ def _print_one(r: dict, label: str) -> None:
     print(f"{label}: frame timer {r.get('frame_timer_hz', 0):.0f} Hz")
     for name, x in r["views"].items():
         print(_row(name, x))
+    if r.get("hand3d_frame_ms") is not None:
+        print(f"  3D hand          posed and drawn in {r['hand3d_frame_ms']:5.2f} ms (median)")
     s = r["view_switch"]
     print(f"  view switch      median {s['median_ms']:5.1f} ms   worst {s['worst_ms']:5.1f} ms "
           f"({s['worst_pair']}, {len(s['pairs'])} switches)")
