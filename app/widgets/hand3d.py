@@ -82,8 +82,10 @@ def palm_faces(n_outline: int) -> np.ndarray:
     return np.array([[0, i, i + 1] for i in range(1, n_outline - 1)], dtype=np.int32)
 
 
-def camera_for(hand: Hand) -> tuple[np.ndarray, float]:
-    """(centre (3,) mm, distance mm) that frame ``hand`` flat and in a fist, with :data:`FIT_MARGIN`."""
+def camera_for(hand: Hand, aspect: float = 1.0) -> tuple[np.ndarray, float]:
+    """(centre (3,) mm, distance mm) that frame ``hand`` flat and in a fist, with :data:`FIT_MARGIN`, in a
+    view ``aspect`` (height / width) times as tall as it is wide: the camera's field of view is its width's
+    (pyqtgraph's), so a wide, low view narrows it vertically and the camera steps back."""
     from glove.joints import JOINT_INDEX
 
     flat = np.vstack(hand_lines(hand, np.zeros(20))[::2])
@@ -97,7 +99,8 @@ def camera_for(hand: Hand) -> tuple[np.ndarray, float]:
     # pushed a fist off to one side of the view.
     centre = ((flat.min(axis=0) + flat.max(axis=0)) / 2.0 + (closed.min(axis=0) + closed.max(axis=0)) / 2.0) / 2.0
     radius = float(np.max(np.linalg.norm(points - centre, axis=1)))
-    distance = FIT_MARGIN * radius / np.sin(np.radians(CAMERA_FOV_DEG) / 2.0)
+    half = np.arctan(np.tan(np.radians(CAMERA_FOV_DEG) / 2.0) * min(1.0, max(aspect, 1e-3)))
+    distance = FIT_MARGIN * radius / np.sin(half)
     return centre, distance
 
 
@@ -305,7 +308,9 @@ class Hand3DView(QWidget):
         self.set_angles(np.zeros(20))
 
     def _fit_camera(self) -> None:
-        centre, distance = camera_for(self.hand)
+        w, h = self.view.width(), self.view.height()
+        # The projected fallback scales to the shorter side as it paints: only OpenGL's camera needs the aspect.
+        centre, distance = camera_for(self.hand, h / w if self.uses_opengl and w > 0 and h > 0 else 1.0)
         if self.uses_opengl:
             from pyqtgraph import Vector
 
@@ -315,6 +320,11 @@ class Hand3DView(QWidget):
             self.view.set_azimuth(camera_azimuth_deg(self.hand))
             self.view.centre = centre
             self.view.extent_mm = 2.0 * distance * np.tan(np.radians(CAMERA_FOV_DEG) / 2.0)
+
+    def resizeEvent(self, event) -> None:
+        super().resizeEvent(event)
+        if self.uses_opengl:  # the projected view scales to its own size as it paints
+            self._fit_camera()
 
     def set_hand(self, hand: Hand) -> None:
         """Draw ``hand`` from now on (a patient's own size and the side measured), the camera fitted to it."""

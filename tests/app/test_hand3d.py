@@ -114,7 +114,7 @@ def test_the_gl_view_draws_the_shaded_mesh_and_updates_it_in_place(qtbot):
             grey = save_hand(view, f"hand3d-{side}-mesh-{name}", qtbot)
             picture = _hand_pixels(view.grab_image())
             hand = np.any(np.abs(picture - np.array(BACKGROUND_RGB)) > 12.0, axis=2)
-            assert 0.12 < hand.mean() < 0.7, f"{side} {name}: the hand covers {hand.mean():.0%} of the view"
+            assert 0.08 < hand.mean() < 0.7, f"{side} {name}: the hand covers {hand.mean():.0%} of the view"
             # Skin-coloured (red above blue) and shaded: a spread of brightness over the hand.
             assert picture[hand][:, 0].mean() > picture[hand][:, 2].mean() + 30.0
             assert np.std(grey[hand]) > 10.0
