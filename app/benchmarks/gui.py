@@ -28,7 +28,9 @@ a view switch under 50 ms.
 
 ``--against REV`` measures the tree of git revision ``REV`` of this checkout beside this one, each in a
 fresh process running *this* module's measurement (so both are measured the same way), one after the
-other: on a shared machine the ratio is what counts.
+other: on a shared machine the ratio is what counts. ``--gather-ms MS`` makes the engine hand over a chunk
+of frames every MS ms instead of its own 40: the window can show at most one new picture per chunk, so this
+weighs repaints per second against GUI-thread time (``docs/gui-performance.md``).
 """
 
 from __future__ import annotations
@@ -62,10 +64,13 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="seconds measured per view (default 10)")
     p.add_argument("--layout", choices=("full", "reduced"), default="full", help="simulated glove layout")
     p.add_argument("--against", metavar="REV", help="also measure the git revision REV of this checkout")
+    p.add_argument("--gather-ms", type=bounded_float(1.0, 1000.0), default=None,
+                   help="the engine's chunk: ms of frames gathered per pipeline call (default: the engine's own, "
+                        "40; the GUI gets one new picture per chunk; a tree without this setting ignores it)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
-def measure(seconds: float = 10.0, layout: str = "full") -> dict:
+def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None = None) -> dict:
     """Run the window against a real-time simulated glove; the figures per view and of the view switches."""
     if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
         os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
@@ -90,6 +95,9 @@ def measure(seconds: float = 10.0, layout: str = "full") -> dict:
             pid = db.add_patient("Benchmark")
         ctx = AppContext(open_settings(Path(tmp) / "settings.ini"), db_path, sim_speed="1")
         ctx.set_source("sim", sim_layout=layout)
+        if gather_ms is not None:
+            ctx.engine.gather_s = gather_ms / 1000.0
+        results["gather_ms"] = gather_ms
         window = MainWindow(ctx)
         window.resize(1280, 800)
         window.show()
@@ -271,26 +279,27 @@ def measure_view_switches(app, window) -> dict:
             "pairs": pauses}
 
 
-def _measure_in_child(tree: Path, seconds: float, layout: str) -> dict:
+def _measure_in_child(tree: Path, seconds: float, layout: str, gather_ms: float | None = None) -> dict:
     """:func:`measure` in a fresh Python process on the code of ``tree`` (this module's measurement, loaded
     from its file, so that an older tree is measured the same way)."""
     code = ("import importlib.util, json, sys\n"
             f"spec = importlib.util.spec_from_file_location('_bench_gui', {str(Path(__file__))!r})\n"
             "m = importlib.util.module_from_spec(spec); spec.loader.exec_module(m)\n"
-            f"print('RESULT' + json.dumps(m.measure({seconds!r}, {layout!r})))\n")
+            f"print('RESULT' + json.dumps(m.measure({seconds!r}, {layout!r}, {gather_ms!r})))\n")
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     out = subprocess.run([sys.executable, "-c", code], cwd=tree, env=env, check=True, capture_output=True,
                          text=True, timeout=_TIMEOUT_S).stdout
     return json.loads(next(line for line in out.splitlines() if line.startswith("RESULT"))[len("RESULT"):])
 
 
-def measure_against(rev: str, seconds: float, layout: str) -> dict:
+def measure_against(rev: str, seconds: float, layout: str, gather_ms: float | None = None) -> dict:
     """The figures of the tree at git revision ``rev`` and of this checkout, each in its own process."""
     from app.benchmarks.startup import extract_revision
 
     with tempfile.TemporaryDirectory(prefix="glove-rehab-gui-") as tmp:
         tree = extract_revision(rev, Path(tmp))
-        return {rev: _measure_in_child(tree, seconds, layout), "now": _measure_in_child(ROOT, seconds, layout)}
+        return {rev: _measure_in_child(tree, seconds, layout, gather_ms),
+                "now": _measure_in_child(ROOT, seconds, layout, gather_ms)}
 
 
 def _row(name: str, x: dict) -> str:
@@ -304,7 +313,8 @@ def _row(name: str, x: dict) -> str:
 
 
 def _print_one(r: dict, label: str) -> None:
-    print(f"{label}: frame timer {r.get('frame_timer_hz', 0):.0f} Hz")
+    gather = f", engine chunks of {r['gather_ms']:g} ms" if r.get("gather_ms") else ""
+    print(f"{label}: frame timer {r.get('frame_timer_hz', 0):.0f} Hz{gather}")
     for name, x in r["views"].items():
         print(_row(name, x))
     if r.get("hand3d_frame_ms") is not None:
@@ -318,10 +328,10 @@ def _print_one(r: dict, label: str) -> None:
 
 def run(args: argparse.Namespace) -> int:
     if args.against:
-        both = measure_against(args.against, args.seconds, args.layout)
+        both = measure_against(args.against, args.seconds, args.layout, args.gather_ms)
         r = both["now"]
     else:
-        both, r = None, measure(args.seconds, args.layout)
+        both, r = None, measure(args.seconds, args.layout, args.gather_ms)
     if args.json:
         print(json.dumps(both if both is not None else r, indent=1))
         return 0

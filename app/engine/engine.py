@@ -7,6 +7,8 @@ GUI. The worker's signals are forwarded unchanged, so views connect once to the 
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from PySide6.QtCore import QObject, QThread, Signal
 
 from app.engine.status import EngineStatus
@@ -36,6 +38,10 @@ class Engine(QObject):
         self._worker: EngineWorker | None = None
         self._reason = ""
         self.task: EngineTask | None = None
+        # Seconds of frames gathered per chunk for every stream started from now on (None: each config's
+        # own, EngineConfig.gather_s). The GUI sees at most one new picture per chunk; ``bench gui
+        # --gather-ms`` sets it to weigh repaints against GUI-thread time (docs/gui-performance.md).
+        self.gather_s: float | None = None
 
     @property
     def running(self) -> bool:
@@ -49,6 +55,8 @@ class Engine(QObject):
         self.status.reset()
         self._reason = ""
         self.task = task or EngineTask()
+        if self.gather_s is not None:
+            config = replace(config, gather_s=self.gather_s)
         thread = QThread()
         thread.setObjectName(f"engine-{self.task.name}")
         worker = EngineWorker(config, self.task, self.angles, self.status)
