@@ -45,7 +45,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from glove.cli.options import bounded_float
+from glove.cli.options import bounded_float, bounded_int
 
 ROOT = Path(__file__).resolve().parents[2]  # the checkout this module belongs to
 TARGET_FPS = 60.0
@@ -67,10 +67,13 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--gather-ms", type=bounded_float(1.0, 1000.0), default=None,
                    help="the engine's chunk: ms of frames gathered per pipeline call (default: the engine's own, "
                         "40; the GUI gets one new picture per chunk; a tree without this setting ignores it)")
+    p.add_argument("--sessions", type=bounded_int(0, 100), default=3,
+                   help="sessions the patient already has (recorded first with session --headless on the simulator, "
+                        "so that the progress view has a history to load and replay; default 3)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
-def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None = None) -> dict:
+def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None = None, sessions: int = 0) -> dict:
     """Run the window against a real-time simulated glove; the figures per view and of the view switches."""
     if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
         os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
@@ -91,8 +94,13 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
     results = {"platform": app.platformName(), "layout": layout, "seconds_per_view": seconds, "views": {}}
     with tempfile.TemporaryDirectory() as tmp:
         db_path = Path(tmp) / "bench.sqlite3"
+        if sessions:
+            from app.benchmarks.startup import PATIENT, make_database
+
+            make_database(db_path, sessions, reps=2)  # the real command, on the simulator at full speed
         with Database.open(db_path) as db:
-            pid = db.add_patient("Benchmark")
+            pid = db.patient_id(PATIENT) if sessions else db.add_patient("Benchmark")
+        results["sessions_before"] = sessions
         ctx = AppContext(open_settings(Path(tmp) / "settings.ini"), db_path, sim_speed="1")
         ctx.set_source("sim", sim_layout=layout)
         if gather_ms is not None:
@@ -101,7 +109,7 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
         window = MainWindow(ctx)
         window.resize(1280, 800)
         window.show()
-        ctx.set_patient(pid, "Benchmark")
+        ctx.set_patient(pid, PATIENT if sessions else "Benchmark")
         results["frame_timer_hz"] = 1000.0 / max(1, window.timer.interval())
         frames = {"n": 0, "painted": 0}
         original = window.refresh
@@ -279,27 +287,28 @@ def measure_view_switches(app, window) -> dict:
             "pairs": pauses}
 
 
-def _measure_in_child(tree: Path, seconds: float, layout: str, gather_ms: float | None = None) -> dict:
+def _measure_in_child(tree: Path, seconds: float, layout: str, gather_ms: float | None = None,
+                      sessions: int = 0) -> dict:
     """:func:`measure` in a fresh Python process on the code of ``tree`` (this module's measurement, loaded
     from its file, so that an older tree is measured the same way)."""
     code = ("import importlib.util, json, sys\n"
             f"spec = importlib.util.spec_from_file_location('_bench_gui', {str(Path(__file__))!r})\n"
             "m = importlib.util.module_from_spec(spec); spec.loader.exec_module(m)\n"
-            f"print('RESULT' + json.dumps(m.measure({seconds!r}, {layout!r}, {gather_ms!r})))\n")
+            f"print('RESULT' + json.dumps(m.measure({seconds!r}, {layout!r}, {gather_ms!r}, {sessions!r})))\n")
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     out = subprocess.run([sys.executable, "-c", code], cwd=tree, env=env, check=True, capture_output=True,
                          text=True, timeout=_TIMEOUT_S).stdout
     return json.loads(next(line for line in out.splitlines() if line.startswith("RESULT"))[len("RESULT"):])
 
 
-def measure_against(rev: str, seconds: float, layout: str, gather_ms: float | None = None) -> dict:
+def measure_against(rev: str, seconds: float, layout: str, gather_ms: float | None = None, sessions: int = 0) -> dict:
     """The figures of the tree at git revision ``rev`` and of this checkout, each in its own process."""
     from app.benchmarks.startup import extract_revision
 
     with tempfile.TemporaryDirectory(prefix="glove-rehab-gui-") as tmp:
         tree = extract_revision(rev, Path(tmp))
-        return {rev: _measure_in_child(tree, seconds, layout, gather_ms),
-                "now": _measure_in_child(ROOT, seconds, layout, gather_ms)}
+        return {rev: _measure_in_child(tree, seconds, layout, gather_ms, sessions),
+                "now": _measure_in_child(ROOT, seconds, layout, gather_ms, sessions)}
 
 
 def _row(name: str, x: dict) -> str:
@@ -328,15 +337,15 @@ def _print_one(r: dict, label: str) -> None:
 
 def run(args: argparse.Namespace) -> int:
     if args.against:
-        both = measure_against(args.against, args.seconds, args.layout, args.gather_ms)
+        both = measure_against(args.against, args.seconds, args.layout, args.gather_ms, args.sessions)
         r = both["now"]
     else:
-        both, r = None, measure(args.seconds, args.layout, args.gather_ms)
+        both, r = None, measure(args.seconds, args.layout, args.gather_ms, args.sessions)
     if args.json:
         print(json.dumps(both if both is not None else r, indent=1))
         return 0
     print(f"GUI benchmark: simulated {r['layout']} glove at 100 Hz, real time, Qt platform {r['platform']}, "
-          f"{r['seconds_per_view']:g} s per view")
+          f"{r['seconds_per_view']:g} s per view, the patient with {r.get('sessions_before', 0)} sessions before")
     if both is not None:
         _print_one(both[args.against], f"at {args.against}")
     _print_one(r, "now")
