@@ -39,23 +39,25 @@ from glove.hand import Hand, default_hand
 from glove.joints import DIGIT_SEGMENTS, DIGITS, SEGMENT_INDEX
 from glove.kinematics import forward
 
+# The projected fallback's colours (no OpenGL): a thick-line figure over a see-through palm.
 BONE_RGBA = (0.86, 0.62, 0.45, 1.0)  # skin, a shade darker than the palm so the fingers stand out on it
 PALM_RGBA = (0.96, 0.82, 0.68, 0.75)  # see-through enough that fingers folded under it (a fist) show
 JOINT_RGBA = (0.20, 0.25, 0.35, 1.0)
 BACKGROUND_RGB = (246, 246, 242)
 
-# The camera: above the back of the hand, on the thumb side and a little towards the wrist, so the fingers
-# point away from the viewer and a fist shows the knuckles and the folded fingers rather than a pile of bones.
+# The camera: above the back of the hand and behind the wrist, a little to the thumb side, where the patient's
+# own eyes are: the fingers point away from the viewer, and a fist shows the knuckles and the folded fingers.
 CAMERA_ELEVATION_DEG = 50.0
 # Around the palm z (dorsal) axis from its x (distal) axis: 90 is the thumb side, 180 the wrist (a right
-# hand's; a left hand's camera is its mirror image, -150).
+# hand's; a left hand's camera is its mirror image, -165).
 CAMERA_AZIMUTH_DEG = 165.0
 CAMERA_FOV_DEG = 30.0  # narrow: less perspective, so the thumb nearest the camera is not drawn oversized
 FIT_MARGIN = 0.92  # of the bounding sphere of the open and the closed hand (a loose bound): the hand fills the view
 
 
 def hand_lines(hand: Hand, angles_rad: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Segments to draw for one posture (20,), in mm in the palm frame.
+    """Segments of one posture (20,), in mm in the palm frame: what the projected fallback draws and what the
+    camera is fitted to.
 
     Returns ``(bones (2B, 3), palm (P, 3), joints (M, 3))``: bones as pairs of points (``GLLinePlotItem``
     mode ``lines``), the palm outline as a closed polygon (wrist, thumb base, index, middle, ring and little
@@ -75,11 +77,6 @@ def hand_lines(hand: Hand, angles_rad: np.ndarray) -> tuple[np.ndarray, np.ndarr
     palm = np.asarray([wrist] + knuckles)  # wrist, thumb base, index ... little knuckles
     joints = np.vstack([origin[1:], tips])
     return np.asarray(bones), palm, joints
-
-
-def palm_faces(n_outline: int) -> np.ndarray:
-    """Triangles (n-2, 3) fanning a convex outline of ``n_outline`` points from its first (the wrist)."""
-    return np.array([[0, i, i + 1] for i in range(1, n_outline - 1)], dtype=np.int32)
 
 
 def camera_for(hand: Hand, aspect: float = 1.0) -> tuple[np.ndarray, float]:
