@@ -20,7 +20,7 @@ from PySide6.QtWidgets import (
 
 from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
-from app.engine.calibration_task import CalibrationTask
+from app.engine.calibration_task import CalibrationTask, sentences
 from app.engine.events import CalibrationDone, CalibrationStepBegan
 from app.style import MARKS
 from app.widgets.step_picture import StepPicture
@@ -80,7 +80,8 @@ class StepRow(QFrame):
         key = "ok" if not problems else "problem"
         shape, word, colour = MARKS[key]
         word = QCoreApplication.translate("marks", word)
-        body = "" if not problems else ": " + "; ".join(problems[:3]) + (" …" if len(problems) > 3 else "")
+        # Each problem is a sentence: joined as sentences ("... 12 degrees. Keep ..."), never "degrees).;".
+        body = "" if not problems else ": " + sentences(problems[:3]) + (" …" if len(problems) > 3 else "")
         self.verdict.setText(f"<span style='color:{colour}; font-weight:bold'>{shape} {word}</span>{body}")
 
 
@@ -187,8 +188,8 @@ class CalibrationView(QWidget):
             self.result.setText(self.tr("⚠ Calibration stored, but some steps should be repeated when you can "
                                         "(see above)."))
         else:
-            extra = "; ".join(done.problems)
-            self.result.setText("✖ " + self.tr("Calibration not stored.") + " " + (extra + ". " if extra else "")
+            extra = sentences(done.problems)
+            self.result.setText("✖ " + self.tr("Calibration not stored.") + " " + (extra + " " if extra else "")
                                 + self.tr("Repeat the steps marked Repeat, then press Start calibration."))
         self.ctx.data_changed.emit()
 

@@ -1,10 +1,20 @@
 """Live joints: any of the 20 joints over a scrolling window, in degrees, from the ring buffer.
 
-Drawing is bounded whatever the stream: the timer copies only the window shown, curves clip to the view
-and downsample (peak mode keeps the extremes of a fast movement), and nothing is drawn when no new sample
-came. With 20 curves pyqtgraph's own auto-range (the bounds of every curve, every frame) cost more than the
-drawing, so the vertical range is set here from the samples already in hand, in steps of 10 degrees so that
-it does not twitch; the finite check is skipped when the window holds no missing sample.
+Drawing is bounded whatever the stream: the timer copies only the window shown (so nothing is left to clip
+to the view), the curves are thinned to one lowest and one highest sample per pixel column
+(:func:`peak_decimate`, all joints in one numpy pass, the extremes of a fast movement kept), and nothing is
+drawn when no new sample came. Each curve is a bare ``PlotCurveItem`` (a ``PlotDataItem``'s own downsampling
+and bookkeeping cost more than its drawing, twenty times a frame), and the scene keeps no spatial index
+(every curve's bounds change on every frame, so an index is rebuilt, never used). With 20 curves pyqtgraph's
+own auto-range (the bounds of every curve, every frame) cost more than the drawing, so the vertical range is
+set here from the samples already in hand, in steps of 10 degrees so that it does not twitch; the finite
+check is skipped when the window holds no missing sample.
+
+The time axis stands still: it reads seconds before now (0 at the right, the newest sample), and each curve
+and band is drawn shifted by the newest sample's time (``setPos``) while its data keep their own times.
+A scrolling axis re-made its ticks, its grid and their texts on every frame, a third of the frame's cost
+under software rendering; the legend is drawn from a cached picture for the same reason. The names at the
+curves' ends are spread apart vertically where they would overlap (:mod:`app.widgets.curve_labels`).
 
 Every joint angle comes with its standard deviation (``angles_sd_rad``, carried by the ring buffer). A joint
 whose SD over the window shown (its median) exceeds :data:`glove.solver.uncertainty.ESTIMATED_SD_RAD` is an
@@ -18,9 +28,11 @@ from __future__ import annotations
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QRectF, Qt
 from PySide6.QtWidgets import (
     QComboBox,
+    QGraphicsItem,
+    QGraphicsScene,
     QHBoxLayout,
     QLabel,
     QListWidget,
@@ -33,6 +45,7 @@ from PySide6.QtWidgets import (
 from app import settings as keys
 from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
+from app.widgets.curve_labels import place_labels
 from glove.hand_model.joints import DIGIT_JOINTS, DIGITS, JOINT_INDEX, JOINT_NAMES
 from glove.solver.uncertainty import is_estimated
 
@@ -80,6 +93,41 @@ def short_label(name: str) -> str:
     return f"{digit_word(parts[0])} {parts[1].upper()}" + (" abd" if parts[-1] == "abd" else "")
 
 
+def peak_decimate(t: np.ndarray, values: np.ndarray, max_points: int) -> tuple[np.ndarray, np.ndarray]:
+    """At most about ``max_points`` samples of curves ``values`` (k, n) over times ``t`` (n,): where there
+    are more, each run of ``ds`` samples gives its lowest and its highest value (at the run's first and last
+    time), so that a curve drawn from them covers the same vertical extent per pixel column; the samples
+    after the last whole run are kept as they are. Returns ``(t (m,), values (k, m))``."""
+    n = t.size
+    if n <= max_points or max_points < 4:
+        return t, values
+    ds = -(-n // (max_points // 2))  # ceil
+    m = n // ds
+    whole = values[:, : m * ds].reshape(values.shape[0], m, ds)
+    pairs = np.empty((values.shape[0], m, 2))
+    pairs[:, :, 0] = whole.min(axis=2)
+    pairs[:, :, 1] = whole.max(axis=2)
+    runs = t[: m * ds].reshape(m, ds)[:, [0, -1]]
+    return np.r_[runs.ravel(), t[m * ds:]], np.hstack([pairs.reshape(values.shape[0], 2 * m), values[:, m * ds:]])
+
+
+class _Curve(pg.PlotCurveItem):
+    """A joint's curve whose bounding rectangle the view gives (every curve's extent from one numpy pass
+    over the window) instead of pyqtgraph working it out from the data, with pixel padding, several times
+    a frame per curve (a fifth of the live view's frame)."""
+
+    _extent = QRectF()
+
+    def set_extent(self, x0: float, x1: float, y0: float, y1: float) -> None:
+        """The data's extent (data units), before :meth:`setData`."""
+        self.prepareGeometryChange()  # the old extent repainted too
+        pad_x, pad_y = 0.01 * (x1 - x0) + 1e-6, 0.02 * (y1 - y0) + 0.5  # the pen's width, in data units
+        self._extent = QRectF(x0 - pad_x, y0 - pad_y, x1 - x0 + 2 * pad_x, y1 - y0 + 2 * pad_y)
+
+    def boundingRect(self) -> QRectF:
+        return self._extent
+
+
 class LiveJointsView(QWidget):
     """The live joints page: the chosen joints' angles over a scrolling window, estimated ones in an SD band."""
 
@@ -122,11 +170,15 @@ class LiveJointsView(QWidget):
         self.plot = pg.PlotWidget()
         self.plot.setBackground("w")
         self.plot.setLabel("left", self.tr("angle"), units="°")
-        self.plot.setLabel("bottom", self.tr("time"), units="s")
+        self.plot.setLabel("bottom", self.tr("time before now"), units="s")
         self.plot.showGrid(x=True, y=True, alpha=0.2)
-        self.plot.setClipToView(True)
-        self.plot.setDownsampling(auto=True, mode="peak")
+        # No clipping to the view: the data handed over are the window shown, and pyqtgraph's clipping
+        # ignores the curves' shift (setPos), so it would cut what is shown.
+        self.plot.setClipToView(False)
+        self.plot.scene().setItemIndexMethod(QGraphicsScene.ItemIndexMethod.NoIndex)
         self.plot.addLegend(offset=(10, 5))
+        # Redrawn from a picture unless an entry changes (the curves under it change on every frame).
+        self.plot.getPlotItem().legend.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
         self.plot.setMouseEnabled(x=False, y=True)
         self.plot.enableAutoRange(x=False, y=False)
         self._y_range: tuple[float, float] | None = None
@@ -134,7 +186,7 @@ class LiveJointsView(QWidget):
         self._auto_y = True
         self.plot.getViewBox().sigRangeChangedManually.connect(self._manual_y)
         self.window_combo.currentIndexChanged.connect(self._reset_y)
-        self.curves: dict[str, pg.PlotDataItem] = {}
+        self.curves: dict[str, _Curve] = {}
         top = QHBoxLayout()
         top.addWidget(self.connect_button)
         top.addWidget(QLabel(self.tr("Show:")))
@@ -147,6 +199,7 @@ class LiveJointsView(QWidget):
         layout.addWidget(self.joint_list)
         layout.addLayout(right, 1)
         self._last_written = -1
+        self._fix_x()
         self._rebuild_curves()
 
     def _manual_y(self, *_args) -> None:
@@ -154,6 +207,20 @@ class LiveJointsView(QWidget):
 
     def _reset_y(self, *_args) -> None:
         self._auto_y, self._y_range, self._last_written = True, None, -1
+        self._fix_x()
+
+    def _fix_x(self) -> None:
+        """The time axis for the window chosen: from ``-window`` s to now, and room right of now for the
+        longest name at the curves' ends (at least 12 % of the window)."""
+        window = float(self.window_combo.currentData())
+        widest = max((label.boundingRect().width() for label in getattr(self, "labels", {}).values()), default=0.0)
+        plot_px = self.plot.getPlotItem().getViewBox().width()
+        room = widest + 8.0
+        margin = max(0.12 * window, window * room / max(plot_px - room, 1.0))
+        rng = (-window, margin)
+        if rng != getattr(self, "_x_range", None):
+            self._x_range = rng
+            self.plot.setXRange(*rng, padding=0)
 
     def _fit_y(self, deg: np.ndarray) -> None:
         """Vertical range from the plotted samples (n, k) degrees, rounded out to 10 degrees."""
@@ -194,11 +261,11 @@ class LiveJointsView(QWidget):
             band.setVisible(False)
             self.plot.addItem(band)
             self.bands[name] = band
-            curve = self.plot.plot(pen=pg.mkPen(colour, width=1), name=joint_label(name))
-            curve.setClipToView(True)
-            curve.setDownsampling(auto=True, method="peak")
+            curve = _Curve(pen=pg.mkPen(colour, width=1), name=joint_label(name), antialias=False)
+            self.plot.addItem(curve)
             self.curves[name] = curve
             label = pg.TextItem(short_label(name), color=colour, anchor=(0, 0.5))
+            label.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)  # moved every frame, not re-made
             self.plot.addItem(label)
             self.labels[name] = label
             self.estimated[name] = False
@@ -259,17 +326,26 @@ class LiveJointsView(QWidget):
         # A joint is estimated when its typical SD over the window exceeds the threshold (or is unknown).
         typical = np.median(sd[:, columns], axis=0)  # NaN when any SD is unknown: estimated
         step = max(1, -(-t.size // BAND_POINTS))  # ceil: at most BAND_POINTS (+ the newest) a side
-        for row, s_row, est, (name, curve) in zip(deg, sd_deg, is_estimated(typical), self.curves.items()):
-            curve.setData(t, row, skipFiniteCheck=finite)
-            self.labels[name].setPos(float(t[-1]), float(row[-1]))
+        now = float(t[-1])
+        ends = []
+        t_drawn, deg_drawn = peak_decimate(t, deg, 2 * max(1, int(self.plot.getPlotItem().getViewBox().width())))
+        with np.errstate(invalid="ignore"):  # an all-NaN joint: no extent, nothing drawn
+            lows, highs = np.nanmin(deg, axis=1), np.nanmax(deg, axis=1)
+        for row, drawn, s_row, est, low, high, (name, curve) in zip(deg, deg_drawn, sd_deg, is_estimated(typical),
+                                                                   lows, highs, self.curves.items()):
+            curve.set_extent(float(t[0]), float(t[-1]), float(low), float(high))
+            curve.setData(t_drawn, drawn, skipFiniteCheck=finite)
+            curve.setPos(-now, 0.0)  # drawn against the still axis: seconds before now
+            ends.append(float(row[-1]))
             self._mark_estimated(name, bool(est))
             if est:
                 self._draw_band(name, t, row, s_row, step)
-        self.plot.setXRange(max(0.0, t[-1] - window), max(window, t[-1]) + 0.12 * window, padding=0)
+                self.bands[name].setPos(-now, 0.0)
         bands = [deg] + [np.stack([row - s_row, row + s_row]) for row, s_row, (name, _c) in
                          zip(deg, sd_deg, self.curves.items()) if self.estimated[name]]
         self._fit_y(np.vstack(bands) if len(bands) > 1 else deg)  # a band in view too
-
+        self._fix_x()  # a name may have grown ("estimated") or the plot changed size
+        place_labels(self.plot.getPlotItem().getViewBox(), list(self.labels.values()), 0.0, ends)
 
     def _draw_band(self, name: str, t: np.ndarray, deg: np.ndarray, sd_deg: np.ndarray, step: int) -> None:
         """The +/- 1 SD band of one joint as one closed polygon, thinned to every ``step``-th sample (the last

@@ -16,6 +16,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from glove.calibration.session import calibrate_session, save_calibration
     from glove.files.recording import RecordingError, load
+    from glove.hand_model.joints import segment_display_name
 
     try:
         rec = load(args.inp)
@@ -49,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(f"wrote {args.out}: {'good' if report.ok else 'repeat the steps below'}")
         for imu in summary["imus"]:
-            print(f"  {imu['segment']:<18} gyro bias {imu['gyr_bias_dps']} deg/s, accel residual "
+            print(f"  {segment_display_name(imu['segment']):<28} gyro bias {imu['gyr_bias_dps']} deg/s, accel residual "
                   f"{imu['acc_residual_m_s2']} m/s², field residual {imu['mag_residual_uT']} µT")
         for p in report.problems:
             print(f"  problem: {p}")
