@@ -217,6 +217,11 @@ class MainWindow(QMainWindow):
     def current_view(self) -> QWidget:
         return self.views[self.stack.currentIndex()]
 
+    def current_scroll_area(self) -> QScrollArea:
+        """The scroll area the current view sits in (its page may hold a footer beside it: :func:`scrolling`)."""
+        page = self.stack.currentWidget()
+        return page if isinstance(page, QScrollArea) else page.findChild(QScrollArea)
+
     def _patient_changed(self, _pid, name: str) -> None:
         self.patient_label.setText(self.tr("Patient:\n{name}").format(name=name) if name
                                    else self.tr("No patient chosen"))

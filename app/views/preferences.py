@@ -154,11 +154,21 @@ class PreferencesDialog(QDialog):
         keys.write(s, keys.UI_TEXT_SCALE, self.text_scale_spin.value())
         keys.write(s, keys.UI_HIGH_CONTRAST, int(self.contrast_check.isChecked()))
         apply_settings_style(QApplication.instance(), s)
-        self.adjustSize()  # the dialog grows (or shrinks) with its text
+        self._fit()  # the dialog grows (or shrinks) with its text
         self.changed.emit()
 
+    def _fit(self) -> None:
+        """The dialog's size for its text: its size hint, and the height its wrapped labels need at the width
+        it then has (the size hint takes them at another width)."""
+        self.adjustSize()
+        layout = self.layout()
+        if layout.hasHeightForWidth():
+            needed = layout.totalHeightForWidth(self.width())
+            if needed > self.height():
+                self.resize(self.width(), needed)
+
     def showEvent(self, event) -> None:
-        self.adjustSize()  # the text size may have changed since the dialog was made
+        self._fit()  # the text size may have changed since the dialog was made
         super().showEvent(event)
 
     def test_voice(self) -> None:

@@ -120,11 +120,15 @@ class SessionView(QWidget):
         QShortcut(QKeySequence(Qt.Key.Key_Escape), self, self.ask_stop)
         self.stop_box: QMessageBox | None = None
         # Three rows (what, the controls, their keys), so that at 200 % text each still fits the window.
+        # The sets box is shown when today's plan asks for sets (prepare): a session of one set, the usual one,
+        # keeps the row as short as it was, which 200 % text needs.
+        self.sets_label = QLabel(self.tr("Sets:"))
         top = QHBoxLayout()
-        for w in (QLabel(self.tr("Exercise:")), self.protocol_combo, QLabel(self.tr("Sets:")), self.sets_spin,
+        for w in (QLabel(self.tr("Exercise:")), self.protocol_combo, self.sets_label, self.sets_spin,
                   QLabel(self.tr("Repetitions:")), self.reps_spin):
             top.addWidget(w)
         top.addStretch(1)
+        self._show_sets()
         controls = QHBoxLayout()
         controls.addWidget(self.start_button)
         controls.addWidget(self.pause_button)
@@ -285,6 +289,12 @@ class SessionView(QWidget):
             self.protocol_combo.setCurrentIndex(i)
         self.sets_spin.setValue(sets)
         self.reps_spin.setValue(reps)
+        self._show_sets()
+
+    def _show_sets(self) -> None:
+        """The sets box only when there are sets to run (more than one)."""
+        for w in (self.sets_label, self.sets_spin):
+            w.setVisible(self.sets_spin.value() > 1)
 
     def _lay_flat(self, side: str) -> str:
         """The instruction to lay today's hand (``left`` or ``right``) flat, the hand in words."""

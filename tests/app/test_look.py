@@ -78,7 +78,7 @@ def look_at_every_view(window, qtbot, screenshot, prefix: str) -> dict[str, list
         qtbot.wait(50)
         name = f"{prefix}-{i + 1}-{view.title.lower().replace(' ', '-')}"
         screenshot(window, name)
-        viewport = window.stack.currentWidget().viewport()
+        viewport = window.current_scroll_area().viewport()
         if view.height() > viewport.height() or view.width() > viewport.width():
             screenshot(view, f"{name}-scrolled")  # the whole view, to look at what scrolling shows
         problems[view.title] = cut_off(window)
@@ -98,7 +98,7 @@ def look_at_every_view(window, qtbot, screenshot, prefix: str) -> dict[str, list
     problems["Exercise (hold)"] = cut_off(window)
     for w in (view.stop_button, view.pause_button, *view.key_hints.values(), view.cue_label, view.countdown_label):
         assert w.isVisible(), w.text()
-    viewport = window.stack.currentWidget().viewport()
+    viewport = window.current_scroll_area().viewport()
     assert view.width() <= viewport.width() and view.height() <= viewport.height(), "the exercise view scrolls"
     view.stop_session()
     qtbot.waitUntil(lambda: not window.ctx.engine.running, timeout=10000)
