@@ -29,7 +29,7 @@ import subprocess
 import sys
 from typing import Callable
 
-from PySide6.QtCore import QLocale, QObject, QThread, Signal, Slot
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QLocale, QObject, QThread, Signal, Slot
 
 from app import settings as keys
 
@@ -50,6 +50,11 @@ def volume_fraction(percent: int) -> float:
 def rate_fraction(step: int) -> float:
     """``SPEECH_RATE`` (-10 slow .. 10 fast, 0 the voice's own) as the -1..1 rate of a backend."""
     return min(max(float(step), -10.0), 10.0) / 10.0
+
+
+def _tr(text: str) -> str:
+    """``text`` (context ``speech``) in the window's language: the reasons are shown in the settings dialog."""
+    return QCoreApplication.translate("speech", text)
 
 
 def speech_language(settings) -> str:
@@ -82,7 +87,8 @@ class SpeechBackend:
     name = "none"
 
     def unavailable_reason(self) -> str:
-        """Why this backend cannot speak on this machine; empty when it can."""
+        """Why this backend cannot speak on this machine, in the window's language (shown in the settings);
+        empty when it can."""
         return ""
 
     def speak(self, text: str, language: str) -> None:
@@ -106,11 +112,11 @@ class SpeechBackend:
 class SilentBackend(SpeechBackend):
     """No speech on this machine; ``reason`` says why."""
 
-    def __init__(self, reason: str = "spoken cues are switched off for this run"):
+    def __init__(self, reason: str = QT_TRANSLATE_NOOP("speech", "spoken cues are switched off for this run")):
         self.reason = reason
 
     def unavailable_reason(self) -> str:
-        return self.reason
+        return _tr(self.reason)
 
     def speak(self, text: str, language: str) -> None:
         pass
@@ -134,7 +140,7 @@ class EspeakBackend(SpeechBackend):
         self._process: subprocess.Popen | None = None
 
     def unavailable_reason(self) -> str:
-        return "" if self.program else "the espeak-ng program is not installed"
+        return "" if self.program else QCoreApplication.translate("speech", "the espeak-ng program is not installed")
 
     def voices(self) -> set[str]:
         """The language codes espeak-ng has voices for (``de``, ``en-gb``, ``es``, ...), lower case."""
@@ -222,7 +228,8 @@ class QtSpeechBackend(SpeechBackend):
 
     def unavailable_reason(self) -> str:
         if self.engine is None:
-            return "Qt's text-to-speech (PySide6-Addons) is not installed or has no engine"
+            return QCoreApplication.translate("speech", "Qt's text-to-speech (PySide6-Addons) is not installed or "
+                                                        "has no engine")
         return ""
 
     def _speech(self):
@@ -290,8 +297,8 @@ def default_backend(choice: str | None = None, platform: str = sys.platform) -> 
         backend = makers[name]()
         if not backend.unavailable_reason():
             return backend
-    return SilentBackend("no speech on this machine: install espeak-ng, or Qt's text-to-speech "
-                         "(pip install 'glove-rehab[speech]')")
+    return SilentBackend(QT_TRANSLATE_NOOP("speech", "no speech on this machine: install espeak-ng, or Qt's "
+                                                     "text-to-speech (pip install 'glove-rehab[speech]')"))
 
 
 class _SpeechWorker(QObject):

@@ -520,7 +520,8 @@ def describe_game(r: SessionSummary) -> str:
     g = r.game
     if g is None:
         return ""
-    return f"score {g['score']}, {g['caught']} of {g['targets']} notes caught"
+    return translate("summaries", "score {score}, {caught} of {targets} notes caught").format(
+        score=g["score"], caught=g["caught"], targets=g["targets"])
 
 
 def describe_angle(v: Value | None, digits: int = 0) -> str:

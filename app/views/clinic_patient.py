@@ -63,18 +63,18 @@ class ClinicPatientWindow(QWidget):
         self.copy = None
         self.ctx: AppContext | None = None
         self.progress = None
-        self.setWindowTitle(f"Glove Rehab: {code} {name} (clinic)")
+        self.setWindowTitle(self.tr("Glove Rehab: {code} {name} (clinic)").format(code=code, name=name))
         heading = QLabel(f"{code}  {name}")
         heading.setObjectName("heading")
-        self.status = QLabel("Reading this patient's sessions from the clinic server…")
+        self.status = QLabel(self.tr("Reading this patient's sessions from the clinic server…"))
         self.status.setWordWrap(True)
-        self.status.setAccessibleName("patient window status")
-        self.program_button = QPushButton("Home &program…")
-        self.program_button.setToolTip("Set or change this patient's home program; it reaches their home at its "
-                                       "next upload (Alt+P)")
+        self.status.setAccessibleName(self.tr("patient window status"))
+        self.program_button = QPushButton(self.tr("Home &program…"))
+        self.program_button.setToolTip(self.tr("Set or change this patient's home program; it reaches their home "
+                                               "at its next upload (Alt+P)"))
         self.program_button.setEnabled(False)
         self.program_button.clicked.connect(self.edit_program)
-        self.close_button = QPushButton("&Close")
+        self.close_button = QPushButton(self.tr("&Close"))
         self.close_button.clicked.connect(self.close)
         top = QHBoxLayout()
         top.addWidget(heading, 1)
@@ -87,7 +87,8 @@ class ClinicPatientWindow(QWidget):
                           context=self)
 
     def _copy_failed(self, message: str) -> None:
-        self.status.setText(f"✖ Cannot read this patient from the clinic server: {message}")
+        self.status.setText("✖ " + self.tr("Cannot read this patient from the clinic server: {error}").format(
+            error=message))
 
     def _show_copy(self, copy) -> None:
         from app.views.progress import ProgressView
@@ -99,9 +100,13 @@ class ClinicPatientWindow(QWidget):
         self.body.addWidget(self.progress, 1)
         self.progress.reload()
         self.program_button.setEnabled(True)
-        self.status.setText(f"{copy.sessions} session{'s' if copy.sessions != 1 else ''} from the clinic server, "
-                            "as uploaded by the patient's home. A program you save here reaches the home at its "
-                            "next upload.")
+        # Singular and plural by hand: English, German and Spanish all have just these two forms.
+        if copy.sessions == 1:
+            sessions = self.tr("1 session from the clinic server, as uploaded by the patient's home.")
+        else:
+            sessions = self.tr("{n} sessions from the clinic server, as uploaded by the patient's home.").format(
+                n=copy.sessions)
+        self.status.setText(sessions + " " + self.tr("A program you save here reaches the home at its next upload."))
 
     def edit_program(self) -> None:
         """The home program editor, saving to the server (and to this window's copy)."""
@@ -117,7 +122,7 @@ class ClinicPatientWindow(QWidget):
         editor = ProgramEditor(ctx, store=store, parent=self)
         editor.setWindowModality(Qt.WindowModality.WindowModal)
         editor.accepted.connect(lambda: self.status.setText(
-            "The program is saved on the clinic server; it reaches the patient's home at its next upload."))
+            self.tr("The program is saved on the clinic server; it reaches the patient's home at its next upload.")))
         editor.open()
         self.editor = editor
 

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
 from PySide6.QtGui import QKeySequence, QShortcut
 from PySide6.QtWidgets import QFrame, QHBoxLayout, QLabel, QPushButton, QSpinBox, QVBoxLayout, QWidget
 
@@ -28,6 +28,7 @@ from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
 from app.engine.events import RecordingStopped, SessionEnded, SessionStarted
 from app.engine.game_task import GameTask
+from app.i18n import number
 from assessment.games import Difficulty, TargetJudged, judged_joints
 from assessment.games.notes import DEFAULT_TARGETS
 from assessment.protocols import CalibrationFailed, CalibrationRestarted, Cue, Paused
@@ -38,10 +39,34 @@ PAST_S = 4.0  # of the hand's closing shown behind the "now" line, s
 AHEAD_S = 8.0  # of the track shown ahead of it, s
 NOTE_HEIGHT_DEG = 18.0  # a note box from the closing it asks for upwards: room to close more
 JUDGED_COLS = [JOINT_INDEX[j] for j in judged_joints()]
-# A judged note: its mark, its word, and a colour as a third cue only.
-GRADE_MARKS = {"hit": ("✔", "caught", "#1b7f3b"), "late": ("◐", "late", "#a15c00"),
-               "close": ("◔", "almost", "#555555"), "miss": ("✖", "missed", "#b00020")}
+# A judged note: its mark, its word, and a colour as a third cue only (the words translated where shown).
+GRADE_MARKS = {"hit": ("✔", QT_TRANSLATE_NOOP("GameView", "caught"), "#1b7f3b"),
+               "late": ("◐", QT_TRANSLATE_NOOP("GameView", "late"), "#a15c00"),
+               "close": ("◔", QT_TRANSLATE_NOOP("GameView", "almost"), "#555555"),
+               "miss": ("✖", QT_TRANSLATE_NOOP("GameView", "missed"), "#b00020")}
+# The same word said on its own, capitalised (a word of its own: capitals differ between languages).
+GRADE_SAID = {"hit": QT_TRANSLATE_NOOP("GameView", "Caught"), "late": QT_TRANSLATE_NOOP("GameView", "Late"),
+              "close": QT_TRANSLATE_NOOP("GameView", "Almost"), "miss": QT_TRANSLATE_NOOP("GameView", "Missed")}
 WAITING_MARK = ("♪", "", "#1f5fbf")
+# What the patient is asked to do now, a shape and a word, by cue step.
+STEP_WORDS = {"calibrate": "◌ " + QT_TRANSLATE_NOOP("GameView", "Keep still"),
+              "settle": "○ " + QT_TRANSLATE_NOOP("GameView", "Relax"),
+              "hold": "■ " + QT_TRANSLATE_NOOP("GameView", "Hold"),
+              "release": "○ " + QT_TRANSLATE_NOOP("GameView", "Open your hand"),
+              "rest": "○ " + QT_TRANSLATE_NOOP("GameView", "Get ready")}
+
+
+def _tr(text: str) -> str:
+    return QCoreApplication.translate("GameView", text)
+
+
+def _step_words(step: str) -> str | None:
+    """The shape and word of a cue step in the window's language (None for a step without one)."""
+    said = STEP_WORDS.get(step)
+    if said is None:
+        return None
+    shape, word = said.split(" ", 1)
+    return f"{shape} {_tr(word)}"
 
 
 def load_difficulty(db_path: Path, patient_id: int, hand: str) -> Difficulty:
@@ -55,8 +80,9 @@ def load_difficulty(db_path: Path, patient_id: int, hand: str) -> Difficulty:
 
 def describe_difficulty(d: Difficulty) -> str:
     """The difficulty in words: ``"Targets set from your last 5 sessions: close your hand by 35° ..."``."""
-    return (f"{d.basis}: close your hand by {np.degrees(d.required_flexion_rad):.0f}° "
-            f"within {d.move_s:.1f} s of each note.")
+    return QCoreApplication.translate("GameView", "{basis}: close your hand by {degrees}° within {seconds} s of "
+                                                  "each note.").format(
+        basis=d.basis, degrees=f"{np.degrees(d.required_flexion_rad):.0f}", seconds=number(d.move_s, 1))
 
 
 @dataclass
@@ -81,19 +107,20 @@ class GameView(QWidget):
     def __init__(self, ctx: AppContext, parent: QWidget | None = None):
         super().__init__(parent)
         self.ctx = ctx
+        self.title = self.tr("Game")
         self.setObjectName("patient")
-        heading = QLabel("Catch the notes")
+        heading = QLabel(self.tr("Catch the notes"))
         heading.setObjectName("heading")
         self.targets_spin = QSpinBox()
         self.targets_spin.setRange(3, 30)
         self.targets_spin.setValue(DEFAULT_TARGETS)
-        self.targets_spin.setAccessibleName("notes")
+        self.targets_spin.setAccessibleName(self.tr("notes"))
         # Space is the game's key: the box takes it only when clicked into.
         self.targets_spin.setFocusPolicy(Qt.FocusPolicy.ClickFocus)
-        self.start_button = QPushButton("Start  ▶   (Space)")
+        self.start_button = QPushButton(self.tr("Start  ▶   (Space)"))
         self.start_button.setObjectName("primary")
         self.start_button.clicked.connect(lambda _checked=False: self.space())
-        self.stop_button = QPushButton("Stop  ■   (Esc)")
+        self.stop_button = QPushButton(self.tr("Stop  ■   (Esc)"))
         self.stop_button.setObjectName("primary")
         self.stop_button.clicked.connect(self.stop_game)
         QShortcut(QKeySequence(Qt.Key.Key_Space), self, self.space)
@@ -101,7 +128,7 @@ class GameView(QWidget):
         top = QHBoxLayout()
         top.addWidget(heading)
         top.addSpacing(20)
-        top.addWidget(QLabel("Notes:"))
+        top.addWidget(QLabel(self.tr("Notes:")))
         top.addWidget(self.targets_spin)
         top.addStretch(1)
         top.addWidget(self.start_button)
@@ -109,22 +136,22 @@ class GameView(QWidget):
 
         self.basis_label = QLabel("")
         self.basis_label.setWordWrap(True)
-        self.basis_label.setAccessibleName("difficulty")
-        self.feedback_label = QLabel("Press Space to start")
+        self.basis_label.setAccessibleName(self.tr("difficulty"))
+        self.feedback_label = QLabel(self.tr("Press Space to start"))
         self.feedback_label.setObjectName("cue")
-        self.feedback_label.setAccessibleName("feedback")
+        self.feedback_label.setAccessibleName(self.tr("feedback"))
         self.feedback_label.setWordWrap(True)  # never cut by the score beside it (long words, large text)
-        self.cue_label = QLabel("Sit comfortably with your forearm on the table and the glove on.")
+        self.cue_label = QLabel(self.tr("Sit comfortably with your forearm on the table and the glove on."))
         self.cue_label.setWordWrap(True)
-        self.cue_label.setAccessibleName("instruction")
+        self.cue_label.setAccessibleName(self.tr("instruction"))
         self.score_label = QLabel("")
         self.score_label.setObjectName("countdown")
-        self.score_label.setAccessibleName("score")
+        self.score_label.setAccessibleName(self.tr("score"))
         self.caught_label = QLabel("")
-        self.caught_label.setAccessibleName("notes caught")
+        self.caught_label.setAccessibleName(self.tr("notes caught"))
         self.summary_label = QLabel("")
         self.summary_label.setWordWrap(True)
-        self.summary_label.setAccessibleName("summary")
+        self.summary_label.setAccessibleName(self.tr("summary"))
         self.summary_label.setVisible(False)
         # --- the track ---
         self.track = pg.PlotWidget()
@@ -132,24 +159,24 @@ class GameView(QWidget):
         self.track.setMouseEnabled(x=False, y=False)
         self.track.enableAutoRange(x=False, y=False)
         self.track.setYRange(-10, 100, padding=0)
-        self.track.setLabel("left", "closing of your fingers", units="°")
+        self.track.setLabel("left", self.tr("closing of your fingers"), units="°")
         self.track.setMinimumHeight(260)
-        self.track.setLabel("bottom", "time", units="s")
+        self.track.setLabel("bottom", self.tr("time"), units="s")
         self.track.showGrid(y=True, alpha=0.2)
         self.now_line = pg.InfiniteLine(angle=90, pen=pg.mkPen("#222222", width=3))
         self.track.addItem(self.now_line)
-        self.now_text = pg.TextItem("now", color="#222222", anchor=(0.5, 0))
+        self.now_text = pg.TextItem(self.tr("now"), color="#222222", anchor=(0.5, 0))
         self.track.addItem(self.now_text)
         self.required_line = pg.InfiniteLine(angle=0, pen=pg.mkPen("#1f5fbf", width=2))
         self.track.addItem(self.required_line)
-        self.required_text = pg.TextItem("close to here", color="#1f5fbf", anchor=(1, 1))
+        self.required_text = pg.TextItem(self.tr("close to here"), color="#1f5fbf", anchor=(1, 1))
         self.track.addItem(self.required_text)
         self.hand_curve = self.track.plot(pen=pg.mkPen("#1f5fbf", width=6))
         self.hand_curve.setClipToView(True)
         self.hand_dot = self.track.plot(pen=None, symbol="o", symbolSize=34, symbolBrush="#1f5fbf",
                                         symbolPen=pg.mkPen("#ffffff", width=3))
         self.next_box = self.track.plot(pen=pg.mkPen("#1f5fbf", width=3))
-        self.next_text = pg.TextItem("♪ next", color="#1f5fbf", anchor=(0, 1))
+        self.next_text = pg.TextItem("♪ " + self.tr("next"), color="#1f5fbf", anchor=(0, 1))
         self.track.addItem(self.next_text)
 
         # The track the width of the page, under what just happened and the score; the summary under it.
@@ -199,14 +226,15 @@ class GameView(QWidget):
         pid = self.ctx.patient_id
         if pid is None:
             self.difficulty = None
-            self.basis_label.setText("Choose a patient on the Start page first.")
+            self.basis_label.setText(self.tr("Choose a patient on the Start page first."))
             self._update_buttons()
             return
         if self.running:
             return  # the game under way keeps its own targets
         run_in_background(lambda: load_difficulty(self.ctx.db_path, pid, self.ctx.exercise_hand),
                           self._show_difficulty,
-                          lambda m: self.basis_label.setText(f"✖ Cannot read your sessions: {m}"), context=self)
+                          lambda m: self.basis_label.setText(
+                              "✖ " + self.tr("Cannot read your sessions: {error}").format(error=m)), context=self)
 
     def _show_difficulty(self, d: Difficulty) -> None:
         if self.running:
@@ -239,7 +267,7 @@ class GameView(QWidget):
 
     def start_game(self) -> None:
         if self.ctx.patient_id is None:
-            self.feedback_label.setText("Choose a patient first")
+            self.feedback_label.setText(self.tr("Choose a patient first"))
             return
         if self.running or self.difficulty is None:
             return
@@ -258,8 +286,9 @@ class GameView(QWidget):
         self.paused = False
         self._baseline_for = -1
         self.summary_label.setVisible(False)
-        self.feedback_label.setText("◌ Connecting…")
-        self.cue_label.setText(f"Lay your {side} hand flat on the table and keep it still.")
+        self.feedback_label.setText("◌ " + self.tr("Connecting…"))
+        self.cue_label.setText(self.tr("Lay your left hand flat on the table and keep it still.") if side == "left"
+                               else self.tr("Lay your right hand flat on the table and keep it still."))
         self._show_score()
         self._ours = True
         hand, _ = session_hand(self.ctx.hand_length_mm, url, side=side)
@@ -272,10 +301,10 @@ class GameView(QWidget):
         self.paused = paused
         self._task.set_paused(paused)  # the guided session's pause: the game's clock stands still
         if paused:
-            self.feedback_label.setText("❚❚ Paused")
-            self.cue_label.setText("The game waits until you press Space again.")
+            self.feedback_label.setText("❚❚ " + self.tr("Paused"))
+            self.cue_label.setText(self.tr("The game waits until you press Space again."))
         else:
-            self.feedback_label.setText("▶ Here we go")
+            self.feedback_label.setText("▶ " + self.tr("Here we go"))
             self.cue_label.setText("")
         self._update_buttons()
 
@@ -286,8 +315,8 @@ class GameView(QWidget):
     def _update_buttons(self) -> None:
         running = self.running
         self.start_button.setEnabled(self.ctx.patient_id is not None and (running or self.difficulty is not None))
-        self.start_button.setText(("Go on  ▶   (Space)" if self.paused else "Pause  ❚❚   (Space)") if running
-                                  else "Start  ▶   (Space)")
+        self.start_button.setText((self.tr("Go on  ▶   (Space)") if self.paused else self.tr("Pause  ❚❚   (Space)"))
+                                  if running else self.tr("Start  ▶   (Space)"))
         self.stop_button.setEnabled(running)
         self.targets_spin.setEnabled(not running)
 
@@ -307,12 +336,12 @@ class GameView(QWidget):
                                  float(event.t_s) + tm.move_s + tm.hold_s)
                     self._draw_note(note)
                     self.notes.append(note)
-                    self.feedback_label.setText("♪ A note!")
+                    self.feedback_label.setText("♪ " + self.tr("A note!"))
                 elif not self.paused:
-                    self.feedback_label.setText({"calibrate": "◌ Keep still", "settle": "○ Relax",
-                                                 "hold": "■ Hold", "release": "○ Open your hand",
-                                                 "rest": "○ Get ready"}.get(event.step, self.feedback_label.text()))
-                self.cue_label.setText(event.text if not self.paused else self.cue_label.text())
+                    self.feedback_label.setText(_step_words(event.step) or self.feedback_label.text())
+                # The game's sentences are marked with the protocols' (assessment.protocols.texts).
+                self.cue_label.setText(QCoreApplication.translate("protocols", event.text) if not self.paused
+                                       else self.cue_label.text())
             case TargetJudged():
                 self._judged(event)
             case Paused() if event.abandoned_repetition >= 0:
@@ -321,10 +350,10 @@ class GameView(QWidget):
                     self._remove(n)
                     self.notes.remove(n)
             case CalibrationRestarted():
-                self.cue_label.setText("The hand moved. Let's try again: flat and still.")
+                self.cue_label.setText(self.tr("The hand moved. Let's try again: flat and still."))
             case CalibrationFailed():
-                self.feedback_label.setText("✖ The hand did not stay still")
-                self.cue_label.setText("Rest your forearm on the table, relax, and press Space again.")
+                self.feedback_label.setText("✖ " + self.tr("The hand did not stay still"))
+                self.cue_label.setText(self.tr("Rest your forearm on the table, relax, and press Space again."))
             case RecordingStopped():
                 self.cue_label.setText(event.message)
             case SessionEnded():
@@ -332,32 +361,34 @@ class GameView(QWidget):
                     self._show_summary(event.summary)
 
     def _judged(self, j: TargetJudged) -> None:
-        mark, word, colour = GRADE_MARKS[j.grade]
+        mark, word, _colour = GRADE_MARKS[j.grade]
+        word, said = self.tr(word), self.tr(GRADE_SAID[j.grade])
         self.score = j.score
         for n in self.notes:
             if n.index == j.index:
                 n.grade = j.grade
                 self._style_note(n)
-        extra = f" (run of {j.combo})" if j.combo > 1 else ""
+        extra = " " + self.tr("(run of {combo})").format(combo=j.combo) if j.combo > 1 else ""
         if self.paused:  # the pause stays said; the note that played out is said under it
-            self.cue_label.setText(f"Note {j.index + 1}: {word}, +{j.points}{extra}. The game waits until you "
-                                   "press Space again.")
+            self.cue_label.setText(self.tr("Note {n}: {word}, +{points}{extra}.").format(
+                n=j.index + 1, word=word, points=j.points, extra=extra) + " "
+                + self.tr("The game waits until you press Space again."))
         else:
-            self.feedback_label.setText(f"{mark} {word.capitalize()}! +{j.points}" if j.points
-                                        else f"{mark} {word.capitalize()}")
-            self.cue_label.setText(f"Note {j.index + 1}: {word}{extra}.")
+            self.feedback_label.setText(f"{mark} " + (self.tr("{word}! +{points}").format(word=said, points=j.points)
+                                                      if j.points else said))
+            self.cue_label.setText(self.tr("Note {n}: {word}{extra}.").format(n=j.index + 1, word=word, extra=extra))
         self._show_score()
 
     def _show_score(self) -> None:
         total = self.targets_spin.value() if self._task is None else self._task.targets
         caught = sum(1 for n in self.notes if n.grade in ("hit", "late"))
-        self.score_label.setText(f"Score {self.score}")
-        self.caught_label.setText(f"{caught} of {total} notes caught")
+        self.score_label.setText(self.tr("Score {score}").format(score=self.score))
+        self.caught_label.setText(self.tr("{caught} of {total} notes caught").format(caught=caught, total=total))
 
     def _on_failed(self, message: str) -> None:
         if not self._ours:
             return
-        self.feedback_label.setText("✖ Something went wrong")
+        self.feedback_label.setText("✖ " + self.tr("Something went wrong"))
         self.cue_label.setText(message)
 
     def _on_stopped(self, _reason: str) -> None:
@@ -373,15 +404,16 @@ class GameView(QWidget):
         game = summary.get("game") or {}
         lines = [game.get("words", "")]
         if game.get("best_combo", 0) > 1:
-            lines.append(f"Best run: {game['best_combo']} notes in a row.")
+            lines.append(self.tr("Best run: {n} notes in a row.").format(n=game["best_combo"]))
         if not summary.get("complete"):
-            lines.append("The game stopped before the end. What you did is saved.")
+            lines.append(self.tr("The game stopped before the end. What you did is saved."))
         reps = [r for r in summary.get("repetitions", []) if r.get("reaction_time_s") is not None]
         if reps:
-            lines.append(f"You started closing {np.mean([r['reaction_time_s'] for r in reps]):.1f} s after each "
-                         "note, on average.")
-        lines.append("Your next game's targets follow from this one. Your therapist sees it under Progress.")
-        self.feedback_label.setText("✔ Finished" if summary.get("complete") else "■ Stopped")
+            lines.append(self.tr("You started closing {seconds} s after each note, on average.").format(
+                seconds=number(np.mean([r["reaction_time_s"] for r in reps]), 1)))
+        lines.append(self.tr("Your next game's targets follow from this one. Your therapist sees it under Progress."))
+        self.feedback_label.setText("✔ " + self.tr("Finished") if summary.get("complete")
+                                    else "■ " + self.tr("Stopped"))
         self.cue_label.setText("")
         self.summary_label.setText("\n".join(f"• {line}" for line in lines if line))
         self.summary_label.setVisible(True)
@@ -409,7 +441,7 @@ class GameView(QWidget):
         filled = n.grade in ("hit", "late")
         n.box.setPen(pg.mkPen(colour, width=4))
         n.box.setBrush(pg.mkBrush(colour) if filled else None)
-        n.label.setText(f"{mark} {word}")
+        n.label.setText(f"{mark} {self.tr(word)}" if word else mark)
         n.label.setColor(colour)
 
     def _remove(self, n: _Note) -> None:
@@ -454,7 +486,7 @@ class GameView(QWidget):
         n = _Note(-1, cue, cue + d.move_s, cue + d.move_s + d.hold_s)
         x, y = self._note_xy(n)
         self.next_box.setData(x, y)
-        self.next_text.setText("♪ next")
+        self.next_text.setText("♪ " + self.tr("next"))
         self.next_text.setPos(cue, y[2])
 
     def _update_baseline(self, t: np.ndarray, closing: np.ndarray) -> None:

@@ -8,7 +8,7 @@ layout, so that other choices (the window's language) join them as rows of their
 
 from __future__ import annotations
 
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
 from PySide6.QtWidgets import (
     QApplication,
     QCheckBox,
@@ -29,15 +29,17 @@ from app.context import AppContext
 from app.speech import speech_language
 from app.style import TEXT_SCALE_RANGE, apply_settings_style
 
-TEST_SENTENCE = "Make a fist. Hold. Relax."
+TEST_SENTENCE = QT_TRANSLATE_NOOP("PreferencesDialog", "Make a fist. Hold. Relax.")  # said in the cues' language
 TEXT_SCALE_STEP = 25  # percent
 
 
 def rate_words(step: int) -> str:
-    """The speed of the voice in words: ``normal``, ``slower (-3)``, ``faster (+5)``."""
+    """The speed of the voice in words, in the window's language: ``normal``, ``slower (-3)``, ``faster (+5)``."""
     if step == 0:
-        return "normal"
-    return f"slower ({step})" if step < 0 else f"faster (+{step})"
+        return QCoreApplication.translate("PreferencesDialog", "normal")
+    if step < 0:
+        return QCoreApplication.translate("PreferencesDialog", "slower ({step})").format(step=step)
+    return QCoreApplication.translate("PreferencesDialog", "faster (+{step})").format(step=step)
 
 
 class PreferencesDialog(QDialog):
@@ -49,15 +51,16 @@ class PreferencesDialog(QDialog):
         super().__init__(parent)
         self.ctx = ctx
         self.setObjectName("patient")
-        self.setWindowTitle("Settings")
+        self.setWindowTitle(self.tr("Settings"))
         s = ctx.settings
         speaker = ctx.speaker
 
-        self.speech_check = QCheckBox("Say the cues aloud")
+        self.speech_check = QCheckBox(self.tr("Say the cues aloud"))
         self.speech_check.setChecked(bool(keys.read(s, keys.SPEECH_ENABLED)))
-        self.speech_check.setAccessibleName("spoken cues")
+        self.speech_check.setAccessibleName(self.tr("spoken cues"))
         reason = speaker.unavailable_reason()
-        self.speech_note = QLabel(f"⚠ {reason}." if reason else f"Voice: {speaker.backend_name}")
+        self.speech_note = QLabel(f"⚠ {reason}." if reason
+                                 else self.tr("Voice: {name}").format(name=speaker.backend_name))
         self.speech_note.setWordWrap(True)
 
         self.volume_slider = QSlider(Qt.Orientation.Horizontal)
@@ -65,15 +68,15 @@ class PreferencesDialog(QDialog):
         self.volume_slider.setSingleStep(5)
         self.volume_slider.setPageStep(10)
         self.volume_slider.setValue(keys.read(s, keys.SPEECH_VOLUME))
-        self.volume_slider.setAccessibleName("volume")
+        self.volume_slider.setAccessibleName(self.tr("volume"))
         self.volume_label = QLabel()
         self.rate_slider = QSlider(Qt.Orientation.Horizontal)
         self.rate_slider.setRange(-10, 10)
         self.rate_slider.setPageStep(2)
         self.rate_slider.setValue(keys.read(s, keys.SPEECH_RATE))
-        self.rate_slider.setAccessibleName("speed of the voice")
+        self.rate_slider.setAccessibleName(self.tr("speed of the voice"))
         self.rate_label = QLabel()
-        self.test_button = QPushButton("Test the voice")
+        self.test_button = QPushButton(self.tr("Test the voice"))
         self.test_button.clicked.connect(self.test_voice)
 
         self.text_scale_spin = QSpinBox()
@@ -81,21 +84,21 @@ class PreferencesDialog(QDialog):
         self.text_scale_spin.setSingleStep(TEXT_SCALE_STEP)
         self.text_scale_spin.setSuffix(" %")
         self.text_scale_spin.setValue(keys.read(s, keys.UI_TEXT_SCALE))
-        self.text_scale_spin.setAccessibleName("text size")
-        self.contrast_check = QCheckBox("High contrast (black on white)")
+        self.text_scale_spin.setAccessibleName(self.tr("text size"))
+        self.contrast_check = QCheckBox(self.tr("High contrast (black on white)"))
         self.contrast_check.setChecked(bool(keys.read(s, keys.UI_HIGH_CONTRAST)))
-        self.contrast_check.setAccessibleName("high contrast")
+        self.contrast_check.setAccessibleName(self.tr("high contrast"))
 
         #: The rows of the dialog; other settings are added as rows here (the window's language).
         self.form = QFormLayout()
         self.form.setRowWrapPolicy(QFormLayout.RowWrapPolicy.DontWrapRows)
-        self.form.addRow("Spoken cues:", self.speech_check)
+        self.form.addRow(self.tr("Spoken cues:"), self.speech_check)
         self.form.addRow("", self.speech_note)
-        self.form.addRow("Volume:", self._with_value(self.volume_slider, self.volume_label))
-        self.form.addRow("Speed:", self._with_value(self.rate_slider, self.rate_label))
+        self.form.addRow(self.tr("Volume:"), self._with_value(self.volume_slider, self.volume_label))
+        self.form.addRow(self.tr("Speed:"), self._with_value(self.rate_slider, self.rate_label))
         self.form.addRow("", self.test_button)
-        self.form.addRow("Text size:", self.text_scale_spin)
-        self.form.addRow("Contrast:", self.contrast_check)
+        self.form.addRow(self.tr("Text size:"), self.text_scale_spin)
+        self.form.addRow(self.tr("Contrast:"), self.contrast_check)
         # The window's language: choosing one builds the window again in it (MainWindow.change_language); the
         # dialog closes first, since it belongs to the window that goes.
         from app.widgets.language_choice import LanguageChoice
@@ -163,4 +166,4 @@ class PreferencesDialog(QDialog):
 
     def test_voice(self) -> None:
         """Say a sample of the cues with the chosen volume and speed."""
-        self.ctx.speaker.say(TEST_SENTENCE, speech_language(self.ctx.settings))
+        self.ctx.speaker.say(self.tr(TEST_SENTENCE), speech_language(self.ctx.settings))

@@ -96,8 +96,9 @@ class SessionView(QWidget):
         self.sets_spin = QSpinBox()
         self.sets_spin.setRange(*SETS_RANGE)
         self.sets_spin.setValue(keys.read(ctx.settings, keys.SESSION_SETS))
-        self.sets_spin.setAccessibleName("sets")
-        self.sets_spin.setToolTip(f"Sets of repetitions, with {SET_REST_S:.0f} s of rest between two")
+        self.sets_spin.setAccessibleName(self.tr("sets"))
+        self.sets_spin.setToolTip(self.tr("Sets of repetitions, with {seconds} s of rest between two").format(
+            seconds=f"{SET_REST_S:.0f}"))
         self.reps_spin = QSpinBox()
         self.reps_spin.setRange(1, MAX_SESSION_REPS)
         self.reps_spin.setValue(keys.read(ctx.settings, keys.SESSION_REPS))
@@ -109,7 +110,7 @@ class SessionView(QWidget):
         self.stop_button.setObjectName("primary")
         self.stop_button.clicked.connect(self.ask_stop)
         self.stop_button.setEnabled(False)
-        self.pause_button = QPushButton("Pause  ❚❚")
+        self.pause_button = QPushButton(self.tr("Pause  ❚❚"))
         self.pause_button.setObjectName("primary")
         self.pause_button.clicked.connect(self.toggle_pause)
         self.pause_button.setEnabled(False)
@@ -132,9 +133,10 @@ class SessionView(QWidget):
         # The keys, said on screen in words: a frame around each, like a key cap.
         self.key_hints = {key: QLabel() for key in ("space", "r", "esc")}
         hints = QHBoxLayout()
+        key_names = {"space": self.tr("key Space"), "r": self.tr("key R"), "esc": self.tr("key Esc")}
         for key, label in self.key_hints.items():
             label.setObjectName("keyhint")
-            label.setAccessibleName(f"key {key}")
+            label.setAccessibleName(key_names[key])
             hints.addWidget(label)
         hints.addStretch(1)
 
@@ -329,10 +331,10 @@ class SessionView(QWidget):
         self._task.set_paused(paused)
         if paused:
             self.countdown_label.setText("")  # the clock stands still
-            self._show_cue("❚❚", "Paused", "Press Space to go on.")
+            self._show_cue("❚❚", self.tr("Paused"), self.tr("Press Space to go on."))
         else:
             self.shape_label.setText("▶")
-            self.cue_label.setText("Going on…")
+            self.cue_label.setText(self.tr("Going on…"))
             self.instruction_label.setText("")
         self._update_buttons()
 
@@ -350,10 +352,10 @@ class SessionView(QWidget):
             return
         self._paused_for_question = not self.paused
         self.set_paused(True)
-        box = QMessageBox(QMessageBox.Icon.Question, "Stop the exercise?",
-                          "Stop the exercise now? What you did so far is saved.", parent=self)
-        stop = box.addButton("Stop  ■", QMessageBox.ButtonRole.AcceptRole)
-        go_on = box.addButton("Go on  ▶", QMessageBox.ButtonRole.RejectRole)
+        box = QMessageBox(QMessageBox.Icon.Question, self.tr("Stop the exercise?"),
+                          self.tr("Stop the exercise now? What you did so far is saved."), parent=self)
+        stop = box.addButton(self.tr("Stop  ■"), QMessageBox.ButtonRole.AcceptRole)
+        go_on = box.addButton(self.tr("Go on  ▶"), QMessageBox.ButtonRole.RejectRole)
         box.setDefaultButton(stop)
         box.setEscapeButton(go_on)
         box.setObjectName("patient")
@@ -374,14 +376,16 @@ class SessionView(QWidget):
         self.start_button.setEnabled(not running and self.ctx.patient_id is not None)
         self.stop_button.setEnabled(running)
         self.pause_button.setEnabled(running)
-        self.pause_button.setText("Go on  ▶" if self.paused else "Pause  ❚❚")
+        self.pause_button.setText(self.tr("Go on  ▶") if self.paused else self.tr("Pause  ❚❚"))
         self.protocol_combo.setEnabled(not running)
         self.sets_spin.setEnabled(not running)
         self.reps_spin.setEnabled(not running)
-        space = ("go on" if self.paused else "pause") if running else "start"
-        self.key_hints["space"].setText(f"Space: {space}")
-        self.key_hints["r"].setText("R: repeat")
-        self.key_hints["esc"].setText("Esc: stop")
+        # Whole sentences, not "Space: " and a word: a language may put the key elsewhere.
+        space = ((self.tr("Space: go on") if self.paused else self.tr("Space: pause")) if running
+                 else self.tr("Space: start"))
+        self.key_hints["space"].setText(space)
+        self.key_hints["r"].setText(self.tr("R: repeat"))
+        self.key_hints["esc"].setText(self.tr("Esc: stop"))
         self.key_hints["r"].setVisible(running)
         self.key_hints["esc"].setVisible(running)
         self.key_hints["space"].setVisible(running or self.start_button.isEnabled())

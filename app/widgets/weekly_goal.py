@@ -41,7 +41,7 @@ class WeeklyGoal(QWidget):
         self.ctx = ctx
         self.status = None
         self.goal_label = QLabel("")
-        self.goal_label.setAccessibleName("weekly goal")
+        self.goal_label.setAccessibleName(self.tr("weekly goal"))
         font = QFont(self.goal_label.font())
         font.setPointSize(PT)
         self.goal_label.setFont(font)
@@ -66,7 +66,8 @@ class WeeklyGoal(QWidget):
             self.show_status(None)
             return
         run_in_background(lambda: load_goal(self.ctx.db_path, pid), self.show_status,
-                          lambda m: self.goal_label.setText(f"✖ Cannot read your week: {m}"), context=self)
+                          lambda m: self.goal_label.setText(
+                              "✖ " + self.tr("Cannot read your week: {error}").format(error=m)), context=self)
 
     def _reload_on_new_day(self) -> None:
         from assessment.programs.calendar import today

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from assessment.translations import translate
 from glove.hand_model.joints import FINGERS
 
 RECENT_SESSIONS = 5
@@ -66,8 +67,10 @@ class Difficulty:
         """What the targets were set from, as the screen says it."""
         n = len(self.sessions)
         if n == 0:
-            return "Targets set for a first game (no session measured yet)"
-        return f"Targets set from your last {n} session{'s' if n > 1 else ''}"
+            return translate("games", "Targets set for a first game (no session measured yet)")
+        if n == 1:
+            return translate("games", "Targets set from your last 1 session")
+        return translate("games", "Targets set from your last {n} sessions").format(n=n)
 
     @property
     def target_s(self) -> float:

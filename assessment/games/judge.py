@@ -26,6 +26,7 @@ from typing import ClassVar
 import numpy as np
 
 from assessment.protocols import Event
+from assessment.translations import translate
 from glove.hand_model.joints import JOINT_NAMES
 
 BASELINE_S = 0.5
@@ -86,8 +87,9 @@ class GameScore:
     def words(self) -> str:
         """``"Score 640: 6 of 10 notes caught (5 in time, 1 late)"``."""
         c = self.counts
-        return (f"Score {self.points}: {self.caught} of {self.targets} notes caught "
-                f"({c.get('hit', 0)} in time, {c.get('late', 0)} late)")
+        return translate("games", "Score {points}: {caught} of {targets} notes caught ({hit} in time, {late} "
+                                  "late)").format(points=self.points, caught=self.caught, targets=self.targets,
+                                                  hit=c.get("hit", 0), late=c.get("late", 0))
 
 
 class HitJudge:

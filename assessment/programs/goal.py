@@ -28,6 +28,7 @@ from assessment.programs.adherence import exercise_day, prescribed_days, program
 from assessment.programs.calendar import week_days, week_start
 from assessment.programs.counting import DONE, SessionRecord, classify
 from assessment.programs.model import Program
+from assessment.translations import QT_TRANSLATE_NOOP, translate
 
 DEFAULT_DAYS_PER_WEEK = 5
 """The goal of a patient without a home program: most days of the week, as home programs usually ask."""
@@ -70,31 +71,53 @@ class GoalStatus:
 
     def short_line(self) -> str:
         """The same in one short line, for beside the start view's heading: ``"This week 3 of 5 days (✔Mo ✔Tu
-        ✔Th) · streak 2 days, 1 week"`` (the days met, each a mark and its name)."""
+        ✔Th) · streak 2 days, 1 week"`` (the days met, each a mark and its name), in the current language."""
         w = self.week
-        met = " ".join("✔" + d for m, d in zip(w.met_days, ("Mo", "Tu", "We", "Th", "Fr", "Sa", "Su")) if m)
-        days, weeks = self.day_streak, self.week_streak
-        return (f"This week {w.met} of {w.goal} days" + (f" ({met})" if met else "")
-                + (" ✔ goal reached" if w.reached else "")
-                + f" · streak {days} day{'s' if days != 1 else ''}, {weeks} week{'s' if weeks != 1 else ''}")
+        met = " ".join("✔" + d for m, d in zip(w.met_days, _day_names()) if m)
+        return (translate("goal", "This week {met} of {goal} days").format(met=w.met, goal=w.goal)
+                + (f" ({met})" if met else "")
+                + (" ✔ " + translate("goal", "goal reached") if w.reached else "")
+                + " · " + translate("goal", "streak {days}, {weeks}").format(days=_days(self.day_streak),
+                                                                            weeks=_weeks(self.week_streak)))
 
     def lines(self) -> list[str]:
-        """The goal in words and numbers, shapes for the days (✔ met, ○ not), never colour alone."""
+        """The goal in words and numbers, shapes for the days (✔ met, ○ not), never colour alone; in the current
+        language (:func:`assessment.translations.translate`, context ``goal``)."""
         w = self.week
-        source = "from your home program" if w.from_program else "a default goal"
-        per_day = f", {self.sessions_per_day} sessions each day" if self.sessions_per_day > 1 else ""
-        marks = " ".join(("✔" if m else "○") + d for m, d in zip(w.met_days, ("Mo", "Tu", "We", "Th", "Fr",
-                                                                               "Sa", "Su")))
-        goal = f"Goal: {w.goal} day{'s' if w.goal != 1 else ''} a week{per_day} ({source})"
-        week = (f"This week: {w.met} of {w.goal} days done" + (" - goal reached!" if w.reached else "")
-                + f"   {marks}")
-        weeks = self.week_streak
-        days = self.day_streak
-        streak = (f"Streak: {weeks} week{'s' if weeks != 1 else ''} in a row with the goal reached, "
-                  f"{days} day{'s' if days != 1 else ''} in a row exercised")
+        source = (translate("goal", "from your home program") if w.from_program
+                  else translate("goal", "a default goal"))
+        per_day = (translate("goal", ", {n} sessions each day").format(n=self.sessions_per_day)
+                   if self.sessions_per_day > 1 else "")
+        marks = " ".join(("✔" if m else "○") + d for m, d in zip(w.met_days, _day_names()))
+        goal = translate("goal", "Goal: {days} a week{per_day} ({source})").format(
+            days=_days(w.goal), per_day=per_day, source=source)
+        week = (translate("goal", "This week: {met} of {goal} days done").format(met=w.met, goal=w.goal)
+                + (" - " + translate("goal", "goal reached!") if w.reached else "") + f"   {marks}")
+        streak = translate("goal", "Streak: {weeks} in a row with the goal reached, {days} in a row "
+                                   "exercised").format(weeks=_weeks(self.week_streak), days=_days(self.day_streak))
         if not self.today_met:
-            streak += " - exercise today to keep it going" if days else " - start one today"
+            streak += " - " + (translate("goal", "exercise today to keep it going") if self.day_streak
+                               else translate("goal", "start one today"))
         return [goal, week, streak]
+
+
+# The days' short names, Monday first (marked here, translated where shown).
+DAY_NAMES = (QT_TRANSLATE_NOOP("goal", "Mo"), QT_TRANSLATE_NOOP("goal", "Tu"), QT_TRANSLATE_NOOP("goal", "We"),
+             QT_TRANSLATE_NOOP("goal", "Th"), QT_TRANSLATE_NOOP("goal", "Fr"), QT_TRANSLATE_NOOP("goal", "Sa"),
+             QT_TRANSLATE_NOOP("goal", "Su"))
+
+
+def _day_names() -> list[str]:
+    return [translate("goal", d) for d in DAY_NAMES]
+
+
+# Singular and plural by hand: English, German and Spanish all have just these two forms.
+def _days(n: int) -> str:
+    return translate("goal", "1 day") if n == 1 else translate("goal", "{n} days").format(n=n)
+
+
+def _weeks(n: int) -> str:
+    return translate("goal", "1 week") if n == 1 else translate("goal", "{n} weeks").format(n=n)
 
 
 def _day_met(programs: list[Program], day_sessions: list[SessionRecord], day: date) -> tuple[bool, bool]:

@@ -20,14 +20,15 @@ import numpy as np
 
 import resources
 from assessment.metrics import OnsetSettings, RepetitionTask, SuccessCriteria
+from assessment.protocols.texts import SET_REST_TEXT  # noqa: F401 - the runner's and the window's cue
 from glove.hand_model.joints import FINGERS, JOINT_NAMES, indices
 from glove.motion import GESTURES, target_posture_rad
 
 SET_REST_S = 30.0
 """Rest between two sets, s: a modelling choice, three ordinary rests and more, for a tired hand to recover
 before the next set, short enough for a home session; the window counts it down like every step."""
-SET_REST_TEXT = "Rest for a moment. Set {next} of {sets} starts soon."
-"""The cue of a rest between sets (``next``: the set to come, ``sets``: their number)."""
+# The cue of a rest between sets (``next``: the set to come, ``sets``: their number), marked for translation in
+# assessment.protocols.texts with the protocols' other words.
 
 
 @dataclass(frozen=True)

@@ -1,9 +1,10 @@
-"""The protocols' words, marked for translation: titles and cue sentences of ``resources/protocols.json``.
+"""The protocols' words, marked for translation: titles and cue sentences of ``resources/protocols.json``, the
+rest between two sets, and the notes game's (:mod:`assessment.games.notes`).
 
 lupdate cannot read JSON, so every text the protocols show is repeated here with the marker it extracts
 (context ``protocols``); the window shows ``QCoreApplication.translate("protocols", text)`` and the report
 ``Catalog.translate("protocols", text)``. A test checks that the two lists stay the same
-(``tests/assessment/test_translations.py``).
+(``tests/assessment/test_translations.py``), and the game's too.
 """
 
 from __future__ import annotations
@@ -28,6 +29,18 @@ PROTOCOL_TEXTS = (
     QT_TRANSLATE_NOOP("protocols", "Hold it."),
     QT_TRANSLATE_NOOP("protocols", "Open your hand and relax."),
     QT_TRANSLATE_NOOP("protocols", "Rest."),
+)
+
+SET_REST_TEXT = QT_TRANSLATE_NOOP("protocols", "Rest for a moment. Set {next} of {sets} starts soon.")
+"""The cue of a rest between sets (``next``: the set to come, ``sets``: their number)."""
+
+#: The notes game's title and cue sentences (assessment.games.notes.TITLE, INSTRUCTIONS), shown like a protocol's.
+GAME_TEXTS = (
+    QT_TRANSLATE_NOOP("protocols", "Catch the notes (game)"),
+    QT_TRANSLATE_NOOP("protocols", "A note! Close your hand to catch it."),
+    QT_TRANSLATE_NOOP("protocols", "Hold it."),
+    QT_TRANSLATE_NOOP("protocols", "Open your hand."),
+    QT_TRANSLATE_NOOP("protocols", "Get ready for the next note."),
 )
 
 

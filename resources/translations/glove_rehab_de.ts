@@ -299,6 +299,14 @@ last 4 weeks</source>
         <translation>zugewiesene Patienten</translation>
     </message>
     <message>
+        <source>&amp;Open the patient</source>
+        <translation>Patienten ö&amp;ffnen</translation>
+    </message>
+    <message>
+        <source>The chosen patient&apos;s progress, report and home program (Enter)</source>
+        <translation>Fortschritt, Bericht und Heimprogramm des gewählten Patienten (Eingabetaste)</translation>
+    </message>
+    <message>
         <source>&amp;Reload</source>
         <translation>&amp;Neu laden</translation>
     </message>
@@ -329,6 +337,300 @@ last 4 weeks</source>
     <message>
         <source>Cannot read the clinic server: {reason}</source>
         <translation>Der Klinikserver kann nicht gelesen werden: {reason}</translation>
+    </message>
+</context>
+<context>
+    <name>ClinicPatientWindow</name>
+    <message>
+        <source>Glove Rehab: {code} {name} (clinic)</source>
+        <translation>Glove Rehab: {code} {name} (Klinik)</translation>
+    </message>
+    <message>
+        <source>Reading this patient&apos;s sessions from the clinic server…</source>
+        <translation>Die Sitzungen dieses Patienten werden vom Klinikserver gelesen…</translation>
+    </message>
+    <message>
+        <source>patient window status</source>
+        <translation>Status des Patientenfensters</translation>
+    </message>
+    <message>
+        <source>Home &amp;program…</source>
+        <translation>Heim&amp;programm…</translation>
+    </message>
+    <message>
+        <source>Set or change this patient&apos;s home program; it reaches their home at its next upload (Alt+P)</source>
+        <translation>Das Heimprogramm dieses Patienten festlegen oder ändern; es erreicht sein Zuhause beim nächsten Hochladen (Alt+P)</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Schließen</translation>
+    </message>
+    <message>
+        <source>Cannot read this patient from the clinic server: {error}</source>
+        <translation>Dieser Patient kann nicht vom Klinikserver gelesen werden: {error}</translation>
+    </message>
+    <message>
+        <source>1 session from the clinic server, as uploaded by the patient&apos;s home.</source>
+        <translation>1 Sitzung vom Klinikserver, so wie sie von zu Hause hochgeladen wurde.</translation>
+    </message>
+    <message>
+        <source>{n} sessions from the clinic server, as uploaded by the patient&apos;s home.</source>
+        <translation>{n} Sitzungen vom Klinikserver, so wie sie von zu Hause hochgeladen wurden.</translation>
+    </message>
+    <message>
+        <source>A program you save here reaches the home at its next upload.</source>
+        <translation>Ein hier gespeichertes Programm erreicht das Zuhause beim nächsten Hochladen.</translation>
+    </message>
+    <message>
+        <source>The program is saved on the clinic server; it reaches the patient&apos;s home at its next upload.</source>
+        <translation>Das Programm ist auf dem Klinikserver gespeichert; es erreicht das Zuhause des Patienten beim nächsten Hochladen.</translation>
+    </message>
+</context>
+<context>
+    <name>GameView</name>
+    <message>
+        <source>caught</source>
+        <translation>gefangen</translation>
+    </message>
+    <message>
+        <source>late</source>
+        <translation>spät</translation>
+    </message>
+    <message>
+        <source>almost</source>
+        <translation>fast</translation>
+    </message>
+    <message>
+        <source>missed</source>
+        <translation>verpasst</translation>
+    </message>
+    <message>
+        <source>Caught</source>
+        <translation>Gefangen</translation>
+    </message>
+    <message>
+        <source>Late</source>
+        <translation>Spät</translation>
+    </message>
+    <message>
+        <source>Almost</source>
+        <translation>Fast</translation>
+    </message>
+    <message>
+        <source>Missed</source>
+        <translation>Verpasst</translation>
+    </message>
+    <message>
+        <source>Keep still</source>
+        <translation>Ruhig halten</translation>
+    </message>
+    <message>
+        <source>Relax</source>
+        <translation>Entspannen</translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation>Halten</translation>
+    </message>
+    <message>
+        <source>Open your hand</source>
+        <translation>Hand öffnen</translation>
+    </message>
+    <message>
+        <source>Get ready</source>
+        <translation>Bereit machen</translation>
+    </message>
+    <message>
+        <source>{basis}: close your hand by {degrees}° within {seconds} s of each note.</source>
+        <translation>{basis}: Schließen Sie die Hand um {degrees}°, innerhalb von {seconds} s nach jeder Note.</translation>
+    </message>
+    <message>
+        <source>Game</source>
+        <translation>Spiel</translation>
+    </message>
+    <message>
+        <source>Catch the notes</source>
+        <translation>Fangen Sie die Noten</translation>
+    </message>
+    <message>
+        <source>notes</source>
+        <translation>Noten</translation>
+    </message>
+    <message>
+        <source>Start  ▶   (Space)</source>
+        <translation>Start  ▶   (Leertaste)</translation>
+    </message>
+    <message>
+        <source>Stop  ■   (Esc)</source>
+        <translation>Stopp  ■   (Esc)</translation>
+    </message>
+    <message>
+        <source>Notes:</source>
+        <translation>Noten:</translation>
+    </message>
+    <message>
+        <source>difficulty</source>
+        <translation>Schwierigkeit</translation>
+    </message>
+    <message>
+        <source>Press Space to start</source>
+        <translation>Drücken Sie die Leertaste zum Starten</translation>
+    </message>
+    <message>
+        <source>feedback</source>
+        <translation>Rückmeldung</translation>
+    </message>
+    <message>
+        <source>Sit comfortably with your forearm on the table and the glove on.</source>
+        <translation>Setzen Sie sich bequem hin, den Unterarm auf dem Tisch, den Handschuh an.</translation>
+    </message>
+    <message>
+        <source>instruction</source>
+        <translation>Anweisung</translation>
+    </message>
+    <message>
+        <source>score</source>
+        <translation>Punkte</translation>
+    </message>
+    <message>
+        <source>notes caught</source>
+        <translation>gefangene Noten</translation>
+    </message>
+    <message>
+        <source>summary</source>
+        <translation>Zusammenfassung</translation>
+    </message>
+    <message>
+        <source>closing of your fingers</source>
+        <translation>Schließen Ihrer Finger</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>now</source>
+        <translation>jetzt</translation>
+    </message>
+    <message>
+        <source>close to here</source>
+        <translation>bis hier schließen</translation>
+    </message>
+    <message>
+        <source>next</source>
+        <translation>nächste</translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Start page first.</source>
+        <translation>Wählen Sie zuerst auf der Startseite einen Patienten.</translation>
+    </message>
+    <message>
+        <source>Cannot read your sessions: {error}</source>
+        <translation>Ihre Sitzungen können nicht gelesen werden: {error}</translation>
+    </message>
+    <message>
+        <source>Choose a patient first</source>
+        <translation>Wählen Sie zuerst einen Patienten</translation>
+    </message>
+    <message>
+        <source>Connecting…</source>
+        <translation>Verbindung wird hergestellt…</translation>
+    </message>
+    <message>
+        <source>Lay your left hand flat on the table and keep it still.</source>
+        <translation>Legen Sie die linke Hand flach auf den Tisch. Halten Sie sie ruhig.</translation>
+    </message>
+    <message>
+        <source>Lay your right hand flat on the table and keep it still.</source>
+        <translation>Legen Sie die rechte Hand flach auf den Tisch. Halten Sie sie ruhig.</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>The game waits until you press Space again.</source>
+        <translation>Das Spiel wartet, bis Sie wieder die Leertaste drücken.</translation>
+    </message>
+    <message>
+        <source>Here we go</source>
+        <translation>Weiter geht&apos;s</translation>
+    </message>
+    <message>
+        <source>Go on  ▶   (Space)</source>
+        <translation>Weiter  ▶   (Leertaste)</translation>
+    </message>
+    <message>
+        <source>Pause  ❚❚   (Space)</source>
+        <translation>Pause  ❚❚   (Leertaste)</translation>
+    </message>
+    <message>
+        <source>A note!</source>
+        <translation>Eine Note!</translation>
+    </message>
+    <message>
+        <source>The hand moved. Let&apos;s try again: flat and still.</source>
+        <translation>Die Hand hat sich bewegt. Noch einmal: flach und ruhig.</translation>
+    </message>
+    <message>
+        <source>The hand did not stay still</source>
+        <translation>Die Hand war nicht ruhig</translation>
+    </message>
+    <message>
+        <source>Rest your forearm on the table, relax, and press Space again.</source>
+        <translation>Legen Sie den Unterarm auf den Tisch, entspannen Sie sich und drücken Sie wieder die Leertaste.</translation>
+    </message>
+    <message>
+        <source>(run of {combo})</source>
+        <translation>({combo} in Folge)</translation>
+    </message>
+    <message>
+        <source>Note {n}: {word}, +{points}{extra}.</source>
+        <translation>Note {n}: {word}, +{points}{extra}.</translation>
+    </message>
+    <message>
+        <source>{word}! +{points}</source>
+        <translation>{word}! +{points}</translation>
+    </message>
+    <message>
+        <source>Note {n}: {word}{extra}.</source>
+        <translation>Note {n}: {word}{extra}.</translation>
+    </message>
+    <message>
+        <source>Score {score}</source>
+        <translation>Punkte {score}</translation>
+    </message>
+    <message>
+        <source>{caught} of {total} notes caught</source>
+        <translation>{caught} von {total} Noten gefangen</translation>
+    </message>
+    <message>
+        <source>Something went wrong</source>
+        <translation>Etwas ist schiefgegangen</translation>
+    </message>
+    <message>
+        <source>Best run: {n} notes in a row.</source>
+        <translation>Beste Folge: {n} Noten hintereinander.</translation>
+    </message>
+    <message>
+        <source>The game stopped before the end. What you did is saved.</source>
+        <translation>Das Spiel wurde vor dem Ende beendet. Was Sie gemacht haben, ist gespeichert.</translation>
+    </message>
+    <message>
+        <source>You started closing {seconds} s after each note, on average.</source>
+        <translation>Sie haben im Mittel {seconds} s nach jeder Note angefangen zu schließen.</translation>
+    </message>
+    <message>
+        <source>Your next game&apos;s targets follow from this one. Your therapist sees it under Progress.</source>
+        <translation>Die Ziele Ihres nächsten Spiels richten sich nach diesem. Ihr Therapeut sieht es unter Fortschritt.</translation>
+    </message>
+    <message>
+        <source>Finished</source>
+        <translation>Fertig</translation>
+    </message>
+    <message>
+        <source>Stopped</source>
+        <translation>Angehalten</translation>
     </message>
 </context>
 <context>
@@ -514,6 +816,18 @@ last 4 weeks</source>
         <translation>{view} (Strg+{key})</translation>
     </message>
     <message>
+        <source>⚙  Settings</source>
+        <translation>⚙  Einstellungen</translation>
+    </message>
+    <message>
+        <source>Settings: spoken cues, text size, contrast (Ctrl+,)</source>
+        <translation>Einstellungen: Sprachansagen, Textgröße, Kontrast (Strg+,)</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
         <source>No patient chosen</source>
         <translation>Kein Patient gewählt</translation>
     </message>
@@ -534,6 +848,90 @@ last 4 weeks</source>
     <message>
         <source>The glove did not stop in time; closing anyway.</source>
         <translation>Der Handschuh hat nicht rechtzeitig angehalten. Das Fenster wird trotzdem geschlossen.</translation>
+    </message>
+</context>
+<context>
+    <name>PreferencesDialog</name>
+    <message>
+        <source>Make a fist. Hold. Relax.</source>
+        <translation>Machen Sie eine Faust. Halten. Entspannen.</translation>
+    </message>
+    <message>
+        <source>normal</source>
+        <translation>normal</translation>
+    </message>
+    <message>
+        <source>slower ({step})</source>
+        <translation>langsamer ({step})</translation>
+    </message>
+    <message>
+        <source>faster (+{step})</source>
+        <translation>schneller (+{step})</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <source>Say the cues aloud</source>
+        <translation>Anweisungen laut sprechen</translation>
+    </message>
+    <message>
+        <source>spoken cues</source>
+        <translation>Sprachansagen</translation>
+    </message>
+    <message>
+        <source>Voice: {name}</source>
+        <translation>Stimme: {name}</translation>
+    </message>
+    <message>
+        <source>volume</source>
+        <translation>Lautstärke</translation>
+    </message>
+    <message>
+        <source>speed of the voice</source>
+        <translation>Tempo der Stimme</translation>
+    </message>
+    <message>
+        <source>Test the voice</source>
+        <translation>Stimme testen</translation>
+    </message>
+    <message>
+        <source>text size</source>
+        <translation>Textgröße</translation>
+    </message>
+    <message>
+        <source>High contrast (black on white)</source>
+        <translation>Hoher Kontrast (schwarz auf weiß)</translation>
+    </message>
+    <message>
+        <source>high contrast</source>
+        <translation>hoher Kontrast</translation>
+    </message>
+    <message>
+        <source>Spoken cues:</source>
+        <extracomment>The rows of the dialog; other settings are added as rows here (the window&apos;s language).</extracomment>
+        <translation>Sprachansagen:</translation>
+    </message>
+    <message>
+        <source>Volume:</source>
+        <translation>Lautstärke:</translation>
+    </message>
+    <message>
+        <source>Speed:</source>
+        <translation>Tempo:</translation>
+    </message>
+    <message>
+        <source>Text size:</source>
+        <translation>Textgröße:</translation>
+    </message>
+    <message>
+        <source>Contrast:</source>
+        <translation>Kontrast:</translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation>&amp;Sprache:</translation>
     </message>
 </context>
 <context>
@@ -1054,6 +1452,10 @@ Norm</translation>
         <translation>Norm: {norm}.</translation>
     </message>
     <message>
+        <source>Game: {game}.</source>
+        <translation>Spiel: {game}.</translation>
+    </message>
+    <message>
         <source>Success: {success}.</source>
         <translation>Erfolg: {success}.</translation>
     </message>
@@ -1478,6 +1880,14 @@ Beugegelenke, °</translation>
         <translation>Übung</translation>
     </message>
     <message>
+        <source>sets</source>
+        <translation>Sätze</translation>
+    </message>
+    <message>
+        <source>Sets of repetitions, with {seconds} s of rest between two</source>
+        <translation>Sätze von Wiederholungen, mit {seconds} s Pause zwischen zwei Sätzen</translation>
+    </message>
+    <message>
         <source>repetitions</source>
         <translation>Wiederholungen</translation>
     </message>
@@ -1490,12 +1900,32 @@ Beugegelenke, °</translation>
         <translation>Stopp  ■</translation>
     </message>
     <message>
+        <source>Pause  ❚❚</source>
+        <translation>Pause  ❚❚</translation>
+    </message>
+    <message>
         <source>Exercise:</source>
         <translation>Übung:</translation>
     </message>
     <message>
+        <source>Sets:</source>
+        <translation>Sätze:</translation>
+    </message>
+    <message>
         <source>Repetitions:</source>
         <translation>Wiederholungen:</translation>
+    </message>
+    <message>
+        <source>key Space</source>
+        <translation>Taste Leertaste</translation>
+    </message>
+    <message>
+        <source>key R</source>
+        <translation>Taste R</translation>
+    </message>
+    <message>
+        <source>key Esc</source>
+        <translation>Taste Esc</translation>
     </message>
     <message>
         <source>Press Start when you are ready</source>
@@ -1560,6 +1990,50 @@ Beugegelenke, °</translation>
     <message>
         <source>Lay your right hand flat on the table and keep it still.</source>
         <translation>Legen Sie die rechte Hand flach auf den Tisch. Halten Sie sie ruhig.</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Press Space to go on.</source>
+        <translation>Drücken Sie die Leertaste, um weiterzumachen.</translation>
+    </message>
+    <message>
+        <source>Going on…</source>
+        <translation>Es geht weiter…</translation>
+    </message>
+    <message>
+        <source>Stop the exercise?</source>
+        <translation>Übung beenden?</translation>
+    </message>
+    <message>
+        <source>Stop the exercise now? What you did so far is saved.</source>
+        <translation>Die Übung jetzt beenden? Was Sie bisher gemacht haben, ist gespeichert.</translation>
+    </message>
+    <message>
+        <source>Go on  ▶</source>
+        <translation>Weiter  ▶</translation>
+    </message>
+    <message>
+        <source>Space: go on</source>
+        <translation>Leertaste: weiter</translation>
+    </message>
+    <message>
+        <source>Space: pause</source>
+        <translation>Leertaste: Pause</translation>
+    </message>
+    <message>
+        <source>Space: start</source>
+        <translation>Leertaste: Start</translation>
+    </message>
+    <message>
+        <source>R: repeat</source>
+        <translation>R: wiederholen</translation>
+    </message>
+    <message>
+        <source>Esc: stop</source>
+        <translation>Esc: beenden</translation>
     </message>
     <message>
         <source>(This glove has no stored calibration yet.)</source>
@@ -1845,6 +2319,10 @@ Beugegelenke, °</translation>
         <translation>diese Woche</translation>
     </message>
     <message>
+        <source>Opens the exercise page with this exercise, its sets and repetitions set (Alt+N)</source>
+        <translation>Öffnet die Übungsseite mit dieser Übung, ihren Sätzen und Wiederholungen (Alt+N)</translation>
+    </message>
+    <message>
         <source>Set the home pro&amp;gram…</source>
         <translation>Heim&amp;programm festlegen…</translation>
     </message>
@@ -1865,12 +2343,24 @@ Beugegelenke, °</translation>
         <translation>Heute gibt es kein Übungsprogramm.</translation>
     </message>
     <message>
-        <source>A session: {exercises}.</source>
-        <translation>Eine Sitzung: {exercises}.</translation>
+        <source>&amp;Next: {exercise} {dose}  ▶</source>
+        <translation>&amp;Nächste: {exercise} {dose}  ▶</translation>
     </message>
     <message>
-        <source>{exercise}, {n} repetitions</source>
-        <translation>{exercise}, {n} Wiederholungen</translation>
+        <source>1 repetition</source>
+        <translation>1 Wiederholung</translation>
+    </message>
+    <message>
+        <source>{n} repetitions</source>
+        <translation>{n} Wiederholungen</translation>
+    </message>
+    <message>
+        <source>{exercise}, {sets} sets of {repetitions}</source>
+        <translation>{exercise}, {sets} Sätze zu {repetitions}</translation>
+    </message>
+    <message>
+        <source>{exercise}, {repetitions}</source>
+        <translation>{exercise}, {repetitions}</translation>
     </message>
     <message>
         <source>This week: {done} of {prescribed} sessions done</source>
@@ -1891,6 +2381,17 @@ Beugegelenke, °</translation>
     <message>
         <source>{n} stopped early</source>
         <translation>{n} früh beendet</translation>
+    </message>
+</context>
+<context>
+    <name>WeeklyGoal</name>
+    <message>
+        <source>weekly goal</source>
+        <translation>Wochenziel</translation>
+    </message>
+    <message>
+        <source>Cannot read your week: {error}</source>
+        <translation>Ihre Woche kann nicht gelesen werden: {error}</translation>
     </message>
 </context>
 <context>
@@ -2092,6 +2593,120 @@ Beugegelenke, °</translation>
     <message>
         <source>Your therapist can see the details under Progress.</source>
         <translation>Ihr Therapieteam sieht die Details unter Fortschritt.</translation>
+    </message>
+</context>
+<context>
+    <name>games</name>
+    <message>
+        <source>Targets set for a first game (no session measured yet)</source>
+        <translation>Ziele für ein erstes Spiel (noch keine Sitzung gemessen)</translation>
+    </message>
+    <message>
+        <source>Targets set from your last 1 session</source>
+        <translation>Ziele aus Ihrer letzten Sitzung</translation>
+    </message>
+    <message>
+        <source>Targets set from your last {n} sessions</source>
+        <translation>Ziele aus Ihren letzten {n} Sitzungen</translation>
+    </message>
+    <message>
+        <source>Score {points}: {caught} of {targets} notes caught ({hit} in time, {late} late)</source>
+        <translation>{points} Punkte: {caught} von {targets} Noten gefangen ({hit} rechtzeitig, {late} spät)</translation>
+    </message>
+</context>
+<context>
+    <name>goal</name>
+    <message>
+        <source>This week {met} of {goal} days</source>
+        <translation>Diese Woche {met} von {goal} Tagen</translation>
+    </message>
+    <message>
+        <source>goal reached</source>
+        <translation>Ziel erreicht</translation>
+    </message>
+    <message>
+        <source>streak {days}, {weeks}</source>
+        <translation>Serie {days}, {weeks}</translation>
+    </message>
+    <message>
+        <source>from your home program</source>
+        <translation>aus Ihrem Heimprogramm</translation>
+    </message>
+    <message>
+        <source>a default goal</source>
+        <translation>ein Standardziel</translation>
+    </message>
+    <message>
+        <source>, {n} sessions each day</source>
+        <translation>, {n} Sitzungen pro Tag</translation>
+    </message>
+    <message>
+        <source>Goal: {days} a week{per_day} ({source})</source>
+        <translation>Ziel: {days} pro Woche{per_day} ({source})</translation>
+    </message>
+    <message>
+        <source>This week: {met} of {goal} days done</source>
+        <translation>Diese Woche: {met} von {goal} Tagen geschafft</translation>
+    </message>
+    <message>
+        <source>goal reached!</source>
+        <translation>Ziel erreicht!</translation>
+    </message>
+    <message>
+        <source>Streak: {weeks} in a row with the goal reached, {days} in a row exercised</source>
+        <translation>Serie: {weeks} in Folge mit erreichtem Ziel, {days} in Folge geübt</translation>
+    </message>
+    <message>
+        <source>exercise today to keep it going</source>
+        <translation>üben Sie heute, damit sie weitergeht</translation>
+    </message>
+    <message>
+        <source>start one today</source>
+        <translation>beginnen Sie heute eine</translation>
+    </message>
+    <message>
+        <source>Mo</source>
+        <translation>Mo</translation>
+    </message>
+    <message>
+        <source>Tu</source>
+        <translation>Di</translation>
+    </message>
+    <message>
+        <source>We</source>
+        <translation>Mi</translation>
+    </message>
+    <message>
+        <source>Th</source>
+        <translation>Do</translation>
+    </message>
+    <message>
+        <source>Fr</source>
+        <translation>Fr</translation>
+    </message>
+    <message>
+        <source>Sa</source>
+        <translation>Sa</translation>
+    </message>
+    <message>
+        <source>Su</source>
+        <translation>So</translation>
+    </message>
+    <message>
+        <source>1 day</source>
+        <translation>1 Tag</translation>
+    </message>
+    <message>
+        <source>{n} days</source>
+        <translation>{n} Tage</translation>
+    </message>
+    <message>
+        <source>1 week</source>
+        <translation>1 Woche</translation>
+    </message>
+    <message>
+        <source>{n} weeks</source>
+        <translation>{n} Wochen</translation>
     </message>
 </context>
 <context>
@@ -2341,6 +2956,46 @@ Beugegelenke, °</translation>
         <source>Rest.</source>
         <translation>Pause.</translation>
     </message>
+    <message>
+        <source>Rest for a moment. Set {next} of {sets} starts soon.</source>
+        <translation>Ruhen Sie sich kurz aus. Satz {next} von {sets} beginnt gleich.</translation>
+    </message>
+    <message>
+        <source>Catch the notes (game)</source>
+        <extracomment>The notes game&apos;s title and cue sentences (assessment.games.notes.TITLE, INSTRUCTIONS), shown like a protocol&apos;s.</extracomment>
+        <translation>Noten fangen (Spiel)</translation>
+    </message>
+    <message>
+        <source>A note! Close your hand to catch it.</source>
+        <translation>Eine Note! Schließen Sie die Hand, um sie zu fangen.</translation>
+    </message>
+    <message>
+        <source>Open your hand.</source>
+        <translation>Öffnen Sie die Hand.</translation>
+    </message>
+    <message>
+        <source>Get ready for the next note.</source>
+        <translation>Machen Sie sich bereit für die nächste Note.</translation>
+    </message>
+</context>
+<context>
+    <name>speech</name>
+    <message>
+        <source>spoken cues are switched off for this run</source>
+        <translation>Sprachansagen sind für diesen Start ausgeschaltet</translation>
+    </message>
+    <message>
+        <source>the espeak-ng program is not installed</source>
+        <translation>das Programm espeak-ng ist nicht installiert</translation>
+    </message>
+    <message>
+        <source>Qt&apos;s text-to-speech (PySide6-Addons) is not installed or has no engine</source>
+        <translation>Qts Sprachausgabe (PySide6-Addons) ist nicht installiert oder hat keine Engine</translation>
+    </message>
+    <message>
+        <source>no speech on this machine: install espeak-ng, or Qt&apos;s text-to-speech (pip install &apos;glove-rehab[speech]&apos;)</source>
+        <translation>keine Sprachausgabe auf diesem Computer: Installieren Sie espeak-ng oder Qts Sprachausgabe (pip install &apos;glove-rehab[speech]&apos;)</translation>
+    </message>
 </context>
 <context>
     <name>summaries</name>
@@ -2427,6 +3082,10 @@ Beugegelenke, °</translation>
     <message>
         <source>{hand} (unaffected)</source>
         <translation>{hand} (nicht betroffen)</translation>
+    </message>
+    <message>
+        <source>score {score}, {caught} of {targets} notes caught</source>
+        <translation>{score} Punkte, {caught} von {targets} Noten gefangen</translation>
     </message>
     <message>
         <source>{x} deg (SD not recorded)</source>

@@ -299,6 +299,14 @@ last 4 weeks</source>
         <translation>pacientes asignados</translation>
     </message>
     <message>
+        <source>&amp;Open the patient</source>
+        <translation>&amp;Abrir el paciente</translation>
+    </message>
+    <message>
+        <source>The chosen patient&apos;s progress, report and home program (Enter)</source>
+        <translation>Progreso, informe y programa en casa del paciente elegido (Intro)</translation>
+    </message>
+    <message>
         <source>&amp;Reload</source>
         <translation>&amp;Recargar</translation>
     </message>
@@ -329,6 +337,300 @@ last 4 weeks</source>
     <message>
         <source>Cannot read the clinic server: {reason}</source>
         <translation>No se puede leer el servidor de la clínica: {reason}</translation>
+    </message>
+</context>
+<context>
+    <name>ClinicPatientWindow</name>
+    <message>
+        <source>Glove Rehab: {code} {name} (clinic)</source>
+        <translation>Glove Rehab: {code} {name} (clínica)</translation>
+    </message>
+    <message>
+        <source>Reading this patient&apos;s sessions from the clinic server…</source>
+        <translation>Leyendo las sesiones de este paciente del servidor de la clínica…</translation>
+    </message>
+    <message>
+        <source>patient window status</source>
+        <translation>estado de la ventana del paciente</translation>
+    </message>
+    <message>
+        <source>Home &amp;program…</source>
+        <translation>&amp;Programa en casa…</translation>
+    </message>
+    <message>
+        <source>Set or change this patient&apos;s home program; it reaches their home at its next upload (Alt+P)</source>
+        <translation>Fijar o cambiar el programa en casa de este paciente; llega a su casa en la próxima subida (Alt+P)</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Cerrar</translation>
+    </message>
+    <message>
+        <source>Cannot read this patient from the clinic server: {error}</source>
+        <translation>No se puede leer este paciente del servidor de la clínica: {error}</translation>
+    </message>
+    <message>
+        <source>1 session from the clinic server, as uploaded by the patient&apos;s home.</source>
+        <translation>1 sesión del servidor de la clínica, tal como la subió la casa del paciente.</translation>
+    </message>
+    <message>
+        <source>{n} sessions from the clinic server, as uploaded by the patient&apos;s home.</source>
+        <translation>{n} sesiones del servidor de la clínica, tal como las subió la casa del paciente.</translation>
+    </message>
+    <message>
+        <source>A program you save here reaches the home at its next upload.</source>
+        <translation>Un programa que guarde aquí llega a la casa en la próxima subida.</translation>
+    </message>
+    <message>
+        <source>The program is saved on the clinic server; it reaches the patient&apos;s home at its next upload.</source>
+        <translation>El programa está guardado en el servidor de la clínica; llega a la casa del paciente en la próxima subida.</translation>
+    </message>
+</context>
+<context>
+    <name>GameView</name>
+    <message>
+        <source>caught</source>
+        <translation>atrapada</translation>
+    </message>
+    <message>
+        <source>late</source>
+        <translation>tarde</translation>
+    </message>
+    <message>
+        <source>almost</source>
+        <translation>casi</translation>
+    </message>
+    <message>
+        <source>missed</source>
+        <translation>perdida</translation>
+    </message>
+    <message>
+        <source>Caught</source>
+        <translation>Atrapada</translation>
+    </message>
+    <message>
+        <source>Late</source>
+        <translation>Tarde</translation>
+    </message>
+    <message>
+        <source>Almost</source>
+        <translation>Casi</translation>
+    </message>
+    <message>
+        <source>Missed</source>
+        <translation>Perdida</translation>
+    </message>
+    <message>
+        <source>Keep still</source>
+        <translation>Quieta</translation>
+    </message>
+    <message>
+        <source>Relax</source>
+        <translation>Relájese</translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation>Mantenga así</translation>
+    </message>
+    <message>
+        <source>Open your hand</source>
+        <translation>Abra la mano</translation>
+    </message>
+    <message>
+        <source>Get ready</source>
+        <translation>Prepárese</translation>
+    </message>
+    <message>
+        <source>{basis}: close your hand by {degrees}° within {seconds} s of each note.</source>
+        <translation>{basis}: cierre la mano {degrees}° en menos de {seconds} s tras cada nota.</translation>
+    </message>
+    <message>
+        <source>Game</source>
+        <translation>Juego</translation>
+    </message>
+    <message>
+        <source>Catch the notes</source>
+        <translation>Atrape las notas</translation>
+    </message>
+    <message>
+        <source>notes</source>
+        <translation>notas</translation>
+    </message>
+    <message>
+        <source>Start  ▶   (Space)</source>
+        <translation>Empezar  ▶   (Espacio)</translation>
+    </message>
+    <message>
+        <source>Stop  ■   (Esc)</source>
+        <translation>Parar  ■   (Esc)</translation>
+    </message>
+    <message>
+        <source>Notes:</source>
+        <translation>Notas:</translation>
+    </message>
+    <message>
+        <source>difficulty</source>
+        <translation>dificultad</translation>
+    </message>
+    <message>
+        <source>Press Space to start</source>
+        <translation>Pulse Espacio para empezar</translation>
+    </message>
+    <message>
+        <source>feedback</source>
+        <translation>respuesta</translation>
+    </message>
+    <message>
+        <source>Sit comfortably with your forearm on the table and the glove on.</source>
+        <translation>Siéntese cómodamente, con el antebrazo sobre la mesa y el guante puesto.</translation>
+    </message>
+    <message>
+        <source>instruction</source>
+        <translation>instrucción</translation>
+    </message>
+    <message>
+        <source>score</source>
+        <translation>puntos</translation>
+    </message>
+    <message>
+        <source>notes caught</source>
+        <translation>notas atrapadas</translation>
+    </message>
+    <message>
+        <source>summary</source>
+        <translation>resumen</translation>
+    </message>
+    <message>
+        <source>closing of your fingers</source>
+        <translation>cierre de sus dedos</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>tiempo</translation>
+    </message>
+    <message>
+        <source>now</source>
+        <translation>ahora</translation>
+    </message>
+    <message>
+        <source>close to here</source>
+        <translation>cierre hasta aquí</translation>
+    </message>
+    <message>
+        <source>next</source>
+        <translation>siguiente</translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Start page first.</source>
+        <translation>Elija primero un paciente en la página de Inicio.</translation>
+    </message>
+    <message>
+        <source>Cannot read your sessions: {error}</source>
+        <translation>No se pueden leer sus sesiones: {error}</translation>
+    </message>
+    <message>
+        <source>Choose a patient first</source>
+        <translation>Elija primero un paciente</translation>
+    </message>
+    <message>
+        <source>Connecting…</source>
+        <translation>Conectando…</translation>
+    </message>
+    <message>
+        <source>Lay your left hand flat on the table and keep it still.</source>
+        <translation>Ponga la mano izquierda plana sobre la mesa y no la mueva.</translation>
+    </message>
+    <message>
+        <source>Lay your right hand flat on the table and keep it still.</source>
+        <translation>Ponga la mano derecha plana sobre la mesa y no la mueva.</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>En pausa</translation>
+    </message>
+    <message>
+        <source>The game waits until you press Space again.</source>
+        <translation>El juego espera hasta que pulse Espacio otra vez.</translation>
+    </message>
+    <message>
+        <source>Here we go</source>
+        <translation>Seguimos</translation>
+    </message>
+    <message>
+        <source>Go on  ▶   (Space)</source>
+        <translation>Seguir  ▶   (Espacio)</translation>
+    </message>
+    <message>
+        <source>Pause  ❚❚   (Space)</source>
+        <translation>Pausa  ❚❚   (Espacio)</translation>
+    </message>
+    <message>
+        <source>A note!</source>
+        <translation>¡Una nota!</translation>
+    </message>
+    <message>
+        <source>The hand moved. Let&apos;s try again: flat and still.</source>
+        <translation>La mano se movió. Otra vez: plana y quieta.</translation>
+    </message>
+    <message>
+        <source>The hand did not stay still</source>
+        <translation>La mano no estuvo quieta</translation>
+    </message>
+    <message>
+        <source>Rest your forearm on the table, relax, and press Space again.</source>
+        <translation>Apoye el antebrazo en la mesa, relájese y pulse Espacio otra vez.</translation>
+    </message>
+    <message>
+        <source>(run of {combo})</source>
+        <translation>({combo} seguidas)</translation>
+    </message>
+    <message>
+        <source>Note {n}: {word}, +{points}{extra}.</source>
+        <translation>Nota {n}: {word}, +{points}{extra}.</translation>
+    </message>
+    <message>
+        <source>{word}! +{points}</source>
+        <translation>¡{word}! +{points}</translation>
+    </message>
+    <message>
+        <source>Note {n}: {word}{extra}.</source>
+        <translation>Nota {n}: {word}{extra}.</translation>
+    </message>
+    <message>
+        <source>Score {score}</source>
+        <translation>Puntos {score}</translation>
+    </message>
+    <message>
+        <source>{caught} of {total} notes caught</source>
+        <translation>{caught} de {total} notas atrapadas</translation>
+    </message>
+    <message>
+        <source>Something went wrong</source>
+        <translation>Algo salió mal</translation>
+    </message>
+    <message>
+        <source>Best run: {n} notes in a row.</source>
+        <translation>Mejor racha: {n} notas seguidas.</translation>
+    </message>
+    <message>
+        <source>The game stopped before the end. What you did is saved.</source>
+        <translation>El juego paró antes del final. Lo que hizo está guardado.</translation>
+    </message>
+    <message>
+        <source>You started closing {seconds} s after each note, on average.</source>
+        <translation>Empezó a cerrar, de media, {seconds} s después de cada nota.</translation>
+    </message>
+    <message>
+        <source>Your next game&apos;s targets follow from this one. Your therapist sees it under Progress.</source>
+        <translation>Los objetivos de su próximo juego siguen de este. Su terapeuta lo ve en Progreso.</translation>
+    </message>
+    <message>
+        <source>Finished</source>
+        <translation>Terminado</translation>
+    </message>
+    <message>
+        <source>Stopped</source>
+        <translation>Detenido</translation>
     </message>
 </context>
 <context>
@@ -514,6 +816,18 @@ last 4 weeks</source>
         <translation>{view} (Ctrl+{key})</translation>
     </message>
     <message>
+        <source>⚙  Settings</source>
+        <translation>⚙  Ajustes</translation>
+    </message>
+    <message>
+        <source>Settings: spoken cues, text size, contrast (Ctrl+,)</source>
+        <translation>Ajustes: avisos hablados, tamaño del texto, contraste (Ctrl+,)</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Ajustes</translation>
+    </message>
+    <message>
         <source>No patient chosen</source>
         <translation>Ningún paciente elegido</translation>
     </message>
@@ -534,6 +848,90 @@ last 4 weeks</source>
     <message>
         <source>The glove did not stop in time; closing anyway.</source>
         <translation>El guante no se detuvo a tiempo. La ventana se cierra de todos modos.</translation>
+    </message>
+</context>
+<context>
+    <name>PreferencesDialog</name>
+    <message>
+        <source>Make a fist. Hold. Relax.</source>
+        <translation>Cierre el puño. Mantenga. Relájese.</translation>
+    </message>
+    <message>
+        <source>normal</source>
+        <translation>normal</translation>
+    </message>
+    <message>
+        <source>slower ({step})</source>
+        <translation>más lenta ({step})</translation>
+    </message>
+    <message>
+        <source>faster (+{step})</source>
+        <translation>más rápida (+{step})</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Ajustes</translation>
+    </message>
+    <message>
+        <source>Say the cues aloud</source>
+        <translation>Decir los avisos en voz alta</translation>
+    </message>
+    <message>
+        <source>spoken cues</source>
+        <translation>avisos hablados</translation>
+    </message>
+    <message>
+        <source>Voice: {name}</source>
+        <translation>Voz: {name}</translation>
+    </message>
+    <message>
+        <source>volume</source>
+        <translation>volumen</translation>
+    </message>
+    <message>
+        <source>speed of the voice</source>
+        <translation>velocidad de la voz</translation>
+    </message>
+    <message>
+        <source>Test the voice</source>
+        <translation>Probar la voz</translation>
+    </message>
+    <message>
+        <source>text size</source>
+        <translation>tamaño del texto</translation>
+    </message>
+    <message>
+        <source>High contrast (black on white)</source>
+        <translation>Alto contraste (negro sobre blanco)</translation>
+    </message>
+    <message>
+        <source>high contrast</source>
+        <translation>alto contraste</translation>
+    </message>
+    <message>
+        <source>Spoken cues:</source>
+        <extracomment>The rows of the dialog; other settings are added as rows here (the window&apos;s language).</extracomment>
+        <translation>Avisos hablados:</translation>
+    </message>
+    <message>
+        <source>Volume:</source>
+        <translation>Volumen:</translation>
+    </message>
+    <message>
+        <source>Speed:</source>
+        <translation>Velocidad:</translation>
+    </message>
+    <message>
+        <source>Text size:</source>
+        <translation>Tamaño del texto:</translation>
+    </message>
+    <message>
+        <source>Contrast:</source>
+        <translation>Contraste:</translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation>&amp;Idioma:</translation>
     </message>
 </context>
 <context>
@@ -1054,6 +1452,10 @@ norma</translation>
         <translation>Norma: {norm}.</translation>
     </message>
     <message>
+        <source>Game: {game}.</source>
+        <translation>Juego: {game}.</translation>
+    </message>
+    <message>
         <source>Success: {success}.</source>
         <translation>Éxito: {success}.</translation>
     </message>
@@ -1478,6 +1880,14 @@ articulaciones de flexión, °</translation>
         <translation>ejercicio</translation>
     </message>
     <message>
+        <source>sets</source>
+        <translation>series</translation>
+    </message>
+    <message>
+        <source>Sets of repetitions, with {seconds} s of rest between two</source>
+        <translation>Series de repeticiones, con {seconds} s de descanso entre dos</translation>
+    </message>
+    <message>
         <source>repetitions</source>
         <translation>repeticiones</translation>
     </message>
@@ -1490,12 +1900,32 @@ articulaciones de flexión, °</translation>
         <translation>Parar  ■</translation>
     </message>
     <message>
+        <source>Pause  ❚❚</source>
+        <translation>Pausa  ❚❚</translation>
+    </message>
+    <message>
         <source>Exercise:</source>
         <translation>Ejercicio:</translation>
     </message>
     <message>
+        <source>Sets:</source>
+        <translation>Series:</translation>
+    </message>
+    <message>
         <source>Repetitions:</source>
         <translation>Repeticiones:</translation>
+    </message>
+    <message>
+        <source>key Space</source>
+        <translation>tecla Espacio</translation>
+    </message>
+    <message>
+        <source>key R</source>
+        <translation>tecla R</translation>
+    </message>
+    <message>
+        <source>key Esc</source>
+        <translation>tecla Esc</translation>
     </message>
     <message>
         <source>Press Start when you are ready</source>
@@ -1560,6 +1990,50 @@ articulaciones de flexión, °</translation>
     <message>
         <source>Lay your right hand flat on the table and keep it still.</source>
         <translation>Ponga la mano derecha plana sobre la mesa y no la mueva.</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>En pausa</translation>
+    </message>
+    <message>
+        <source>Press Space to go on.</source>
+        <translation>Pulse Espacio para seguir.</translation>
+    </message>
+    <message>
+        <source>Going on…</source>
+        <translation>Seguimos…</translation>
+    </message>
+    <message>
+        <source>Stop the exercise?</source>
+        <translation>¿Parar el ejercicio?</translation>
+    </message>
+    <message>
+        <source>Stop the exercise now? What you did so far is saved.</source>
+        <translation>¿Parar el ejercicio ahora? Lo que hizo hasta ahora está guardado.</translation>
+    </message>
+    <message>
+        <source>Go on  ▶</source>
+        <translation>Seguir  ▶</translation>
+    </message>
+    <message>
+        <source>Space: go on</source>
+        <translation>Espacio: seguir</translation>
+    </message>
+    <message>
+        <source>Space: pause</source>
+        <translation>Espacio: pausa</translation>
+    </message>
+    <message>
+        <source>Space: start</source>
+        <translation>Espacio: empezar</translation>
+    </message>
+    <message>
+        <source>R: repeat</source>
+        <translation>R: repetir</translation>
+    </message>
+    <message>
+        <source>Esc: stop</source>
+        <translation>Esc: parar</translation>
     </message>
     <message>
         <source>(This glove has no stored calibration yet.)</source>
@@ -1845,6 +2319,10 @@ articulaciones de flexión, °</translation>
         <translation>esta semana</translation>
     </message>
     <message>
+        <source>Opens the exercise page with this exercise, its sets and repetitions set (Alt+N)</source>
+        <translation>Abre la página de ejercicio con este ejercicio, sus series y repeticiones (Alt+N)</translation>
+    </message>
+    <message>
         <source>Set the home pro&amp;gram…</source>
         <translation>Fijar el pro&amp;grama en casa…</translation>
     </message>
@@ -1865,12 +2343,24 @@ articulaciones de flexión, °</translation>
         <translation>Hoy no hay programa de ejercicios.</translation>
     </message>
     <message>
-        <source>A session: {exercises}.</source>
-        <translation>Una sesión: {exercises}.</translation>
+        <source>&amp;Next: {exercise} {dose}  ▶</source>
+        <translation>&amp;Siguiente: {exercise} {dose}  ▶</translation>
     </message>
     <message>
-        <source>{exercise}, {n} repetitions</source>
-        <translation>{exercise}, {n} repeticiones</translation>
+        <source>1 repetition</source>
+        <translation>1 repetición</translation>
+    </message>
+    <message>
+        <source>{n} repetitions</source>
+        <translation>{n} repeticiones</translation>
+    </message>
+    <message>
+        <source>{exercise}, {sets} sets of {repetitions}</source>
+        <translation>{exercise}, {sets} series de {repetitions}</translation>
+    </message>
+    <message>
+        <source>{exercise}, {repetitions}</source>
+        <translation>{exercise}, {repetitions}</translation>
     </message>
     <message>
         <source>This week: {done} of {prescribed} sessions done</source>
@@ -1891,6 +2381,17 @@ articulaciones de flexión, °</translation>
     <message>
         <source>{n} stopped early</source>
         <translation>{n} paradas antes</translation>
+    </message>
+</context>
+<context>
+    <name>WeeklyGoal</name>
+    <message>
+        <source>weekly goal</source>
+        <translation>objetivo semanal</translation>
+    </message>
+    <message>
+        <source>Cannot read your week: {error}</source>
+        <translation>No se puede leer su semana: {error}</translation>
     </message>
 </context>
 <context>
@@ -2092,6 +2593,120 @@ articulaciones de flexión, °</translation>
     <message>
         <source>Your therapist can see the details under Progress.</source>
         <translation>Su terapeuta ve los detalles en Progreso.</translation>
+    </message>
+</context>
+<context>
+    <name>games</name>
+    <message>
+        <source>Targets set for a first game (no session measured yet)</source>
+        <translation>Objetivos para un primer juego (aún no hay sesiones medidas)</translation>
+    </message>
+    <message>
+        <source>Targets set from your last 1 session</source>
+        <translation>Objetivos según su última sesión</translation>
+    </message>
+    <message>
+        <source>Targets set from your last {n} sessions</source>
+        <translation>Objetivos según sus últimas {n} sesiones</translation>
+    </message>
+    <message>
+        <source>Score {points}: {caught} of {targets} notes caught ({hit} in time, {late} late)</source>
+        <translation>{points} puntos: {caught} de {targets} notas atrapadas ({hit} a tiempo, {late} tarde)</translation>
+    </message>
+</context>
+<context>
+    <name>goal</name>
+    <message>
+        <source>This week {met} of {goal} days</source>
+        <translation>Esta semana {met} de {goal} días</translation>
+    </message>
+    <message>
+        <source>goal reached</source>
+        <translation>objetivo cumplido</translation>
+    </message>
+    <message>
+        <source>streak {days}, {weeks}</source>
+        <translation>racha {days}, {weeks}</translation>
+    </message>
+    <message>
+        <source>from your home program</source>
+        <translation>de su programa en casa</translation>
+    </message>
+    <message>
+        <source>a default goal</source>
+        <translation>un objetivo por defecto</translation>
+    </message>
+    <message>
+        <source>, {n} sessions each day</source>
+        <translation>, {n} sesiones cada día</translation>
+    </message>
+    <message>
+        <source>Goal: {days} a week{per_day} ({source})</source>
+        <translation>Objetivo: {days} a la semana{per_day} ({source})</translation>
+    </message>
+    <message>
+        <source>This week: {met} of {goal} days done</source>
+        <translation>Esta semana: {met} de {goal} días hechos</translation>
+    </message>
+    <message>
+        <source>goal reached!</source>
+        <translation>¡objetivo cumplido!</translation>
+    </message>
+    <message>
+        <source>Streak: {weeks} in a row with the goal reached, {days} in a row exercised</source>
+        <translation>Racha: {weeks} seguidas con el objetivo cumplido, {days} seguidos con ejercicio</translation>
+    </message>
+    <message>
+        <source>exercise today to keep it going</source>
+        <translation>haga ejercicio hoy para no romperla</translation>
+    </message>
+    <message>
+        <source>start one today</source>
+        <translation>empiece una hoy</translation>
+    </message>
+    <message>
+        <source>Mo</source>
+        <translation>Lu</translation>
+    </message>
+    <message>
+        <source>Tu</source>
+        <translation>Ma</translation>
+    </message>
+    <message>
+        <source>We</source>
+        <translation>Mi</translation>
+    </message>
+    <message>
+        <source>Th</source>
+        <translation>Ju</translation>
+    </message>
+    <message>
+        <source>Fr</source>
+        <translation>Vi</translation>
+    </message>
+    <message>
+        <source>Sa</source>
+        <translation>Sá</translation>
+    </message>
+    <message>
+        <source>Su</source>
+        <translation>Do</translation>
+    </message>
+    <message>
+        <source>1 day</source>
+        <translation>1 día</translation>
+    </message>
+    <message>
+        <source>{n} days</source>
+        <translation>{n} días</translation>
+    </message>
+    <message>
+        <source>1 week</source>
+        <translation>1 semana</translation>
+    </message>
+    <message>
+        <source>{n} weeks</source>
+        <translation>{n} semanas</translation>
     </message>
 </context>
 <context>
@@ -2341,6 +2956,46 @@ articulaciones de flexión, °</translation>
         <source>Rest.</source>
         <translation>Descanse.</translation>
     </message>
+    <message>
+        <source>Rest for a moment. Set {next} of {sets} starts soon.</source>
+        <translation>Descanse un momento. La serie {next} de {sets} empieza pronto.</translation>
+    </message>
+    <message>
+        <source>Catch the notes (game)</source>
+        <extracomment>The notes game&apos;s title and cue sentences (assessment.games.notes.TITLE, INSTRUCTIONS), shown like a protocol&apos;s.</extracomment>
+        <translation>Atrapar las notas (juego)</translation>
+    </message>
+    <message>
+        <source>A note! Close your hand to catch it.</source>
+        <translation>¡Una nota! Cierre la mano para atraparla.</translation>
+    </message>
+    <message>
+        <source>Open your hand.</source>
+        <translation>Abra la mano.</translation>
+    </message>
+    <message>
+        <source>Get ready for the next note.</source>
+        <translation>Prepárese para la siguiente nota.</translation>
+    </message>
+</context>
+<context>
+    <name>speech</name>
+    <message>
+        <source>spoken cues are switched off for this run</source>
+        <translation>los avisos hablados están apagados en esta ejecución</translation>
+    </message>
+    <message>
+        <source>the espeak-ng program is not installed</source>
+        <translation>el programa espeak-ng no está instalado</translation>
+    </message>
+    <message>
+        <source>Qt&apos;s text-to-speech (PySide6-Addons) is not installed or has no engine</source>
+        <translation>la síntesis de voz de Qt (PySide6-Addons) no está instalada o no tiene motor</translation>
+    </message>
+    <message>
+        <source>no speech on this machine: install espeak-ng, or Qt&apos;s text-to-speech (pip install &apos;glove-rehab[speech]&apos;)</source>
+        <translation>no hay voz en este ordenador: instale espeak-ng o la síntesis de voz de Qt (pip install &apos;glove-rehab[speech]&apos;)</translation>
+    </message>
 </context>
 <context>
     <name>summaries</name>
@@ -2427,6 +3082,10 @@ articulaciones de flexión, °</translation>
     <message>
         <source>{hand} (unaffected)</source>
         <translation>{hand} (no afectada)</translation>
+    </message>
+    <message>
+        <source>score {score}, {caught} of {targets} notes caught</source>
+        <translation>{score} puntos, {caught} de {targets} notas atrapadas</translation>
     </message>
     <message>
         <source>{x} deg (SD not recorded)</source>

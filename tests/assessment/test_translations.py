@@ -82,3 +82,51 @@ def test_the_report_in_german_and_spanish_has_its_words_and_decimal_commas(seede
     from assessment.translations import current_language
 
     assert current_language() == "en" and describe_hand("left", "affected") == "left hand (affected)"
+
+
+def test_the_games_cues_and_the_set_rest_are_protocol_texts_translated_in_both_languages():
+    from assessment.games import notes
+    from assessment.protocols import definitions
+    from assessment.protocols.texts import GAME_TEXTS, SET_REST_TEXT
+
+    # The game's title and cue sentences are shown through context "protocols": each one marked there.
+    assert {notes.TITLE, *notes.INSTRUCTIONS.values()} == set(GAME_TEXTS)
+    assert definitions.SET_REST_TEXT is SET_REST_TEXT
+    for code in ("de", "es"):
+        words = Catalog(code)
+        for text in (*GAME_TEXTS, SET_REST_TEXT):
+            assert words.translate("protocols", text) != text, (code, text)
+    rest = Catalog("de").translate("protocols", SET_REST_TEXT).format(next=2, sets=3)
+    assert rest == "Ruhen Sie sich kurz aus. Satz 2 von 3 beginnt gleich."
+
+
+def test_the_weekly_goal_and_the_games_words_in_german_and_spanish():
+    from datetime import date
+
+    from assessment.games import DEFAULT, Difficulty, GameScore
+    from assessment.programs.goal import GoalStatus, WeekGoal
+    from assessment.summaries import describe_game
+    from assessment.translations import use_language
+
+    week = WeekGoal(date(2026, 12, 14), 5, (True, True, False, True, False, False, False), False)
+    status = GoalStatus(date(2026, 12, 17), week, week_streak=1, day_streak=2, today_met=True, sessions_per_day=2)
+    score = GameScore(points=640, counts={"hit": 5, "late": 1, "miss": 4}, targets=10, best_combo=3)
+    game = type("Row", (), {"game": {"score": 640, "caught": 6, "targets": 10}})()
+    english = (status.short_line(), status.lines(), score.words(), describe_game(game), DEFAULT.basis)
+    assert english[0] == "This week 3 of 5 days (✔Mo ✔Tu ✔Th) · streak 2 days, 1 week"
+    assert english[1][0] == "Goal: 5 days a week, 2 sessions each day (a default goal)"
+    assert english[2] == "Score 640: 6 of 10 notes caught (5 in time, 1 late)"
+    with use_language("de"):
+        assert status.short_line() == "Diese Woche 3 von 5 Tagen (✔Mo ✔Di ✔Do) · Serie 2 Tage, 1 Woche"
+        lines = status.lines()
+        assert lines[0] == "Ziel: 5 Tage pro Woche, 2 Sitzungen pro Tag (ein Standardziel)"
+        assert lines[1].startswith("Diese Woche: 3 von 5 Tagen geschafft") and "✔Mo ✔Di ○Mi ✔Do" in lines[1]
+        assert lines[2] == "Serie: 1 Woche in Folge mit erreichtem Ziel, 2 Tage in Folge geübt"
+        assert score.words() == "640 Punkte: 6 von 10 Noten gefangen (5 rechtzeitig, 1 spät)"
+        assert describe_game(game) == "640 Punkte, 6 von 10 Noten gefangen"
+        assert Difficulty(0.4, 3.0, sessions=(1, 2)).basis == "Ziele aus Ihren letzten 2 Sitzungen"
+    with use_language("es"):
+        assert status.short_line() == "Esta semana 3 de 5 días (✔Lu ✔Ma ✔Ju) · racha 2 días, 1 semana"
+        assert DEFAULT.basis.startswith("Objetivos para un primer juego")
+    # Back in English afterwards: the words are chosen when said, not when the objects are made.
+    assert (status.short_line(), status.lines(), score.words(), describe_game(game), DEFAULT.basis) == english
