@@ -111,6 +111,9 @@ class GameView(QWidget):
         self.setObjectName("patient")
         heading = QLabel(self.tr("Catch the notes"))
         heading.setObjectName("heading")
+        # On two lines rather than the page scrolling sideways when the buttons take the room (a game under way,
+        # its "Pause (Space)" button, long words of another language).
+        heading.setWordWrap(True)
         self.targets_spin = QSpinBox()
         self.targets_spin.setRange(3, 30)
         self.targets_spin.setValue(DEFAULT_TARGETS)

@@ -450,7 +450,7 @@ last 4 weeks</source>
     </message>
     <message>
         <source>Catch the notes</source>
-        <translation>Fangen Sie die Noten</translation>
+        <translation>Noten fangen</translation>
     </message>
     <message>
         <source>notes</source>
@@ -458,11 +458,11 @@ last 4 weeks</source>
     </message>
     <message>
         <source>Start  ▶   (Space)</source>
-        <translation>Start  ▶   (Leertaste)</translation>
+        <translation>Start  ▶  (Leertaste)</translation>
     </message>
     <message>
         <source>Stop  ■   (Esc)</source>
-        <translation>Stopp  ■   (Esc)</translation>
+        <translation>Stopp  ■  (Esc)</translation>
     </message>
     <message>
         <source>Notes:</source>
@@ -558,11 +558,11 @@ last 4 weeks</source>
     </message>
     <message>
         <source>Go on  ▶   (Space)</source>
-        <translation>Weiter  ▶   (Leertaste)</translation>
+        <translation>Weiter  ▶  (Leertaste)</translation>
     </message>
     <message>
         <source>Pause  ❚❚   (Space)</source>
-        <translation>Pause  ❚❚   (Leertaste)</translation>
+        <translation>Pause  ❚❚  (Leertaste)</translation>
     </message>
     <message>
         <source>A note!</source>

@@ -450,7 +450,7 @@ last 4 weeks</source>
     </message>
     <message>
         <source>Catch the notes</source>
-        <translation>Atrape las notas</translation>
+        <translation>Atrape notas</translation>
     </message>
     <message>
         <source>notes</source>
@@ -458,11 +458,11 @@ last 4 weeks</source>
     </message>
     <message>
         <source>Start  ▶   (Space)</source>
-        <translation>Empezar  ▶   (Espacio)</translation>
+        <translation>Empezar  ▶  (Espacio)</translation>
     </message>
     <message>
         <source>Stop  ■   (Esc)</source>
-        <translation>Parar  ■   (Esc)</translation>
+        <translation>Parar  ■  (Esc)</translation>
     </message>
     <message>
         <source>Notes:</source>
@@ -558,11 +558,11 @@ last 4 weeks</source>
     </message>
     <message>
         <source>Go on  ▶   (Space)</source>
-        <translation>Seguir  ▶   (Espacio)</translation>
+        <translation>Seguir  ▶  (Espacio)</translation>
     </message>
     <message>
         <source>Pause  ❚❚   (Space)</source>
-        <translation>Pausa  ❚❚   (Espacio)</translation>
+        <translation>Pausa  ❚❚  (Espacio)</translation>
     </message>
     <message>
         <source>A note!</source>

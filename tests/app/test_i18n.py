@@ -305,6 +305,42 @@ def test_every_view_in_german_and_spanish_fits_1280_by_800(code, language, make_
         qtbot.wait(50)
         screenshot(window, f"i18n-{code}-{index + 1}-{name}")
         problems += _cut_off(window)
+    # The game (its running button and longest feedback set as a game shows them) and the session's key hints
+    # while a session runs: the words that came with the merges, looked at too.
+    window.show_view(window.views.index(window.game_view))
+    game = window.game_view
+    qtbot.waitUntil(lambda: game.difficulty is not None, timeout=5000)
+    qtbot.wait(100)  # the view's own reload (shown) done: the texts below stay
+    game.start_button.setText(game.tr("Pause  ❚❚   (Space)"))  # the widest of the button's three
+    game.feedback_label.setText("❚❚ " + game.tr("Paused"))
+    game.cue_label.setText(game.tr("The game waits until you press Space again."))
+    game.score_label.setText(game.tr("Score {score}").format(score=640))
+    game.caught_label.setText(game.tr("{caught} of {total} notes caught").format(caught=6, total=10))
+    qtbot.wait(50)
+    assert game.start_button.text() == game.tr("Pause  ❚❚   (Space)")
+    screenshot(window, f"i18n-{code}-9-game")
+    problems += _cut_off(window)
+    viewport = window.stack.currentWidget().viewport()
+    if game.width() > viewport.width():  # the page scrolls sideways: its right edge (Stop, the score) is hidden
+        problems.append(f"game view {game.width()} px wide, the page has {viewport.width()}")
+    assert translations.get(("GameView", "Catch the notes"), "Catch the notes") in _texts(game)
+    window.show_view(2)
+    view = window.session_view
+    for key, label in view.key_hints.items():
+        label.setText({"space": view.tr("Space: go on"), "r": view.tr("R: repeat"), "esc": view.tr("Esc: stop")}[key])
+        label.setVisible(True)
+    view.pause_button.setText(view.tr("Go on  ▶"))
+    view._show_cue("❚❚", view.tr("Paused"), view.tr("Press Space to go on."))
+    qtbot.wait(50)
+    screenshot(window, f"i18n-{code}-3-session-paused")
+    problems += _cut_off(window)
+    window.show_preferences()
+    dialog = window.preferences_dialog
+    qtbot.waitExposed(dialog)
+    screenshot(dialog, f"i18n-{code}-10-settings")
+    problems += _cut_off(dialog)
+    assert dialog.windowTitle() == translations.get(("PreferencesDialog", "Settings"), "Settings")
+    dialog.close()
     window.show_about()
     qtbot.waitExposed(window.about_dialog)
     screenshot(window.about_dialog, f"i18n-{code}-6-about")
