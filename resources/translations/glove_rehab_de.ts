@@ -1917,7 +1917,7 @@ Beugegelenke, °</translation>
     </message>
     <message>
         <source>key Space</source>
-        <translation>Taste Leertaste</translation>
+        <translation>Leertaste</translation>
     </message>
     <message>
         <source>key R</source>

@@ -2654,7 +2654,7 @@ articulaciones de flexión, °</translation>
     </message>
     <message>
         <source>Streak: {weeks} in a row with the goal reached, {days} in a row exercised</source>
-        <translation>Racha: {weeks} seguidas con el objetivo cumplido, {days} seguidos con ejercicio</translation>
+        <translation>Racha: {weeks} cumpliendo el objetivo, {days} haciendo ejercicio</translation>
     </message>
     <message>
         <source>exercise today to keep it going</source>
