@@ -546,7 +546,7 @@ last 4 weeks</source>
     </message>
     <message>
         <source>Paused</source>
-        <translation>En pausa</translation>
+        <translation>Pausa</translation>
     </message>
     <message>
         <source>The game waits until you press Space again.</source>
@@ -1993,7 +1993,7 @@ articulaciones de flexión, °</translation>
     </message>
     <message>
         <source>Paused</source>
-        <translation>En pausa</translation>
+        <translation>Pausa</translation>
     </message>
     <message>
         <source>Press Space to go on.</source>
