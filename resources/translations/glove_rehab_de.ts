@@ -777,8 +777,8 @@ last 4 weeks</source>
         <translation>Winkel</translation>
     </message>
     <message>
-        <source>time</source>
-        <translation>Zeit</translation>
+        <source>time before now</source>
+        <translation>Zeit vor jetzt</translation>
     </message>
     <message>
         <source>Show:</source>

@@ -777,8 +777,8 @@ last 4 weeks</source>
         <translation>ángulo</translation>
     </message>
     <message>
-        <source>time</source>
-        <translation>tiempo</translation>
+        <source>time before now</source>
+        <translation>tiempo antes de ahora</translation>
     </message>
     <message>
         <source>Show:</source>
