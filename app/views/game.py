@@ -29,12 +29,14 @@ from app.engine import EngineConfig, StatusSnapshot
 from app.engine.events import RecordingStopped, SessionEnded, SessionStarted
 from app.engine.game_task import GameTask
 from app.i18n import number
+from app.speech import speech_language
 from assessment.games import Difficulty, TargetJudged, judged_joints
 from assessment.games.notes import DEFAULT_TARGETS
 from assessment.protocols import CalibrationFailed, CalibrationRestarted, Cue, Paused
 from assessment.session import session_hand
 from glove.hand_model.joints import JOINT_INDEX
 
+SPOKEN_STEPS = ("go", "hold", "release")  # the cues a patient acts on; said aloud (app.speech)
 PAST_S = 4.0  # of the hand's closing shown behind the "now" line, s
 AHEAD_S = 8.0  # of the track shown ahead of it, s
 NOTE_HEIGHT_DEG = 18.0  # a note box from the closing it asks for upwards: room to close more
@@ -345,6 +347,10 @@ class GameView(QWidget):
                 # The game's sentences are marked with the protocols' (assessment.protocols.texts).
                 self.cue_label.setText(QCoreApplication.translate("protocols", event.text) if not self.paused
                                        else self.cue_label.text())
+                if not self.paused and event.step in SPOKEN_STEPS:
+                    # Heard as well as seen, as in a guided session: the words of the headline shown.
+                    words = self.feedback_label.text().lstrip("♪■○◌▶ ").strip()
+                    self.ctx.speaker.say(words, speech_language(self.ctx.settings))
             case TargetJudged():
                 self._judged(event)
             case Paused() if event.abandoned_repetition >= 0:

@@ -27,7 +27,12 @@ def shortcut(view, key: str) -> QShortcut:
 @pytest.mark.slow
 def test_a_short_game_plays_with_the_simulated_glove_and_is_stored_with_its_score(make_window, qtbot, db_path,
                                                                                  screenshot):
+    from app.speech import Speaker
+    from tests.app.test_speech import RecordingBackend
+
     window = make_window(sim_speed="4")
+    backend = RecordingBackend()
+    window.ctx.use_speaker(Speaker(backend))
     pid = add_patient(window, qtbot)
     view = game_view(window)
     qtbot.waitUntil(lambda: view.difficulty is not None, timeout=5000)
@@ -48,6 +53,9 @@ def test_a_short_game_plays_with_the_simulated_glove_and_is_stored_with_its_scor
     assert view.summary_label.isVisible() and "notes caught" in view.summary_label.text()
     assert f"Score {summary['game']['score']}" in view.score_label.text()
     screenshot(window, "6-game-summary")
+    # The cues the patient acts on were heard as well as seen: a note's arrival, the hold, the opening.
+    said = backend.texts()
+    assert said.count("A note!") >= 1 and any("Hold" in t for t in said), said
 
     with Database.open(db_path) as db:
         (info,) = db.sessions(pid)
