@@ -13,7 +13,9 @@ def test_bench_gui_reports_rates_stalls_cpu_frame_cost_and_view_switches(qapp, s
     r = measure(seconds=1.0)
     assert r["streamed"], r
     assert r["frame_timer_hz"] >= 60.0
-    n_views = 5
+    names = {p.split(" -> ")[0] for p in r["view_switch"]["pairs"]}
+    n_views = len(names)
+    assert n_views >= 6 and {"Start", "Exercise", "Progress", "Game"} <= names  # every view of the window
     assert len(r["view_switch"]["pairs"]) == n_views * (n_views - 1)
     assert 0.0 < r["view_switch"]["median_ms"] <= r["view_switch"]["worst_ms"] < 5000.0
     for name, x in r["views"].items():
