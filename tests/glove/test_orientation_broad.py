@@ -101,9 +101,12 @@ def test_bench_orientation_scores_and_prints(tmp_path, capsys):
 def test_bench_throughput_reports_positive_rates(capsys):
     parser = argparse.ArgumentParser()
     throughput.add_arguments(parser)
-    args = parser.parse_args(["--seconds", "0.5", "--sensors", "2", "--repeat", "1", "--json"])
+    # A short session for the whole pipeline (its 10 minutes by default are the benchmark's, not a test's).
+    args = parser.parse_args(["--seconds", "0.5", "--sensors", "2", "--repeat", "1", "--pipeline-minutes", "0.5",
+                              "--json"])
     assert throughput.run(args) == 0
-    rates = json.loads(capsys.readouterr().out)["imu_samples_per_s"]
+    out = json.loads(capsys.readouterr().out)
+    rates = out["imu_samples_per_s"]
     assert rates["batch"] > 0 and rates["per_frame"] > 0
 
 

@@ -26,10 +26,20 @@ def test_built_program_reports_its_version(tmp_path):
     assert out.stdout.strip() == f"glove-rehab {__version__}"
 
 
-def test_built_program_runs_a_short_headless_session_from_the_simulated_glove(tmp_path):
-    db = tmp_path / "sessions.db"
+@pytest.fixture(scope="module")
+def built_session(tmp_path_factory):
+    """One headless session of the built program (a simulated glove, one repetition): its folder and output.
+    Shared by the tests that read it, since each run of the bundle costs about 25 s."""
+    tmp_path = tmp_path_factory.mktemp("bundle")
     out = run("session", "--headless", "--patient", "Smoke Test", "--protocol", "fist_clench", "--reps", "1",
-              "--source", "sim://?layout=reduced&seed=3", "--db", str(db), "--json", tmp_path=tmp_path)
+              "--source", "sim://?layout=reduced&seed=3", "--db", str(tmp_path / "sessions.db"), "--json",
+              tmp_path=tmp_path)
+    return tmp_path, out
+
+
+def test_built_program_runs_a_short_headless_session_from_the_simulated_glove(built_session):
+    tmp_path, out = built_session
+    db = tmp_path / "sessions.db"
     assert out.returncode == 0, out.stderr[-3000:]
     result = json.loads(out.stdout.strip().splitlines()[-1])
     assert result["status"] == "complete" and len(result["repetitions"]) == 1
@@ -45,15 +55,14 @@ def test_built_program_reconstructs_a_simulated_recording(tmp_path):
     assert angles.exists()
 
 
-def test_built_program_carries_the_translations_and_writes_the_report_in_german(tmp_path):
+def test_built_program_carries_the_translations_and_writes_the_report_in_german(built_session):
     bundle = PROGRAM.parent
     for name in ("glove_rehab_de.qm", "glove_rehab_es.qm", "glove_rehab_de.ts", "glove_rehab_es.ts",
                  "qtbase_de.qm", "qtbase_es.qm"):  # ours (window and report) and Qt's own (standard buttons)
         assert any(bundle.rglob(name)), name
+    tmp_path, session = built_session
+    assert session.returncode == 0, session.stderr[-3000:]
     db = tmp_path / "sessions.db"
-    out = run("session", "--headless", "--patient", "Smoke Test", "--protocol", "fist_clench", "--reps", "1",
-              "--source", "sim://?layout=reduced&seed=3", "--db", str(db), tmp_path=tmp_path)
-    assert out.returncode == 0, out.stderr[-3000:]
     out = run("report", "--patient", "Smoke Test", "--db", str(db), "--out", str(tmp_path / "r.pdf"), "--language",
               "de", tmp_path=tmp_path)
     assert out.returncode == 0, out.stderr[-3000:]
