@@ -11,6 +11,8 @@ sync. Closing the window deletes the copy.
 
 from __future__ import annotations
 
+import shutil
+from pathlib import Path
 from typing import Callable
 
 from PySide6.QtCore import Qt
@@ -25,11 +27,10 @@ from app.settings import open_settings
 Connect = Callable[[], "object"]
 
 
-def copy_from_server(connect: Connect, code: str):
-    """Copy the patient ``code`` into a new private folder; the :class:`PatientCopy` (runs in a worker)."""
-    from assessment.clinic.patient_copy import copy_patient, private_copy_dir
+def copy_from_server(connect: Connect, code: str, folder: Path):
+    """Copy the patient ``code`` into ``folder`` (private); the :class:`PatientCopy` (runs in a worker)."""
+    from assessment.clinic.patient_copy import copy_patient
 
-    folder = private_copy_dir()
     with connect() as conn:
         return copy_patient(conn, code, folder / "patient.sqlite3")
 
@@ -83,8 +84,12 @@ class ClinicPatientWindow(QWidget):
         self.body = QVBoxLayout(self)
         self.body.addLayout(top)
         self.body.addWidget(self.status)
-        run_in_background(lambda: copy_from_server(self.connect_server, code), self._show_copy, self._copy_failed,
-                          context=self)
+        # The folder is the window's from the start: closed before the copy arrived, the window still removes it.
+        from assessment.clinic.patient_copy import private_copy_dir
+
+        self.folder = private_copy_dir()
+        run_in_background(lambda: copy_from_server(self.connect_server, code, self.folder), self._show_copy,
+                          self._copy_failed, context=self)
 
     def _copy_failed(self, message: str) -> None:
         self.status.setText("✖ " + self.tr("Cannot read this patient from the clinic server: {error}").format(
@@ -133,14 +138,15 @@ class ClinicPatientWindow(QWidget):
         super().keyPressEvent(event)
 
     def closeEvent(self, event: QCloseEvent) -> None:  # noqa: N802 - Qt's name
-        if self.copy is not None:
-            from app.background import wait_for_background
-            from assessment.clinic.patient_copy import remove_copy
+        from app.background import wait_for_background
 
-            wait_for_background()  # the progress view's jobs read the copy: let them end before it goes
-            if self.progress is not None:
-                self.progress.setParent(None)
-                self.progress.deleteLater()
-            remove_copy(self.copy)
-            self.copy = None
+        # The copy's job and the progress view's read the folder: let them end, then remove it (the copy, or
+        # whatever part of it a copy still running when the window closed has written).
+        wait_for_background()
+        if self.progress is not None:
+            self.progress.setParent(None)
+            self.progress.deleteLater()
+            self.progress = None
+        shutil.rmtree(self.folder, ignore_errors=True)
+        self.copy = None
         super().closeEvent(event)

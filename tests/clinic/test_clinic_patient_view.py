@@ -110,3 +110,27 @@ def test_screenshot_of_the_patients_window(opened_patient, qtbot):
     out = Path("out/screenshots")
     out.mkdir(parents=True, exist_ok=True)
     assert window.grab().save(str(out / "clinic-patient.png"))
+
+
+def test_a_window_closed_before_its_copy_arrived_leaves_no_patient_data_behind(qtbot, tmp_path, monkeypatch):
+    import threading
+
+    from app.views.clinic_patient import ClinicPatientWindow
+    from assessment.clinic.errors import ClinicError
+
+    monkeypatch.setenv("GLOVE_REHAB_SETTINGS", str(tmp_path / "settings.ini"))
+    started, release = threading.Event(), threading.Event()
+
+    def slow_connect():  # a server that answers late, then not at all
+        started.set()
+        release.wait(10)
+        raise ClinicError("the connection to the clinic server was lost")
+
+    window = ClinicPatientWindow(slow_connect, "P-A", "Ann Example")
+    window.show()
+    assert started.wait(10)
+    folder = window.folder
+    assert folder.exists()
+    threading.Timer(0.3, release.set).start()
+    window.close()  # while the copy is still on its way
+    assert not folder.exists()
