@@ -133,6 +133,7 @@ def run_session(db, patient: str, protocol, source_url: str, hand_length_mm: flo
     :class:`~assessment.games.GameSession`; ``protocol`` is then unused).
     """
     from assessment.session import GuidedSession, SessionError, patient_hand_length, session_hand
+    from assessment.session.feeding import feed_chunk, read_chunk
     from assessment.session.sides import GloveSideUnknown, WrongGlove
     from glove.pipeline import Pipeline, PipelineError
     from glove.solver import load_compiled_code, solver_for_layout
@@ -169,16 +170,14 @@ def run_session(db, patient: str, protocol, source_url: str, hand_length_mm: flo
         try:
             reason = "done"
             while not session.done:
-                chunk = _read_chunk(source)
+                chunk = read_chunk(source, CHUNK_FRAMES)
                 if not chunk:
                     if source.finished:
                         reason = "ended"
                         break
                     session.tick()
                     continue
-                a = _stack(chunk)
-                out = pipeline.feed(a["gyr"], a["acc"], a["mag"], a["status"], a["ts"])
-                session.feed(a["ts"], a["seq"], a["gyr"], a["acc"], a["mag"], a["status"], out)
+                feed_chunk(session, pipeline, chunk)
             session.finish(reason)
         except PipelineError as exc:
             session.finish("error", message=str(exc))
@@ -190,27 +189,6 @@ def run_session(db, patient: str, protocol, source_url: str, hand_length_mm: flo
     result = session.results()
     result["hand_length_mm"] = _num(hand_model.hand_length_m * 1000.0, 1)
     return result
-
-
-def _read_chunk(source) -> list:
-    """Frames available now, at most :data:`CHUNK_FRAMES` (waits up to 50 ms for the first)."""
-    frames = []
-    frame = source.read(timeout_s=0.05)
-    while frame is not None:
-        frames.append(frame)
-        if len(frames) >= CHUNK_FRAMES:
-            break
-        frame = source.read(timeout_s=0.0)
-    return frames
-
-
-def _stack(frames) -> dict:
-    return {
-        "ts": np.array([f.device_timestamp_us for f in frames], dtype=np.int64),
-        "seq": np.array([f.seq for f in frames], dtype=np.uint16),
-        "gyr": np.stack([f.raw_gyr for f in frames]), "acc": np.stack([f.raw_acc for f in frames]),
-        "mag": np.stack([f.raw_mag for f in frames]), "status": np.stack([f.imu_status for f in frames]),
-    }
 
 
 def print_results(result: dict) -> None:

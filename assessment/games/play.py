@@ -6,25 +6,12 @@ through its worker thread instead.
 
 from __future__ import annotations
 
-import numpy as np
-
 from assessment.session import GuidedSession, session_hand
+from assessment.session.feeding import feed_chunk, read_chunk
 from glove.pipeline import Pipeline
 from glove.solver import solver_for_layout
 
 CHUNK_FRAMES = 50
-
-
-def _chunk(source) -> list:
-    """Frames available now, at most :data:`CHUNK_FRAMES` (waiting up to 50 ms for the first)."""
-    frames = []
-    frame = source.read(timeout_s=0.05)
-    while frame is not None:
-        frames.append(frame)
-        if len(frames) >= CHUNK_FRAMES:
-            break
-        frame = source.read(timeout_s=0.0)
-    return frames
 
 
 def play(session: GuidedSession, hand_length_mm: float | None = None, prepare=None) -> GuidedSession:
@@ -43,17 +30,14 @@ def play(session: GuidedSession, hand_length_mm: float | None = None, prepare=No
         session.begin(pipeline)
         reason = "done"
         while not session.done:
-            frames = _chunk(source)
+            frames = read_chunk(source, CHUNK_FRAMES)
             if not frames:
                 if source.finished:
                     reason = "ended"
                     break
+                session.tick()
                 continue
-            ts = np.array([f.device_timestamp_us for f in frames], dtype=np.int64)
-            gyr, acc = np.stack([f.raw_gyr for f in frames]), np.stack([f.raw_acc for f in frames])
-            mag, status = np.stack([f.raw_mag for f in frames]), np.stack([f.imu_status for f in frames])
-            seq = np.array([f.seq for f in frames], dtype=np.uint16)
-            session.feed(ts, seq, gyr, acc, mag, status, pipeline.feed(gyr, acc, mag, status, ts))
+            feed_chunk(session, pipeline, frames)
         session.finish(reason)
     finally:
         source.close()

@@ -16,8 +16,7 @@ from assessment.protocols import (
     Resumed,
     load_protocol,
 )
-from glove.motion import SimulatedPatient
-from tests.assessment.test_protocols import NOMINAL_REACH_S, RATE_HZ
+from tests.assessment.test_protocols import RATE_HZ, run_closed_loop
 
 PAUSE_S = 5.0
 
@@ -28,22 +27,7 @@ def run_with_pause(protocol, pause_s: float, resume_s: float, seed: int = 1, imp
     runner = ProtocolRunner(protocol)
     runner.pause(pause_s)
     runner.resume(resume_s)
-    patient = SimulatedPatient(impairment, seed, reference_s=protocol.calibration.duration_s, transition_s=1.5)
-    events, ts, angles = [], [], []
-    i = 0
-    while not runner.finished:
-        due = runner.next_due_s
-        j = max(i + 1, int(np.ceil(due * RATE_HZ)) + 1) if np.isfinite(due) else i + 1
-        t = np.arange(i, j) / RATE_HZ
-        joints, _ = patient.sample(t)
-        ts.append(t)
-        angles.append(joints)
-        for e in runner.feed(t, joints):
-            events.append(e)
-            if isinstance(e, Cue) and e.step == "go":
-                patient.cue(e.gesture, e.t_s, hold_s=max(0.0, e.release_due_s - e.t_s - NOMINAL_REACH_S))
-        i = j
-    return events, patient, runner, np.concatenate(ts), np.concatenate(angles)
+    return run_closed_loop(protocol, impairment, seed, runner=runner)
 
 
 def schedule(p, rep: int, step: str) -> float:

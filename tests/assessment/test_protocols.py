@@ -30,13 +30,15 @@ RATE_HZ = 100.0
 NOMINAL_REACH_S = 0.9  # nominal reaction (0.3 s) + movement (0.6 s) of glove.motion
 
 
-def run_closed_loop(protocol, impairment: float, seed: int, chunk: int | None = None):
-    """Drive a SimulatedPatient with the runner's cues; returns (events, patient, t, angles).
+def run_closed_loop(protocol, impairment: float, seed: int, chunk: int | None = None,
+                    runner: ProtocolRunner | None = None):
+    """Drive a SimulatedPatient with the runner's cues; returns (events, patient, runner, t, angles).
 
     The patient is sampled exactly up to each due time, so it hears every "go" before any sample after it
     (as a live patient would); ``chunk`` feeds fixed-size chunks instead, to check chunking changes nothing.
+    ``runner``: one of ``protocol`` made beforehand (a test has asked it for a pause).
     """
-    runner = ProtocolRunner(protocol)
+    runner = runner or ProtocolRunner(protocol)
     patient = SimulatedPatient(impairment, seed, reference_s=protocol.calibration.duration_s, transition_s=1.5)
     events, ts, angles = [], [], []
     i = 0

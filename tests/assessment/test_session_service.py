@@ -6,9 +6,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from assessment.cli.session import _read_chunk, _stack
+from assessment.cli.session import CHUNK_FRAMES
 from assessment.protocols import load_protocol
 from assessment.session import GuidedSession, session_hand
+from assessment.session.feeding import feed_chunk, read_chunk
 from assessment.storage import Database
 from glove.pipeline import Pipeline
 from glove.solver import solver_for_layout
@@ -29,13 +30,11 @@ def start(db: Database, reps: int = 2, side: str = "right") -> tuple[GuidedSessi
 def run(session: GuidedSession, pipeline: Pipeline, stop_when=lambda updates: False) -> list:
     seen = []
     while not session.done:
-        chunk = _read_chunk(session.source)
+        chunk = read_chunk(session.source, CHUNK_FRAMES)
         if not chunk:
             assert not session.source.finished
             continue
-        a = _stack(chunk)
-        updates = session.feed(a["ts"], a["seq"], a["gyr"], a["acc"], a["mag"], a["status"],
-                               pipeline.feed(a["gyr"], a["acc"], a["mag"], a["status"], a["ts"]))
+        updates = feed_chunk(session, pipeline, chunk)
         seen += updates
         if stop_when(updates):
             break

@@ -16,7 +16,7 @@ from glove.hand_model.hand import hand_from_size
 from glove.hand_model.joints import JOINT_INDEX, SEGMENT_INDEX
 from glove.hand_model.kinematics import forward
 from glove.hardware.layouts import layout_segments
-from glove.pipeline import Pipeline, PipelineOutput, PipelineSettings, reconstruct
+from glove.pipeline import Pipeline, PipelineSettings, reconstruct
 from glove.simulator.scenario import Scenario, run_scenario
 from glove.solver import FullLayoutSolver
 from glove.solver.heading_constraints import (
@@ -28,6 +28,7 @@ from glove.solver.heading_constraints import (
     joint_constraints,
     minimise_two_dof,
 )
+from tests.glove.pipeline_feeding import batch_and_live
 
 RATE = 100.0
 HINGES = ("thumb_mcp_flex", "thumb_ip_flex", "index_pip_flex", "middle_pip_flex", "ring_pip_flex",
@@ -204,18 +205,8 @@ def test_pipeline_with_constraints_live_equals_batch(steel_sessions):
     hand = hand_from_size(180.0, side=side)
     settings = PipelineSettings(heading_constraints=HeadingConstraintSettings())
     n = 900  # through the reference pose, its release and the palm-yaw refinement
-    p = Pipeline(rec.glove, hand, cal, settings, FullLayoutSolver(hand, rec.glove.sensor_segments))
-    batch = p.feed(rec.raw_gyr[:n], rec.raw_acc[:n], rec.raw_mag[:n], rec.imu_status[:n],
-                   rec.device_timestamp_us[:n])
-    p = Pipeline(rec.glove, hand, cal, settings, FullLayoutSolver(hand, rec.glove.sensor_segments))
-    rng = np.random.default_rng(0)
-    parts, k = [], 0
-    while k < n:
-        sl = slice(k, min(n, k + int(rng.integers(1, 40))))
-        parts.append(p.feed(rec.raw_gyr[sl], rec.raw_acc[sl], rec.raw_mag[sl], rec.imu_status[sl],
-                            rec.device_timestamp_us[sl]))
-        k = sl.stop
-    live = PipelineOutput.concatenate(parts)
+    batch, live = batch_and_live(
+        lambda: Pipeline(rec.glove, hand, cal, settings, FullLayoutSolver(hand, rec.glove.sensor_segments)), rec, n)
     assert live.refined[-1]
     np.testing.assert_allclose(live.angles_rad, batch.angles_rad, atol=1e-9)
     np.testing.assert_allclose(live.segment_rot_palm, batch.segment_rot_palm, atol=1e-9)

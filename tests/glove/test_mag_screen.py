@@ -12,11 +12,12 @@ from glove.hand_model.kinematics import forward
 from glove.hardware.layouts import layout_segments
 from glove.orientation import Status
 from glove.orientation.mag_screen import MagScreen, MagScreenSettings, consensus_dip
-from glove.pipeline import Pipeline, PipelineOutput, PipelineSettings, reconstruct
+from glove.pipeline import Pipeline, PipelineSettings, reconstruct
 from glove.pipeline.heading_anchor import anchor_offsets, mounting_twists, turn_about_vertical
 from glove.pipeline.heading_status import GYRO, MAGNETOMETER, disturbed_imus, joint_heading_sources
 from glove.simulator.scenario import Scenario, run_scenario
 from glove.solver import FullLayoutSolver
+from tests.glove.pipeline_feeding import batch_and_live
 
 SCREEN = PipelineSettings()  # the screen and model headings are on by default
 OFF = PipelineSettings(mag_screen=None, model_headings=False)  # the filter's own test only, as before
@@ -150,18 +151,14 @@ def test_pipeline_with_the_screen_live_equals_batch(phone_session):
     cal, rec = phone_session
     hand = hand_from_size(180.0)
     n = 900  # through the reference pose, its release and the palm-yaw (and twist) refinement
-    p = Pipeline(rec.glove, hand, cal, SCREEN, FullLayoutSolver(hand, rec.glove.sensor_segments))
-    batch = p.feed(rec.raw_gyr[:n], rec.raw_acc[:n], rec.raw_mag[:n], rec.imu_status[:n],
-                   rec.device_timestamp_us[:n])
-    p = Pipeline(rec.glove, hand, cal, SCREEN, FullLayoutSolver(hand, rec.glove.sensor_segments))
-    rng = np.random.default_rng(0)
-    parts, k = [], 0
-    while k < n:
-        sl = slice(k, min(n, k + int(rng.integers(1, 40))))
-        parts.append(p.feed(rec.raw_gyr[sl], rec.raw_acc[sl], rec.raw_mag[sl], rec.imu_status[sl],
-                            rec.device_timestamp_us[sl]))
-        k = sl.stop
-    live = PipelineOutput.concatenate(parts)
+    pipelines = []
+
+    def make():
+        pipelines.append(Pipeline(rec.glove, hand, cal, SCREEN, FullLayoutSolver(hand, rec.glove.sensor_segments)))
+        return pipelines[-1]
+
+    batch, live = batch_and_live(make, rec, n)
+    p = pipelines[-1]  # the one fed in chunks
     assert live.refined[-1] and p.model_heading.any()
     np.testing.assert_allclose(live.angles_rad, batch.angles_rad, atol=1e-9)
     np.testing.assert_array_equal(live.orientation_status, batch.orientation_status)
