@@ -37,12 +37,12 @@ package: $(VENV)/.installed
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check -e '.[package]'
 	$(BIN)/pyinstaller --noconfirm --clean --distpath dist --workpath build/pyinstaller packaging/glove-rehab.spec
 
-# The translations (resources/translations): lupdate collects every marked text of app/ and assessment/ into the
+# The translations (resources/translations): lupdate collects every marked text of app/, assessment/ and glove/ into the
 # .ts files (new ones unfinished, vanished ones dropped); after translating them (pyside6-linguist, or an editor),
 # lrelease compiles the .qm files the window loads. Both are committed: a clean clone and the bundle need no step.
 LANGUAGES_TS := resources/translations/glove_rehab_de.ts resources/translations/glove_rehab_es.ts
 translations: $(VENV)/.installed
-	$(BIN)/pyside6-lupdate -extensions py -locations none -no-obsolete -source-language en app assessment \
+	$(BIN)/pyside6-lupdate -extensions py -locations none -no-obsolete -source-language en app assessment glove \
 	    -ts $(LANGUAGES_TS)
 	$(BIN)/pyside6-lrelease $(LANGUAGES_TS)
 

@@ -15,10 +15,10 @@ from datetime import date, datetime
 from PySide6.QtCore import QCoreApplication, QDate, QLibraryInfo, QLocale, QSettings, QTranslator
 
 from app import settings as keys
-from assessment.translations import LANGUAGES, SOURCE_LANGUAGE, TRANSLATIONS_FOLDER, set_language
+from assessment.translations import LANGUAGES, SOURCE_LANGUAGE, TRANSLATIONS_FOLDER, set_language, translate_message
 from resources import path as resource_path
 
-__all__ = ["LANGUAGES", "apply_language", "chosen_language", "current_language", "number", "short_date",
+__all__ = ["LANGUAGES", "apply_language", "chosen_language", "current_language", "message", "number", "short_date",
            "system_language"]
 
 _installed: list[QTranslator] = []  # kept alive while installed (Qt does not own them)
@@ -112,3 +112,10 @@ def short_date(when: date | datetime | QDate) -> str:
     if not isinstance(when, QDate):
         when = QDate(when.year, when.month, when.day)
     return QLocale().toString(when, QLocale.FormatType.ShortFormat)
+
+
+def message(text: str) -> str:
+    """A message of the engine or of the Qt-free layers (English: what the log and the command line print) in
+    the window's language (:func:`assessment.translations.translate_message`, contexts ``engine`` and
+    ``glove``); a message made from no marked text as it came."""
+    return translate_message(text, ("engine", "glove"))

@@ -32,6 +32,7 @@ from PySide6.QtWidgets import (
 from app import settings as keys
 from app.background import wait_for_background
 from app.context import AppContext
+from app.i18n import message as translated
 from app.style import apply_settings_style
 from app.views.calibration import CalibrationView
 from app.views.game import GameView
@@ -146,7 +147,7 @@ class MainWindow(QMainWindow):
         ctx.exercise_requested.connect(self._exercise_requested)
         self.start_view.go_calibration.connect(lambda: self.show_view(1))
         ctx.patient_changed.connect(self._patient_changed)
-        ctx.engine.failed.connect(lambda m: self.message.setText(f"✖ {m}"))
+        ctx.engine.failed.connect(lambda m: self.message.setText(f"✖ {translated(m)}"))
         ctx.engine.started.connect(lambda: self.message.setText(""))
         self._progress_stale = True  # it has never loaded
         ctx.data_changed.connect(self._data_changed)

@@ -52,6 +52,7 @@ from assessment.summaries import (
     SessionSummary,
     describe_angle,
     describe_grade,
+    describe_norm_source,
     describe_outcome,
     describe_success,
     hands_of,
@@ -222,7 +223,8 @@ def _new_page(title: str, subtitle: str = "") -> Page:
 
 def how_to_read() -> str:
     """The first page's note on reading the report, in the report's language."""
-    grades = ", ".join(translate("Report", "{grade} from {percent} %").format(grade=g, percent=f"{lo:.0f}")
+    grades = ", ".join(translate("Report", "{grade} from {percent} %").format(grade=translate("grades", g),
+                                                                               percent=f"{lo:.0f}")
                        for lo, g in ASSH_GRADES if lo > 0)
     return translate("Report", "How to read this report. Success counts the repetitions where a movement was "
                      "detected; the range after it is the 95 % confidence interval of the success rate (Wilson "
@@ -343,7 +345,7 @@ def _progress_page(sessions: list[SessionSummary]):
     ax = axes[0]
     bounds = sorted(lo for lo, _ in ASSH_GRADES) + [130.0]
     shades = ["#f6dede", "#f6eede", "#eef6de", "#def6e4"]
-    names = [g for _, g in sorted(ASSH_GRADES)]
+    names = [translate("grades", g) for _, g in sorted(ASSH_GRADES)]
     for lo, hi, c, g in zip(bounds[:-1], bounds[1:], shades, names):
         ax.axhspan(lo, hi, color=c, lw=0)
         ax.text(1.01, (lo + min(hi, 130)) / 2 / 130, g, transform=ax.transAxes, fontsize=7, va="center", color="0.35")
@@ -485,7 +487,7 @@ def _finger_rows(s: SessionSummary) -> tuple[list[list[str]], list[bool]]:
         if t is None:
             continue
         rows.append([digit_words(f), describe_angle(t.tam), _fmt(t.percent_of_normal, "{:.0f} %"), describe_grade(t),
-                     t.norm_source])
+                     describe_norm_source(t.norm_source)])
         shade.append(bool(t.tam.estimated))
     return rows, shade
 
@@ -499,7 +501,8 @@ def _latest_pages(s: SessionSummary) -> list[Page]:
     page = _new_page(title, translate("Report", "{exercise}, {status}; glove {serial}, {layout} layout ({n} IMUs). "
                                       "Success: {success}. Norm: {norm}.").format(
         exercise=exercise_words(info.protocol), status=_status(info.status), serial=info.glove.serial_number,
-        layout=_layout(s.layout), n=info.glove.n_imus, success=describe_success(s.success), norm=s.norm))
+        layout=_layout(s.layout), n=info.glove.n_imus, success=describe_success(s.success),
+        norm=describe_norm_source(s.norm)))
     page.text(translate("Report", "Data quality: {frames} frames stored, {lost} lost ({seconds} s), {reconnections} "
                         "reconnections, {magnetic} s under magnetic disturbance").format(
         frames=q.frames, lost=q.lost_frames, seconds=_number(f"{q.lost_s:.1f}"), reconnections=q.reconnections,
@@ -560,7 +563,7 @@ def _own_norm(source: str) -> bool:
 
 def _norm_source_words(source: str) -> str:
     """A norm's source as the table shows it: the patient's own hand whole, a published one by its key."""
-    return source if _own_norm(source) else _source_key(source)
+    return describe_norm_source(source) if _own_norm(source) else _source_key(source)
 
 
 def _source_key(source: str) -> str:

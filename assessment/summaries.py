@@ -38,8 +38,9 @@ from datetime import datetime
 import numpy as np
 
 from assessment.metrics import OUTCOMES, PUBLISHED_NORM, TAM_NORM_RAD, assh_grade, success_rate
-from assessment.metrics.norms import JointNorm, PatientNorms, joint_norms, norm_words, stored_norms
-from assessment.translations import QT_TRANSLATE_NOOP, translate
+from assessment.metrics.norms import NORM_SEPARATOR, JointNorm, PatientNorms, joint_norms, norm_words, stored_norms
+from assessment.metrics.repetition import REASON_SEPARATOR
+from assessment.translations import QT_TRANSLATE_NOOP, translate, translate_message
 from assessment.translations import number as _number
 from glove.hand_model.joints import DIGIT_JOINTS, DIGITS, FINGERS, JOINT_NAMES
 
@@ -559,11 +560,20 @@ def describe_outcome(r: RepetitionSummary) -> str:
              "no_movement": translate("summaries", "no movement detected")}[r.outcome]
     if r.outcome == "success":
         return words
-    # The stored reason is the recogniser's English sentence (stored in the database): shown as it is.
-    reason = r.failure_reason if r.failure_reason else translate("summaries", "reason not recorded")
-    if reason.strip().rstrip(".").lower() == english:
+    # The stored reason is the recogniser's English sentence (stored in the database): translated where shown.
+    if not r.failure_reason:
+        return words + ": " + translate("summaries", "reason not recorded")
+    if r.failure_reason.strip().rstrip(".").lower() == english:
         return words
-    return f"{words}: {reason}"
+    return f"{words}: {translate_reason(r.failure_reason)}"
+
+
+def translate_reason(reason: str) -> str:
+    """A repetition's stored failure reason (English, one or more of
+    :func:`assessment.metrics.repetition.failure_reason`'s, joined by ``"; "``) in the current language, each
+    part from its marked template (context ``repetitions``, numbers with the language's decimal separator); a
+    part made from no template (a reason stored by an older version) as it is."""
+    return REASON_SEPARATOR.join(translate_message(part, ("repetitions",)) for part in reason.split(REASON_SEPARATOR))
 
 
 def describe_grade(f: FingerSummary) -> str:
@@ -572,5 +582,16 @@ def describe_grade(f: FingerSummary) -> str:
         return translate("summaries", "not graded (the exercise does not ask for both full flexion and full "
                                       "extension)")
     if f.graded is None:
-        return translate("summaries", "{grade} (grading not recorded)").format(grade=f.grade)
-    return f.grade
+        return translate("summaries", "{grade} (grading not recorded)").format(grade=translate("grades", f.grade))
+    return translate("grades", f.grade)
+
+
+def describe_norm_source(source: str) -> str:
+    """A norm's stored source (English: ``"published norm (260 deg)"``, ``"the unaffected right hand, session
+    12"``, ``"mixed: ..."``) in the current language; a published source's own name (``"aaos1965, ..."``) as it
+    is."""
+    head = "mixed: "
+    if source.startswith(head):
+        parts = NORM_SEPARATOR.join(describe_norm_source(p) for p in source[len(head):].split(NORM_SEPARATOR))
+        return translate("norms", "mixed: {sources}").format(sources=parts)
+    return translate_message(source, ("norms",))

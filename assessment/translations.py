@@ -13,6 +13,7 @@ the same as Qt's default locale for that language in the window (``QLocale("de")
 
 from __future__ import annotations
 
+import re
 import xml.etree.ElementTree as ET
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -146,3 +147,64 @@ def format_number(value: float, decimals: int, language: str = SOURCE_LANGUAGE) 
 def format_date(when: date | datetime, language: str = SOURCE_LANGUAGE) -> str:
     """``when`` in the short date of ``language``: en ``12/15/26``, de ``15.12.26``, es ``15/12/26``."""
     return _SHORT_DATE.get(language, _SHORT_DATE["en"]).format(d=when, yy=f"{when.year % 100:02d}")
+
+
+# --- messages made from marked templates (glove.messages) -----------------------------------------------------
+
+_FIELD = re.compile(r"\{([a-z_]+)\}")
+_NUMBER = re.compile(r"[-+]?\d+\.\d+")  # a parameter that is one decimal number
+
+
+@lru_cache(maxsize=None)
+def _templates(language: str, context: str) -> tuple[tuple[re.Pattern, str], ...]:
+    """The templates of ``context`` (sources with a ``{field}``) that ``language`` translates, as patterns that
+    read an English message back into its fields, the most specific (most literal characters) first."""
+    out = []
+    for (ctx, source), text in catalog(language)._table.items():
+        if ctx != context or not _FIELD.search(source):
+            continue
+        parts, pos = [], 0
+        for field in _FIELD.finditer(source):
+            parts.append(re.escape(source[pos:field.start()]))
+            name = field.group(1)
+            parts.append(f"(?P<{name}>.+?)" if f"(?P<{name}>" not in "".join(parts) else f"(?P={name})")
+            pos = field.end()
+        parts.append(re.escape(source[pos:]))
+        literal = len(_FIELD.sub("", source))
+        out.append((literal, re.compile("".join(parts), re.DOTALL), text))
+    out.sort(key=lambda item: -item[0])
+    return tuple((pattern, text) for _, pattern, text in out)
+
+
+def translate_message(text: str, contexts: tuple[str, ...] = ("glove",)) -> str:
+    """A message of the Qt-free layer (English, as the command line prints it) in the current language.
+
+    ``text`` is either a marked text of one of ``contexts`` itself (a segment's plain name) or made from a
+    marked template (:mod:`glove.messages`): the template is found by reading the message back, translated, and
+    filled with the message's own parameters, each translated in turn (a nested message, a marked word) and
+    numbers written with the language's decimal separator. A message made from no marked template comes back
+    as it is (English), never half translated.
+    """
+    language = _active[0]
+    if language == SOURCE_LANGUAGE or not text:
+        return text
+    table = catalog(language)._table
+    for context in contexts:
+        if (context, text) in table:
+            return table[(context, text)]
+    for context in contexts:
+        for pattern, translation in _templates(language, context):
+            found = pattern.fullmatch(text)
+            if found:
+                fields = {k: _translate_field(v, contexts) for k, v in found.groupdict().items()}
+                return translation.format(**fields)
+    return text
+
+
+def _translate_field(value: str, contexts: tuple[str, ...]) -> str:
+    """One parameter of a message: a marked text or message translated, else its numbers localised."""
+    translated = translate_message(value, contexts)
+    if translated != value:
+        return translated
+    # Only a parameter that is a number as a whole: a port's or a file's name keeps its points.
+    return number(value) if _NUMBER.fullmatch(value) else value

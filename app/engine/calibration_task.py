@@ -10,7 +10,7 @@ stored for the glove. Each problem's step comes from its code (:class:`glove.cal
 never from its words. Verdicts are in plain words for the patient: a sensor is named by where it sits on the
 hand ("your thumb and all four fingers"), never by the model's segment names, in the window's language
 (:func:`assessment.translations.translate`, context ``calibration``; the sensors' own fit problems, from
-:mod:`glove.calibration`, stay English).
+:mod:`glove.calibration`, through their marked templates, :func:`assessment.translations.translate_message`).
 """
 
 from __future__ import annotations
@@ -23,12 +23,12 @@ from app.engine.status import EngineStatus
 from app.engine.tasks import EngineTask
 from assessment.session import CALIBRATION_KIND
 from assessment.storage import Database
-from assessment.translations import QT_TRANSLATE_NOOP, number, translate
+from assessment.translations import QT_TRANSLATE_NOOP, number, translate, translate_message
 from glove.calibration.problems import STEPS, CalibrationError, CalibrationProblem, ProblemCode
 from glove.calibration.session import calibrate_session
 from glove.calibration.wizard_steps import WizardSteps
 from glove.hand_model.hand import Hand, default_hand
-from glove.hand_model.joints import segment_display_name
+from glove.hand_model.joints import SEGMENT_BONE_WORDS
 from glove.hardware.device import GloveInfo
 from glove.pipeline import Pipeline, PipelineError
 
@@ -148,14 +148,15 @@ def plain_calibration_problem(problem: CalibrationProblem) -> str:
     magnetometer: ...") with the sensor named by where it sits on the hand, as one sentence: "The sensor on
     your index finger (middle bone): ..."."""
     if not problem.segment:
-        return sentence(problem.text)
+        return sentence(translate_message(problem.text))
     _, sep, rest = problem.text.partition(": ")
     if not sep:
-        return sentence(problem.text)
-    # Which bone, beside the finger ("index finger, middle bone" -> "middle bone"): in English only so far.
-    bone = segment_display_name(problem.segment).partition(", ")[2]
-    part = hand_parts([problem.segment]) + (f" ({bone})" if bone else "")
-    return sentence(translate("calibration", "the sensor on {part}: {problem}").format(part=part, problem=rest))
+        return sentence(translate_message(problem.text))
+    # Which bone, beside the finger ("index finger, middle bone" -> "middle bone"), in the window's language.
+    bone = SEGMENT_BONE_WORDS.get(problem.segment.partition("_")[2], "")
+    part = hand_parts([problem.segment]) + (f" ({translate('glove', bone)})" if bone else "")
+    return sentence(translate("calibration", "the sensor on {part}: {problem}").format(
+        part=part, problem=translate_message(rest)))
 
 
 def sentence(text: str) -> str:
@@ -222,7 +223,7 @@ def reference_verdict(rec, hand: Hand, calibration, start_frame: int | None) -> 
         p.feed(rec.raw_gyr[s], rec.raw_acc[s], rec.raw_mag[s], rec.imu_status[s], rec.device_timestamp_us[s])
         p.end_of_stream()  # the wizard stops while the hand is still held flat
     except PipelineError as exc:
-        return [CalibrationProblem(ProblemCode.REFERENCE_NOT_HELD, str(exc))]
+        return [CalibrationProblem(ProblemCode.REFERENCE_NOT_HELD, translate_message(str(exc)))]
     if not p.aligned:
         return not_held
     return [CalibrationProblem(ProblemCode.REFERENCE_POSE, text)

@@ -14,7 +14,7 @@ import threading
 import time
 from dataclasses import dataclass
 
-from PySide6.QtCore import QObject, Signal, Slot
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, Signal, Slot
 
 from app.engine.chunks import FrameChunk, read_chunk
 from app.engine.events import EngineEvent
@@ -109,14 +109,16 @@ class EngineWorker(QObject):
             self.failed.emit(str(exc))
         except Exception as exc:  # noqa: BLE001 - report anything rather than die silently in a thread
             log.exception("engine worker failed")
-            self.failed.emit(f"unexpected error: {type(exc).__name__}: {exc}")
+            # English, as logged; marked (context "engine") so that the window shows it translated (app.i18n.message)
+            self.failed.emit(QT_TRANSLATE_NOOP("engine", "unexpected error: {kind}: {error}").format(
+                kind=type(exc).__name__, error=exc))
         finally:
             if began:
                 try:
                     self._emit(self.task.end(reason))
                 except Exception as exc:  # noqa: BLE001
                     log.exception("ending the task failed")
-                    self.failed.emit(f"could not finish: {exc}")
+                    self.failed.emit(QT_TRANSLATE_NOOP("engine", "could not finish: {error}").format(error=exc))
                     reason = "error"
             if source is not None:
                 source.close()

@@ -22,6 +22,7 @@ from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
 from app.engine.calibration_task import CalibrationTask, sentences
 from app.engine.events import CalibrationDone, CalibrationStepBegan
+from app.i18n import message as translated
 from app.style import MARKS
 from app.widgets.step_picture import StepPicture
 from glove.calibration.problems import STEPS
@@ -195,7 +196,7 @@ class CalibrationView(QWidget):
 
     def _on_failed(self, message: str) -> None:
         if self._ours:
-            self.result.setText(f"✖ {message}")
+            self.result.setText(f"✖ {translated(message)}")
 
     def _on_stopped(self, _reason: str) -> None:
         if not self._ours:

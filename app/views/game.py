@@ -28,6 +28,7 @@ from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
 from app.engine.events import RecordingStopped, SessionEnded, SessionStarted
 from app.engine.game_task import GameTask
+from app.i18n import message as translated
 from app.i18n import number
 from app.speech import speech_language
 from assessment.games import Difficulty, TargetJudged, judged_joints
@@ -398,7 +399,7 @@ class GameView(QWidget):
         if not self._ours:
             return
         self.feedback_label.setText("✖ " + self.tr("Something went wrong"))
-        self.cue_label.setText(message)
+        self.cue_label.setText(translated(message))
 
     def _on_stopped(self, _reason: str) -> None:
         if not self._ours:

@@ -56,6 +56,7 @@ from assessment.summaries import (
     describe_angle,
     describe_game,
     describe_grade,
+    describe_norm_source,
     describe_outcome,
     describe_success,
     hands_of,
@@ -505,7 +506,8 @@ class ProgressView(QWidget):
                                    labelOpts={"position": 0.1, "color": "#1b7f3b"})
             self.trend_plot.addItem(norm)
             legend.append('<span style="color:#1b7f3b">- -</span>&nbsp;'
-                          + self.tr("normal arc {deg}°").format(deg=number(arc, 0)) + f" ({jn.source})")
+                          + self.tr("normal arc {deg}°").format(deg=number(arc, 0))
+                          + f" ({describe_norm_source(jn.source)})")
             top = max(top, arc)
         elif key == "arom" and joint is not None:
             legend.append(self.tr("no published norm for this joint"))
@@ -590,7 +592,8 @@ class ProgressView(QWidget):
             self.tr("Session {id}, {when} UTC: {exercise}, {hand}, {layout} ({n} IMUs), {duration}.").format(
                 id=info.id, when=_when(info.started_utc, " "), exercise=self._exercise(info.protocol),
                 hand=summary.hand_words, layout=layout, n=info.glove.n_imus, duration=duration) + " "
-            + (self.tr("Norm: {norm}.").format(norm=summary.norm) + " " if summary.fingers else "")
+            + (self.tr("Norm: {norm}.").format(norm=describe_norm_source(summary.norm))
+                + " " if summary.fingers else "")
             + (self.tr("Game: {game}.").format(game=describe_game(summary)) + " " if summary.game else "")
             + self.tr("Success: {success}.").format(success=describe_success(summary.success)) + " "
             + self.tr("Data: {lost} frames lost, {reconnections} reconnections, {seconds} s magnetic "
@@ -611,7 +614,8 @@ class ProgressView(QWidget):
             (joint_label(j), _angle_cell(a.arom), a.describe_norm(), _fmt(a.percent_of_normal, 0) + " %")
             for j, a in summary.joints.items()])
         self._fill(self.fingers_table, [
-            (digit_word(f), _angle_cell(t.tam), _fmt(t.percent_of_normal, 0) + " %", describe_grade(t), t.norm_source)
+            (digit_word(f), _angle_cell(t.tam), _fmt(t.percent_of_normal, 0) + " %", describe_grade(t),
+             describe_norm_source(t.norm_source))
             for f, t in summary.fingers.items()])
         for line in self._cue_lines:
             self.curve_plot.removeItem(line)

@@ -33,6 +33,7 @@ from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
 from app.engine.events import RecordingStopped, RepetitionDone, SessionEnded, SessionStarted
 from app.engine.guided_task import GuidedSessionTask
+from app.i18n import message as translated
 from app.speech import speech_language
 from app.views.cues import SOUNDED_STEPS, headline, summary_lines
 from app.widgets.curve_labels import place_labels
@@ -463,16 +464,10 @@ class SessionView(QWidget):
         self.instruction_label.setText(self._wrong_glove(message))
 
     def _wrong_glove(self, message: str) -> str:
-        """The refusal of a glove for the other hand (:func:`glove.handedness.wrong_glove_message`) in the window's
-        language; any other message as it came."""
-        for glove_hand, today in (("left", "right"), ("right", "left")):
-            if message.startswith(f"This glove is for the {glove_hand} hand. Today's exercise is for the {today}"):
-                if glove_hand == "left":
-                    return self.tr("This glove is for the left hand. Today's exercise is for the right hand: put on "
-                                   "the right-hand glove, or choose the left hand.")
-                return self.tr("This glove is for the right hand. Today's exercise is for the left hand: put on "
-                               "the left-hand glove, or choose the right hand.")
-        return message
+        """The engine's message (the refusal of a glove for the other hand,
+        :func:`glove.handedness.wrong_glove_message`, or any other) in the window's language
+        (:func:`app.i18n.message`); a message made from no marked text as it came."""
+        return translated(message)
 
     def _hand_answered(self, side: str) -> None:
         """The patient said which hand wears the glove: start again if it is today's hand, else say why not."""

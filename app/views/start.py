@@ -24,6 +24,7 @@ from app import settings as keys
 from app.background import run_in_background
 from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
+from app.i18n import message as translated
 from app.i18n import number
 from app.widgets.hand_choice import HandChoice
 from app.widgets.link_badge import LinkBadge
@@ -358,7 +359,7 @@ class StartView(QWidget):
             serial=glove.serial_number, n=glove.n_imus, layout=layout, rate=number(glove.rate_hz, 0)))
 
     def _failed(self, message: str) -> None:
-        self._say_glove(f"✖ {message}")
+        self._say_glove(f"✖ {translated(message)}")
 
     def _update_start(self) -> None:
         has = self.ctx.patient_id is not None

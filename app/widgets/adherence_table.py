@@ -79,7 +79,7 @@ class AdherenceTable(QWidget):
                                      "week.").format(start=short_date(current.start),
                                                      exercises=exercises_text(current),
                                                      per_day=current.sessions_per_day, days=current.days_per_week)
-                             + "".join(f"\n{c.text()}." for c in state.targets))
+                             + "".join(f"\n{c.text(short_date)}." for c in state.targets))
         for w in reversed(state.weeks):  # newest first
             notes = [] if w.final else [self.tr("this week, so far")]
             if w.revised:

@@ -20,6 +20,7 @@ import numpy as np
 
 import resources
 from assessment.metrics.range_of_motion import PUBLISHED_NORM, TamNorm
+from assessment.translations import QT_TRANSLATE_NOOP
 from glove.hand_model.joints import JOINT_NAMES
 
 
@@ -80,7 +81,11 @@ class PatientNorms:
         """``"the unaffected right hand, session 12"`` or the published norm's words."""
         if self.session_id is None:
             return PUBLISHED_NORM.source
-        return f"the unaffected {self.side} hand, session {self.session_id}"
+        # Whole per side (marked, context "norms"): "unaffected" agrees with the hand in other languages.
+        words = {"left": QT_TRANSLATE_NOOP("norms", "the unaffected left hand, session {session}"),
+                 "right": QT_TRANSLATE_NOOP("norms", "the unaffected right hand, session {session}")}
+        return words.get(self.side, "the unaffected " + str(self.side) + " hand, session {session}").format(
+            session=self.session_id)
 
     def to_event(self) -> dict:
         """The ``norms`` event's payload (SI units)."""
@@ -111,4 +116,9 @@ def norm_words(sources) -> str:
     found = sorted({str(s) for s in sources if s})
     if not found:
         return PUBLISHED_NORM.source
-    return found[0] if len(found) == 1 else "mixed: " + "; ".join(found)
+    return found[0] if len(found) == 1 else QT_TRANSLATE_NOOP("norms", "mixed: {sources}").format(
+        sources=NORM_SEPARATOR.join(found))
+
+
+#: The sources of a mixed norm (:func:`norm_words`) are joined with this.
+NORM_SEPARATOR = "; "

@@ -50,13 +50,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from assessment.metrics.estimated import ESTIMATED_SD_RAD, is_estimated
+from assessment.translations import QT_TRANSLATE_NOOP
 from glove.hand_model.joints import FINGERS, JOINT_NAMES
 from glove.synergy.dip import DIP_COUPLING_SD_RAD
 
 TAM_NORM_DEG = 260.0
 TAM_NORM_RAD = float(np.radians(TAM_NORM_DEG))
 # (lower bound in percent of normal, grade), best first.
-ASSH_GRADES: tuple[tuple[float, str], ...] = ((100.0, "excellent"), (75.0, "good"), (50.0, "fair"), (0.0, "poor"))
+# The grades' names are stored (English) and marked (context "grades"): shown translated (summaries.describe_grade).
+ASSH_GRADES: tuple[tuple[float, str], ...] = ((100.0, QT_TRANSLATE_NOOP("grades", "excellent")),
+                                              (75.0, QT_TRANSLATE_NOOP("grades", "good")),
+                                              (50.0, QT_TRANSLATE_NOOP("grades", "fair")),
+                                              (0.0, QT_TRANSLATE_NOOP("grades", "poor")))
 TAM_JOINT_KINDS = ("mcp_flex", "pip_flex", "dip_flex")
 
 
@@ -68,7 +73,10 @@ class TamNorm:
     source: str
 
 
-PUBLISHED_NORM = TamNorm(TAM_NORM_RAD, f"published norm ({TAM_NORM_DEG:.0f} deg)")
+# A norm's source is stored in English and marked (context "norms"): shown translated (summaries.describe_norm).
+PUBLISHED_NORM = TamNorm(TAM_NORM_RAD, QT_TRANSLATE_NOOP("norms", "published norm ({degrees} deg)").format(
+    degrees=f"{TAM_NORM_DEG:.0f}"))
+GIVEN_NORM = QT_TRANSLATE_NOOP("norms", "given norm")
 
 
 @dataclass(frozen=True)
@@ -174,7 +182,7 @@ def total_active_motion(ranges: dict[str, JointRange], finger: str, norm_rad: fl
     if finger not in FINGERS:
         raise ValueError(f"TAM is defined here for {', '.join(FINGERS)}, not {finger!r}")
     norm = norm_rad if isinstance(norm_rad, TamNorm) else TamNorm(
-        float(norm_rad), PUBLISHED_NORM.source if float(norm_rad) == TAM_NORM_RAD else "given norm")
+        float(norm_rad), PUBLISHED_NORM.source if float(norm_rad) == TAM_NORM_RAD else GIVEN_NORM)
     if not norm.norm_rad > 0.0:
         raise ValueError("the normal TAM must be positive")
     try:

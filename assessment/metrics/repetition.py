@@ -64,11 +64,12 @@ from assessment.metrics.timing import (
     onset_sd_s,
     refine_onset,
 )  # fmt: skip
+from assessment.translations import QT_TRANSLATE_NOOP
 from glove.hand_model.joints import JOINT_NAMES
 
 RELEASE_FRACTION = 1.0 / 3.0  # a detected movement that undoes this much of the excursion is the release
 OUTCOMES = ("success", "not_successful", "no_movement")
-NO_MOVEMENT_REASON = "no movement detected"
+NO_MOVEMENT_REASON = QT_TRANSLATE_NOOP("repetitions", "no movement detected")
 # A movement goes towards the target when its largest excursion towards it is at least this fraction of the
 # largest distance it moved (cos 75°: a response that moves the hand mostly sideways or back is not one).
 TOWARDS_FRACTION = 0.25
@@ -382,13 +383,11 @@ def _goes_towards(act: np.ndarray, m: Movement, target_rad: np.ndarray) -> bool:
 def _away(index: int, task: RepetitionTask, cue_s: float, t: np.ndarray, act: np.ndarray, m: Movement,
           rest_fields: dict) -> RepetitionResult:
     """A repetition whose only response moved the hand away from the target: not successful, and why."""
-    start = act[m.onset_index]
-    word = _closing_or_opening(task, start)
-    other = "opened" if word == "closing" else "closed"
+    word = _closing_or_opening(task, act[m.onset_index])
     return RepetitionResult(
         index=index, gesture=task.gesture, cue_s=float(cue_s), detected=True, onset_s=float(t[m.onset_index]),
         reaction_time_s=float(t[m.onset_index]) - float(cue_s), success=False, outcome="not_successful",
-        failure_reason=f"moved the other way: the hand {other} instead of {word}", **rest_fields)
+        failure_reason=_AWAY[word], **rest_fields)
 
 
 def _closing_or_opening(task: RepetitionTask, start_rad: np.ndarray) -> str:
@@ -404,17 +403,36 @@ def failure_reason(reaction_s: float, attained: float, hold_s: float, individuat
     c = task.criteria
     reasons = []
     if not (np.isfinite(reaction_s) and 0.0 <= reaction_s <= c.max_reaction_s):
-        reasons.append(f"started too late: {reaction_s:.1f} s after the cue (at most {c.max_reaction_s:.1f} s)")
+        reasons.append(QT_TRANSLATE_NOOP("repetitions", "started too late: {reaction} s after the cue (at most "
+                                                        "{most} s)")
+                       .format(reaction=f"{reaction_s:.1f}", most=f"{c.max_reaction_s:.1f}"))
     if not (np.isfinite(attained) and attained >= c.min_attainment):
         pct = 0.0 if not np.isfinite(attained) else 100.0 * attained
-        reasons.append(f"did not reach the target: {pct:.0f} % of the asked-for {_closing_or_opening(task, start_rad)} "
-                       f"(at least {100.0 * c.min_attainment:.0f} %)")
+        reasons.append(_NOT_REACHED[_closing_or_opening(task, start_rad)].format(
+            percent=f"{pct:.0f}", least=f"{100.0 * c.min_attainment:.0f}"))
     if not (np.isfinite(hold_s) and hold_s >= c.min_hold_s):
-        reasons.append(f"did not hold the gesture: {max(hold_s, 0.0):.1f} s (at least {c.min_hold_s:.1f} s)")
+        reasons.append(QT_TRANSLATE_NOOP("repetitions", "did not hold the gesture: {held} s (at least {least} s)")
+                       .format(held=f"{max(hold_s, 0.0):.1f}", least=f"{c.min_hold_s:.1f}"))
     if c.min_individuation > 0.0 and np.isfinite(individuation) and individuation < c.min_individuation:
-        reasons.append(f"the other fingers moved too: individuation {individuation:.1f} "
-                       f"(at least {c.min_individuation:.1f})")
-    return "; ".join(reasons)
+        reasons.append(QT_TRANSLATE_NOOP("repetitions", "the other fingers moved too: individuation {individuation} "
+                                                        "(at least {least})")
+                       .format(individuation=f"{individuation:.1f}", least=f"{c.min_individuation:.1f}"))
+    return REASON_SEPARATOR.join(reasons)
+
+
+# The reasons are stored in the database in English (as the command line prints them); each is a marked template
+# (context "repetitions") so that the window and the report show it translated
+# (:func:`assessment.summaries.translate_reason`). Whole sentences per direction: "closing" changes its form.
+#: Several reasons of one repetition are joined with this.
+REASON_SEPARATOR = "; "
+_AWAY = {"closing": QT_TRANSLATE_NOOP("repetitions", "moved the other way: the hand opened instead of closing"),
+         "opening": QT_TRANSLATE_NOOP("repetitions", "moved the other way: the hand closed instead of opening")}
+_NOT_REACHED = {
+    "closing": QT_TRANSLATE_NOOP("repetitions", "did not reach the target: {percent} % of the asked-for closing "
+                                                "(at least {least} %)"),
+    "opening": QT_TRANSLATE_NOOP("repetitions", "did not reach the target: {percent} % of the asked-for opening "
+                                                "(at least {least} %)"),
+}
 
 
 def _shift(m: Movement, offset: int) -> Movement:

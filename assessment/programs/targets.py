@@ -17,6 +17,7 @@ import numpy as np
 
 from assessment.programs.calendar import local_date
 from assessment.programs.model import Program
+from assessment.translations import number, translate
 
 WINDOW_DAYS = 7
 
@@ -45,22 +46,33 @@ class TargetCheck:
     target_success_rate: float | None
     target_tam_rad: float | None
 
-    def text(self) -> str:
-        """``"Fist clench, 2026-12-09 to 2026-12-15 (4 sessions): success 18 of 25 (72 %), target 80 %; ..."``."""
-        head = f"{self.title}, {self.first} to {self.last}"
+    def text(self, day=date.isoformat) -> str:
+        """``"Fist clench, 2026-12-09 to 2026-12-15 (4 sessions): success 18 of 25 (72 %), target 80 %; ..."``,
+        in the current language (:func:`assessment.translations.translate`, context ``programs``; English for the
+        command line); ``day`` writes a date (ISO 8601 unless told: the window passes its locale's short date)."""
+        head = translate("programs", "{exercise}, {first} to {last}").format(
+            exercise=translate("protocols", self.title), first=day(self.first), last=day(self.last))
         if not self.sessions:
-            return f"{head}: no session, nothing to compare with the targets"
+            return translate("programs", "{head}: no session, nothing to compare with the targets").format(head=head)
         parts = []
         if self.target_success_rate is not None:
-            rate = f"{100 * self.successes / self.attempts:.0f} %" if self.attempts else "-"
-            parts.append(f"success {self.successes} of {self.attempts} repetitions with a movement ({rate}), "
-                         f"target {100 * self.target_success_rate:.0f} %")
+            rate = number(f"{100 * self.successes / self.attempts:.0f} %") if self.attempts else "-"
+            parts.append(translate("programs", "success {ok} of {n} repetitions with a movement ({rate}), target "
+                                               "{target} %").format(ok=self.successes, n=self.attempts, rate=rate,
+                                                                    target=f"{100 * self.target_success_rate:.0f}"))
         if self.target_tam_rad is not None:
-            tam = "not measured" if self.tam_rad is None else \
-                f"{'about ' if self.tam_estimated else ''}{math.degrees(self.tam_rad):.0f} deg"
-            parts.append(f"mean TAM {tam}{' (estimated)' if self.tam_estimated else ''}, "
-                         f"target {math.degrees(self.target_tam_rad):.0f} deg")
-        return f"{head} ({self.sessions} session(s)): " + "; ".join(parts)
+            target = f"{math.degrees(self.target_tam_rad):.0f}"
+            if self.tam_rad is None:
+                words = translate("programs", "mean TAM not measured, target {target} deg").format(target=target)
+            elif self.tam_estimated:
+                words = translate("programs", "mean TAM about {tam} deg (estimated), target {target} deg").format(
+                    tam=f"{math.degrees(self.tam_rad):.0f}", target=target)
+            else:
+                words = translate("programs", "mean TAM {tam} deg, target {target} deg").format(
+                    tam=f"{math.degrees(self.tam_rad):.0f}", target=target)
+            parts.append(words)
+        sessions = translate("programs", "{head} ({n} session(s))").format(head=head, n=self.sessions)
+        return sessions + ": " + "; ".join(parts)
 
     def to_dict(self) -> dict:
         return {"protocol": self.protocol, "first": self.first.isoformat(), "last": self.last.isoformat(),

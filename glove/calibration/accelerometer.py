@@ -9,6 +9,7 @@ from scipy.optimize import least_squares
 
 from glove.calibration.coverage import spread
 from glove.calibration.result import AccCalibration
+from glove.messages import QT_TRANSLATE_NOOP
 
 GRAVITY_M_S2 = 9.81
 #: Poses needed: the offsets and scales (six unknowns) must be fixed by the data; the cross terms may lean on
@@ -88,12 +89,15 @@ def fit_accelerometer(poses: Sequence[np.ndarray], gravity_m_s2: float = GRAVITY
     coverage = spread(m - offset)
     problems = []
     if noisy:
-        problems.append(f"poses {noisy} were not held still")
+        problems.append(QT_TRANSLATE_NOOP("glove", "poses {poses} were not held still").format(poses=f"{noisy}"))
     if coverage < MIN_COVERAGE:
-        problems.append(f"poses cover too few directions (spread {coverage:.2f} < {MIN_COVERAGE})")
+        problems.append(QT_TRANSLATE_NOOP("glove", "poses cover too few directions (spread {spread} < "
+                                                   "{needed})").format(
+            spread=f"{coverage:.2f}", needed=f"{MIN_COVERAGE}"))
     if residual > MAX_RESIDUAL_M_S2:
-        problems.append(f"residual {residual:.3f} m/s^2 exceeds {MAX_RESIDUAL_M_S2} m/s^2")
+        problems.append(QT_TRANSLATE_NOOP("glove", "residual {residual} m/s^2 exceeds {limit} m/s^2").format(
+            residual=f"{residual:.3f}", limit=f"{MAX_RESIDUAL_M_S2}"))
     if np.any(scale <= 0):
-        problems.append("the fit found a negative scale: poses are inconsistent")
+        problems.append(QT_TRANSLATE_NOOP("glove", "the fit found a negative scale: poses are inconsistent"))
     return AccCalibration(offset_m_s2=offset, matrix=matrix, residual_m_s2=residual, n_poses=len(m),
                           coverage=coverage, problems=tuple(problems))

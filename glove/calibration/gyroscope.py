@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from glove.calibration.result import GyroCalibration
+from glove.messages import QT_TRANSLATE_NOOP
 
 #: Rms rate about the mean above which the sensor was not still, rad/s (MPU9250 noise is about 0.002 rad/s
 #: rms at 100 Hz; a hand resting on a table adds little; a held hand trembles at 0.02 and more).
@@ -43,10 +44,15 @@ def gyro_bias(gyr_rad_s: np.ndarray, rate_hz: float) -> GyroCalibration:
     duration = len(g) / rate_hz
     problems = []
     if duration < MIN_DURATION_S:
-        problems.append(f"still period {duration:.1f} s is shorter than {MIN_DURATION_S:.0f} s")
+        problems.append(QT_TRANSLATE_NOOP("glove", "still period {duration} s is shorter than {needed} s").format(
+            duration=f"{duration:.1f}", needed=f"{MIN_DURATION_S:.0f}"))
     if noise > MAX_NOISE_RAD_S:
-        problems.append(f"the sensor moved: rms rate {noise:.4f} rad/s exceeds {MAX_NOISE_RAD_S} rad/s")
+        problems.append(QT_TRANSLATE_NOOP("glove", "the sensor moved: rms rate {noise} rad/s exceeds {limit} "
+                                                   "rad/s").format(
+            noise=f"{noise:.4f}", limit=f"{MAX_NOISE_RAD_S}"))
     if drift > MAX_DRIFT_RAD_S:
-        problems.append(f"the rate drifted by {drift:.4f} rad/s during the period (slow turn?)")
+        problems.append(QT_TRANSLATE_NOOP("glove", "the rate drifted by {drift} rad/s during the period "
+                                                   "(slow turn?)").format(
+            drift=f"{drift:.4f}"))
     return GyroCalibration(bias_rad_s=bias, noise_rad_s=noise, drift_rad_s=drift, duration_s=duration,
                            problems=tuple(problems))

@@ -13,6 +13,7 @@ from scipy.optimize import least_squares
 
 from glove.calibration.coverage import sphere_coverage, spread
 from glove.calibration.result import MagCalibration
+from glove.messages import QT_TRANSLATE_NOOP
 
 #: Samples needed (nine quadric coefficients, with margin).
 MIN_SAMPLES = 30
@@ -119,10 +120,15 @@ def fit_magnetometer(mag_uT: np.ndarray, field_uT: float | None = None, refine: 
     cov, spr = sphere_coverage(corrected), spread(corrected)
     problems = []
     if cov < MIN_COVERAGE:
-        problems.append(f"figure-eight covered {cov:.0%} of directions (need {MIN_COVERAGE:.0%})")
+        problems.append(QT_TRANSLATE_NOOP("glove", "figure-eight covered {covered} of directions (need "
+                                                   "{needed})").format(
+            covered=f"{cov:.0%}", needed=f"{MIN_COVERAGE:.0%}"))
     if spr < MIN_SPREAD:
-        problems.append(f"directions bunched on one side (spread {spr:.2f} < {MIN_SPREAD})")
+        problems.append(QT_TRANSLATE_NOOP("glove", "directions bunched on one side (spread {spread} < "
+                                                   "{needed})").format(
+            spread=f"{spr:.2f}", needed=f"{MIN_SPREAD}"))
     if residual > MAX_RELATIVE_RESIDUAL * target:
-        problems.append(f"residual {residual:.2f} uT is large: move away from steel and electronics and repeat")
+        problems.append(QT_TRANSLATE_NOOP("glove", "residual {residual} uT is large: move away from steel and "
+                                                   "electronics and repeat").format(residual=f"{residual:.2f}"))
     return MagCalibration(hard_iron_uT=centre, soft_iron=W, field_uT=target, residual_uT=residual, coverage=cov,
                           spread=spr, problems=tuple(problems))

@@ -35,6 +35,7 @@ from glove.files.private_files import write_private
 from glove.files.recording import Recording
 from glove.hand_model.joints import segment_display_name
 from glove.hardware.device import STATUS_MISSING, GloveInfo
+from glove.messages import QT_TRANSLATE_NOOP
 
 
 @dataclass(frozen=True)
@@ -109,7 +110,8 @@ def calibrate_session(rec: Recording) -> CalibrationReport:
     if not first:
         raise CalibrationError(CalibrationProblem(
             ProblemCode.NO_STILL_PERIOD,
-            "no still period found: start the calibration with the hand still on the table"))
+            QT_TRANSLATE_NOOP("glove", "no still period found: start the calibration with the hand still on the "
+                                       "table")))
     gyr_cals = [gyro_bias(gyr[first[0], s], rate) for s in range(rec.glove.n_imus)]
     periods = still_periods(gyr, acc, rate, np.stack([g.bias_rad_s for g in gyr_cals]))
     imus = []
@@ -120,11 +122,12 @@ def calibrate_session(rec: Recording) -> CalibrationReport:
         if len(poses) < 6:
             raise CalibrationError(CalibrationProblem(
                 ProblemCode.TOO_FEW_POSES,
-                f"found {len(poses)} still poses, need 6: hold each pose still for {MIN_STILL_S + 2 * EDGE_S:.1f} s"))
+                QT_TRANSLATE_NOOP("glove", "found {found} still poses, need 6: hold each pose still for {seconds} s")
+                .format(found=len(poses), seconds=f"{MIN_STILL_S + 2 * EDGE_S:.1f}")))
         acc_cal = _fit(fit_accelerometer, poses, segment, "accelerometer")
         mag_cal = _fit(fit_magnetometer, mag[:, s], segment, "magnetometer")
         for step, result in (("gyroscope", gyr_cal), ("accelerometer", acc_cal), ("magnetometer", mag_cal)):
-            problems += [CalibrationProblem(SENSOR_CODES[step], f"{segment_display_name(segment)} {step}: {p}", segment)
+            problems += [CalibrationProblem(SENSOR_CODES[step], sensor_problem(segment, step, p), segment)
                          for p in result.problems]
         imus.append(ImuCalibration(gyr_cal, acc_cal, mag_cal))
     spans = tuple((p.start / rate, p.stop / rate) for p in periods)
@@ -139,8 +142,22 @@ def _fit(fit, samples, segment: str, sensor: str):
     except CalibrationError:
         raise
     except ValueError as exc:
-        where = segment_display_name(segment)
-        raise CalibrationError(CalibrationProblem(SENSOR_CODES[sensor], f"{where} {sensor}: {exc}", segment)) from exc
+        raise CalibrationError(CalibrationProblem(SENSOR_CODES[sensor], sensor_problem(segment, sensor, str(exc)),
+                                                  segment)) from exc
+
+
+# One template per sensor (glove.messages): "{segment} {sensor}: ..." alone would read back any "a b: c".
+_SENSOR_PROBLEM = {
+    "gyroscope": QT_TRANSLATE_NOOP("glove", "{segment} gyroscope: {problem}"),
+    "accelerometer": QT_TRANSLATE_NOOP("glove", "{segment} accelerometer: {problem}"),
+    "magnetometer": QT_TRANSLATE_NOOP("glove", "{segment} magnetometer: {problem}"),
+}
+
+
+def sensor_problem(segment: str, sensor: str, problem: str) -> str:
+    """One sensor's fit problem, the sensor named by where it sits: "index finger, middle bone magnetometer:
+    residual 3.20 uT is large: ..."."""
+    return _SENSOR_PROBLEM[sensor].format(segment=segment_display_name(segment), problem=problem)
 
 
 def save_calibration(path: str | os.PathLike, glove: GloveInfo, calibration: GloveCalibration) -> Path:

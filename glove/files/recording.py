@@ -19,6 +19,7 @@ import numpy as np
 from glove.files.private_files import write_private
 from glove.hand_model.joints import JOINT_NAMES
 from glove.hardware.device import GloveInfo
+from glove.messages import QT_TRANSLATE_NOOP
 
 FORMAT = "glove-rehab-recording"
 FORMAT_VERSION = 1
@@ -194,23 +195,27 @@ def load(path: str | os.PathLike) -> Recording:
     """Read a recording written by :func:`save`; raises :class:`RecordingError` saying what is wrong."""
     p = Path(path)
     if not p.is_file():
-        raise RecordingError(f"{p}: no such recording")
+        raise RecordingError(QT_TRANSLATE_NOOP("glove", "{path}: no such recording").format(path=p))
     if not zipfile.is_zipfile(p):
         # np.load would try it as a pickle and suggest loading it "unsafely": never, and say what it is.
-        raise RecordingError(f"{p}: not a glove-rehab recording (not an .npz archive: damaged, cut short, or "
-                             "another kind of file)")
+        raise RecordingError(QT_TRANSLATE_NOOP("glove", "{path}: not a glove-rehab recording (not an .npz "
+                                                         "archive: damaged, cut short, or another kind of "
+                                                         "file)").format(path=p))
     try:
         # Open the file ourselves: np.load leaves its own handle open when the zip is damaged.
         with p.open("rb") as fh, np.load(fh, allow_pickle=False) as z:
             data = {k: z[k] for k in z.files}
     except (OSError, ValueError, EOFError, zipfile.BadZipFile, zlib.error) as exc:
-        raise RecordingError(f"{p}: not a readable recording, damaged or not .npz ({type(exc).__name__}: "
-                             f"{exc})") from exc
+        raise RecordingError(QT_TRANSLATE_NOOP("glove", "{path}: not a readable recording, damaged or not .npz "
+                                                         "({error})").format(
+            path=p, error=f"{type(exc).__name__}: {exc}")) from exc
     if str(data.get("format", "")) != FORMAT:
         raise RecordingError(f"{p}: not a glove-rehab recording (no 'format' = {FORMAT!r})")
     version = int(data.get("format_version", -1))
     if version != FORMAT_VERSION:
-        raise RecordingError(f"{p}: recording format version {version}; this program reads {FORMAT_VERSION}")
+        raise RecordingError(QT_TRANSLATE_NOOP("glove", "{path}: recording format version {version}; this "
+                                                         "program reads {reads}").format(
+            path=p, version=version, reads=FORMAT_VERSION))
     required = ("glove_json", "device_timestamp_us", "seq", "raw_gyr", "raw_acc", "raw_mag", "imu_status")
     missing = [k for k in required if k not in data]
     if missing:

@@ -35,6 +35,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from glove.messages import QT_TRANSLATE_NOOP
+
 SIDES = ("right", "left")
 """The sides a hand model can have (``'right'`` is the canonical one)."""
 CANONICAL_SIDE = "right"
@@ -53,6 +55,13 @@ def check_side(side: str) -> str:
 
 def wrong_glove_message(glove_hand: str, wanted_hand: str) -> str:
     """The one message that refuses a glove made for the other hand (the pipeline, the session, the window)."""
+    # Both whole sentences are marked (glove.messages): "left"/"right" change their form in other languages.
+    if (glove_hand, wanted_hand) == ("left", "right"):
+        return QT_TRANSLATE_NOOP("glove", "This glove is for the left hand. Today's exercise is for the right hand: "
+                                          "put on the right-hand glove, or choose the left hand.")
+    if (glove_hand, wanted_hand) == ("right", "left"):
+        return QT_TRANSLATE_NOOP("glove", "This glove is for the right hand. Today's exercise is for the left hand: "
+                                          "put on the left-hand glove, or choose the right hand.")
     return (f"This glove is for the {glove_hand} hand. Today's exercise is for the {wanted_hand} hand: "
             f"put on the {wanted_hand}-hand glove, or choose the {glove_hand} hand.")
 

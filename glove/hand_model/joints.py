@@ -7,6 +7,8 @@ positive (for the middle finger itself: towards the thumb). Every array of joint
 
 from __future__ import annotations
 
+from glove.messages import QT_TRANSLATE_NOOP
+
 FINGERS: tuple[str, ...] = ("index", "middle", "ring", "little")
 DIGITS: tuple[str, ...] = ("thumb",) + FINGERS
 
@@ -59,14 +61,34 @@ def indices(names) -> list[int]:
     return out
 
 
-# Plain words for each segment, for people (messages, reports, the CLI's tables): never the internal name.
-_DIGIT_WORDS = {"thumb": "thumb", "index": "index finger", "middle": "middle finger", "ring": "ring finger",
-                "little": "little finger"}
-_BONE_WORDS = {"metacarpal": "base in the palm", "proximal": "first bone", "middle": "middle bone",
-               "distal": "tip bone"}
+# Plain words for each segment, for people (messages, reports, the CLI's tables): never the internal name. Each
+# marked whole for the window's translation (glove.messages): "Zeigefinger, mittleres Glied" is not word by word.
 SEGMENT_DISPLAY_NAMES: dict[str, str] = {
-    "palm": "back of the hand",
-    **{s: f"{_DIGIT_WORDS[d]}, {_BONE_WORDS[s.split('_', 1)[1]]}" for d in DIGITS for s in DIGIT_SEGMENTS[d]},
+    "palm": QT_TRANSLATE_NOOP("glove", "back of the hand"),
+    "thumb_metacarpal": QT_TRANSLATE_NOOP("glove", "thumb, base in the palm"),
+    "thumb_proximal": QT_TRANSLATE_NOOP("glove", "thumb, first bone"),
+    "thumb_distal": QT_TRANSLATE_NOOP("glove", "thumb, tip bone"),
+    "index_proximal": QT_TRANSLATE_NOOP("glove", "index finger, first bone"),
+    "index_middle": QT_TRANSLATE_NOOP("glove", "index finger, middle bone"),
+    "index_distal": QT_TRANSLATE_NOOP("glove", "index finger, tip bone"),
+    "middle_proximal": QT_TRANSLATE_NOOP("glove", "middle finger, first bone"),
+    "middle_middle": QT_TRANSLATE_NOOP("glove", "middle finger, middle bone"),
+    "middle_distal": QT_TRANSLATE_NOOP("glove", "middle finger, tip bone"),
+    "ring_proximal": QT_TRANSLATE_NOOP("glove", "ring finger, first bone"),
+    "ring_middle": QT_TRANSLATE_NOOP("glove", "ring finger, middle bone"),
+    "ring_distal": QT_TRANSLATE_NOOP("glove", "ring finger, tip bone"),
+    "little_proximal": QT_TRANSLATE_NOOP("glove", "little finger, first bone"),
+    "little_middle": QT_TRANSLATE_NOOP("glove", "little finger, middle bone"),
+    "little_distal": QT_TRANSLATE_NOOP("glove", "little finger, tip bone"),
+}
+assert set(SEGMENT_DISPLAY_NAMES) == set(SEGMENT_NAMES)
+#: Which bone of its digit a segment is, in plain words (the second half of its display name), marked alone too:
+#: the calibration wizard says the digit in its own words and the bone beside it.
+SEGMENT_BONE_WORDS: dict[str, str] = {
+    "metacarpal": QT_TRANSLATE_NOOP("glove", "base in the palm"),
+    "proximal": QT_TRANSLATE_NOOP("glove", "first bone"),
+    "middle": QT_TRANSLATE_NOOP("glove", "middle bone"),
+    "distal": QT_TRANSLATE_NOOP("glove", "tip bone"),
 }
 
 

@@ -34,6 +34,7 @@ from glove.calibration import GloveCalibration
 from glove.hand_model.hand import Hand
 from glove.hand_model.handedness import mirror_quaternions, wrong_glove_message
 from glove.hardware.device import STATUS_MISSING, GloveInfo
+from glove.messages import QT_TRANSLATE_NOOP
 from glove.orientation import OrientationFilter, OrientationSettings, Status
 from glove.orientation.mag_screen import MagScreen, MagScreenSettings, consensus_dip
 from glove.pipeline.alignment import Alignment, mean_quaternion, reference_alignment, refine_palm_yaw
@@ -180,7 +181,9 @@ class Pipeline:
         solver=None,
     ) -> None:
         if calibration is not None and len(calibration.imus) != glove.n_imus:
-            raise PipelineError(f"the calibration is for {len(calibration.imus)} IMUs, this glove has {glove.n_imus}")
+            raise PipelineError(QT_TRANSLATE_NOOP("glove", "the calibration is for {n} IMUs, this glove has "
+                                                           "{glove_n}").format(n=len(calibration.imus),
+                                                                               glove_n=glove.n_imus))
         if glove.hand in ("left", "right") and glove.hand != hand.side:
             raise PipelineError(wrong_glove_message(glove.hand, hand.side))
         self.glove = glove
@@ -271,8 +274,9 @@ class Pipeline:
         if window is None:
             if gyr.shape[0] / rate > self.settings.reference.give_up_s:
                 raise PipelineError(
-                    f"no reference pose in the first {self.settings.reference.give_up_s:.0f} s: start with the hand "
-                    "flat on the table and still for at least a second"
+                    QT_TRANSLATE_NOOP("glove", "no reference pose in the first {seconds} s: start with the hand "
+                                               "flat on the table and still for at least a second").format(
+                        seconds=f"{self.settings.reference.give_up_s:.0f}")
                 )
             return PipelineOutput.empty(self.glove.n_imus, self.solver is not None)
         self._held = []
@@ -434,6 +438,6 @@ def reconstruct(
     p = Pipeline(rec.glove, hand, calibration, settings, solver)
     out = p.feed(rec.raw_gyr, rec.raw_acc, rec.raw_mag, rec.imu_status, rec.device_timestamp_us)
     if not p.aligned:
-        raise PipelineError("the recording ended before a reference pose was found: it needs the hand still and flat "
-                            "at the start")
+        raise PipelineError(QT_TRANSLATE_NOOP("glove", "the recording ended before a reference pose was found: it "
+                                                       "needs the hand still and flat at the start"))
     return out

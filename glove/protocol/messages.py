@@ -28,6 +28,7 @@ import numpy as np
 
 from glove.hand_model.joints import SEGMENT_INDEX, SEGMENT_NAMES
 from glove.hardware.device import GloveInfo
+from glove.messages import QT_TRANSLATE_NOOP
 from glove.protocol import cobs
 
 PROTOCOL_MAJOR = 1
@@ -87,8 +88,11 @@ class VersionError(RefusedError):
     def __init__(self, major: int, minor: int):
         self.major, self.minor = major, minor
         super().__init__(
-            f"the glove speaks wire protocol {major}.{minor}; this program reads {PROTOCOL_MAJOR}.x "
-            f"({'update the glove firmware' if major < PROTOCOL_MAJOR else 'update glove-rehab'})"
+            (QT_TRANSLATE_NOOP("glove", "the glove speaks wire protocol {version}; this program reads {major}.x "
+                                        "(update the glove firmware)") if major < PROTOCOL_MAJOR
+             else QT_TRANSLATE_NOOP("glove", "the glove speaks wire protocol {version}; this program reads {major}.x "
+                                             "(update glove-rehab)")).format(version=f"{major}.{minor}",
+                                                                             major=PROTOCOL_MAJOR)
         )
 
 

@@ -14,6 +14,7 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
 from glove.hardware.device import GloveInfo
+from glove.messages import QT_TRANSLATE_NOOP
 from glove.protocol import DataFrame, DecoderCounters
 
 log = logging.getLogger(__name__)
@@ -28,6 +29,13 @@ class LinkState(str, enum.Enum):
     RECONNECTING = "reconnecting"  # looking for the glove again, reopening its port
     ENDED = "ended"  # a finite source (recording, simulation) delivered its last frame
     CLOSED = "closed"  # close() was called
+
+
+# The states' values as words in messages ("state connecting; ..."), marked so that the window translates them.
+LINK_STATE_WORDS = (QT_TRANSLATE_NOOP("glove", "connecting"), QT_TRANSLATE_NOOP("glove", "connected"),
+                    QT_TRANSLATE_NOOP("glove", "lost"), QT_TRANSLATE_NOOP("glove", "reconnecting"),
+                    QT_TRANSLATE_NOOP("glove", "ended"), QT_TRANSLATE_NOOP("glove", "closed"))
+assert LINK_STATE_WORDS == tuple(s.value for s in LinkState)
 
 
 @dataclass
@@ -56,8 +64,10 @@ class GloveChangedError(SourceError):
     def __init__(self, old: GloveInfo, new: GloveInfo):
         self.old, self.new = old, new
         super().__init__(
-            f"the glove changed: {old.serial_number} ({old.layout}, {old.n_imus} IMUs) became "
-            f"{new.serial_number} ({new.layout}, {new.n_imus} IMUs); start a new session"
+            QT_TRANSLATE_NOOP("glove", "the glove changed: {old} ({old_layout}, {old_n} IMUs) became {new} "
+                                       "({new_layout}, {new_n} IMUs); start a new session").format(
+                old=old.serial_number, old_layout=old.layout, old_n=old.n_imus, new=new.serial_number,
+                new_layout=new.layout, new_n=new.n_imus)
         )
 
 

@@ -18,6 +18,7 @@ from collections import deque
 import serial
 
 from glove.hardware.device import GloveInfo
+from glove.messages import QT_TRANSLATE_NOOP
 from glove.protocol import DataFrame, Hello, StreamDecoder, VersionError, encode_request_hello, frame
 from glove.sources import discovery
 from glove.sources.base import GloveChangedError, LinkCounters, LinkState, Source, SourceError
@@ -104,17 +105,25 @@ class SerialSource(Source):
             while self._glove is None:
                 refusal = self._decoder.last_refusal
                 if isinstance(refusal, VersionError):
-                    raise SourceError(f"{self.device or self.url}: {refusal}")
+                    raise SourceError(QT_TRANSLATE_NOOP("glove", "{port}: {refusal}").format(
+                        port=self.device or self.url, refusal=refusal))
                 remaining = deadline - time.monotonic()
                 if remaining <= 0 or self._stop.is_set():
                     c = self._decoder.counters
+                    details = QT_TRANSLATE_NOOP("glove", "state {state}; {bytes} bytes read, {crc} CRC errors, "
+                                                         "{decode} decode errors, {refused} refused").format(
+                        state=self.state.value, bytes=c.bytes, crc=c.crc_errors, decode=c.decode_errors,
+                        refused=c.refused)
+                    last = self.last_error or self._decoder.last_error
+                    if last:
+                        details = QT_TRANSLATE_NOOP("glove", "{details}; last error: {error}").format(details=details,
+                                                                                                       error=last)
                     raise SourceError(
-                        f"no hello from a glove on {self.device or self.port_path or 'any matching port'} within "
-                        f"{timeout_s:g} s (state {self.state.value}; {c.bytes} bytes read, {c.crc_errors} CRC "
-                        f"errors, {c.decode_errors} decode errors, {c.refused} refused"
-                        + (f"; last error: {self.last_error or self._decoder.last_error}"
-                           if (self.last_error or self._decoder.last_error) else "")
-                        + "): is the glove plugged in and running the glove-rehab firmware?"
+                        QT_TRANSLATE_NOOP("glove", "no hello from a glove on {port} within {seconds} s ({details}): "
+                                                   "is the glove plugged in and running the glove-rehab "
+                                                   "firmware?").format(
+                            port=self.device or self.port_path or QT_TRANSLATE_NOOP("glove", "any matching port"),
+                            seconds=f"{timeout_s:g}", details=details)
                     )
                 self._cond.wait(remaining)
             return self._glove
@@ -188,7 +197,8 @@ class SerialSource(Source):
                 quiet_since = opened_at if last_valid is None else last_valid
                 limit = self.boot_grace_s if last_valid is None else self.silence_s
                 if now - quiet_since > limit:
-                    port = self._lose(port, f"no valid message for {now - quiet_since:.2f} s")
+                    port = self._lose(port, QT_TRANSLATE_NOOP("glove", "no valid message for {seconds} s").format(
+                        seconds=f"{now - quiet_since:.2f}"))
                     self._candidate += 1  # several candidate ports: try the next one
         finally:
             if port is not None:
@@ -229,12 +239,14 @@ class SerialSource(Source):
         try:
             candidates = self._candidates()
         except LINK_ERRORS as exc:
-            self.last_error = f"cannot list serial ports: {exc}"
+            self.last_error = QT_TRANSLATE_NOOP("glove", "cannot list serial ports: {error}").format(error=exc)
             return None
         if not candidates:
             self.last_error = (
-                f"no serial port with USB serial number {self.serial_number}" if self.serial_number
-                else f"no serial port with USB id {self.vid:04x}:{self.pid:04x}"
+                QT_TRANSLATE_NOOP("glove", "no serial port with USB serial number {serial}").format(
+                    serial=self.serial_number) if self.serial_number
+                else QT_TRANSLATE_NOOP("glove", "no serial port with USB id {usb_id}").format(
+                    usb_id=f"{self.vid:04x}:{self.pid:04x}")
             )
             return None
         device = candidates[self._candidate % len(candidates)]
@@ -242,7 +254,7 @@ class SerialSource(Source):
             port = serial.serial_for_url(device, baudrate=self.baudrate, timeout=0.05, write_timeout=0.5,
                                          exclusive=True)
         except LINK_ERRORS as exc:
-            self.last_error = f"cannot open {device}: {exc}"
+            self.last_error = QT_TRANSLATE_NOOP("glove", "cannot open {port}: {error}").format(port=device, error=exc)
             self._candidate += 1
             return None
         self.device = device

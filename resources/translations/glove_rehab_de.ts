@@ -2064,14 +2064,6 @@ Beugegelenke, °</translation>
         <translation>Etwas ist schiefgegangen</translation>
     </message>
     <message>
-        <source>This glove is for the left hand. Today&apos;s exercise is for the right hand: put on the right-hand glove, or choose the left hand.</source>
-        <translation>Dieser Handschuh ist für die linke Hand. Die Übung heute ist für die rechte Hand. Ziehen Sie den Handschuh für die rechte Hand an, oder wählen Sie die linke Hand.</translation>
-    </message>
-    <message>
-        <source>This glove is for the right hand. Today&apos;s exercise is for the left hand: put on the left-hand glove, or choose the right hand.</source>
-        <translation>Dieser Handschuh ist für die rechte Hand. Die Übung heute ist für die linke Hand. Ziehen Sie den Handschuh für die linke Hand an, oder wählen Sie die rechte Hand.</translation>
-    </message>
-    <message>
         <source>Repetition {n} of {total}</source>
         <translation>Wiederholung {n} von {total}</translation>
     </message>
@@ -2596,6 +2588,17 @@ Beugegelenke, °</translation>
     </message>
 </context>
 <context>
+    <name>engine</name>
+    <message>
+        <source>unexpected error: {kind}: {error}</source>
+        <translation>Unerwarteter Fehler: {kind}: {error}</translation>
+    </message>
+    <message>
+        <source>could not finish: {error}</source>
+        <translation>konnte nicht abgeschlossen werden: {error}</translation>
+    </message>
+</context>
+<context>
     <name>games</name>
     <message>
         <source>Targets set for a first game (no session measured yet)</source>
@@ -2612,6 +2615,266 @@ Beugegelenke, °</translation>
     <message>
         <source>Score {points}: {caught} of {targets} notes caught ({hit} in time, {late} late)</source>
         <translation>{points} Punkte: {caught} von {targets} Noten gefangen ({hit} rechtzeitig, {late} spät)</translation>
+    </message>
+</context>
+<context>
+    <name>glove</name>
+    <message>
+        <source>poses {poses} were not held still</source>
+        <extracomment>Poses needed: the offsets and scales (six unknowns) must be fixed by the data; the cross terms may lean on the prior. Spread of pose directions below which the fit is poorly determined (six cube faces give 1, a 45-degree cone of tilts around one axis about 0.5). Rms of ``|a| - g`` after the fit above which something moved during a pose, m/s^2. Rms deviation within one pose above which the IMU was not held still, m/s^2. Prior of the fit (MAP rather than plain least squares): the MPU9250 datasheet&apos;s tolerances, scale +-3 %, cross-axis +-2 % and zero-g offset +-80 mg, as one standard deviation each; and the error of one pose&apos;s |a| (noise, and the sway of a hand holding a pose). Poses that leave a direction undetermined (a sensor on the thumb, turned about its bone, sees gravity near few of its axes) then keep that direction near the datasheet&apos;s nominal instead of fitting noise: unregularised, such fits were seen to make the tilt error several times worse.</extracomment>
+        <translation>die Haltungen {poses} wurden nicht ruhig gehalten</translation>
+    </message>
+    <message>
+        <source>poses cover too few directions (spread {spread} &lt; {needed})</source>
+        <translation>die Haltungen zeigen in zu wenige Richtungen (Streuung {spread} &lt; {needed})</translation>
+    </message>
+    <message>
+        <source>residual {residual} m/s^2 exceeds {limit} m/s^2</source>
+        <translation>Restfehler {residual} m/s² ist größer als {limit} m/s²</translation>
+    </message>
+    <message>
+        <source>the fit found a negative scale: poses are inconsistent</source>
+        <translation>die Auswertung passt nicht zusammen: die Haltungen widersprechen sich</translation>
+    </message>
+    <message>
+        <source>still period {duration} s is shorter than {needed} s</source>
+        <extracomment>Largest change of the mean between the two halves of the period, rad/s (a slow turn passes the noise test). Shortest useful still period, s.</extracomment>
+        <translation>die Ruhephase war {duration} s lang, nötig sind {needed} s</translation>
+    </message>
+    <message>
+        <source>the sensor moved: rms rate {noise} rad/s exceeds {limit} rad/s</source>
+        <translation>der Sensor hat sich bewegt: Drehrate {noise} rad/s ist größer als {limit} rad/s</translation>
+    </message>
+    <message>
+        <source>the rate drifted by {drift} rad/s during the period (slow turn?)</source>
+        <translation>die Drehrate hat sich um {drift} rad/s verändert (langsam gedreht?)</translation>
+    </message>
+    <message>
+        <source>figure-eight covered {covered} of directions (need {needed})</source>
+        <extracomment>Fraction of direction cells a good figure-eight visits. Isotropy of the directions below which the ellipsoid is poorly determined. Residual above which the environment was not clean (or the sensor moved through a disturbance), as a fraction of the field.</extracomment>
+        <translation>die Acht hat {covered} der Richtungen erreicht (nötig sind {needed})</translation>
+    </message>
+    <message>
+        <source>directions bunched on one side (spread {spread} &lt; {needed})</source>
+        <translation>die Richtungen lagen alle auf einer Seite (Streuung {spread} &lt; {needed})</translation>
+    </message>
+    <message>
+        <source>residual {residual} uT is large: move away from steel and electronics and repeat</source>
+        <translation>Restfehler {residual} µT ist groß: gehen Sie weg von Stahl und Elektrogeräten und wiederholen Sie den Schritt</translation>
+    </message>
+    <message>
+        <source>no still period found: start the calibration with the hand still on the table</source>
+        <translation>keine Ruhephase gefunden: beginnen Sie die Kalibrierung mit der Hand ruhig auf dem Tisch</translation>
+    </message>
+    <message>
+        <source>found {found} still poses, need 6: hold each pose still for {seconds} s</source>
+        <translation>{found} ruhige Haltungen gefunden, nötig sind 6: halten Sie jede Haltung {seconds} s ruhig</translation>
+    </message>
+    <message>
+        <source>{segment} gyroscope: {problem}</source>
+        <translation>{segment}, Drehratensensor: {problem}</translation>
+    </message>
+    <message>
+        <source>{segment} accelerometer: {problem}</source>
+        <translation>{segment}, Beschleunigungssensor: {problem}</translation>
+    </message>
+    <message>
+        <source>{segment} magnetometer: {problem}</source>
+        <translation>{segment}, Magnetfeldsensor: {problem}</translation>
+    </message>
+    <message>
+        <source>{path}: no such recording</source>
+        <translation>{path}: diese Aufnahme gibt es nicht</translation>
+    </message>
+    <message>
+        <source>{path}: not a glove-rehab recording (not an .npz archive: damaged, cut short, or another kind of file)</source>
+        <translation>{path}: keine Glove-Rehab-Aufnahme (kein .npz-Archiv: beschädigt, unvollständig oder eine andere Art Datei)</translation>
+    </message>
+    <message>
+        <source>{path}: not a readable recording, damaged or not .npz ({error})</source>
+        <translation>{path}: Aufnahme nicht lesbar, beschädigt oder kein .npz ({error})</translation>
+    </message>
+    <message>
+        <source>{path}: recording format version {version}; this program reads {reads}</source>
+        <translation>{path}: Aufnahmeformat Version {version}; dieses Programm liest Version {reads}</translation>
+    </message>
+    <message>
+        <source>This glove is for the left hand. Today&apos;s exercise is for the right hand: put on the right-hand glove, or choose the left hand.</source>
+        <translation>Dieser Handschuh ist für die linke Hand. Die Übung heute ist für die rechte Hand. Ziehen Sie den Handschuh für die rechte Hand an, oder wählen Sie die linke Hand.</translation>
+    </message>
+    <message>
+        <source>This glove is for the right hand. Today&apos;s exercise is for the left hand: put on the left-hand glove, or choose the right hand.</source>
+        <translation>Dieser Handschuh ist für die rechte Hand. Die Übung heute ist für die linke Hand. Ziehen Sie den Handschuh für die linke Hand an, oder wählen Sie die rechte Hand.</translation>
+    </message>
+    <message>
+        <source>back of the hand</source>
+        <translation>Handrücken</translation>
+    </message>
+    <message>
+        <source>thumb, base in the palm</source>
+        <translation>Daumen, Ansatz in der Handfläche</translation>
+    </message>
+    <message>
+        <source>thumb, first bone</source>
+        <translation>Daumen, erstes Glied</translation>
+    </message>
+    <message>
+        <source>thumb, tip bone</source>
+        <translation>Daumen, Endglied</translation>
+    </message>
+    <message>
+        <source>index finger, first bone</source>
+        <translation>Zeigefinger, erstes Glied</translation>
+    </message>
+    <message>
+        <source>index finger, middle bone</source>
+        <translation>Zeigefinger, Mittelglied</translation>
+    </message>
+    <message>
+        <source>index finger, tip bone</source>
+        <translation>Zeigefinger, Endglied</translation>
+    </message>
+    <message>
+        <source>middle finger, first bone</source>
+        <translation>Mittelfinger, erstes Glied</translation>
+    </message>
+    <message>
+        <source>middle finger, middle bone</source>
+        <translation>Mittelfinger, Mittelglied</translation>
+    </message>
+    <message>
+        <source>middle finger, tip bone</source>
+        <translation>Mittelfinger, Endglied</translation>
+    </message>
+    <message>
+        <source>ring finger, first bone</source>
+        <translation>Ringfinger, erstes Glied</translation>
+    </message>
+    <message>
+        <source>ring finger, middle bone</source>
+        <translation>Ringfinger, Mittelglied</translation>
+    </message>
+    <message>
+        <source>ring finger, tip bone</source>
+        <translation>Ringfinger, Endglied</translation>
+    </message>
+    <message>
+        <source>little finger, first bone</source>
+        <translation>kleiner Finger, erstes Glied</translation>
+    </message>
+    <message>
+        <source>little finger, middle bone</source>
+        <translation>kleiner Finger, Mittelglied</translation>
+    </message>
+    <message>
+        <source>little finger, tip bone</source>
+        <translation>kleiner Finger, Endglied</translation>
+    </message>
+    <message>
+        <source>base in the palm</source>
+        <extracomment>Which bone of its digit a segment is, in plain words (the second half of its display name), marked alone too: the calibration wizard says the digit in its own words and the bone beside it.</extracomment>
+        <translation>Ansatz in der Handfläche</translation>
+    </message>
+    <message>
+        <source>first bone</source>
+        <translation>erstes Glied</translation>
+    </message>
+    <message>
+        <source>middle bone</source>
+        <translation>Mittelglied</translation>
+    </message>
+    <message>
+        <source>tip bone</source>
+        <translation>Endglied</translation>
+    </message>
+    <message>
+        <source>the calibration is for {n} IMUs, this glove has {glove_n}</source>
+        <translation>die Kalibrierung ist für {n} Sensoren, dieser Handschuh hat {glove_n}</translation>
+    </message>
+    <message>
+        <source>no reference pose in the first {seconds} s: start with the hand flat on the table and still for at least a second</source>
+        <extracomment>(S,) bool, the IMUs whose heading came from the hand model at the reference pose (set with it). (S,) rad, the turn about the vertical given to each IMU&apos;s (canonical) orientation for that.</extracomment>
+        <translation>keine Ausgangshaltung in den ersten {seconds} s: legen Sie die Hand zu Beginn flach auf den Tisch und halten Sie sie mindestens eine Sekunde ruhig</translation>
+    </message>
+    <message>
+        <source>the recording ended before a reference pose was found: it needs the hand still and flat at the start</source>
+        <translation>die Aufnahme endete, bevor eine Ausgangshaltung gefunden wurde: die Hand muss zu Beginn flach und ruhig liegen</translation>
+    </message>
+    <message>
+        <source>the glove speaks wire protocol {version}; this program reads {major}.x (update the glove firmware)</source>
+        <translation>der Handschuh spricht Protokoll {version}; dieses Programm liest {major}.x (bringen Sie die Software des Handschuhs auf den neuesten Stand)</translation>
+    </message>
+    <message>
+        <source>the glove speaks wire protocol {version}; this program reads {major}.x (update glove-rehab)</source>
+        <translation>der Handschuh spricht Protokoll {version}; dieses Programm liest {major}.x (bringen Sie Glove Rehab auf den neuesten Stand)</translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation>verbindet</translation>
+    </message>
+    <message>
+        <source>connected</source>
+        <translation>verbunden</translation>
+    </message>
+    <message>
+        <source>lost</source>
+        <translation>verloren</translation>
+    </message>
+    <message>
+        <source>reconnecting</source>
+        <translation>verbindet neu</translation>
+    </message>
+    <message>
+        <source>ended</source>
+        <translation>beendet</translation>
+    </message>
+    <message>
+        <source>closed</source>
+        <translation>geschlossen</translation>
+    </message>
+    <message>
+        <source>the glove changed: {old} ({old_layout}, {old_n} IMUs) became {new} ({new_layout}, {new_n} IMUs); start a new session</source>
+        <translation>der Handschuh hat gewechselt: aus {old} ({old_layout}, {old_n} Sensoren) wurde {new} ({new_layout}, {new_n} Sensoren); beginnen Sie eine neue Sitzung</translation>
+    </message>
+    <message>
+        <source>{port}: {refusal}</source>
+        <translation>{port}: {refusal}</translation>
+    </message>
+    <message>
+        <source>state {state}; {bytes} bytes read, {crc} CRC errors, {decode} decode errors, {refused} refused</source>
+        <translation>Zustand {state}; {bytes} Bytes gelesen, {crc} Prüfsummenfehler, {decode} Lesefehler, {refused} abgelehnt</translation>
+    </message>
+    <message>
+        <source>{details}; last error: {error}</source>
+        <translation>{details}; letzter Fehler: {error}</translation>
+    </message>
+    <message>
+        <source>no hello from a glove on {port} within {seconds} s ({details}): is the glove plugged in and running the glove-rehab firmware?</source>
+        <translation>kein Handschuh hat sich an {port} innerhalb von {seconds} s gemeldet ({details}): Ist der Handschuh eingesteckt und läuft darauf die Glove-Rehab-Software?</translation>
+    </message>
+    <message>
+        <source>any matching port</source>
+        <translation>einem passenden Anschluss</translation>
+    </message>
+    <message>
+        <source>no valid message for {seconds} s</source>
+        <translation>seit {seconds} s keine gültige Nachricht</translation>
+    </message>
+    <message>
+        <source>cannot list serial ports: {error}</source>
+        <translation>die seriellen Anschlüsse können nicht aufgelistet werden: {error}</translation>
+    </message>
+    <message>
+        <source>no serial port with USB serial number {serial}</source>
+        <translation>kein serieller Anschluss mit der USB-Seriennummer {serial}</translation>
+    </message>
+    <message>
+        <source>no serial port with USB id {usb_id}</source>
+        <translation>kein serieller Anschluss mit der USB-Kennung {usb_id}</translation>
+    </message>
+    <message>
+        <source>cannot open {port}: {error}</source>
+        <translation>{port} kann nicht geöffnet werden: {error}</translation>
     </message>
 </context>
 <context>
@@ -2710,6 +2973,25 @@ Beugegelenke, °</translation>
     </message>
 </context>
 <context>
+    <name>grades</name>
+    <message>
+        <source>excellent</source>
+        <translation>sehr gut</translation>
+    </message>
+    <message>
+        <source>good</source>
+        <translation>gut</translation>
+    </message>
+    <message>
+        <source>fair</source>
+        <translation>mäßig</translation>
+    </message>
+    <message>
+        <source>poor</source>
+        <translation>schwach</translation>
+    </message>
+</context>
+<context>
     <name>joints</name>
     <message>
         <source>estimated</source>
@@ -2789,6 +3071,29 @@ Beugegelenke, °</translation>
     <message>
         <source>Check</source>
         <translation>Prüfen</translation>
+    </message>
+</context>
+<context>
+    <name>norms</name>
+    <message>
+        <source>the unaffected left hand, session {session}</source>
+        <translation>die nicht betroffene linke Hand, Sitzung {session}</translation>
+    </message>
+    <message>
+        <source>the unaffected right hand, session {session}</source>
+        <translation>die nicht betroffene rechte Hand, Sitzung {session}</translation>
+    </message>
+    <message>
+        <source>mixed: {sources}</source>
+        <translation>gemischt: {sources}</translation>
+    </message>
+    <message>
+        <source>published norm ({degrees} deg)</source>
+        <translation>veröffentlichter Normwert ({degrees} Grad)</translation>
+    </message>
+    <message>
+        <source>given norm</source>
+        <translation>vorgegebener Normwert</translation>
     </message>
 </context>
 <context>
@@ -2901,6 +3206,34 @@ Beugegelenke, °</translation>
         <source>{per_day} a day, {days} days a week</source>
         <translation>{per_day} pro Tag, {days} Tage pro Woche</translation>
     </message>
+    <message>
+        <source>{exercise}, {first} to {last}</source>
+        <translation>{exercise}, {first} bis {last}</translation>
+    </message>
+    <message>
+        <source>{head}: no session, nothing to compare with the targets</source>
+        <translation>{head}: keine Sitzung, nichts mit den Zielen zu vergleichen</translation>
+    </message>
+    <message>
+        <source>success {ok} of {n} repetitions with a movement ({rate}), target {target} %</source>
+        <translation>Erfolg bei {ok} von {n} Wiederholungen mit Bewegung ({rate}), Ziel {target} %</translation>
+    </message>
+    <message>
+        <source>mean TAM not measured, target {target} deg</source>
+        <translation>mittlerer TAM nicht gemessen, Ziel {target} Grad</translation>
+    </message>
+    <message>
+        <source>mean TAM about {tam} deg (estimated), target {target} deg</source>
+        <translation>mittlerer TAM etwa {tam} Grad (geschätzt), Ziel {target} Grad</translation>
+    </message>
+    <message>
+        <source>mean TAM {tam} deg, target {target} deg</source>
+        <translation>mittlerer TAM {tam} Grad, Ziel {target} Grad</translation>
+    </message>
+    <message>
+        <source>{head} ({n} session(s))</source>
+        <translation>{head} ({n} Sitzung(en))</translation>
+    </message>
 </context>
 <context>
     <name>protocols</name>
@@ -2976,6 +3309,42 @@ Beugegelenke, °</translation>
     <message>
         <source>Get ready for the next note.</source>
         <translation>Machen Sie sich bereit für die nächste Note.</translation>
+    </message>
+</context>
+<context>
+    <name>repetitions</name>
+    <message>
+        <source>no movement detected</source>
+        <translation>keine Bewegung erkannt</translation>
+    </message>
+    <message>
+        <source>started too late: {reaction} s after the cue (at most {most} s)</source>
+        <translation>zu spät begonnen: {reaction} s nach dem Signal (höchstens {most} s)</translation>
+    </message>
+    <message>
+        <source>did not hold the gesture: {held} s (at least {least} s)</source>
+        <translation>die Haltung nicht lange genug gehalten: {held} s (mindestens {least} s)</translation>
+    </message>
+    <message>
+        <source>the other fingers moved too: individuation {individuation} (at least {least})</source>
+        <translation>die anderen Finger haben sich mitbewegt: Trennung {individuation} (mindestens {least})</translation>
+    </message>
+    <message>
+        <source>moved the other way: the hand opened instead of closing</source>
+        <extracomment>Several reasons of one repetition are joined with this.</extracomment>
+        <translation>in die andere Richtung bewegt: die Hand hat sich geöffnet statt geschlossen</translation>
+    </message>
+    <message>
+        <source>moved the other way: the hand closed instead of opening</source>
+        <translation>in die andere Richtung bewegt: die Hand hat sich geschlossen statt geöffnet</translation>
+    </message>
+    <message>
+        <source>did not reach the target: {percent} % of the asked-for closing (at least {least} %)</source>
+        <translation>Ziel nicht erreicht: {percent} % des verlangten Schließens (mindestens {least} %)</translation>
+    </message>
+    <message>
+        <source>did not reach the target: {percent} % of the asked-for opening (at least {least} %)</source>
+        <translation>Ziel nicht erreicht: {percent} % des verlangten Öffnens (mindestens {least} %)</translation>
     </message>
 </context>
 <context>

@@ -2064,14 +2064,6 @@ articulaciones de flexión, °</translation>
         <translation>Algo salió mal</translation>
     </message>
     <message>
-        <source>This glove is for the left hand. Today&apos;s exercise is for the right hand: put on the right-hand glove, or choose the left hand.</source>
-        <translation>Este guante es para la mano izquierda. El ejercicio de hoy es para la mano derecha: póngase el guante de la mano derecha o elija la mano izquierda.</translation>
-    </message>
-    <message>
-        <source>This glove is for the right hand. Today&apos;s exercise is for the left hand: put on the left-hand glove, or choose the right hand.</source>
-        <translation>Este guante es para la mano derecha. El ejercicio de hoy es para la mano izquierda: póngase el guante de la mano izquierda o elija la mano derecha.</translation>
-    </message>
-    <message>
         <source>Repetition {n} of {total}</source>
         <translation>Repetición {n} de {total}</translation>
     </message>
@@ -2596,6 +2588,17 @@ articulaciones de flexión, °</translation>
     </message>
 </context>
 <context>
+    <name>engine</name>
+    <message>
+        <source>unexpected error: {kind}: {error}</source>
+        <translation>error inesperado: {kind}: {error}</translation>
+    </message>
+    <message>
+        <source>could not finish: {error}</source>
+        <translation>no se pudo terminar: {error}</translation>
+    </message>
+</context>
+<context>
     <name>games</name>
     <message>
         <source>Targets set for a first game (no session measured yet)</source>
@@ -2612,6 +2615,266 @@ articulaciones de flexión, °</translation>
     <message>
         <source>Score {points}: {caught} of {targets} notes caught ({hit} in time, {late} late)</source>
         <translation>{points} puntos: {caught} de {targets} notas atrapadas ({hit} a tiempo, {late} tarde)</translation>
+    </message>
+</context>
+<context>
+    <name>glove</name>
+    <message>
+        <source>poses {poses} were not held still</source>
+        <extracomment>Poses needed: the offsets and scales (six unknowns) must be fixed by the data; the cross terms may lean on the prior. Spread of pose directions below which the fit is poorly determined (six cube faces give 1, a 45-degree cone of tilts around one axis about 0.5). Rms of ``|a| - g`` after the fit above which something moved during a pose, m/s^2. Rms deviation within one pose above which the IMU was not held still, m/s^2. Prior of the fit (MAP rather than plain least squares): the MPU9250 datasheet&apos;s tolerances, scale +-3 %, cross-axis +-2 % and zero-g offset +-80 mg, as one standard deviation each; and the error of one pose&apos;s |a| (noise, and the sway of a hand holding a pose). Poses that leave a direction undetermined (a sensor on the thumb, turned about its bone, sees gravity near few of its axes) then keep that direction near the datasheet&apos;s nominal instead of fitting noise: unregularised, such fits were seen to make the tilt error several times worse.</extracomment>
+        <translation>las posturas {poses} no se mantuvieron quietas</translation>
+    </message>
+    <message>
+        <source>poses cover too few directions (spread {spread} &lt; {needed})</source>
+        <translation>las posturas cubren muy pocas direcciones (dispersión {spread} &lt; {needed})</translation>
+    </message>
+    <message>
+        <source>residual {residual} m/s^2 exceeds {limit} m/s^2</source>
+        <translation>el error residual {residual} m/s² supera {limit} m/s²</translation>
+    </message>
+    <message>
+        <source>the fit found a negative scale: poses are inconsistent</source>
+        <translation>el ajuste no cuadra: las posturas se contradicen</translation>
+    </message>
+    <message>
+        <source>still period {duration} s is shorter than {needed} s</source>
+        <extracomment>Largest change of the mean between the two halves of the period, rad/s (a slow turn passes the noise test). Shortest useful still period, s.</extracomment>
+        <translation>el periodo quieto duró {duration} s; hacen falta {needed} s</translation>
+    </message>
+    <message>
+        <source>the sensor moved: rms rate {noise} rad/s exceeds {limit} rad/s</source>
+        <translation>el sensor se movió: la velocidad de giro {noise} rad/s supera {limit} rad/s</translation>
+    </message>
+    <message>
+        <source>the rate drifted by {drift} rad/s during the period (slow turn?)</source>
+        <translation>la velocidad de giro cambió {drift} rad/s (¿giro lento?)</translation>
+    </message>
+    <message>
+        <source>figure-eight covered {covered} of directions (need {needed})</source>
+        <extracomment>Fraction of direction cells a good figure-eight visits. Isotropy of the directions below which the ellipsoid is poorly determined. Residual above which the environment was not clean (or the sensor moved through a disturbance), as a fraction of the field.</extracomment>
+        <translation>el ocho cubrió {covered} de las direcciones (hace falta {needed})</translation>
+    </message>
+    <message>
+        <source>directions bunched on one side (spread {spread} &lt; {needed})</source>
+        <translation>las direcciones quedaron de un solo lado (dispersión {spread} &lt; {needed})</translation>
+    </message>
+    <message>
+        <source>residual {residual} uT is large: move away from steel and electronics and repeat</source>
+        <translation>el error residual {residual} µT es grande: aléjese del acero y de los aparatos eléctricos y repita</translation>
+    </message>
+    <message>
+        <source>no still period found: start the calibration with the hand still on the table</source>
+        <translation>no se encontró un periodo quieto: empiece la calibración con la mano quieta sobre la mesa</translation>
+    </message>
+    <message>
+        <source>found {found} still poses, need 6: hold each pose still for {seconds} s</source>
+        <translation>se encontraron {found} posturas quietas, hacen falta 6: mantenga cada postura quieta {seconds} s</translation>
+    </message>
+    <message>
+        <source>{segment} gyroscope: {problem}</source>
+        <translation>{segment}, giroscopio: {problem}</translation>
+    </message>
+    <message>
+        <source>{segment} accelerometer: {problem}</source>
+        <translation>{segment}, acelerómetro: {problem}</translation>
+    </message>
+    <message>
+        <source>{segment} magnetometer: {problem}</source>
+        <translation>{segment}, magnetómetro: {problem}</translation>
+    </message>
+    <message>
+        <source>{path}: no such recording</source>
+        <translation>{path}: esta grabación no existe</translation>
+    </message>
+    <message>
+        <source>{path}: not a glove-rehab recording (not an .npz archive: damaged, cut short, or another kind of file)</source>
+        <translation>{path}: no es una grabación de Glove Rehab (no es un archivo .npz: dañado, incompleto u otro tipo de archivo)</translation>
+    </message>
+    <message>
+        <source>{path}: not a readable recording, damaged or not .npz ({error})</source>
+        <translation>{path}: grabación ilegible, dañada o no .npz ({error})</translation>
+    </message>
+    <message>
+        <source>{path}: recording format version {version}; this program reads {reads}</source>
+        <translation>{path}: formato de grabación versión {version}; este programa lee la versión {reads}</translation>
+    </message>
+    <message>
+        <source>This glove is for the left hand. Today&apos;s exercise is for the right hand: put on the right-hand glove, or choose the left hand.</source>
+        <translation>Este guante es para la mano izquierda. El ejercicio de hoy es para la mano derecha: póngase el guante de la mano derecha o elija la mano izquierda.</translation>
+    </message>
+    <message>
+        <source>This glove is for the right hand. Today&apos;s exercise is for the left hand: put on the left-hand glove, or choose the right hand.</source>
+        <translation>Este guante es para la mano derecha. El ejercicio de hoy es para la mano izquierda: póngase el guante de la mano izquierda o elija la mano derecha.</translation>
+    </message>
+    <message>
+        <source>back of the hand</source>
+        <translation>dorso de la mano</translation>
+    </message>
+    <message>
+        <source>thumb, base in the palm</source>
+        <translation>pulgar, base en la palma</translation>
+    </message>
+    <message>
+        <source>thumb, first bone</source>
+        <translation>pulgar, primera falange</translation>
+    </message>
+    <message>
+        <source>thumb, tip bone</source>
+        <translation>pulgar, falange de la punta</translation>
+    </message>
+    <message>
+        <source>index finger, first bone</source>
+        <translation>índice, primera falange</translation>
+    </message>
+    <message>
+        <source>index finger, middle bone</source>
+        <translation>índice, falange media</translation>
+    </message>
+    <message>
+        <source>index finger, tip bone</source>
+        <translation>índice, falange de la punta</translation>
+    </message>
+    <message>
+        <source>middle finger, first bone</source>
+        <translation>dedo medio, primera falange</translation>
+    </message>
+    <message>
+        <source>middle finger, middle bone</source>
+        <translation>dedo medio, falange media</translation>
+    </message>
+    <message>
+        <source>middle finger, tip bone</source>
+        <translation>dedo medio, falange de la punta</translation>
+    </message>
+    <message>
+        <source>ring finger, first bone</source>
+        <translation>anular, primera falange</translation>
+    </message>
+    <message>
+        <source>ring finger, middle bone</source>
+        <translation>anular, falange media</translation>
+    </message>
+    <message>
+        <source>ring finger, tip bone</source>
+        <translation>anular, falange de la punta</translation>
+    </message>
+    <message>
+        <source>little finger, first bone</source>
+        <translation>meñique, primera falange</translation>
+    </message>
+    <message>
+        <source>little finger, middle bone</source>
+        <translation>meñique, falange media</translation>
+    </message>
+    <message>
+        <source>little finger, tip bone</source>
+        <translation>meñique, falange de la punta</translation>
+    </message>
+    <message>
+        <source>base in the palm</source>
+        <extracomment>Which bone of its digit a segment is, in plain words (the second half of its display name), marked alone too: the calibration wizard says the digit in its own words and the bone beside it.</extracomment>
+        <translation>base en la palma</translation>
+    </message>
+    <message>
+        <source>first bone</source>
+        <translation>primera falange</translation>
+    </message>
+    <message>
+        <source>middle bone</source>
+        <translation>falange media</translation>
+    </message>
+    <message>
+        <source>tip bone</source>
+        <translation>falange de la punta</translation>
+    </message>
+    <message>
+        <source>the calibration is for {n} IMUs, this glove has {glove_n}</source>
+        <translation>la calibración es para {n} sensores; este guante tiene {glove_n}</translation>
+    </message>
+    <message>
+        <source>no reference pose in the first {seconds} s: start with the hand flat on the table and still for at least a second</source>
+        <extracomment>(S,) bool, the IMUs whose heading came from the hand model at the reference pose (set with it). (S,) rad, the turn about the vertical given to each IMU&apos;s (canonical) orientation for that.</extracomment>
+        <translation>no hubo postura de referencia en los primeros {seconds} s: empiece con la mano plana sobre la mesa y quieta al menos un segundo</translation>
+    </message>
+    <message>
+        <source>the recording ended before a reference pose was found: it needs the hand still and flat at the start</source>
+        <translation>la grabación terminó antes de encontrar una postura de referencia: al principio la mano debe estar plana y quieta</translation>
+    </message>
+    <message>
+        <source>the glove speaks wire protocol {version}; this program reads {major}.x (update the glove firmware)</source>
+        <translation>el guante usa el protocolo {version}; este programa lee {major}.x (actualice el software del guante)</translation>
+    </message>
+    <message>
+        <source>the glove speaks wire protocol {version}; this program reads {major}.x (update glove-rehab)</source>
+        <translation>el guante usa el protocolo {version}; este programa lee {major}.x (actualice Glove Rehab)</translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation>conectando</translation>
+    </message>
+    <message>
+        <source>connected</source>
+        <translation>conectado</translation>
+    </message>
+    <message>
+        <source>lost</source>
+        <translation>perdido</translation>
+    </message>
+    <message>
+        <source>reconnecting</source>
+        <translation>reconectando</translation>
+    </message>
+    <message>
+        <source>ended</source>
+        <translation>terminado</translation>
+    </message>
+    <message>
+        <source>closed</source>
+        <translation>cerrado</translation>
+    </message>
+    <message>
+        <source>the glove changed: {old} ({old_layout}, {old_n} IMUs) became {new} ({new_layout}, {new_n} IMUs); start a new session</source>
+        <translation>el guante cambió: {old} ({old_layout}, {old_n} sensores) pasó a ser {new} ({new_layout}, {new_n} sensores); empiece una sesión nueva</translation>
+    </message>
+    <message>
+        <source>{port}: {refusal}</source>
+        <translation>{port}: {refusal}</translation>
+    </message>
+    <message>
+        <source>state {state}; {bytes} bytes read, {crc} CRC errors, {decode} decode errors, {refused} refused</source>
+        <translation>estado {state}; {bytes} bytes leídos, {crc} errores de suma de control, {decode} errores de lectura, {refused} rechazados</translation>
+    </message>
+    <message>
+        <source>{details}; last error: {error}</source>
+        <translation>{details}; último error: {error}</translation>
+    </message>
+    <message>
+        <source>no hello from a glove on {port} within {seconds} s ({details}): is the glove plugged in and running the glove-rehab firmware?</source>
+        <translation>ningún guante respondió en {port} en {seconds} s ({details}): ¿está el guante conectado y con el software de Glove Rehab?</translation>
+    </message>
+    <message>
+        <source>any matching port</source>
+        <translation>ningún puerto adecuado</translation>
+    </message>
+    <message>
+        <source>no valid message for {seconds} s</source>
+        <translation>ningún mensaje válido durante {seconds} s</translation>
+    </message>
+    <message>
+        <source>cannot list serial ports: {error}</source>
+        <translation>no se pueden listar los puertos serie: {error}</translation>
+    </message>
+    <message>
+        <source>no serial port with USB serial number {serial}</source>
+        <translation>ningún puerto serie con el número de serie USB {serial}</translation>
+    </message>
+    <message>
+        <source>no serial port with USB id {usb_id}</source>
+        <translation>ningún puerto serie con el identificador USB {usb_id}</translation>
+    </message>
+    <message>
+        <source>cannot open {port}: {error}</source>
+        <translation>no se puede abrir {port}: {error}</translation>
     </message>
 </context>
 <context>
@@ -2710,6 +2973,25 @@ articulaciones de flexión, °</translation>
     </message>
 </context>
 <context>
+    <name>grades</name>
+    <message>
+        <source>excellent</source>
+        <translation>excelente</translation>
+    </message>
+    <message>
+        <source>good</source>
+        <translation>bueno</translation>
+    </message>
+    <message>
+        <source>fair</source>
+        <translation>regular</translation>
+    </message>
+    <message>
+        <source>poor</source>
+        <translation>deficiente</translation>
+    </message>
+</context>
+<context>
     <name>joints</name>
     <message>
         <source>estimated</source>
@@ -2789,6 +3071,29 @@ articulaciones de flexión, °</translation>
     <message>
         <source>Check</source>
         <translation>Revisar</translation>
+    </message>
+</context>
+<context>
+    <name>norms</name>
+    <message>
+        <source>the unaffected left hand, session {session}</source>
+        <translation>la mano izquierda no afectada, sesión {session}</translation>
+    </message>
+    <message>
+        <source>the unaffected right hand, session {session}</source>
+        <translation>la mano derecha no afectada, sesión {session}</translation>
+    </message>
+    <message>
+        <source>mixed: {sources}</source>
+        <translation>mixta: {sources}</translation>
+    </message>
+    <message>
+        <source>published norm ({degrees} deg)</source>
+        <translation>norma publicada ({degrees} grados)</translation>
+    </message>
+    <message>
+        <source>given norm</source>
+        <translation>norma indicada</translation>
     </message>
 </context>
 <context>
@@ -2901,6 +3206,34 @@ articulaciones de flexión, °</translation>
         <source>{per_day} a day, {days} days a week</source>
         <translation>{per_day} al día, {days} días a la semana</translation>
     </message>
+    <message>
+        <source>{exercise}, {first} to {last}</source>
+        <translation>{exercise}, del {first} al {last}</translation>
+    </message>
+    <message>
+        <source>{head}: no session, nothing to compare with the targets</source>
+        <translation>{head}: ninguna sesión, nada que comparar con los objetivos</translation>
+    </message>
+    <message>
+        <source>success {ok} of {n} repetitions with a movement ({rate}), target {target} %</source>
+        <translation>éxito en {ok} de {n} repeticiones con movimiento ({rate}), objetivo {target} %</translation>
+    </message>
+    <message>
+        <source>mean TAM not measured, target {target} deg</source>
+        <translation>TAM medio no medido, objetivo {target} grados</translation>
+    </message>
+    <message>
+        <source>mean TAM about {tam} deg (estimated), target {target} deg</source>
+        <translation>TAM medio de unos {tam} grados (estimado), objetivo {target} grados</translation>
+    </message>
+    <message>
+        <source>mean TAM {tam} deg, target {target} deg</source>
+        <translation>TAM medio {tam} grados, objetivo {target} grados</translation>
+    </message>
+    <message>
+        <source>{head} ({n} session(s))</source>
+        <translation>{head} ({n} sesión(es))</translation>
+    </message>
 </context>
 <context>
     <name>protocols</name>
@@ -2976,6 +3309,42 @@ articulaciones de flexión, °</translation>
     <message>
         <source>Get ready for the next note.</source>
         <translation>Prepárese para la siguiente nota.</translation>
+    </message>
+</context>
+<context>
+    <name>repetitions</name>
+    <message>
+        <source>no movement detected</source>
+        <translation>ningún movimiento detectado</translation>
+    </message>
+    <message>
+        <source>started too late: {reaction} s after the cue (at most {most} s)</source>
+        <translation>empezó demasiado tarde: {reaction} s después de la señal (como máximo {most} s)</translation>
+    </message>
+    <message>
+        <source>did not hold the gesture: {held} s (at least {least} s)</source>
+        <translation>no mantuvo el gesto: {held} s (al menos {least} s)</translation>
+    </message>
+    <message>
+        <source>the other fingers moved too: individuation {individuation} (at least {least})</source>
+        <translation>los otros dedos también se movieron: independencia {individuation} (al menos {least})</translation>
+    </message>
+    <message>
+        <source>moved the other way: the hand opened instead of closing</source>
+        <extracomment>Several reasons of one repetition are joined with this.</extracomment>
+        <translation>se movió al revés: la mano se abrió en lugar de cerrarse</translation>
+    </message>
+    <message>
+        <source>moved the other way: the hand closed instead of opening</source>
+        <translation>se movió al revés: la mano se cerró en lugar de abrirse</translation>
+    </message>
+    <message>
+        <source>did not reach the target: {percent} % of the asked-for closing (at least {least} %)</source>
+        <translation>no alcanzó el objetivo: {percent} % del cierre pedido (al menos {least} %)</translation>
+    </message>
+    <message>
+        <source>did not reach the target: {percent} % of the asked-for opening (at least {least} %)</source>
+        <translation>no alcanzó el objetivo: {percent} % de la apertura pedida (al menos {least} %)</translation>
     </message>
 </context>
 <context>

@@ -25,7 +25,7 @@ TRANSLATED = [code for code in LANGUAGES if code != SOURCE_LANGUAGE]
 BIN = Path(sys.executable).parent
 # The same call as the Makefile's `translations` target.
 LUPDATE_ARGS = ["-extensions", "py", "-locations", "none", "-no-obsolete", "-source-language", "en",
-                "app", "assessment"]
+                "app", "assessment", "glove"]
 PLACEHOLDER = re.compile(r"\{[a-z_]*\}|%\d|%n")
 
 

@@ -141,7 +141,11 @@ def test_the_plan_counts_the_sessions_done_today_and_the_therapist_sees_the_week
     assert week[1].startswith("2 / ") and week[3] == "1" and week[4] == "this week, so far"
     assert "Fist clench 2 x 5" in adherence.summary.text()
     # The target beside what was measured: 5 + 5 + 2 successful of 23 repetitions with a movement.
-    assert f"Fist clench, {day} to {day} (3 session(s)): success 12 of 23 repetitions with a movement (52 %), " \
+    from app.i18n import short_date
+
+    # The window writes the dates in its locale's short format (the command line and the report: ISO 8601).
+    assert f"Fist clench, {short_date(day)} to {short_date(day)} (3 session(s)): success 12 of 23 repetitions with " \
+        "a movement (52 %), " \
         "target 50 %." in adherence.summary.text()
 
 
