@@ -54,6 +54,7 @@ from assessment.summaries import (
     describe_grade,
     describe_norm_source,
     describe_outcome,
+    describe_status_message,
     describe_success,
     hands_of,
     patient_history,
@@ -231,11 +232,11 @@ def how_to_read() -> str:
                      "score interval), wide when there are few repetitions. Repetitions with no movement detected "
                      "are counted apart and enter no average. TAM (Total Active Motion, MCP + PIP + DIP flexion "
                      "minus extension deficits) is a percentage of the norm named beside it; ASSH grades: "
-                     "{grades}, poor below. A number shown as \"about X +/- Y deg (estimated)\" or marked ~ is an "
+                     "{grades}, {poor} below. A number shown as \"about X +/- Y deg (estimated)\" or marked ~ is an "
                      "estimate: its uncertainty (one standard deviation) exceeds the threshold at which the glove "
                      "measures that joint; do not read it as a measurement. Sessions recorded before uncertainties "
                      "were stored say \"{not_recorded}\".").format(
-        grades=grades, not_recorded=translate("summaries", "not recorded"))
+        grades=grades, poor=translate("grades", "poor"), not_recorded=translate("summaries", "not recorded"))
 
 
 HOW_TO_READ = how_to_read()  # in English, as it was (the report draws :func:`how_to_read` in its language)
@@ -253,7 +254,7 @@ def _session_rows(sessions: list[SessionSummary]) -> tuple[list[list[str]], list
             lost=q.lost_frames, seconds=_number(f"{q.lost_s:.1f}"), reconnections=q.reconnections,
             magnetic=f"{q.magnetic_disturbance_s:.0f}")
         if s.info.status != "complete":
-            why = s.info.status_message or translate("Report", "ended early")
+            why = describe_status_message(s.info.status_message) or translate("Report", "ended early")
             quality = f"{_status(s.info.status)}: {why}. " + quality
         rows.append([_datetime(s.info.started_utc), f"{exercise_words(s.info.protocol)}, {s.hand_words}",
                      translate("Report", "{layout} ({n} IMUs)").format(layout=_layout(s.layout),
@@ -581,8 +582,8 @@ def _reference(text: str) -> str:
 
 def _rep_row(s: SessionSummary, r, with_date: bool) -> list[str]:
     m = r.metrics
-    rec = "-" if r.recognised is None else f"{_gesture(r.recognised)} ({100 * r.confidence:.0f} %)"
-    row = [str(r.index + 1), _gesture(r.gesture), describe_outcome(r), rec,
+    rec = "-" if r.recognised is None else f"{gesture_words(r.recognised)} ({100 * r.confidence:.0f} %)"
+    row = [str(r.index + 1), gesture_words(r.gesture), describe_outcome(r), rec,
            _fmt_metric(m, "reaction_time_s"), _fmt_metric(m, "peak_speed_rad_s", "{:.0f}", DEG),
            _fmt_metric(m, "attainment", "{:.0f}", 100.0), _fmt(m["hold_s"].value if "hold_s" in m else None, "{:.1f}")]
     return ([_date(s.info.started_utc)] if with_date else []) + row
@@ -596,7 +597,7 @@ GESTURE_WORDS = {"fist_clench": QT_TRANSLATE_NOOP("Report", "fist clench"),
                  "rest": QT_TRANSLATE_NOOP("Report", "rest")}
 
 
-def _gesture(gesture: str) -> str:
+def gesture_words(gesture: str) -> str:
     """A gesture in words of the report's language; another by its name."""
     return translate("Report", GESTURE_WORDS[gesture]) if gesture in GESTURE_WORDS else gesture.replace("_", " ")
 

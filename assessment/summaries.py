@@ -300,12 +300,12 @@ def _finished_payload(events) -> dict:
 def quality_warnings(info) -> tuple[str, ...]:
     """Plain data-quality warnings of a session: status, lost frames, reconnections, magnetic disturbance."""
     out = []
-    # The status message is the session's own (stored in English), shown as it is.
+    # The status message is the session's own (stored in English), translated where shown.
     if info.status == "incomplete":
         out.append(translate("summaries", "incomplete: {why}").format(
-            why=info.status_message or translate("summaries", "ended early")))
+            why=describe_status_message(info.status_message) or translate("summaries", "ended early")))
     elif info.status == "failed":
-        out.append(translate("summaries", "failed: {why}").format(why=info.status_message))
+        out.append(translate("summaries", "failed: {why}").format(why=describe_status_message(info.status_message)))
     if info.lost_frames:
         out.append(translate("summaries", "{n} frames lost ({seconds} s)").format(
             n=info.lost_frames, seconds=_number(f"{info.lost_frames / info.rate_hz:.1f}")))
@@ -584,6 +584,13 @@ def describe_grade(f: FingerSummary) -> str:
     if f.graded is None:
         return translate("summaries", "{grade} (grading not recorded)").format(grade=translate("grades", f.grade))
     return translate("grades", f.grade)
+
+
+def describe_status_message(message: str) -> str:
+    """Why a session ended, as stored with it (English: :data:`assessment.session.service.END_MESSAGES`, or the
+    glove's or the engine's error), in the current language (:func:`assessment.translations.translate_message`);
+    a message made from no marked text as it is."""
+    return translate_message(message or "", ("sessions", "glove", "engine"))
 
 
 def describe_norm_source(source: str) -> str:

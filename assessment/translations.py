@@ -197,6 +197,9 @@ def translate_message(text: str, contexts: tuple[str, ...] = ("glove",)) -> str:
             found = pattern.fullmatch(text)
             if found:
                 fields = {k: _translate_field(v, contexts) for k, v in found.groupdict().items()}
+                # A nested {message} must be a marked one itself (glove.messages): else this is not its template.
+                if "message" in fields and fields["message"] == found.group("message"):
+                    continue
                 return translation.format(**fields)
     return text
 

@@ -9,6 +9,11 @@ line and the logs print. Each such text is written once as a template in context
 and fills the translation with the same parameters (those themselves marked words, such as a segment's name,
 translated too; numbers with the language's decimal separator).
 
+A placeholder named ``{message}`` holds a nested message: a template matches only when that one is a marked
+message too, so that a generic template such as ``"{port}: {message}"`` never leaves a message half translated.
+The other placeholders hold what needs no translation (names, numbers, the operating system's own words) or a
+marked word.
+
 A template's placeholders carry no format spec (``{seconds}``, not ``{seconds:.1f}``): the caller formats the
 number first, so that the template read back from the .ts file matches the English message exactly.
 """

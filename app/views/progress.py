@@ -50,6 +50,7 @@ from app.views.session import closing_deg
 from app.widgets.adherence_table import AdherenceTable
 from app.widgets.hand3d import Hand3DView
 from assessment.metrics.norms import joint_norms
+from assessment.report import gesture_words
 from assessment.summaries import (
     TRENDS,
     SessionSummary,
@@ -518,7 +519,7 @@ class ProgressView(QWidget):
             top = max(top, 100.0)
             measured = [r for r in rows if r.fingers]
             if measured:  # which norm the percentages are of: the latest session's, and the others' when not it
-                used = [r.norm for r in measured]
+                used = [describe_norm_source(r.norm) for r in measured]
                 others = sorted(set(used[:-1]) - {used[-1]})
                 legend.append(self.tr("norm: {norm}").format(norm=used[-1]) + (
                     " " + self.tr("(earlier sessions: {norms})").format(norms="; ".join(others)) if others else ""))
@@ -604,7 +605,7 @@ class ProgressView(QWidget):
         marks = {"success": "✔ ", "not_successful": "✖ ", "no_movement": "○ "}
         for i, r in enumerate(summary.repetitions):
             reaction = (r.onset_s - r.cue_s) if r.onset_s is not None else None
-            cells = (str(r.index + 1), r.gesture.replace("_", " "), marks[r.outcome] + describe_outcome(r),
+            cells = (str(r.index + 1), gesture_words(r.gesture), marks[r.outcome] + describe_outcome(r),
                      _reaction_cell(r.metrics.get("reaction_time_s"), reaction), _fmt(r.cue_s, 1),
                      _fmt(r.onset_s, 2), _fmt(r.peak_s, 2))
             for j, text in enumerate(cells):

@@ -45,6 +45,7 @@ from assessment.programs.model import (
     TAM_TARGET_RANGE_DEG,
 )
 from assessment.protocols import load_protocol, protocol_names
+from assessment.translations import translate_message
 
 # Large controls: the dialog is used at a desk, perhaps by a therapist beside the patient.
 STYLE = "QSpinBox, QDateEdit, QLineEdit, QCheckBox { min-height: 40px; } QPlainTextEdit { min-height: 80px; }"
@@ -248,7 +249,7 @@ class ProgramEditor(QDialog):
         try:
             program = self.program()
         except ValueError as exc:
-            self.message.setText(f"✖ {exc}")
+            self.message.setText(f"✖ {translate_message(str(exc), ('programs',))}")
             return
         self.save_button.setEnabled(False)
         self.message.setText(self.tr("Saving…"))

@@ -14,6 +14,8 @@ import uuid as uuid_module
 from dataclasses import dataclass, field
 from datetime import date
 
+from assessment.translations import QT_TRANSLATE_NOOP
+
 REPETITIONS_RANGE = (1, 100)
 """Repetitions of one set (the schema checks the same range)."""
 SETS_RANGE = (1, 10)
@@ -63,9 +65,11 @@ class Exercise:
         _whole(self.repetitions, "repetitions", REPETITIONS_RANGE)
         _whole(self.sets, "sets", SETS_RANGE)
         if self.required_repetitions > MAX_SESSION_REPS:
-            raise ValueError(f"{self.sets} sets of {self.repetitions} make {self.required_repetitions} repetitions "
-                             f"in one session; at most {MAX_SESSION_REPS} (the most one session runs in the window): "
-                             "prescribe more sessions a day instead")
+            # Marked (context "programs"): the program editor shows it translated (translate_message).
+            raise ValueError(QT_TRANSLATE_NOOP("programs", "{sets} sets of {repetitions} make {n} repetitions in one "
+                                                           "session; at most {most} (the most one session runs in the "
+                                                           "window): prescribe more sessions a day instead").format(
+                sets=self.sets, repetitions=self.repetitions, n=self.required_repetitions, most=MAX_SESSION_REPS))
         if self.target_tam_rad is not None:
             lo, hi = (math.radians(x) for x in TAM_TARGET_RANGE_DEG)
             if not (isinstance(self.target_tam_rad, (int, float)) and lo <= self.target_tam_rad <= hi):
@@ -122,14 +126,15 @@ class Program:
     def __post_init__(self):
         object.__setattr__(self, "exercises", tuple(self.exercises))
         if not self.exercises:
-            raise ValueError("a program needs at least one exercise")
+            raise ValueError(QT_TRANSLATE_NOOP("programs", "a program needs at least one exercise"))
         names = [e.protocol for e in self.exercises]
         if len(set(names)) != len(names):
             raise ValueError("each exercise appears once in a program (give it more sets or sessions instead)")
         _whole(self.sessions_per_day, "sessions per day", PER_DAY_RANGE)
         _whole(self.days_per_week, "days per week", DAYS_PER_WEEK_RANGE)
         if self.end is not None and self.end < self.start:
-            raise ValueError(f"the program ends ({self.end}) before it starts ({self.start})")
+            raise ValueError(QT_TRANSLATE_NOOP("programs", "the program ends ({end}) before it starts "
+                                                           "({start})").format(end=self.end, start=self.start))
         if self.origin not in ORIGINS:
             raise ValueError(f"unknown program origin {self.origin!r}")
         uuid_module.UUID(self.uuid)  # ValueError for anything but a UUID

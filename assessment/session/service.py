@@ -45,14 +45,17 @@ from assessment.session.sides import hand_role, session_side
 from assessment.simulated_patient_source import CuedSimulatedGlove, follows_cues, open_protocol_source
 from assessment.storage import Database, RecordingStopped, SessionRecorder
 from assessment.summaries import describe_hand
+from assessment.translations import QT_TRANSLATE_NOOP
 from glove.calibration import GloveCalibration
 from glove.hardware.device import GloveInfo
 from glove.pipeline import Pipeline, PipelineError, PipelineOutput
 
-# Why a session ended (the adapters' words) -> the message stored with an incomplete session.
-END_MESSAGES = {"done": "", "stopped": "stopped before the end",
-                "ended": "the glove stream ended before the protocol did",
-                "error": "stopped by an error", "interrupted": "interrupted"}
+# Why a session ended (the adapters' words) -> the message stored with an incomplete session: stored in English,
+# marked (context "sessions") and translated where shown (summaries.describe_status_message).
+END_MESSAGES = {"done": "", "stopped": QT_TRANSLATE_NOOP("sessions", "stopped before the end"),
+                "ended": QT_TRANSLATE_NOOP("sessions", "the glove stream ended before the protocol did"),
+                "error": QT_TRANSLATE_NOOP("sessions", "stopped by an error"),
+                "interrupted": QT_TRANSLATE_NOOP("sessions", "interrupted")}
 
 
 class SessionError(RuntimeError):
@@ -348,9 +351,9 @@ class GuidedSession:
                 self.status = "incomplete"
                 self.message = END_MESSAGES.get(reason, reason)
                 if self.runner.step == "failed":
-                    self.message = "the hand never held still for the calibration"
+                    self.message = QT_TRANSLATE_NOOP("sessions", "the hand never held still for the calibration")
                 elif reason == "done" and self.finished_event is not None:
-                    self.message = "the protocol stopped early"
+                    self.message = QT_TRANSLATE_NOOP("sessions", "the protocol stopped early")
             self.recorder.finish(self.status, self.message)
         except RecordingStopped as exc:
             updates.append(self._stopped(exc))

@@ -105,8 +105,8 @@ class SerialSource(Source):
             while self._glove is None:
                 refusal = self._decoder.last_refusal
                 if isinstance(refusal, VersionError):
-                    raise SourceError(QT_TRANSLATE_NOOP("glove", "{port}: {refusal}").format(
-                        port=self.device or self.url, refusal=refusal))
+                    raise SourceError(QT_TRANSLATE_NOOP("glove", "{port}: {message}").format(
+                        port=self.device or self.url, message=refusal))
                 remaining = deadline - time.monotonic()
                 if remaining <= 0 or self._stop.is_set():
                     c = self._decoder.counters
@@ -116,7 +116,7 @@ class SerialSource(Source):
                         refused=c.refused)
                     last = self.last_error or self._decoder.last_error
                     if last:
-                        details = QT_TRANSLATE_NOOP("glove", "{details}; last error: {error}").format(details=details,
+                        details = QT_TRANSLATE_NOOP("glove", "{message}; last error: {error}").format(message=details,
                                                                                                        error=last)
                     raise SourceError(
                         QT_TRANSLATE_NOOP("glove", "no hello from a glove on {port} within {seconds} s ({details}): "

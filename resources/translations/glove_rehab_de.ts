@@ -1201,7 +1201,7 @@ Norm</translation>
     </message>
     <message>
         <source>Norm used</source>
-        <translation>Verwendete Norm</translation>
+        <translation>Norm</translation>
     </message>
     <message>
         <source>hollow: estimated</source>
@@ -1507,8 +1507,8 @@ Norm</translation>
         <translation>{grade} ab {percent} %</translation>
     </message>
     <message>
-        <source>How to read this report. Success counts the repetitions where a movement was detected; the range after it is the 95 % confidence interval of the success rate (Wilson score interval), wide when there are few repetitions. Repetitions with no movement detected are counted apart and enter no average. TAM (Total Active Motion, MCP + PIP + DIP flexion minus extension deficits) is a percentage of the norm named beside it; ASSH grades: {grades}, poor below. A number shown as &quot;about X +/- Y deg (estimated)&quot; or marked ~ is an estimate: its uncertainty (one standard deviation) exceeds the threshold at which the glove measures that joint; do not read it as a measurement. Sessions recorded before uncertainties were stored say &quot;{not_recorded}&quot;.</source>
-        <translation>So lesen Sie diesen Bericht. Der Erfolg zählt die Wiederholungen, in denen eine Bewegung erkannt wurde; der Bereich dahinter ist das 95-%-Konfidenzintervall der Erfolgsrate (Wilson-Intervall), breit bei wenigen Wiederholungen. Wiederholungen ohne erkannte Bewegung werden getrennt gezählt und gehen in keinen Mittelwert ein. TAM (Total Active Motion, Beugung in MCP + PIP + DIP abzüglich der Streckdefizite) ist ein Prozentsatz der daneben genannten Norm; ASSH-Stufen: {grades}, darunter poor. Eine Zahl in der Form &quot;etwa X +/- Y Grad (geschätzt)&quot; oder mit ~ ist eine Schätzung: Ihre Unsicherheit (eine Standardabweichung) liegt über der Schwelle, bis zu der der Handschuh dieses Gelenk misst; lesen Sie sie nicht als Messung. Sitzungen, die vor der Speicherung der Unsicherheiten aufgezeichnet wurden, zeigen &quot;{not_recorded}&quot;.</translation>
+        <source>How to read this report. Success counts the repetitions where a movement was detected; the range after it is the 95 % confidence interval of the success rate (Wilson score interval), wide when there are few repetitions. Repetitions with no movement detected are counted apart and enter no average. TAM (Total Active Motion, MCP + PIP + DIP flexion minus extension deficits) is a percentage of the norm named beside it; ASSH grades: {grades}, {poor} below. A number shown as &quot;about X +/- Y deg (estimated)&quot; or marked ~ is an estimate: its uncertainty (one standard deviation) exceeds the threshold at which the glove measures that joint; do not read it as a measurement. Sessions recorded before uncertainties were stored say &quot;{not_recorded}&quot;.</source>
+        <translation>So lesen Sie diesen Bericht. Der Erfolg zählt die Wiederholungen, in denen eine Bewegung erkannt wurde; der Bereich dahinter ist das 95-%-Konfidenzintervall der Erfolgsrate (Wilson-Intervall), breit bei wenigen Wiederholungen. Wiederholungen ohne erkannte Bewegung werden getrennt gezählt und gehen in keinen Mittelwert ein. TAM (Total Active Motion, Beugung in MCP + PIP + DIP abzüglich der Streckdefizite) ist ein Prozentsatz der daneben genannten Norm; ASSH-Stufen: {grades}, darunter {poor}. Eine Zahl in der Form &quot;etwa X +/- Y Grad (geschätzt)&quot; oder mit ~ ist eine Schätzung: Ihre Unsicherheit (eine Standardabweichung) liegt über der Schwelle, bis zu der der Handschuh dieses Gelenk misst; lesen Sie sie nicht als Messung. Sitzungen, die vor der Speicherung der Unsicherheiten aufgezeichnet wurden, zeigen &quot;{not_recorded}&quot;.</translation>
     </message>
     <message>
         <source>{lost} lost frames ({seconds} s), {reconnections} reconnections, {magnetic} s magnetic disturbance</source>
@@ -2837,16 +2837,16 @@ Beugegelenke, °</translation>
         <translation>der Handschuh hat gewechselt: aus {old} ({old_layout}, {old_n} Sensoren) wurde {new} ({new_layout}, {new_n} Sensoren); beginnen Sie eine neue Sitzung</translation>
     </message>
     <message>
-        <source>{port}: {refusal}</source>
-        <translation>{port}: {refusal}</translation>
-    </message>
-    <message>
         <source>state {state}; {bytes} bytes read, {crc} CRC errors, {decode} decode errors, {refused} refused</source>
         <translation>Zustand {state}; {bytes} Bytes gelesen, {crc} Prüfsummenfehler, {decode} Lesefehler, {refused} abgelehnt</translation>
     </message>
     <message>
-        <source>{details}; last error: {error}</source>
-        <translation>{details}; letzter Fehler: {error}</translation>
+        <source>{port}: {message}</source>
+        <translation>{port}: {message}</translation>
+    </message>
+    <message>
+        <source>{message}; last error: {error}</source>
+        <translation>{message}; letzter Fehler: {error}</translation>
     </message>
     <message>
         <source>no hello from a glove on {port} within {seconds} s ({details}): is the glove plugged in and running the glove-rehab firmware?</source>
@@ -3234,6 +3234,18 @@ Beugegelenke, °</translation>
         <source>{head} ({n} session(s))</source>
         <translation>{head} ({n} Sitzung(en))</translation>
     </message>
+    <message>
+        <source>{sets} sets of {repetitions} make {n} repetitions in one session; at most {most} (the most one session runs in the window): prescribe more sessions a day instead</source>
+        <translation>{sets} Sätze mit {repetitions} ergeben {n} Wiederholungen in einer Sitzung; höchstens {most} (mehr läuft in einer Sitzung nicht): verordnen Sie stattdessen mehr Sitzungen pro Tag</translation>
+    </message>
+    <message>
+        <source>a program needs at least one exercise</source>
+        <translation>ein Programm braucht mindestens eine Übung</translation>
+    </message>
+    <message>
+        <source>the program ends ({end}) before it starts ({start})</source>
+        <translation>das Programm endet ({end}), bevor es beginnt ({start})</translation>
+    </message>
 </context>
 <context>
     <name>protocols</name>
@@ -3345,6 +3357,33 @@ Beugegelenke, °</translation>
     <message>
         <source>did not reach the target: {percent} % of the asked-for opening (at least {least} %)</source>
         <translation>Ziel nicht erreicht: {percent} % des verlangten Öffnens (mindestens {least} %)</translation>
+    </message>
+</context>
+<context>
+    <name>sessions</name>
+    <message>
+        <source>stopped before the end</source>
+        <translation>vor dem Ende beendet</translation>
+    </message>
+    <message>
+        <source>the glove stream ended before the protocol did</source>
+        <translation>die Daten des Handschuhs endeten vor der Übung</translation>
+    </message>
+    <message>
+        <source>stopped by an error</source>
+        <translation>durch einen Fehler beendet</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>unterbrochen</translation>
+    </message>
+    <message>
+        <source>the hand never held still for the calibration</source>
+        <translation>die Hand lag für die Kalibrierung nie ruhig</translation>
+    </message>
+    <message>
+        <source>the protocol stopped early</source>
+        <translation>die Übung endete zu früh</translation>
     </message>
 </context>
 <context>

@@ -1201,7 +1201,7 @@ norma</translation>
     </message>
     <message>
         <source>Norm used</source>
-        <translation>Norma usada</translation>
+        <translation>Norma</translation>
     </message>
     <message>
         <source>hollow: estimated</source>
@@ -1507,8 +1507,8 @@ norma</translation>
         <translation>{grade} desde el {percent} %</translation>
     </message>
     <message>
-        <source>How to read this report. Success counts the repetitions where a movement was detected; the range after it is the 95 % confidence interval of the success rate (Wilson score interval), wide when there are few repetitions. Repetitions with no movement detected are counted apart and enter no average. TAM (Total Active Motion, MCP + PIP + DIP flexion minus extension deficits) is a percentage of the norm named beside it; ASSH grades: {grades}, poor below. A number shown as &quot;about X +/- Y deg (estimated)&quot; or marked ~ is an estimate: its uncertainty (one standard deviation) exceeds the threshold at which the glove measures that joint; do not read it as a measurement. Sessions recorded before uncertainties were stored say &quot;{not_recorded}&quot;.</source>
-        <translation>Cómo leer este informe. El éxito cuenta las repeticiones en las que se detectó un movimiento; el rango detrás es el intervalo de confianza del 95 % de la tasa de éxito (intervalo de Wilson), ancho cuando hay pocas repeticiones. Las repeticiones sin movimiento detectado se cuentan aparte y no entran en ninguna media. El TAM (Total Active Motion, flexión de MCP + PIP + DIP menos los déficits de extensión) es un porcentaje de la norma indicada a su lado; grados ASSH: {grades}, poor por debajo. Un número mostrado como &quot;aprox. X +/- Y grados (estimado)&quot; o marcado con ~ es una estimación: su incertidumbre (una desviación estándar) supera el umbral hasta el que el guante mide esa articulación; no lo lea como una medida. Las sesiones grabadas antes de guardar las incertidumbres indican &quot;{not_recorded}&quot;.</translation>
+        <source>How to read this report. Success counts the repetitions where a movement was detected; the range after it is the 95 % confidence interval of the success rate (Wilson score interval), wide when there are few repetitions. Repetitions with no movement detected are counted apart and enter no average. TAM (Total Active Motion, MCP + PIP + DIP flexion minus extension deficits) is a percentage of the norm named beside it; ASSH grades: {grades}, {poor} below. A number shown as &quot;about X +/- Y deg (estimated)&quot; or marked ~ is an estimate: its uncertainty (one standard deviation) exceeds the threshold at which the glove measures that joint; do not read it as a measurement. Sessions recorded before uncertainties were stored say &quot;{not_recorded}&quot;.</source>
+        <translation>Cómo leer este informe. El éxito cuenta las repeticiones en las que se detectó un movimiento; el rango detrás es el intervalo de confianza del 95 % de la tasa de éxito (intervalo de Wilson), ancho cuando hay pocas repeticiones. Las repeticiones sin movimiento detectado se cuentan aparte y no entran en ninguna media. El TAM (Total Active Motion, flexión de MCP + PIP + DIP menos los déficits de extensión) es un porcentaje de la norma indicada a su lado; grados ASSH: {grades}, {poor} por debajo. Un número mostrado como &quot;aprox. X +/- Y grados (estimado)&quot; o marcado con ~ es una estimación: su incertidumbre (una desviación estándar) supera el umbral hasta el que el guante mide esa articulación; no lo lea como una medida. Las sesiones grabadas antes de guardar las incertidumbres indican &quot;{not_recorded}&quot;.</translation>
     </message>
     <message>
         <source>{lost} lost frames ({seconds} s), {reconnections} reconnections, {magnetic} s magnetic disturbance</source>
@@ -2837,16 +2837,16 @@ articulaciones de flexión, °</translation>
         <translation>el guante cambió: {old} ({old_layout}, {old_n} sensores) pasó a ser {new} ({new_layout}, {new_n} sensores); empiece una sesión nueva</translation>
     </message>
     <message>
-        <source>{port}: {refusal}</source>
-        <translation>{port}: {refusal}</translation>
-    </message>
-    <message>
         <source>state {state}; {bytes} bytes read, {crc} CRC errors, {decode} decode errors, {refused} refused</source>
         <translation>estado {state}; {bytes} bytes leídos, {crc} errores de suma de control, {decode} errores de lectura, {refused} rechazados</translation>
     </message>
     <message>
-        <source>{details}; last error: {error}</source>
-        <translation>{details}; último error: {error}</translation>
+        <source>{port}: {message}</source>
+        <translation>{port}: {message}</translation>
+    </message>
+    <message>
+        <source>{message}; last error: {error}</source>
+        <translation>{message}; último error: {error}</translation>
     </message>
     <message>
         <source>no hello from a glove on {port} within {seconds} s ({details}): is the glove plugged in and running the glove-rehab firmware?</source>
@@ -3234,6 +3234,18 @@ articulaciones de flexión, °</translation>
         <source>{head} ({n} session(s))</source>
         <translation>{head} ({n} sesión(es))</translation>
     </message>
+    <message>
+        <source>{sets} sets of {repetitions} make {n} repetitions in one session; at most {most} (the most one session runs in the window): prescribe more sessions a day instead</source>
+        <translation>{sets} series de {repetitions} suman {n} repeticiones en una sesión; como máximo {most} (lo más que admite una sesión): prescriba más sesiones al día</translation>
+    </message>
+    <message>
+        <source>a program needs at least one exercise</source>
+        <translation>un programa necesita al menos un ejercicio</translation>
+    </message>
+    <message>
+        <source>the program ends ({end}) before it starts ({start})</source>
+        <translation>el programa termina ({end}) antes de empezar ({start})</translation>
+    </message>
 </context>
 <context>
     <name>protocols</name>
@@ -3345,6 +3357,33 @@ articulaciones de flexión, °</translation>
     <message>
         <source>did not reach the target: {percent} % of the asked-for opening (at least {least} %)</source>
         <translation>no alcanzó el objetivo: {percent} % de la apertura pedida (al menos {least} %)</translation>
+    </message>
+</context>
+<context>
+    <name>sessions</name>
+    <message>
+        <source>stopped before the end</source>
+        <translation>detenida antes del final</translation>
+    </message>
+    <message>
+        <source>the glove stream ended before the protocol did</source>
+        <translation>los datos del guante terminaron antes que el ejercicio</translation>
+    </message>
+    <message>
+        <source>stopped by an error</source>
+        <translation>detenida por un error</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>interrumpida</translation>
+    </message>
+    <message>
+        <source>the hand never held still for the calibration</source>
+        <translation>la mano nunca estuvo quieta para la calibración</translation>
+    </message>
+    <message>
+        <source>the protocol stopped early</source>
+        <translation>el ejercicio terminó antes de tiempo</translation>
     </message>
 </context>
 <context>

@@ -468,3 +468,116 @@ def test_the_calibration_verdicts_words_in_german(language):
     german = reference_problems(quality, segments)
     assert german[0].startswith("Halten Sie die Hand länger ruhig (Sie hielten sie 0,5\u00a0s")
     assert "Gebeugt waren: Ihr Daumen und Ihr Zeigefinger." in german[1]
+
+
+# English words of the Qt-free layers that must not show in a German window or report (issue 17): the glove's
+# calibration problems, segment and bone names, failure reasons, grades, norms, the engine's errors.
+ENGLISH_LEFT = ("gyroscope", "magnetometer", "first bone", "middle bone", "tip bone", "finger,", "still period",
+                "the sensor moved", "figure-eight", "directions bunched", "no such recording", "did not hold",
+                "started too late", "of the asked-for", "published norm", "the unaffected", "excellent", "fair",
+                "poor", "session(s)", "repetitions with a movement", "not successful", "no movement detected",
+                "reason not recorded", "unexpected error", " deg", "fist clench", "glove stream ended")
+
+
+def _all_texts(widget) -> list[str]:
+    """Every text a person can read in ``widget``: labels, buttons, group titles, tabs, table cells and headers,
+    list items, the window's title."""
+    from PySide6.QtWidgets import QAbstractButton, QGroupBox, QLabel, QListWidget, QTableWidget, QTabWidget
+
+    texts = [widget.windowTitle()]
+    texts += [w.text() for w in widget.findChildren(QLabel) + widget.findChildren(QAbstractButton)]
+    texts += [w.title() for w in widget.findChildren(QGroupBox)]
+    for tabs in widget.findChildren(QTabWidget):
+        texts += [tabs.tabText(i) for i in range(tabs.count())]
+    for table in widget.findChildren(QTableWidget):
+        for c in range(table.columnCount()):
+            header = table.horizontalHeaderItem(c)
+            texts.append("" if header is None else header.text())
+            texts += [table.item(r, c).text() for r in range(table.rowCount()) if table.item(r, c) is not None]
+    for box in widget.findChildren(QListWidget):
+        texts += [box.item(i).text() for i in range(box.count())]
+    return texts
+
+
+def _english_left(texts) -> list[str]:
+    return sorted({f"{word!r} in {text!r}" for text in texts for word in ENGLISH_LEFT if word in text})
+
+
+def test_no_english_of_the_glove_layer_left_in_the_german_window_or_report(language, make_window, qtbot, db_path,
+                                                                          screenshot, tmp_path):
+    """The calibration wizard with real fit problems of the glove layer, the engine's failure of a real
+    recording error, the progress view's seeded sessions (failure reasons, grades, norms) and the PDF report,
+    all in German: none of :data:`ENGLISH_LEFT`, and the wizard looked at (i18n-de-2-calibration-verdicts)."""
+    import numpy as np
+
+    from app.engine.calibration_task import plain_calibration_problem
+    from app.engine.events import CalibrationDone
+    from assessment.report import report_figures
+    from assessment.storage import Database
+    from glove.calibration.gyroscope import gyro_bias
+    from glove.calibration.magnetometer import fit_magnetometer
+    from glove.calibration.problems import CalibrationProblem, ProblemCode
+    from glove.calibration.session import sensor_problem
+    from glove.files.recording import RecordingError, load
+    from tests.assessment import report_seed as seed
+    from tests.assessment.test_report import page_text
+
+    seed.seed(db_path)
+    language("de")
+    window = make_window()
+    qtbot.waitUntil(lambda: window.start_view.patients.count() == 1, timeout=5000)
+    window.start_view.patients.setCurrentRow(0)
+    # Real problems of the glove layer's fits: a short, shaking still period; a figure-eight on one side only.
+    rng = np.random.default_rng(7)
+    gyro = gyro_bias(rng.normal(0.0, 0.2, (50, 3)), 100.0)
+    side = np.abs(rng.normal(0.0, 1.0, (400, 3))) * [1.0, 1.0, 0.2] + [0.0, 0.0, 1.0]
+    mag = fit_magnetometer(40.0 * side / np.linalg.norm(side, axis=1, keepdims=True) + [5.0, -3.0, 2.0])
+    assert gyro.problems and mag.problems
+    verdicts = {"still": [plain_calibration_problem(CalibrationProblem(ProblemCode.GYROSCOPE,
+                                                                       sensor_problem("thumb_proximal", "gyroscope", p),
+                                                                       "thumb_proximal")) for p in gyro.problems],
+                "poses": [],
+                "figure_eight": [plain_calibration_problem(CalibrationProblem(
+                    ProblemCode.MAGNETOMETER, sensor_problem("index_middle", "magnetometer", p), "index_middle"))
+                    for p in mag.problems],
+                "reference": []}
+    window.show_view(1)
+    view = window.calibration_view
+    view._show_outcome(CalibrationDone(ok=False, stored=True, verdicts=verdicts))
+    qtbot.wait(50)
+    shown = _all_texts(window)
+    assert any("Magnetfeldsensor" not in t and "Mittelglied" in t for t in shown), verdicts  # the bone, in German
+    screenshot(window, "i18n-de-2-calibration-verdicts")
+    problems = _cut_off(window)
+    with pytest.raises(RecordingError) as exc:
+        load(tmp_path / "gone.npz")
+    view._ours = True
+    view._on_failed(str(exc.value))
+    view._ours = False
+    assert view.result.text() == f"✖ {tmp_path / 'gone.npz'}: diese Aufnahme gibt es nicht"
+    shown += _all_texts(window)
+    # The progress view: every tab of the latest session's details.
+    window.show_view(4)
+    progress = window.progress_view
+    qtbot.waitUntil(lambda: progress.table.rowCount() == len(seed.DAYS), timeout=5000)
+    qtbot.waitUntil(lambda: progress.detail is not None and progress.reps_table.rowCount() > 0, timeout=5000)
+    for row in range(progress.table.rowCount()):
+        before = progress.detail
+        progress.table.selectRow(row)
+        qtbot.waitUntil(lambda: progress.detail is not before or row == 0, timeout=5000)
+        qtbot.wait(20)
+        for tab in range(progress.detail_tabs.count()):
+            progress.detail_tabs.setCurrentIndex(tab)
+            shown += _all_texts(window)
+    translations = read_ts(FOLDER / "glove_rehab_de.ts")
+    reason = translations[("repetitions", "did not hold the gesture: {held} s (at least {least} s)")].format(
+        held="0,4", least="1,0")
+    assert any(reason in t for t in shown), "the seeded failure reason, in German"
+    assert any("gut" in t for t in shown)
+    # The PDF report in the window's language.
+    with Database.open(db_path) as db:
+        report = " ".join(page_text(f) for f in report_figures(db, seed.PATIENT, "de"))
+    assert reason in report and "die nicht betroffene rechte Hand, Sitzung 2" in report
+    assert not _english_left(shown), _english_left(shown)[:20]
+    assert not _english_left([report]), _english_left([report])
+    assert not problems, problems

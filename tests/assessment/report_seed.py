@@ -28,12 +28,12 @@ DAYS = (0, 7, 14, 21, 28, 35)
 LAYOUTS = ("reduced", "full", "reduced", "full", "reduced", "reduced")
 # Per session, the outcome of each repetition: s success, n not successful, 0 no movement.
 OUTCOMES = ("ssnn00", "sssnn0", "sssn", "ssnsss", "ssss", "ssss0s")  # 4 of 4: the interval ends at the rate
-REASON = "held the fist 0.4 s of the 1.0 s asked"
+REASON = "did not hold the gesture: 0.4 s (at least 1.0 s)"  # as the recogniser writes it (a marked template)
 TAM_PERCENT = {"index": (40, 50, 58, 66, 74, 82), "middle": (45, 52, 60, 68, 76, 84),
                "ring": (38, 46, 55, 63, 70, 78), "little": (30, 36, 44, 52, 60, 66)}
 ESTIMATED_SD_DEG = 12.0  # of the estimated joints and the little finger's TAM on the reduced glove
 MEASURED_SD_DEG = 2.0
-UNAFFECTED_NORM = "unaffected hand, session 2"
+UNAFFECTED_NORM = "the unaffected right hand, session 2"  # as PatientNorms.source writes it
 REACTION_SD_S = 0.03
 SPEED_SD_DEG_S = 30.0  # the reduced glove's peak speed: an estimate
 

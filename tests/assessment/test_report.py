@@ -120,7 +120,8 @@ def test_the_pdf_has_every_page(seeded, tmp_path, pages):
     if shutil.which("pdftotext"):
         text = subprocess.run(["pdftotext", "-layout", str(out), "-"], capture_output=True, text=True,
                               check=True).stdout
-        assert "about 172 +/- 12 deg (estimated)" in text and "held the fist 0.4 s" in text
+        # The failure reason wraps in its cell: its second line.
+        assert "about 172 +/- 12 deg (estimated)" in text and "gesture: 0.4 s (at least 1.0 s)" in text
 
 
 @pytest.mark.parametrize("umask", [0o022, 0o000])

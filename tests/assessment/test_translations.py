@@ -130,3 +130,103 @@ def test_the_weekly_goal_and_the_games_words_in_german_and_spanish():
         assert DEFAULT.basis.startswith("Objetivos para un primer juego")
     # Back in English afterwards: the words are chosen when said, not when the objects are made.
     assert (status.short_line(), status.lines(), score.words(), describe_game(game), DEFAULT.basis) == english
+
+
+# --- messages of the Qt-free layers, English where made, translated where shown ---------------------------------
+
+
+def test_a_calibration_problem_of_the_glove_layer_reads_back_into_its_template_in_german_and_spanish():
+    import numpy as np
+
+    from assessment.translations import translate_message, use_language
+    from glove.calibration.gyroscope import gyro_bias
+    from glove.calibration.session import sensor_problem
+
+    # A real fit on a short, shaking still period: its problems as the glove layer words them (English).
+    rng = np.random.default_rng(3)
+    cal = gyro_bias(rng.normal(0.0, 0.2, (50, 3)), 100.0)
+    english = [sensor_problem("index_middle", "gyroscope", p) for p in cal.problems]
+    assert english[0] == "index finger, middle bone gyroscope: still period 0.5 s is shorter than 2 s"
+    assert english[1].startswith("index finger, middle bone gyroscope: the sensor moved: rms rate 0.")
+    assert [translate_message(e) for e in english] == english  # English: as it came
+    with use_language("de"):
+        german = [translate_message(e) for e in english]
+    assert german[0] == "Zeigefinger, Mittelglied, Drehratensensor: die Ruhephase war 0,5 s lang, nötig sind 2 s"
+    assert german[1].startswith("Zeigefinger, Mittelglied, Drehratensensor: der Sensor hat sich bewegt: Drehrate 0,")
+    with use_language("es"):
+        assert translate_message(english[0]) == ("índice, falange media, giroscopio: el periodo quieto duró 0,5 s; "
+                                                 "hacen falta 2 s")
+        # A message made from no marked template comes back whole, never half translated.
+        assert translate_message("index finger, middle bone: a text nobody marked") == \
+            "index finger, middle bone: a text nobody marked"
+
+
+def test_the_errors_of_a_recording_and_of_the_serial_link_are_translated_with_their_parameters(tmp_path):
+    from assessment.translations import translate_message, use_language
+    from glove.files.recording import RecordingError, load
+    from glove.sources.base import SourceError
+    from glove.sources.serial_source import SerialSource
+
+    missing = tmp_path / "gone.v1.npz"
+    with pytest.raises(RecordingError) as gone:
+        load(missing)
+    assert str(gone.value) == f"{missing}: no such recording"
+    port = str(tmp_path / "ttyNONE")
+    source = SerialSource(f"serial://{port}", port)  # a port that is not there: the real "no hello" message
+    try:
+        with pytest.raises(SourceError) as silent:
+            source.read_hello(timeout_s=0.3)
+    finally:
+        source.close()
+    message = str(silent.value)
+    assert message.startswith(f"no hello from a glove on {port} within 0.3 s (state connecting; 0 bytes read")
+    assert message.endswith("): is the glove plugged in and running the glove-rehab firmware?")
+    with use_language("de"):
+        assert translate_message(str(gone.value)) == f"{missing}: diese Aufnahme gibt es nicht"  # its points kept
+        german = translate_message(message)
+    assert german.startswith(f"kein Handschuh hat sich an {port} innerhalb von 0,3 s gemeldet (Zustand verbindet; "
+                             "0 Bytes gelesen")
+    assert f"letzter Fehler: {port} kann nicht geöffnet werden: " in german
+    assert german.endswith("Ist der Handschuh eingesteckt und läuft darauf die Glove-Rehab-Software?")
+    for english in ("no hello", "bytes read", "last error", "cannot open", "plugged in"):
+        assert english not in german, english
+
+
+def test_failure_reasons_grades_norms_and_targets_stay_english_where_stored_and_are_translated_where_shown():
+    from datetime import date
+
+    import numpy as np
+
+    from assessment.metrics.norms import PatientNorms
+    from assessment.metrics.range_of_motion import PUBLISHED_NORM
+    from assessment.metrics.repetition import RepetitionTask, failure_reason
+    from assessment.programs.targets import TargetCheck
+    from assessment.summaries import describe_norm_source, translate_reason
+    from assessment.translations import translate, use_language
+
+    task = RepetitionTask("fist_clench", ("index_mcp_flex", "index_pip_flex"), np.radians([80.0, 90.0]))
+    reason = failure_reason(3.4, 0.3, 0.2, float("nan"), task, np.zeros(2))
+    assert reason == ("started too late: 3.4 s after the cue (at most 3.0 s); did not reach the target: 30 % of the "
+                      "asked-for closing (at least 50 %); did not hold the gesture: 0.2 s (at least 0.5 s)")
+    own = PatientNorms(session_id=12, side="right").source
+    assert (own, PUBLISHED_NORM.source) == ("the unaffected right hand, session 12", "published norm (260 deg)")
+    check = TargetCheck("fist_clench", "Fist clench", date(2026, 12, 9), date(2026, 12, 15), 2, 14, 27,
+                        np.radians(185.0), True, 0.8, np.radians(200.0))
+    english = check.text()
+    assert english == ("Fist clench, 2026-12-09 to 2026-12-15 (2 session(s)): success 14 of 27 repetitions with a "
+                       "movement (52 %), target 80 %; mean TAM about 185 deg (estimated), target 200 deg")
+    with use_language("de"):
+        assert translate_reason(reason) == (
+            "zu spät begonnen: 3,4 s nach dem Signal (höchstens 3,0 s); Ziel nicht erreicht: 30 % des verlangten "
+            "Schließens (mindestens 50 %); die Haltung nicht lange genug gehalten: 0,2 s (mindestens 0,5 s)")
+        assert describe_norm_source(f"mixed: {PUBLISHED_NORM.source}; {own}") == \
+            "gemischt: veröffentlichter Normwert (260 Grad); die nicht betroffene rechte Hand, Sitzung 12"
+        assert [translate("grades", g) for g in ("excellent", "good", "fair", "poor")] == \
+            ["sehr gut", "gut", "mäßig", "schwach"]
+        assert check.text() == ("Faust schließen, 2026-12-09 bis 2026-12-15 (2 Sitzung(en)): Erfolg bei 14 von 27 "
+                                "Wiederholungen mit Bewegung (52 %), Ziel 80 %; mittlerer TAM etwa 185 Grad "
+                                "(geschätzt), Ziel 200 Grad")
+    with use_language("es"):
+        assert translate_reason("a reason an older version stored; no movement detected") == \
+            "a reason an older version stored; ningún movimiento detectado"
+    assert check.text() == english  # the words chosen when said
