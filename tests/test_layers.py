@@ -104,8 +104,9 @@ def test_each_layer_lists_only_its_own_commands_and_benchmarks():
 
 # -- the layout of glove/ (issue 12): a package a stage, only what every stage shares at the top --------------
 
-# The loose modules the top of glove/ may hold: each is used by several stages (or by pyproject's version).
-GLOVE_TOP_MODULES = {"__init__.py", "lazy_exports.py", "quaternion.py", "ranges.py", "version.py"}
+# The loose modules the top of glove/ may hold: each is used by several stages (or by pyproject's version; messages.py:
+# the marker of every stage's words for people, issue 17).
+GLOVE_TOP_MODULES = {"__init__.py", "lazy_exports.py", "messages.py", "quaternion.py", "ranges.py", "version.py"}
 COMMAND_PACKAGES = {"cli", "benchmarks"}  # commands sit on top of the libraries
 
 
