@@ -18,8 +18,8 @@ from app import settings as keys
 from assessment.translations import LANGUAGES, SOURCE_LANGUAGE, TRANSLATIONS_FOLDER, set_language, translate_message
 from resources import path as resource_path
 
-__all__ = ["LANGUAGES", "apply_language", "chosen_language", "current_language", "message", "number", "short_date",
-           "system_language"]
+__all__ = ["LANGUAGES", "apply_language", "chosen_language", "current_language", "date_edit_format", "message",
+           "number", "short_date", "system_language"]
 
 _installed: list[QTranslator] = []  # kept alive while installed (Qt does not own them)
 _current = [SOURCE_LANGUAGE]  # the language applied last
@@ -119,3 +119,11 @@ def message(text: str) -> str:
     the window's language (:func:`assessment.translations.translate_message`, contexts ``engine`` and
     ``glove``); a message made from no marked text as it came."""
     return translate_message(text, ("engine", "glove"))
+
+
+def date_edit_format() -> str:
+    """The default locale's short date format with a four-digit year, for a date a person types or picks
+    (``dd.MM.yyyy`` in German, ``M/d/yyyy`` in English, ``d/M/yyyy`` in Spanish): a two-digit year is ambiguous
+    in an editor."""
+    fmt = QLocale().dateFormat(QLocale.FormatType.ShortFormat)
+    return fmt if "yyyy" in fmt else fmt.replace("yy", "yyyy")

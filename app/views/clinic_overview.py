@@ -167,7 +167,8 @@ class ClinicOverviewView(QWidget):
                 self.table.setItem(i, col, QTableWidgetItem(text))
         attention = sum(1 for r in self.rows if r["flags"])
         if self.rows:
-            as_of = self.rows[0]["as_of_utc"][:16].replace("T", " ") + " UTC"
+            when = datetime.fromisoformat(self.rows[0]["as_of_utc"])
+            as_of = f"{short_date(when)} {when:%H:%M} UTC"  # the locale's date, as the rows write theirs
             patients = (self.tr("1 patient") if len(self.rows) == 1
                         else self.tr("{n} patients").format(n=len(self.rows)))
             self.status.setText(self.tr("{patients}, {n} needing attention; as of {when}.").format(

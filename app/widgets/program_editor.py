@@ -33,7 +33,7 @@ from PySide6.QtWidgets import (
 
 from app.background import run_in_background
 from app.context import AppContext
-from app.i18n import short_date
+from app.i18n import date_edit_format, short_date
 from app.program_data import ProgramState, program_state, save_program
 from app.widgets.adherence_table import AdherenceTable
 from assessment.programs import Exercise, Program
@@ -149,11 +149,11 @@ class ProgramEditor(QDialog):
         self.days.setValue(5)
         self.start = QDateEdit()
         self.start.setCalendarPopup(True)
-        self.start.setDisplayFormat("yyyy-MM-dd")
+        self.start.setDisplayFormat(date_edit_format())  # the locale's, with a four-digit year
         self.has_end = QCheckBox(self.tr("&Ends on:"))
         self.end = QDateEdit()
         self.end.setCalendarPopup(True)
-        self.end.setDisplayFormat("yyyy-MM-dd")
+        self.end.setDisplayFormat(date_edit_format())
         self.end.setEnabled(False)
         self.has_end.toggled.connect(self.end.setEnabled)
         self.notes = QPlainTextEdit()

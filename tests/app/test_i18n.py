@@ -135,7 +135,7 @@ def test_the_main_window_is_built_in_german_and_in_spanish(code, words, language
 
 
 def test_numbers_and_dates_follow_the_locale(language):
-    from app.i18n import number, short_date
+    from app.i18n import date_edit_format, number, short_date
     from app.views.cues import summary_lines
 
     summary = {"protocol": "fist_clench", "reps_planned": 2, "complete": True,
@@ -143,11 +143,12 @@ def test_numbers_and_dates_follow_the_locale(language):
     language("de")
     assert number(12.5) == "12,5" and number(1234.5) == "1234,5"
     assert short_date(date(2026, 12, 5)) == "05.12.26"
+    assert date_edit_format() == "dd.MM.yyyy"  # the program editor's dates: the locale's, with four digits
     lines = summary_lines(summary)
     assert "Gut gemacht! Sie haben alle 2 Wiederholungen geschafft." in lines
     assert any("0,5\u00a0s nach „Los“" in line for line in lines), lines  # a no-break space before the unit
     language("es")
-    assert number(12.5) == "12,5" and short_date(date(2026, 12, 5)) == "5/12/26"
+    assert number(12.5) == "12,5" and short_date(date(2026, 12, 5)) == "5/12/26" and date_edit_format() == "d/M/yyyy"
     language("en")
     assert number(12.5) == "12.5" and short_date(date(2026, 12, 5)) == "12/5/26"
     assert any("0.5 s after “Go”" in line for line in summary_lines(summary))
@@ -370,6 +371,9 @@ def test_every_view_in_german_and_spanish_fits_1280_by_800(code, language, make_
     screenshot(clinic, f"i18n-{code}-8-clinic-overview")
     problems += _cut_off(clinic)
     cells = [clinic.table.item(0, c).text() for c in range(clinic.table.columnCount())]
+    from app.i18n import short_date
+
+    assert f"{short_date(date(2026, 12, 15))} 12:00 UTC" in clinic.status.text()  # "as of", the locale's date
     if code != SOURCE_LANGUAGE:
         assert translations[("ClinicOverviewView", "declining")] in cells[6]
         assert "3,1" in cells[5]  # the slope with the locale's decimal comma
