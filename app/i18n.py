@@ -116,9 +116,9 @@ def short_date(when: date | datetime | QDate) -> str:
 
 def message(text: str) -> str:
     """A message of the engine or of the Qt-free layers (English: what the log and the command line print) in
-    the window's language (:func:`assessment.translations.translate_message`, contexts ``engine`` and
-    ``glove``); a message made from no marked text as it came."""
-    return translate_message(text, ("engine", "glove"))
+    the window's language (:func:`assessment.translations.translate_message`, contexts ``engine``, ``glove`` and
+    ``sessions``); a message made from no marked text as it came."""
+    return translate_message(text, ("engine", "glove", "sessions"))
 
 
 def date_edit_format() -> str:

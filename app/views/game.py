@@ -365,7 +365,7 @@ class GameView(QWidget):
                 self.feedback_label.setText("✖ " + self.tr("The hand did not stay still"))
                 self.cue_label.setText(self.tr("Rest your forearm on the table, relax, and press Space again."))
             case RecordingStopped():
-                self.cue_label.setText(event.message)
+                self.cue_label.setText(translated(event.message))
             case SessionEnded():
                 if event.summary.get("session_id") is not None:
                     self._show_summary(event.summary)

@@ -443,7 +443,7 @@ class SessionView(QWidget):
                 self._show_cue("✖", self.tr("The hand did not stay still"))
                 self.instruction_label.setText(self.tr("Rest your forearm on the table, relax, and press Start again."))
             case RecordingStopped():
-                self.instruction_label.setText(event.message)
+                self.instruction_label.setText(translated(event.message))
             case SessionEnded():
                 if event.summary.get("session_id") is None:
                     return  # it never began (the glove was refused): the failure's message stays

@@ -28,16 +28,19 @@ from assessment.storage import blobs
 from assessment.storage.active import active_sessions, claim, release
 from assessment.storage.database import Database
 from assessment.storage.errors import RecordingStopped
+from assessment.translations import QT_TRANSLATE_NOOP
 
 BATCH_S = 0.25  # the bound: commits in batches of at most 250 ms
 
+# The words of a stopped recording are stored in English (the session's status message) and marked (context
+# "sessions"): the window shows them translated (app.i18n.message, summaries.describe_status_message).
 def _describe(exc: BaseException) -> str:
     text = str(exc)
     if "full" in text.lower():
-        return "the disk is full"
+        return QT_TRANSLATE_NOOP("sessions", "the disk is full")
     if "i/o" in text.lower() or "disk" in text.lower():
-        return "the disk reported an input/output error"
-    return f"the database could not be written ({text})"
+        return QT_TRANSLATE_NOOP("sessions", "the disk reported an input/output error")
+    return QT_TRANSLATE_NOOP("sessions", "the database could not be written ({error})").format(error=text)
 
 
 def _sd_of(chunks: list[tuple[np.ndarray, np.ndarray, np.ndarray | None]]) -> np.ndarray | None:
@@ -225,9 +228,10 @@ class SessionRecorder:
         reason = _describe(exc)
         held = sum(parts[0].size for parts in self._frames)
         held_s = held / self.rate_hz  # frames at the glove's rate (25 at 100 Hz are 0.25 s)
-        message = (f"Recording stopped: {reason} ({self.db.path}). {self.frames_saved} frames were saved; the "
-                   f"last {held} frames ({held_s:.2f} s) were not. Free some space or check the disk, "
-                   "then start a new session.")
+        message = QT_TRANSLATE_NOOP("sessions", "Recording stopped: {message} ({path}). {saved} frames were saved; "
+                                                "the last {held} frames ({seconds} s) were not. Free some space or "
+                                                "check the disk, then start a new session.").format(
+            message=reason, path=self.db.path, saved=self.frames_saved, held=held, seconds=f"{held_s:.2f}")
         try:
             self.db.set_status(self.session_id, "failed", message)
         except Exception:  # noqa: BLE001 - could not even write that: the session reopens as incomplete

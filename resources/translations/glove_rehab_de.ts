@@ -3385,6 +3385,22 @@ Beugegelenke, °</translation>
         <source>the protocol stopped early</source>
         <translation>die Übung endete zu früh</translation>
     </message>
+    <message>
+        <source>the disk is full</source>
+        <translation>die Festplatte ist voll</translation>
+    </message>
+    <message>
+        <source>the disk reported an input/output error</source>
+        <translation>die Festplatte meldet einen Lese- oder Schreibfehler</translation>
+    </message>
+    <message>
+        <source>the database could not be written ({error})</source>
+        <translation>die Datenbank konnte nicht geschrieben werden ({error})</translation>
+    </message>
+    <message>
+        <source>Recording stopped: {message} ({path}). {saved} frames were saved; the last {held} frames ({seconds} s) were not. Free some space or check the disk, then start a new session.</source>
+        <translation>Aufnahme gestoppt: {message} ({path}). {saved} Messungen wurden gespeichert, die letzten {held} Messungen ({seconds} s) nicht. Schaffen Sie Platz oder prüfen Sie die Festplatte und beginnen Sie dann eine neue Sitzung.</translation>
+    </message>
 </context>
 <context>
     <name>speech</name>

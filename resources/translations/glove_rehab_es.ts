@@ -3385,6 +3385,22 @@ articulaciones de flexión, °</translation>
         <source>the protocol stopped early</source>
         <translation>el ejercicio terminó antes de tiempo</translation>
     </message>
+    <message>
+        <source>the disk is full</source>
+        <translation>el disco está lleno</translation>
+    </message>
+    <message>
+        <source>the disk reported an input/output error</source>
+        <translation>el disco informó de un error de lectura o escritura</translation>
+    </message>
+    <message>
+        <source>the database could not be written ({error})</source>
+        <translation>no se pudo escribir la base de datos ({error})</translation>
+    </message>
+    <message>
+        <source>Recording stopped: {message} ({path}). {saved} frames were saved; the last {held} frames ({seconds} s) were not. Free some space or check the disk, then start a new session.</source>
+        <translation>Grabación detenida: {message} ({path}). Se guardaron {saved} muestras; las últimas {held} muestras ({seconds} s) no. Libere espacio o revise el disco y empiece una sesión nueva.</translation>
+    </message>
 </context>
 <context>
     <name>speech</name>

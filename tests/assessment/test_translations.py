@@ -230,3 +230,22 @@ def test_failure_reasons_grades_norms_and_targets_stay_english_where_stored_and_
         assert translate_reason("a reason an older version stored; no movement detected") == \
             "a reason an older version stored; ningún movimiento detectado"
     assert check.text() == english  # the words chosen when said
+
+
+def test_a_recording_stopped_by_a_full_disk_is_said_in_german_and_stored_in_english(tmp_path):
+    from assessment.summaries import describe_status_message
+    from assessment.translations import translate_message, use_language
+    from tests.assessment.test_storage import child, record_until_stopped
+
+    with Database.open(tmp_path / "db.sqlite3") as db:
+        sid = db.start_session(db.add_patient("P"), child.glove(), "fist_clench")
+        db.conn.execute(f"PRAGMA max_page_count = {db.conn.execute('PRAGMA page_count').fetchone()[0] + 40}")
+        err, _ = record_until_stopped(db, sid)
+        stored = db.session(sid).status_message
+    assert stored == str(err) and str(err).startswith("Recording stopped: the disk is full (")
+    with use_language("de"):
+        german = translate_message(str(err), ("sessions",))
+        assert describe_status_message(stored) == german
+    assert german.startswith("Aufnahme gestoppt: die Festplatte ist voll (")
+    assert "Messungen wurden gespeichert" in german
+    assert re.search(r"die letzten \d+ Messungen \(\d+,\d\d s\) nicht", german), german
