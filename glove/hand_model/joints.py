@@ -81,7 +81,6 @@ SEGMENT_DISPLAY_NAMES: dict[str, str] = {
     "little_middle": QT_TRANSLATE_NOOP("glove", "little finger, middle bone"),
     "little_distal": QT_TRANSLATE_NOOP("glove", "little finger, tip bone"),
 }
-assert set(SEGMENT_DISPLAY_NAMES) == set(SEGMENT_NAMES)
 #: Which bone of its digit a segment is, in plain words (the second half of its display name), marked alone too:
 #: the calibration wizard says the digit in its own words and the bone beside it.
 SEGMENT_BONE_WORDS: dict[str, str] = {

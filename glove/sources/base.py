@@ -35,7 +35,6 @@ class LinkState(str, enum.Enum):
 LINK_STATE_WORDS = (QT_TRANSLATE_NOOP("glove", "connecting"), QT_TRANSLATE_NOOP("glove", "connected"),
                     QT_TRANSLATE_NOOP("glove", "lost"), QT_TRANSLATE_NOOP("glove", "reconnecting"),
                     QT_TRANSLATE_NOOP("glove", "ended"), QT_TRANSLATE_NOOP("glove", "closed"))
-assert LINK_STATE_WORDS == tuple(s.value for s in LinkState)
 
 
 @dataclass

@@ -249,3 +249,15 @@ def test_a_recording_stopped_by_a_full_disk_is_said_in_german_and_stored_in_engl
     assert german.startswith("Aufnahme gestoppt: die Festplatte ist voll (")
     assert "Messungen wurden gespeichert" in german
     assert re.search(r"die letzten \d+ Messungen \(\d+,\d\d s\) nicht", german), german
+
+
+def test_every_segment_and_link_state_has_its_marked_words():
+    from glove.hand_model.joints import DIGIT_SEGMENTS, SEGMENT_BONE_WORDS, SEGMENT_DISPLAY_NAMES, SEGMENT_NAMES
+    from glove.sources.base import LINK_STATE_WORDS, LinkState
+
+    assert set(SEGMENT_DISPLAY_NAMES) == set(SEGMENT_NAMES)
+    assert {s.split("_", 1)[1] for d in DIGIT_SEGMENTS for s in DIGIT_SEGMENTS[d]} == set(SEGMENT_BONE_WORDS)
+    assert LINK_STATE_WORDS == tuple(s.value for s in LinkState)
+    words = Catalog("de")
+    for text in (*SEGMENT_DISPLAY_NAMES.values(), *SEGMENT_BONE_WORDS.values(), *LINK_STATE_WORDS):
+        assert words.translate("glove", text) != text, text
