@@ -153,7 +153,7 @@ verordnet</translation>
     </message>
     <message>
         <source>Start calibration  ▶</source>
-        <translation>Kalibrierung starten  ▶</translation>
+        <translation>Starten  ▶</translation>
     </message>
     <message>
         <source>Cancel  ■</source>
@@ -177,7 +177,7 @@ verordnet</translation>
     </message>
     <message>
         <source>Repeat the steps marked Repeat, then press Start calibration.</source>
-        <translation>Wiederholen Sie die Schritte mit „Wiederholen“. Drücken Sie dann „Kalibrierung starten“.</translation>
+        <translation>Wiederholen Sie die Schritte mit „Wiederholen“. Drücken Sie dann „Starten“.</translation>
     </message>
 </context>
 <context>

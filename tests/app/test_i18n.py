@@ -507,11 +507,13 @@ def _english_left(texts) -> list[str]:
     return sorted({f"{word!r} in {text!r}" for text in texts for word in ENGLISH_LEFT if word in text})
 
 
-def test_no_english_of_the_glove_layer_left_in_the_german_window_or_report(language, make_window, qtbot, db_path,
-                                                                          screenshot, tmp_path):
+@pytest.mark.parametrize("code", TRANSLATED)
+def test_no_english_of_the_glove_layer_left_in_the_german_window_or_report(code, language, make_window, qtbot,
+                                                                          db_path, screenshot, tmp_path):
     """The calibration wizard with real fit problems of the glove layer, the engine's failure of a real
     recording error, the progress view's seeded sessions (failure reasons, grades, norms) and the PDF report,
-    all in German: none of :data:`ENGLISH_LEFT`, and the wizard looked at (i18n-de-2-calibration-verdicts)."""
+    all in German (and in Spanish): none of :data:`ENGLISH_LEFT`, and the wizard looked at
+    (i18n-<code>-2-calibration-verdicts)."""
     import numpy as np
 
     from app.engine.calibration_task import plain_calibration_problem
@@ -527,7 +529,8 @@ def test_no_english_of_the_glove_layer_left_in_the_german_window_or_report(langu
     from tests.assessment.test_report import page_text
 
     seed.seed(db_path)
-    language("de")
+    language(code)
+    translations = read_ts(FOLDER / f"glove_rehab_{code}.ts")
     window = make_window()
     qtbot.waitUntil(lambda: window.start_view.patients.count() == 1, timeout=5000)
     window.start_view.patients.setCurrentRow(0)
@@ -550,15 +553,20 @@ def test_no_english_of_the_glove_layer_left_in_the_german_window_or_report(langu
     view._show_outcome(CalibrationDone(ok=False, stored=True, verdicts=verdicts))
     qtbot.wait(50)
     shown = _all_texts(window)
-    assert any("Magnetfeldsensor" not in t and "Mittelglied" in t for t in shown), verdicts  # the bone, in German
-    screenshot(window, "i18n-de-2-calibration-verdicts")
+    bone = translations[("glove", "middle bone")]
+    assert any(f"({bone})" in t for t in shown), verdicts  # the bone beside the finger, in the language
+    screenshot(window, f"i18n-{code}-2-calibration-verdicts")
     problems = _cut_off(window)
+    viewport = window.current_scroll_area().viewport()
+    if view.width() > viewport.width():  # the page scrolls sideways: its right edge is hidden
+        problems.append(f"calibration view {view.width()} px wide, the page has {viewport.width()}")
     with pytest.raises(RecordingError) as exc:
         load(tmp_path / "gone.npz")
     view._ours = True
     view._on_failed(str(exc.value))
     view._ours = False
-    assert view.result.text() == f"✖ {tmp_path / 'gone.npz'}: diese Aufnahme gibt es nicht"
+    assert view.result.text() == "✖ " + translations[("glove", "{path}: no such recording")].format(
+        path=tmp_path / "gone.npz")
     shown += _all_texts(window)
     # The progress view: every tab of the latest session's details.
     window.show_view(4)
@@ -573,15 +581,15 @@ def test_no_english_of_the_glove_layer_left_in_the_german_window_or_report(langu
         for tab in range(progress.detail_tabs.count()):
             progress.detail_tabs.setCurrentIndex(tab)
             shown += _all_texts(window)
-    translations = read_ts(FOLDER / "glove_rehab_de.ts")
     reason = translations[("repetitions", "did not hold the gesture: {held} s (at least {least} s)")].format(
         held="0,4", least="1,0")
-    assert any(reason in t for t in shown), "the seeded failure reason, in German"
-    assert any("gut" in t for t in shown)
+    assert any(reason in t for t in shown), "the seeded failure reason, in the language"
+    assert any(translations[("grades", "good")] in t for t in shown)
     # The PDF report in the window's language.
     with Database.open(db_path) as db:
-        report = " ".join(page_text(f) for f in report_figures(db, seed.PATIENT, "de"))
-    assert reason in report and "die nicht betroffene rechte Hand, Sitzung 2" in report
+        report = " ".join(page_text(f) for f in report_figures(db, seed.PATIENT, code))
+    own = translations[("norms", "the unaffected right hand, session {session}")].format(session=2)
+    assert reason in report and own in report
     assert not _english_left(shown), _english_left(shown)[:20]
     assert not _english_left([report]), _english_left([report])
     assert not problems, problems
