@@ -15,11 +15,11 @@ from datetime import date, datetime
 from PySide6.QtCore import QCoreApplication, QDate, QLibraryInfo, QLocale, QSettings, QTranslator
 
 from app import settings as keys
-from assessment.translations import LANGUAGES, SOURCE_LANGUAGE, TRANSLATIONS_FOLDER, set_language
+from assessment.translations import LANGUAGES, SOURCE_LANGUAGE, TRANSLATIONS_FOLDER, set_language, translate_message
 from resources import path as resource_path
 
-__all__ = ["LANGUAGES", "apply_language", "chosen_language", "current_language", "number", "short_date",
-           "system_language"]
+__all__ = ["LANGUAGES", "apply_language", "chosen_language", "current_language", "date_edit_format", "message",
+           "number", "short_date", "system_language"]
 
 _installed: list[QTranslator] = []  # kept alive while installed (Qt does not own them)
 _current = [SOURCE_LANGUAGE]  # the language applied last
@@ -112,3 +112,18 @@ def short_date(when: date | datetime | QDate) -> str:
     if not isinstance(when, QDate):
         when = QDate(when.year, when.month, when.day)
     return QLocale().toString(when, QLocale.FormatType.ShortFormat)
+
+
+def message(text: str) -> str:
+    """A message of the engine or of the Qt-free layers (English: what the log and the command line print) in
+    the window's language (:func:`assessment.translations.translate_message`, contexts ``engine``, ``glove`` and
+    ``sessions``); a message made from no marked text as it came."""
+    return translate_message(text, ("engine", "glove", "sessions"))
+
+
+def date_edit_format() -> str:
+    """The default locale's short date format with a four-digit year, for a date a person types or picks
+    (``dd.MM.yyyy`` in German, ``M/d/yyyy`` in English, ``d/M/yyyy`` in Spanish): a two-digit year is ambiguous
+    in an editor."""
+    fmt = QLocale().dateFormat(QLocale.FormatType.ShortFormat)
+    return fmt if "yyyy" in fmt else fmt.replace("yy", "yyyy")

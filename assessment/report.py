@@ -52,7 +52,9 @@ from assessment.summaries import (
     SessionSummary,
     describe_angle,
     describe_grade,
+    describe_norm_source,
     describe_outcome,
+    describe_status_message,
     describe_success,
     hands_of,
     patient_history,
@@ -222,18 +224,19 @@ def _new_page(title: str, subtitle: str = "") -> Page:
 
 def how_to_read() -> str:
     """The first page's note on reading the report, in the report's language."""
-    grades = ", ".join(translate("Report", "{grade} from {percent} %").format(grade=g, percent=f"{lo:.0f}")
+    grades = ", ".join(translate("Report", "{grade} from {percent} %").format(grade=translate("grades", g),
+                                                                               percent=f"{lo:.0f}")
                        for lo, g in ASSH_GRADES if lo > 0)
     return translate("Report", "How to read this report. Success counts the repetitions where a movement was "
                      "detected; the range after it is the 95 % confidence interval of the success rate (Wilson "
                      "score interval), wide when there are few repetitions. Repetitions with no movement detected "
                      "are counted apart and enter no average. TAM (Total Active Motion, MCP + PIP + DIP flexion "
                      "minus extension deficits) is a percentage of the norm named beside it; ASSH grades: "
-                     "{grades}, poor below. A number shown as \"about X +/- Y deg (estimated)\" or marked ~ is an "
+                     "{grades}, {poor} below. A number shown as \"about X +/- Y deg (estimated)\" or marked ~ is an "
                      "estimate: its uncertainty (one standard deviation) exceeds the threshold at which the glove "
                      "measures that joint; do not read it as a measurement. Sessions recorded before uncertainties "
                      "were stored say \"{not_recorded}\".").format(
-        grades=grades, not_recorded=translate("summaries", "not recorded"))
+        grades=grades, poor=translate("grades", "poor"), not_recorded=translate("summaries", "not recorded"))
 
 
 HOW_TO_READ = how_to_read()  # in English, as it was (the report draws :func:`how_to_read` in its language)
@@ -251,7 +254,7 @@ def _session_rows(sessions: list[SessionSummary]) -> tuple[list[list[str]], list
             lost=q.lost_frames, seconds=_number(f"{q.lost_s:.1f}"), reconnections=q.reconnections,
             magnetic=f"{q.magnetic_disturbance_s:.0f}")
         if s.info.status != "complete":
-            why = s.info.status_message or translate("Report", "ended early")
+            why = describe_status_message(s.info.status_message) or translate("Report", "ended early")
             quality = f"{_status(s.info.status)}: {why}. " + quality
         rows.append([_datetime(s.info.started_utc), f"{exercise_words(s.info.protocol)}, {s.hand_words}",
                      translate("Report", "{layout} ({n} IMUs)").format(layout=_layout(s.layout),
@@ -343,7 +346,7 @@ def _progress_page(sessions: list[SessionSummary]):
     ax = axes[0]
     bounds = sorted(lo for lo, _ in ASSH_GRADES) + [130.0]
     shades = ["#f6dede", "#f6eede", "#eef6de", "#def6e4"]
-    names = [g for _, g in sorted(ASSH_GRADES)]
+    names = [translate("grades", g) for _, g in sorted(ASSH_GRADES)]
     for lo, hi, c, g in zip(bounds[:-1], bounds[1:], shades, names):
         ax.axhspan(lo, hi, color=c, lw=0)
         ax.text(1.01, (lo + min(hi, 130)) / 2 / 130, g, transform=ax.transAxes, fontsize=7, va="center", color="0.35")
@@ -485,7 +488,7 @@ def _finger_rows(s: SessionSummary) -> tuple[list[list[str]], list[bool]]:
         if t is None:
             continue
         rows.append([digit_words(f), describe_angle(t.tam), _fmt(t.percent_of_normal, "{:.0f} %"), describe_grade(t),
-                     t.norm_source])
+                     describe_norm_source(t.norm_source)])
         shade.append(bool(t.tam.estimated))
     return rows, shade
 
@@ -499,7 +502,8 @@ def _latest_pages(s: SessionSummary) -> list[Page]:
     page = _new_page(title, translate("Report", "{exercise}, {status}; glove {serial}, {layout} layout ({n} IMUs). "
                                       "Success: {success}. Norm: {norm}.").format(
         exercise=exercise_words(info.protocol), status=_status(info.status), serial=info.glove.serial_number,
-        layout=_layout(s.layout), n=info.glove.n_imus, success=describe_success(s.success), norm=s.norm))
+        layout=_layout(s.layout), n=info.glove.n_imus, success=describe_success(s.success),
+        norm=describe_norm_source(s.norm)))
     page.text(translate("Report", "Data quality: {frames} frames stored, {lost} lost ({seconds} s), {reconnections} "
                         "reconnections, {magnetic} s under magnetic disturbance").format(
         frames=q.frames, lost=q.lost_frames, seconds=_number(f"{q.lost_s:.1f}"), reconnections=q.reconnections,
@@ -560,7 +564,7 @@ def _own_norm(source: str) -> bool:
 
 def _norm_source_words(source: str) -> str:
     """A norm's source as the table shows it: the patient's own hand whole, a published one by its key."""
-    return source if _own_norm(source) else _source_key(source)
+    return describe_norm_source(source) if _own_norm(source) else _source_key(source)
 
 
 def _source_key(source: str) -> str:
@@ -578,8 +582,8 @@ def _reference(text: str) -> str:
 
 def _rep_row(s: SessionSummary, r, with_date: bool) -> list[str]:
     m = r.metrics
-    rec = "-" if r.recognised is None else f"{_gesture(r.recognised)} ({100 * r.confidence:.0f} %)"
-    row = [str(r.index + 1), _gesture(r.gesture), describe_outcome(r), rec,
+    rec = "-" if r.recognised is None else f"{gesture_words(r.recognised)} ({100 * r.confidence:.0f} %)"
+    row = [str(r.index + 1), gesture_words(r.gesture), describe_outcome(r), rec,
            _fmt_metric(m, "reaction_time_s"), _fmt_metric(m, "peak_speed_rad_s", "{:.0f}", DEG),
            _fmt_metric(m, "attainment", "{:.0f}", 100.0), _fmt(m["hold_s"].value if "hold_s" in m else None, "{:.1f}")]
     return ([_date(s.info.started_utc)] if with_date else []) + row
@@ -593,7 +597,7 @@ GESTURE_WORDS = {"fist_clench": QT_TRANSLATE_NOOP("Report", "fist clench"),
                  "rest": QT_TRANSLATE_NOOP("Report", "rest")}
 
 
-def _gesture(gesture: str) -> str:
+def gesture_words(gesture: str) -> str:
     """A gesture in words of the report's language; another by its name."""
     return translate("Report", GESTURE_WORDS[gesture]) if gesture in GESTURE_WORDS else gesture.replace("_", " ")
 

@@ -50,12 +50,14 @@ from app.views.session import closing_deg
 from app.widgets.adherence_table import AdherenceTable
 from app.widgets.hand3d import Hand3DView
 from assessment.metrics.norms import joint_norms
+from assessment.report import gesture_words
 from assessment.summaries import (
     TRENDS,
     SessionSummary,
     describe_angle,
     describe_game,
     describe_grade,
+    describe_norm_source,
     describe_outcome,
     describe_success,
     hands_of,
@@ -505,7 +507,8 @@ class ProgressView(QWidget):
                                    labelOpts={"position": 0.1, "color": "#1b7f3b"})
             self.trend_plot.addItem(norm)
             legend.append('<span style="color:#1b7f3b">- -</span>&nbsp;'
-                          + self.tr("normal arc {deg}°").format(deg=number(arc, 0)) + f" ({jn.source})")
+                          + self.tr("normal arc {deg}°").format(deg=number(arc, 0))
+                          + f" ({describe_norm_source(jn.source)})")
             top = max(top, arc)
         elif key == "arom" and joint is not None:
             legend.append(self.tr("no published norm for this joint"))
@@ -516,7 +519,7 @@ class ProgressView(QWidget):
             top = max(top, 100.0)
             measured = [r for r in rows if r.fingers]
             if measured:  # which norm the percentages are of: the latest session's, and the others' when not it
-                used = [r.norm for r in measured]
+                used = [describe_norm_source(r.norm) for r in measured]
                 others = sorted(set(used[:-1]) - {used[-1]})
                 legend.append(self.tr("norm: {norm}").format(norm=used[-1]) + (
                     " " + self.tr("(earlier sessions: {norms})").format(norms="; ".join(others)) if others else ""))
@@ -590,7 +593,8 @@ class ProgressView(QWidget):
             self.tr("Session {id}, {when} UTC: {exercise}, {hand}, {layout} ({n} IMUs), {duration}.").format(
                 id=info.id, when=_when(info.started_utc, " "), exercise=self._exercise(info.protocol),
                 hand=summary.hand_words, layout=layout, n=info.glove.n_imus, duration=duration) + " "
-            + (self.tr("Norm: {norm}.").format(norm=summary.norm) + " " if summary.fingers else "")
+            + (self.tr("Norm: {norm}.").format(norm=describe_norm_source(summary.norm))
+                + " " if summary.fingers else "")
             + (self.tr("Game: {game}.").format(game=describe_game(summary)) + " " if summary.game else "")
             + self.tr("Success: {success}.").format(success=describe_success(summary.success)) + " "
             + self.tr("Data: {lost} frames lost, {reconnections} reconnections, {seconds} s magnetic "
@@ -601,7 +605,7 @@ class ProgressView(QWidget):
         marks = {"success": "✔ ", "not_successful": "✖ ", "no_movement": "○ "}
         for i, r in enumerate(summary.repetitions):
             reaction = (r.onset_s - r.cue_s) if r.onset_s is not None else None
-            cells = (str(r.index + 1), r.gesture.replace("_", " "), marks[r.outcome] + describe_outcome(r),
+            cells = (str(r.index + 1), gesture_words(r.gesture), marks[r.outcome] + describe_outcome(r),
                      _reaction_cell(r.metrics.get("reaction_time_s"), reaction), _fmt(r.cue_s, 1),
                      _fmt(r.onset_s, 2), _fmt(r.peak_s, 2))
             for j, text in enumerate(cells):
@@ -611,7 +615,8 @@ class ProgressView(QWidget):
             (joint_label(j), _angle_cell(a.arom), a.describe_norm(), _fmt(a.percent_of_normal, 0) + " %")
             for j, a in summary.joints.items()])
         self._fill(self.fingers_table, [
-            (digit_word(f), _angle_cell(t.tam), _fmt(t.percent_of_normal, 0) + " %", describe_grade(t), t.norm_source)
+            (digit_word(f), _angle_cell(t.tam), _fmt(t.percent_of_normal, 0) + " %", describe_grade(t),
+             describe_norm_source(t.norm_source))
             for f, t in summary.fingers.items()])
         for line in self._cue_lines:
             self.curve_plot.removeItem(line)
