@@ -28,22 +28,25 @@ from dataclasses import dataclass
 
 import numpy as np
 
-ONSET_METHOD_SD_PER_RISE2 = 0.071
-"""The onset method's own error (1/s): its SD is this times the square of the start's rise time (s), the time
-from the fitted onset to the excursion's ``refine_fraction`` of its end value (:func:`onset_method_sd_s`).
+ONSET_SHAPE_ERROR_RAD = 0.0337
+"""The onset method's own error, as an excursion (rad, about 1.9 deg): its SD in time is this divided by the
+speed of the fitted start where the fit ends (:func:`onset_method_sd_s`).
 
-The fit of :func:`refine_onset` assumes a smooth start; an impaired hand's start is slower and less regular,
-and the onset errs by more than the noise accounts for (scripted patients without noise: 4 ms RMS when
-healthy, 25 ms at impairment 0.85, against a propagated SD of 3 ms). The rise time is what the method sees of
-that: 0.24 s healthy, 0.54 s at impairment 0.85, 0.79 s for 20 deg over 2 s. Form and factor were chosen on
-simulated repetitions of seeds 0-9 (fist clench and index point, 5 each, impairment 0, 0.3, 0.5, 0.7 and 0.85
-at 0, 0.25 and 0.5 deg of frame noise, and 20 deg over 2 s at 0.25 and 0.5 deg: 1520 repetitions), as the
-SD whose shares of |error| < 1 SD and < 2 SD come closest to 68 % and 95 % in each impairment (each weighing
-the same; squared misses in units of 5 and 3 points): a rise squared (46.8) against a rise (79.5) or its cube
-(49.7). Held out (seeds 20-29, the same cases): 66 % / 96 % within 1 / 2 SD, against 30 % / 52 % with the
-noise alone; per impairment 78/100 (healthy), 67/98, 62/97, 63/97, 56/90 (0.85), slow and small 100/100
-(``glove-rehab bench onset-sd``, ``docs/metrics.md``)."""
-
+The fit of :func:`refine_onset` assumes a smooth start; an impaired hand's start is slower, smaller and less
+regular (corrective strokes, :mod:`glove.motion.impairment`), and the onset errs by more than the noise accounts
+for (scripted patients without noise: 4 ms RMS when healthy, 25 ms at impairment 0.85, against a propagated SD
+of 3 ms). A misfit of the start's shape is an error in the excursion, which the start's own speed turns into a
+time: the same misfit moves the onset of a slow, small start further than that of a quick, large one. The speed
+at the end of the fitted span (``refine_fraction`` of the excursion) is what the fit sees of that: median 617
+deg/s healthy, 264 at impairment 0.3, 158 at 0.5, 105 at 0.7, 66 at 0.85 (on seeds 0-9; the rise time, which the
+previous law squared, only goes from 0.24 to 0.53 s, so it under-covered the most impaired starts and
+over-covered healthy ones). Form and constant were chosen on simulated repetitions of seeds 0-9 (fist clench and
+index point, 5 each, impairment 0, 0.3, 0.5, 0.7 and 0.85 at 0, 0.25 and 0.5 deg of frame noise, and 20 deg
+over 2 s at 0.25 and 0.5 deg: 1520 repetitions) as the SD whose shares of |error| < 1 SD and < 2 SD come closest
+to 68 % and 95 % in each case (each weighing the same; squared misses in units of 5 and 3 points): ``k /
+speed`` 19.8 against ``k / speed**0.875`` 22.6, ``k / speed**0.75`` 26.8, ``k / amplitude * rise`` 42.2 and the
+previous ``k * rise**2`` 47.1 (``glove-rehab bench onset-sd --fit`` re-chooses the power of the speed). Held out
+(seeds 20-29, the same cases): ``docs/metrics.md``."""
 
 @dataclass(frozen=True)
 class OnsetSettings:
@@ -58,8 +61,8 @@ class OnsetSettings:
     # Fraction of the excursion up to which the onset is refined by a fit (:func:`refine_onset`; 0: none).
     # Chosen on simulated repetitions (seeds 0-9) among 0.2-0.4; held-out figures in docs/metrics.md.
     refine_fraction: float = 0.3
-    # SD of the onset method's own error per squared second of rise, 1/s (:func:`onset_method_sd_s`).
-    method_sd_per_rise2: float = ONSET_METHOD_SD_PER_RISE2
+    # The onset method's own error as an excursion, rad (:func:`onset_method_sd_s`; 0: the noise alone).
+    method_error_rad: float = ONSET_SHAPE_ERROR_RAD
 
     def __post_init__(self) -> None:
         if not 0.0 < self.start_fraction < self.rise_fraction < 1.0:
@@ -68,8 +71,8 @@ class OnsetSettings:
             raise ValueError("thresholds must be positive, min_pause_s >= 0 and k_hi >= k_lo >= 0")
         if not 0.0 <= self.refine_fraction < 1.0:
             raise ValueError("refine_fraction must be in [0, 1)")
-        if not self.method_sd_per_rise2 >= 0.0:
-            raise ValueError("method_sd_per_rise2 must be >= 0")
+        if not self.method_error_rad >= 0.0:
+            raise ValueError("method_error_rad must be >= 0")
 
 
 @dataclass(frozen=True)
@@ -300,7 +303,7 @@ def onset_sd_s(t_s: np.ndarray, angles_rad: np.ndarray, sd_rad: np.ndarray, base
     times, ``dt`` the sample period). The errors are taken as independent from frame to frame; an error that
     a whole stretch of frames shares moves the rest level and its drift (``b0``, ``b1``), not the onset, so
     the per-frame SD, which includes such errors, errs on the wide side. Last, the method's own error on the
-    shape of the start is added (:func:`onset_method_sd_s`, :data:`ONSET_METHOD_SD_PER_RISE2`).
+    shape of the start is added (:func:`onset_method_sd_s`, :data:`ONSET_SHAPE_ERROR_RAD`).
 
     Parameters
     ----------
@@ -325,12 +328,24 @@ def onset_sd_s(t_s: np.ndarray, angles_rad: np.ndarray, sd_rad: np.ndarray, base
     if not (np.isfinite(s) and np.linalg.cond(info) < 1e14):
         return float("nan")
     dt = float(np.median(np.diff(np.asarray(t_s, dtype=float))))
-    method = onset_method_sd_s(fit.tt[-1] - fit.t0_s, settings.method_sd_per_rise2)
+    method = onset_method_sd_s(start_speed_rad_s(fit), settings.method_error_rad)
     return float(np.sqrt(s**2 * np.linalg.inv(info)[4, 4] + dt**2 / 12.0 + method**2))
 
 
-def onset_method_sd_s(rise_s: float, per_rise2: float = ONSET_METHOD_SD_PER_RISE2) -> float:
-    """SD (s) of the onset method's own error for a start that took ``rise_s`` (s) from the fitted onset to
-    the fitted fraction of the excursion: ``per_rise2 * rise_s**2`` (``per_rise2`` in 1/s,
-    :data:`ONSET_METHOD_SD_PER_RISE2`)."""
-    return float(per_rise2) * float(rise_s) ** 2
+def start_speed_rad_s(fit: _OnsetFit) -> float:
+    """Speed (rad/s) of the fitted start where the fit ends: ``d/dt (c3 x^3 + c4 x^4)`` at ``x`` = the time
+    from the fitted onset to the last fitted sample (``refine_fraction`` of the excursion)."""
+    _, _, c3, c4 = fit.coef
+    x = float(fit.tt[-1] - fit.t0_s)
+    return float(3.0 * c3 * x**2 + 4.0 * c4 * x**3)
+
+
+def onset_method_sd_s(speed_rad_s: float, error_rad: float = ONSET_SHAPE_ERROR_RAD) -> float:
+    """SD (s) of the onset method's own error for a start whose fitted excursion moves at ``speed_rad_s``
+    (rad/s, :func:`start_speed_rad_s`) where the fit ends: ``error_rad / speed_rad_s`` (``error_rad``: the
+    misfit of the start's shape as an excursion, rad, :data:`ONSET_SHAPE_ERROR_RAD`). Infinite for a start
+    that does not move (an onset no fit can place)."""
+    error, speed = float(error_rad), float(speed_rad_s)
+    if error == 0.0:
+        return 0.0
+    return error / speed if speed > 0.0 else float("inf")

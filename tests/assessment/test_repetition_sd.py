@@ -19,7 +19,7 @@ TARGET = np.radians([70.0, 90.0, 70.0, 90.0])
 TASK = RepetitionTask("fist_clench", JOINTS, TARGET)
 # The propagation alone: without the onset method's own error, which noise-free Monte Carlo cannot show
 # (it is scored against the true onset by ``bench onset-sd``, tests/assessment/test_onset_sd.py).
-NOISE_ONLY = RepetitionTask("fist_clench", JOINTS, TARGET, onset=OnsetSettings(method_sd_per_rise2=0.0))
+NOISE_ONLY = RepetitionTask("fist_clench", JOINTS, TARGET, onset=OnsetSettings(method_error_rad=0.0))
 CUE_S = 1.0
 
 
