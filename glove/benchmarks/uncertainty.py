@@ -24,6 +24,14 @@ Real motion of the reduced layout covers all five subjects: one that trained the
 is solved under a grasp prior refitted on three others without it (:func:`_left_out_solver`), so every
 subject's errors are those of a prior of the shipped size meeting a new hand.
 
+Beside the groups it prints, cross-validated, the coverage of every joint on its own (both kinds of motion)
+and of every gesture of the simulated patients, and, for the reduced layout, what the undetermined joints'
+floor does (:func:`floor_report`): their coverage on the frames each mixture component answers, with the floor
+and without it. That is where the two kinds of motion part: on the frames the rehabilitation component
+answers, a real hand's undetermined joints err by about 15 deg RMS and a simulated patient's by about 2, at
+the same postures, so no SD read from the posture alone can be calibrated on both
+(``docs/joint-uncertainty.md``).
+
 No recording measures a DIP: the CyberGlove's DIP columns are its software's function of PIP
 (``docs/cyberglove-mapping.md``), so DIP coverage on real motion says how far that function lies from the
 coupling, not how right the SD is. DIP calibration can only be checked on simulated motion, and there only
@@ -84,15 +92,29 @@ class _Samples:
     sd: list = field(default_factory=list)
     theta: list = field(default_factory=list)
     key: list = field(default_factory=list)
+    component: list = field(default_factory=list)
+    bare_sd: list = field(default_factory=list)
 
-    def add(self, est: np.ndarray, sd: np.ndarray, truth: np.ndarray, key: str) -> None:
+    def add(self, est: np.ndarray, sd: np.ndarray, truth: np.ndarray, key: str, component=None, bare_sd=None) -> None:
+        """``key``: ``fold|hand length|gesture``; ``component`` (N,) the mixture component that gave each
+        sample's angles and ``bare_sd`` (N, 20) its SD without the floor and the group factors (mixture
+        solvers only: both or neither)."""
         self.err.append(est - truth)
         self.sd.append(sd)
         self.theta.append(est)
         self.key += [key] * est.shape[0]
+        if component is not None:
+            self.component.append(np.asarray(component))
+            self.bare_sd.append(np.asarray(bare_sd))
 
     def arrays(self):
         return np.concatenate(self.err), np.concatenate(self.sd), np.concatenate(self.theta), np.array(self.key)
+
+    def mixture(self):
+        """``(component (N,), bare_sd (N, 20))`` when every session came from a mixture solver, else None."""
+        if not self.component or len(self.component) != len(self.err):
+            return None
+        return np.concatenate(self.component), np.concatenate(self.bare_sd)
 
 
 def _coverage(err: np.ndarray, sd: np.ndarray, cols) -> dict:
@@ -112,6 +134,36 @@ def _report(err: np.ndarray, sd: np.ndarray, groups: dict | None = None) -> dict
     out = {g: _coverage(err, sd, cols) for g, cols in (GROUPS if groups is None else groups).items() if cols}
     out["all_measured"] = _coverage(err, sd, MEASURED)
     out["dip"] = _coverage(err, sd, DIP)
+    return out
+
+
+def _by_joint(err: np.ndarray, sd: np.ndarray) -> dict:
+    """Coverage of each measured (non-DIP) joint on its own, by name."""
+    return {JOINT_NAMES[j]: _coverage(err, sd, [j]) for j in MEASURED}
+
+
+def _by_gesture(err: np.ndarray, sd: np.ndarray, key: np.ndarray, groups: dict[str, list[int]]) -> dict:
+    """Coverage per gesture (the third field of each sample's key) and joint group."""
+    gesture = np.array([k.split("|")[2] for k in key])
+    return {g: {name: _coverage(err[gesture == g], sd[gesture == g], cols) for name, cols in groups.items() if cols}
+            for g in dict.fromkeys(gesture)}
+
+
+COMPONENTS = ("grasp", "rehabilitation")
+"""The shipped reduced layout's mixture components, in :func:`glove.solver.solver_for_layout`'s order."""
+
+
+def floor_report(err: np.ndarray, sd: np.ndarray, component: np.ndarray, bare_sd: np.ndarray, cols) -> dict:
+    """What the undetermined joints' floor does, per mixture component that gave the angles: coverage of
+    joints ``cols`` with the SD as given (``sd``, floored) and with the mixture's own (``bare_sd``, no floor,
+    no factor), and the share of samples that component answered. The floor's case in numbers: on frames the
+    rehabilitation component answers, a posture-only SD cannot tell a real hand from a simulated one."""
+    out = {}
+    for c, name in enumerate(COMPONENTS):
+        m = component == c
+        if m.any():
+            out[name] = {"share": round(float(np.mean(m)), 4), "floored": _coverage(err[m], sd[m], cols),
+                         "without_floor": _coverage(err[m], bare_sd[m], cols)}
     return out
 
 
@@ -286,8 +338,15 @@ def collect(args: argparse.Namespace, layouts=("full", "reduced")):
             moving = (labels == "motion") if kind == "real" else ~np.isin(labels, ("reference", "transition"))
             scored = np.flatnonzero(moving)
             scored = scored[::STRIDE]
+            comp = bare = None
+            if hasattr(solver, "posterior_parts"):  # which component answered, and the SD before the floor
+                solver.reset()
+                th, sd, score = solver.posterior_parts(out.segment_rot_palm)
+                comp = np.argmax(score, axis=0)[scored]
+                bare = solver.combine_sd(th, sd, score, floor=False, factors=False)[scored]
+            gesture = kw["motion"] if kind == "patients" else "reach_grasp"
             samples[(lay, kind)].add(out.angles_rad[scored], out.angles_sd_rad[scored], rec.truth.angles_rad[scored],
-                                     f"{fold}|{length}")
+                                     f"{fold}|{length}|{gesture}", comp, bare)
     return subjects, jobs, samples
 
 
@@ -360,6 +419,18 @@ def run(args: argparse.Namespace) -> int:
                 for kind, d in data.items():
                     cv_sd[kind][~train[kind]] = d[1][~train[kind]] * factors
         res["cross_validated"] = {kind: _report(d[0], cv_sd[kind], groups) for kind, d in data.items()}
+        res["per_joint"] = {kind: _by_joint(d[0], cv_sd[kind]) for kind, d in data.items()}
+        if "patients" in data:
+            by = {"all_measured": MEASURED}
+            if lay == "reduced":
+                by |= {"determined": groups["determined"], "undetermined": red_groups["undetermined"]}
+            res["per_gesture"] = _by_gesture(data["patients"][0], cv_sd["patients"], data["patients"][3], by)
+        if lay == "reduced":
+            res["floor"] = {}
+            for kind, d in data.items():
+                mix = samples[(lay, kind)].mixture()
+                if mix is not None:
+                    res["floor"][kind] = floor_report(d[0], d[1] * shipped_factors, *mix, red_groups["undetermined"])
         res["folds"] = n_folds
         res["fitted_per_fold"] = fitted
         if lay == "full":
@@ -382,6 +453,29 @@ def run(args: argparse.Namespace) -> int:
         return 0
     _print(result)
     return 0
+
+
+def _cell(c: dict) -> str:
+    return (f"{100 * c['within_1sd']:>5.0f}%{100 * c['within_2sd']:>4.0f}%"
+            f"{c['median_sd_deg']:>5.1f}{c['rmse_deg']:>5.1f}")
+
+
+def _print_details(lay: str, res: dict) -> None:
+    """Per-joint and per-gesture coverage (cross-validated SDs), and the reduced layout's floor by component."""
+    kinds = list(res["per_joint"])
+    print(f"  per joint, cross-validated: {'joint':<16}" + "".join(f"{k + ' <1SD <2SD  sd  rmse':>29}" for k in kinds))
+    for j in res["per_joint"][kinds[0]]:
+        print(f"  {'':<28}{j:<16}" + "".join(f"{_cell(res['per_joint'][k][j]):>29}" for k in kinds))
+    if "per_gesture" in res:
+        cols = list(next(iter(res["per_gesture"].values())))
+        print(f"  per gesture (simulated patients), cross-validated: {'gesture':<12}"
+              + "".join(f"{c + ' <1SD <2SD  sd  rmse':>34}" for c in cols))
+        for g, row in res["per_gesture"].items():
+            print(f"  {'':<51}{g:<12}" + "".join(f"{_cell(row[c]):>34}" for c in cols))
+    for kind, rep in res.get("floor", {}).items():
+        for comp, c in rep.items():
+            print(f"  undetermined joints, {kind}, frames the {comp} component answers ({100 * c['share']:.1f} %): "
+                  f"floored {_cell(c['floored'])}; without the floor {_cell(c['without_floor'])}")
 
 
 def _print(result: dict) -> None:
@@ -422,5 +516,6 @@ def _print(result: dict) -> None:
                   "grasp prior's, which the simulated hands' own synergies do not follow")
         if "fitted_on_all" in res:
             print(f"  fitted on all the data given: {json.dumps(res['fitted_on_all'])}")
+        _print_details(lay, res)
     print("\nDIP: no recording measures it. Real motion scores the coupling against the CyberGlove software's DIP "
           "function; simulated motion against the simulator's own DIP (about 2/3 PIP). Neither is DIP ground truth.")

@@ -206,12 +206,7 @@ class MixtureSolver:
         return self._solve(seg_rot_palm, want_sd=True)
 
     def _solve(self, seg_rot_palm: np.ndarray, want_sd: bool) -> tuple[np.ndarray, np.ndarray | None]:
-        # The components share the hand and the segments, so what each IMU shows is computed once.
-        meas = self.components[0]._measured(seg_rot_palm)
-        abd_raw = self.components[0]._abd_raw(meas)
-        th, sd, nle = zip(*(c._evidence(meas, want_sd, abd_raw) for c in self.components))
-        th = np.stack(th)  # (C, N, 20)
-        score = self._log_w[:, None] - np.stack(nle)  # (C, N) log posterior weight, unnormalised
+        th, sd, score = self.posterior_parts(seg_rot_palm, want_sd)
         n = th.shape[1]
         if n == 0:
             self.last_component = np.zeros(0, dtype=int)
@@ -221,18 +216,45 @@ class MixtureSolver:
         self.last_component = best
         if not want_sd:
             return out, None
+        return out, self.combine_sd(th, sd, score)
+
+    def posterior_parts(self, seg_rot_palm: np.ndarray, want_sd: bool = True):
+        """Each component's answer to the frames (N, S, 3, 3): postures ``th`` (C, N, 20) rad, SDs ``sd``
+        (C, N, 20) rad (each determined joint's already at its group's power of the component's factor; None
+        unless ``want_sd``) and unnormalised log posterior weights ``score`` (C, N). The angles given are
+        ``th[argmax(score)]``; :meth:`combine_sd` makes the SD. Continues the components' flexion-sum
+        unwrapping, as :meth:`solve` does."""
+        # The components share the hand and the segments, so what each IMU shows is computed once.
+        meas = self.components[0]._measured(seg_rot_palm)
+        abd_raw = self.components[0]._abd_raw(meas)
+        th, sd, nle = zip(*(c._evidence(meas, want_sd, abd_raw) for c in self.components))
+        th = np.stack(th)  # (C, N, 20)
+        score = self._log_w[:, None] - np.stack(nle)  # (C, N) log posterior weight, unnormalised
+        if not want_sd or th.shape[1] == 0:
+            return th, None, score
         sd = np.stack(sd)
         # What limits a joint the IMUs determine is mostly the IMUs, not how well a prior fits the hand:
         # each component's own factor enters these only as their group's DETERMINED_SCALE_POWER.
         sd *= self._determined_rescale[:, None, :]
+        return th, sd, score
+
+    def combine_sd(self, th: np.ndarray, sd: np.ndarray, score: np.ndarray, floor: bool = True,
+                   factors: bool = True) -> np.ndarray:
+        """SD (N, 20) rad of the mixture's answer from :meth:`posterior_parts`: the components' variances and
+        squared distances from the chosen angles, weighted by their posterior weights; the undetermined joints
+        floored at the ``real`` component's (unless ``floor`` is False: ``bench uncertainty`` shows what the
+        floor does); times the groups' factors (unless ``factors`` is False)."""
+        n = th.shape[1]
+        best = np.argmax(score, axis=0)
+        out = th[best, np.arange(n)]
         resp = np.exp(score - score[best, np.arange(n)])
         resp /= resp.sum(axis=0)
         var = np.sum(resp[:, :, None] * (sd**2 + (th - out[None]) ** 2), axis=0)
-        if self.real is not None and self.undetermined.size:
+        if floor and self.real is not None and self.undetermined.size:
             u = self.undetermined
             real_var = sd[self.real][:, u] ** 2 + (th[self.real][:, u] - out[:, u]) ** 2
             var[:, u] = np.maximum(var[:, u], real_var)
-        return out, np.sqrt(var) * self.sd_factors
+        return np.sqrt(var) * self.sd_factors if factors else np.sqrt(var)
 
     def step_with_sd(self, seg_rot_palm_frame: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Joint angles (20,) and their SD (20,) rad of one frame (S, 3, 3), as :meth:`solve_with_sd`."""

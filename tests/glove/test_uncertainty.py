@@ -217,3 +217,48 @@ def test_reduced_layout_sd_is_calibrated_on_held_out_simulated_patients(tmp_path
     assert abs(c1 - uncertainty.TARGET_1SD[0]) <= uncertainty.TARGET_1SD[1], c1
     assert abs(c2 - uncertainty.TARGET_2SD[0]) <= uncertainty.TARGET_2SD[1], c2
     assert np.mean(z[:, und] < 2.0) >= uncertainty.TARGET_2SD[0] - uncertainty.TARGET_2SD[1]
+
+
+def _share_within(z: np.ndarray) -> tuple[float, float]:
+    return float(np.mean(z < 1.0)), float(np.mean(z < 2.0))
+
+
+def test_sds_cover_the_errors_of_a_small_held_out_case_and_would_not_at_twice_or_half(tmp_path):
+    """Two simulated patients the SDs were not fitted on (seeds 600-601, impairment 0 and 0.85) x three
+    protocol gestures, both layouts, from raw IMU counts: the measured joints of the full layout and the joints
+    the reduced layout's IMUs determine are covered near the targets (a loose band: 6 sessions; measured 62 / 92
+    and 59 / 91), and the same band rejects the SDs doubled or halved, so the test fails if the SD's scale
+    drifts by a factor of two."""
+    from glove.benchmarks import uncertainty
+    from glove.solver.mixture import GROUP_SD_SCALES, group_sd_factors, sd_groups
+
+    p = argparse.ArgumentParser()
+    uncertainty.add_arguments(p)
+    args = p.parse_args(["--motion-data", str(tmp_path), "--patients", "2", "--patient-seed", "600", "--gloves", "1",
+                         "--gestures", "fist_clench,open_hand,thumbs_up"])
+    _, _, samples = uncertainty.collect(args)
+    groups = sd_groups(hand_from_size(180.0), REDUCED)
+    det = [j for j, g in enumerate(groups) if g not in (None, "undetermined")]
+    err_f, sd_f, _, _ = samples[("full", "patients")].arrays()
+    err_r, sd_r, _, _ = samples[("reduced", "patients")].arrays()
+    sd_r = sd_r * group_sd_factors(groups, GROUP_SD_SCALES)  # collected before the group factors
+    for name, z in (("full", np.abs(err_f[:, MEASURED]) / sd_f[:, MEASURED]),
+                    ("reduced", np.abs(err_r[:, det]) / sd_r[:, det])):
+        c1, c2 = _share_within(z)
+        assert 0.50 <= c1 <= 0.80 and 0.85 <= c2 <= 0.985, (name, c1, c2)
+        half1, _ = _share_within(2.0 * z)  # the SD halved
+        twice1, twice2 = _share_within(0.5 * z)  # the SD doubled
+        assert half1 < 0.50 and (twice1 > 0.80 or twice2 > 0.985), (name, half1, twice1, twice2)
+
+
+def test_floor_report_compares_floored_and_bare_sds_per_component():
+    from glove.benchmarks.uncertainty import floor_report
+
+    rng = np.random.default_rng(0)
+    err = np.radians(rng.normal(0.0, 2.0, (400, 20)))
+    comp = np.repeat([0, 1], 200)
+    floored, bare = np.full((400, 20), np.radians(20.0)), np.full((400, 20), np.radians(2.0))
+    r = floor_report(err, floored, comp, bare, [0, 1])
+    assert r["grasp"]["share"] == r["rehabilitation"]["share"] == 0.5
+    assert r["rehabilitation"]["floored"]["within_1sd"] == 1.0  # a floor ten times the error over-covers
+    assert 0.6 < r["rehabilitation"]["without_floor"]["within_1sd"] < 0.76
