@@ -44,9 +44,10 @@ over-covered healthy ones). Form and constant were chosen on simulated repetitio
 index point, 5 each, impairment 0, 0.3, 0.5, 0.7 and 0.85 at 0, 0.25 and 0.5 deg of frame noise, and 20 deg
 over 2 s at 0.25 and 0.5 deg: 1520 repetitions) as the SD whose shares of |error| < 1 SD and < 2 SD come closest
 to 68 % and 95 % in each case (each weighing the same; squared misses in units of 5 and 3 points): ``k /
-speed`` 19.8 against ``k / speed**0.875`` 22.6, ``k / speed**0.75`` 26.8, ``k / amplitude * rise`` 42.2 and the
-previous ``k * rise**2`` 47.1 (``glove-rehab bench onset-sd --fit`` re-chooses the power of the speed). Held out
-(seeds 20-29, the same cases): ``docs/metrics.md``."""
+speed`` 19.8 against ``k / speed**0.75`` 27.0 and ``k / speed**1.25`` 48.3 (``glove-rehab bench onset-sd --fit``,
+which re-chooses the power of the speed), and, in the analysis that chose the form, ``k * rise / amplitude``
+42.2 and the previous ``k * rise**2`` 47.1. Held out (seeds 20-29, the same cases): 68 % / 96 % overall (was
+66 / 96), healthy 71 / 98 (was 78 / 100), impairment 0.85 70 / 96 (was 56 / 90); ``docs/metrics.md``."""
 
 @dataclass(frozen=True)
 class OnsetSettings:
