@@ -230,6 +230,21 @@ def fit_full_error_model(err: np.ndarray, theta: np.ndarray, hand, segments):
     return ImuErrorModel.from_variances(v / scale)
 
 
+def fit_full_sd_model(data: dict, hand, segments):
+    """The full layout's error model from ``data`` ``{kind: (err (N, 20), theta (N, 20))}``: the variances by
+    :func:`fit_full_error_model` on all kinds together, then one factor on every SD, the one whose shares
+    within 1 SD and 2 SD come closest to the targets with each kind weighing the same
+    (:func:`fit_group_scale`). Least squares on squared errors matches the variance, and the errors are
+    heavier-tailed than a Gaussian, so at the matched variance more than 68 % lie within 1 SD (75 % on held-out
+    simulated patients before the factor). Returns ``(model, factor)``, the model with the factor in it."""
+    e = np.concatenate([d[0] for d in data.values()])
+    th = np.concatenate([d[1] for d in data.values()])
+    m = fit_full_error_model(e, th, hand, segments)
+    z = [np.abs(d[0][:, MEASURED]) / _full_sd(d[1], m, hand, segments)[:, MEASURED] for d in data.values() if len(d[0])]
+    c = fit_group_scale(z)
+    return m.scaled(c), c
+
+
 def _full_sd(theta: np.ndarray, model, hand, segments) -> np.ndarray:
     from glove.solver.geometry import digit_geometry
     from glove.solver.uncertainty import full_layout_sd
@@ -401,11 +416,10 @@ def run(args: argparse.Namespace) -> int:
             train = {kind: np.array([fold_of[x.split("|")[0]] != k for x in d[3]]) for kind, d in data.items()}
             if not any(t.any() for t in train.values()):
                 raise SystemExit("bench uncertainty: a fold has nothing to train on (give more subjects or patients)")
-            e_tr = np.concatenate([d[0][train[kind]] for kind, d in data.items()])
             if lay == "full":
-                th_tr = np.concatenate([d[2][train[kind]] for kind, d in data.items()])
-                m = fit_full_error_model(e_tr, th_tr, ref_hand, full_segs)
-                fitted.append({"imu": m.sd_deg, "joints": m.joint_sd_deg})
+                m, c = fit_full_sd_model({kind: (d[0][train[kind]], d[2][train[kind]]) for kind, d in data.items()
+                                          if train[kind].any()}, ref_hand, full_segs)
+                fitted.append({"imu": m.sd_deg, "joints": m.joint_sd_deg, "factor": round(c, 3)})
                 for kind, d in data.items():
                     held = ~train[kind]
                     sd = _full_sd(d[2][held], m, ref_hand, full_segs)
@@ -438,10 +452,8 @@ def run(args: argparse.Namespace) -> int:
                                           "joint_sd_deg": FULL_LAYOUT_IMU_ERROR.joint_sd_deg,
                                           "fitted_on": FULL_LAYOUT_FIT_DATA}
             if args.fit:
-                e_all = np.concatenate([d[0] for d in data.values()])
-                th_all = np.concatenate([d[2] for d in data.values()])
-                m = fit_full_error_model(e_all, th_all, ref_hand, full_segs)
-                res["fitted_on_all"] = {"imu_sd_deg": m.sd_deg, "joint_sd_deg": m.joint_sd_deg}
+                m, c = fit_full_sd_model({kind: (d[0], d[2]) for kind, d in data.items()}, ref_hand, full_segs)
+                res["fitted_on_all"] = {"imu_sd_deg": m.sd_deg, "joint_sd_deg": m.joint_sd_deg, "factor": round(c, 3)}
         else:
             res["shipped_group_sd_scales"] = {"scales": GROUP_SD_SCALES, "fitted_on": GROUP_SD_SCALES_FIT_DATA}
             if args.fit:

@@ -26,9 +26,9 @@ proximal IMU's roll error about the bone is an abduction error. With ``rel = pal
 Each measured joint also carries a residual variance of its own (``joint_sd_deg``): what the IMU model does
 not explain, such as the hand model's joint axes differing from the hand's. Every variance is linear in the
 model's 12 + 20 parameters (:func:`full_layout_design`), so they are fitted by non-negative least squares on
-squared joint errors; the shipped values (:data:`FULL_LAYOUT_IMU_ERROR`) were
-chosen by ``glove-rehab bench uncertainty --fit`` on training subjects and patients only, and its coverage
-figures are on held-out ones (``docs/joint-uncertainty.md``). The earth frame drops out: only palm-relative
+squared joint errors, then scaled by one factor fitted on coverage; the shipped values
+(:data:`FULL_LAYOUT_IMU_ERROR`) were chosen by ``glove-rehab bench uncertainty --fit``, and its
+cross-validated coverage figures are on held-out subjects and patients (``docs/joint-uncertainty.md``). The earth frame drops out: only palm-relative
 rotations enter, which are all the solvers see.
 """
 
@@ -96,6 +96,12 @@ class ImuErrorModel:
         joint = np.radians(np.array([self.joint_sd_deg.get(n, 0.0) for n in JOINT_NAMES], dtype=float)) ** 2
         return np.concatenate([imu, joint])
 
+    def scaled(self, factor: float) -> "ImuErrorModel":
+        """The same model with every SD (each IMU axis and each joint's residual) times ``factor``: every joint's
+        SD of :func:`full_layout_sd` but the DIPs' then scales by ``factor`` exactly (the variances are linear
+        in the parameters)."""
+        return ImuErrorModel.from_variances(self.variances_rad2() * float(factor) ** 2)
+
     @staticmethod
     def from_variances(v_rad2: np.ndarray) -> "ImuErrorModel":
         sd = np.degrees(np.sqrt(np.maximum(np.asarray(v_rad2, dtype=float), 0.0)))
@@ -108,20 +114,28 @@ class ImuErrorModel:
 
 FULL_LAYOUT_IMU_ERROR = ImuErrorModel(
     {
-        "palm": (0.823, 0, 0), "thumb": (0.171, 0.514, 0),
-        "proximal": (1.637, 0, 0.398), "middle": (0, 0.978, 0),
+        "palm": (1.226, 0, 0), "thumb": (0.664, 0.614, 0),
+        "proximal": (1.797, 0, 0), "middle": (0, 0.968, 0),
     },
     {
-        "thumb_tmc_flex": 0.178, "thumb_ip_flex": 0.798, "index_mcp_flex": 0.597, "index_pip_flex": 1.003,
-        "middle_mcp_flex": 0.401, "middle_mcp_abd": 0.559, "middle_pip_flex": 1.124, "ring_mcp_flex": 0.745,
-        "ring_mcp_abd": 0.361, "ring_pip_flex": 1.018, "little_mcp_flex": 0.674, "little_mcp_abd": 0.284,
+        "thumb_tmc_flex": 0.315, "thumb_ip_flex": 0.586, "index_mcp_flex": 0.553, "index_pip_flex": 0.982,
+        "middle_mcp_flex": 0.445, "middle_mcp_abd": 0.725, "middle_pip_flex": 1.13, "ring_mcp_flex": 0.714,
+        "ring_mcp_abd": 0.225, "ring_pip_flex": 1.043, "little_mcp_flex": 0.626, "little_mcp_abd": 0.572,
     },
 )  # fmt: skip
-"""The full layout's error model as shipped: ``glove-rehab bench uncertainty --fit --subjects s1,s2,s3
---repetitions-per-subject 4 --patients 10 --patient-seed 5000`` (``fitted_on_all``): training subjects and
-patients only. Zeros are axes whose errors the fit found no trace of (non-negative least squares)."""
+"""The full layout's error model as shipped: ``glove-rehab bench uncertainty --fit --subjects s1,s2,s3,s4,s5
+--repetitions-per-subject 4 --patients 10 --patient-seed 5000`` (``fitted_on_all``,
+:func:`glove.benchmarks.uncertainty.fit_full_sd_model`): the variances by non-negative least squares on all
+five CyberGlove subjects and ten simulated patients, then every SD times 0.976, the factor whose coverage
+comes closest to the targets with real and simulated motion weighing the same (least squares matches the
+variance of heavy-tailed errors, which over-covers within 1 SD). Zeros are axes whose errors the fit found no
+trace of. Before (fitted on s1-s3 only, no factor): 64 % / 90 % within 1 / 2 SD on the other two subjects,
+cross-validated 70 / 94 real and 75 / 95 simulated; now, cross-validated (each fold's model fitted on the
+others), 68 / 93 and 72 / 94 (``docs/joint-uncertainty.md``). All five subjects are in the fit, so "as
+shipped" can no longer score real motion: the cross-validated figure is the one to go by."""
 
-FULL_LAYOUT_FIT_DATA = {"subjects": ("s1", "s2", "s3"), "patient_seeds": tuple(range(5000, 5010))}
+FULL_LAYOUT_FIT_DATA = {"subjects": ("s1", "s2", "s3", "s4", "s5"), "repetitions_per_subject": 4,
+                        "patient_seeds": tuple(range(5000, 5010))}
 """What :data:`FULL_LAYOUT_IMU_ERROR` was fitted on (``bench uncertainty`` scores it on the rest only)."""
 
 

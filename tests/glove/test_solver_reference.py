@@ -7,7 +7,10 @@ The reduced layout's SDs changed deliberately once since (branch uncert2: per-gr
 today's solver, the angles and every other array kept as written at 4893ce0, and the SDs as they were kept as
 ``reduced_sd_before_group_factors``, which the solver still gives without the factors. They were rewritten
 once more by branch uncert3 (a power of each component's factor per group, ``DETERMINED_SCALE_POWER``, and
-the group factors refitted), the angles checked unchanged to 1e-12.
+the group factors refitted), the angles checked unchanged to 1e-12. ``full_sd`` was rewritten by branch cover
+(the full layout's error model refitted on all five subjects, with a coverage factor:
+``glove.solver.uncertainty.FULL_LAYOUT_IMU_ERROR``; SDs moved by up to 0.39 deg), ``full_angles`` checked
+unchanged (8.9e-16 rad) and every other array kept.
 
 The inputs are rebuilt here from fixed seeds: postures drawn from the grasp prior, from the rehabilitation
 prior, uniformly over the joint range (some outside it, so the limit penalty acts) and a flexion sweep past

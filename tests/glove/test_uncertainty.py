@@ -128,9 +128,13 @@ def test_bench_uncertainty_on_a_small_case(capsys):
     r = json.loads(capsys.readouterr().out)
     assert set(r["layouts"]) == {"full", "reduced"} and r["subjects"] == ["s4"]
     assert set(r["layouts"]["reduced"]["as_shipped"]["real"]) >= {"thumb", "undetermined", "determined", "dip"}
+    from glove.solver.uncertainty import FULL_LAYOUT_FIT_DATA
+
     for lay, res in r["layouts"].items():
         for which in ("as_shipped", "cross_validated"):
-            assert set(res[which]) == {"real", "patients"}
+            # "as shipped" scores the full layout's error model only on subjects it was not fitted on
+            fitted_on_s4 = lay == "full" and which == "as_shipped" and "s4" in FULL_LAYOUT_FIT_DATA["subjects"]
+            assert set(res[which]) == ({"patients"} if fitted_on_s4 else {"real", "patients"})
             for rep in res[which].values():
                 for g, c in rep.items():
                     assert 0.0 <= c["within_1sd"] <= c["within_2sd"] <= 1.0 and c["samples"] > 0, (lay, g)
@@ -262,3 +266,12 @@ def test_floor_report_compares_floored_and_bare_sds_per_component():
     assert r["grasp"]["share"] == r["rehabilitation"]["share"] == 0.5
     assert r["rehabilitation"]["floored"]["within_1sd"] == 1.0  # a floor ten times the error over-covers
     assert 0.6 < r["rehabilitation"]["without_floor"]["within_1sd"] < 0.76
+
+
+def test_a_scaled_error_model_scales_every_measured_joints_sd():
+    hand = hand_from_size(180.0)
+    theta = np.radians(np.array([10, 20, 30, 20] + [40, 5, 50, 30] * 4, dtype=float))[None]
+    g = digit_geometry(hand)
+    sd, sd2 = full_layout_sd(g, FULL, theta, MODEL), full_layout_sd(g, FULL, theta, MODEL.scaled(0.9))
+    np.testing.assert_allclose(sd2[:, MEASURED], 0.9 * sd[:, MEASURED], rtol=2e-3)  # SDs rounded to 0.001 deg
+    assert np.all(sd2[:, DIP] < sd[:, DIP])  # the DIPs' coupling spread is not scaled, their PIP part is
