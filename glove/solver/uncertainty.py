@@ -28,8 +28,8 @@ not explain, such as the hand model's joint axes differing from the hand's. Ever
 model's 12 + 20 parameters (:func:`full_layout_design`), so they are fitted by non-negative least squares on
 squared joint errors, then scaled by one factor fitted on coverage; the shipped values
 (:data:`FULL_LAYOUT_IMU_ERROR`) were chosen by ``glove-rehab bench uncertainty --fit``, and its
-cross-validated coverage figures are on held-out subjects and patients (``docs/joint-uncertainty.md``). The earth frame drops out: only palm-relative
-rotations enter, which are all the solvers see.
+cross-validated coverage figures are on held-out subjects and patients (``docs/joint-uncertainty.md``). The
+earth frame drops out: only palm-relative rotations enter, which are all the solvers see.
 """
 
 from __future__ import annotations
