@@ -181,3 +181,18 @@ def test_peak_errors_take_the_open_hands_extension():
     np.testing.assert_allclose(np.degrees(e["index"]), [4.0, 0.0], atol=1e-9)
     e = peak_errors("fist_clench", truth, est, rep)
     np.testing.assert_allclose(np.degrees(e["index"]), [0.0, 0.0], atol=1e-9)
+
+
+def test_posterior_parts_rebuild_the_mixtures_angles_and_sd_and_the_floor_only_widens(hand):
+    _, rot = measured("fist_clench", seed=13, impairment=0.2)
+    solver = solver_for_layout(hand, REDUCED)
+    angles, sd = solver.solve_with_sd(rot)
+    solver.reset()
+    th, sd_c, score = solver.posterior_parts(rot)
+    np.testing.assert_array_equal(th[np.argmax(score, axis=0), np.arange(rot.shape[0])], angles)
+    np.testing.assert_array_equal(solver.combine_sd(th, sd_c, score), sd)
+    bare = solver.combine_sd(th, sd_c, score, floor=False)
+    u = undetermined_joints(hand, REDUCED)
+    assert np.all(bare <= sd) and np.any(bare[:, u] < 0.5 * sd[:, u])  # the floor widens, never narrows
+    kept = [j for j in range(20) if j not in set(u.tolist())]
+    np.testing.assert_array_equal(bare[:, kept], sd[:, kept])
