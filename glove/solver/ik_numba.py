@@ -10,7 +10,12 @@ already has at the MAP instead of computing it again.
 
 It reproduces the numpy code term by term (same formulas, same order of operations where numpy fixes one),
 except that the damped LM system and the log-determinant go through a Cholesky factor where numpy uses LU
-(both matrices are positive definite: the prior adds I). The two agree to rounding (measured: 1e-13 rad in
+(both matrices are positive definite: the prior adds I), that the Gauss-Newton Hessian is regrouped into a
+part no frame changes plus one number per IMU segment times a fixed matrix (:func:`_normal_equations`), that
+the normal equations are not rebuilt after a rejected step (the point has not moved), and that a DIP's
+posterior variance is its PIP's times the coupling squared (its row of ``dtheta/du`` is the PIP's times the
+coupling). Issue 18 measured these at 1.5x on the reduced layout's frames (12 -> 8 us per frame and prior,
+``glove-rehab bench throughput``). The two agree to rounding (measured: 1e-13 rad in
 angles and SDs, 3e-11 in the negative log evidence, whose differences between components decide the choice);
 each frame is independent, so live (one frame) and batch give identical numbers. :func:`abduction_and_raw_flexion`
 compiles the observation (:func:`glove.solver.geometry.abduction_and_flexion`) for the same reason.
@@ -105,22 +110,43 @@ def _mat3_bt(a, b, out):
 
 
 @njit(cache=True, nogil=True)
-def _cost(u, meas, p, th, e, v, scratch):
-    """Fill ``th`` (20,), ``e`` (S', 3), ``v`` (20,) at ``u``; return the cost (:meth:`SynergySolver._cost_terms`)."""
+def _cost(u, meas, f, p, th, e, v, sc):
+    """Fill ``th`` (20,), ``e`` (S', 3), ``v`` (20,) at ``u`` for frame ``f`` of ``meas`` (N, S', 3, 3); return the
+    cost (:meth:`SynergySolver._cost_terms`). ``sc`` (3, 3, 3): scratch. Arrays are indexed in place rather than
+    sliced: a slice is a new array view with its own reference counting, which at a few dozen per call cost as
+    much as the arithmetic."""
     basis, mu, free, pip, dip, coupling, base, twist, to_seg, abd_col, flex_sel, lim, w, wl = p
     _theta(u, basis, mu, free, pip, dip, coupling, th)
-    ba, xb, m1, rot, rel = scratch[0], scratch[1], scratch[2], scratch[3], scratch[4]
-    for s in range(meas.shape[0]):
+    for s in range(meas.shape[1]):
         flex = 0.0
         for j in range(th.shape[0]):
             if flex_sel[s, j] != 0.0:
                 flex += th[j]
-        _rz_left(th[abd_col[s]], base[s], ba)
-        _rz_left(flex, twist[s], xb)
-        _mat3(ba, xb, m1)
-        _mat3(m1, to_seg[s], rot)
-        _mat3_bt(meas[s], rot, rel)
-        _log_rel(rel, e, s)
+        a = th[abd_col[s]]
+        ca, sa = math.cos(a), math.sin(a)
+        cb, sb = math.cos(flex), math.sin(flex)
+        for i in range(3):
+            # B Rz(a) and X Rz(flex), as _rz_left
+            x, y = base[s, i, 0], base[s, i, 1]
+            sc[0, i, 0] = x * ca + y * sa
+            sc[0, i, 1] = -x * sa + y * ca
+            sc[0, i, 2] = base[s, i, 2]
+            x, y = twist[s, i, 0], twist[s, i, 1]
+            sc[1, i, 0] = x * cb + y * sb
+            sc[1, i, 1] = -x * sb + y * cb
+            sc[1, i, 2] = twist[s, i, 2]
+        for i in range(3):
+            for j in range(3):
+                sc[2, i, j] = sc[0, i, 0] * sc[1, 0, j] + sc[0, i, 1] * sc[1, 1, j] + sc[0, i, 2] * sc[1, 2, j]
+        for i in range(3):
+            for j in range(3):
+                sc[0, i, j] = (sc[2, i, 0] * to_seg[s, 0, j] + sc[2, i, 1] * to_seg[s, 1, j]
+                               + sc[2, i, 2] * to_seg[s, 2, j])
+        for i in range(3):
+            for j in range(3):
+                sc[1, i, j] = (meas[f, s, i, 0] * sc[0, j, 0] + meas[f, s, i, 1] * sc[0, j, 1]
+                               + meas[f, s, i, 2] * sc[0, j, 2])
+        _log_rel(sc[1], e, s)
     se = 0.0
     for s in range(e.shape[0]):
         for i in range(3):
@@ -165,6 +191,22 @@ def _forward(low, b, out):
 
 
 @njit(cache=True, nogil=True)
+def _forward_many(low, b, out):
+    """``out`` (K, J) <- ``low^-1 b`` for the J columns of ``b`` (K, J) at once (their substitutions side by
+    side: the columns' chains of dependent subtractions interleave)."""
+    for i in range(low.shape[0]):
+        for j in range(b.shape[1]):
+            out[i, j] = b[i, j]
+        for m in range(i):
+            lim_ = low[i, m]
+            for j in range(b.shape[1]):
+                out[i, j] -= lim_ * out[m, j]
+        d = low[i, i]
+        for j in range(b.shape[1]):
+            out[i, j] /= d
+
+
+@njit(cache=True, nogil=True)
 def _chol_solve(low, b, y, out):
     """``out`` (K,) <- ``(low low^T)^-1 b`` (``y``: scratch (K,))."""
     _forward(low, b, y)
@@ -176,12 +218,22 @@ def _chol_solve(low, b, y, out):
 
 
 @njit(cache=True, nogil=True)
-def _normal_equations(u, th, e, v, p, t, abd_axis, abd_rows, flex_rows, hess, grad, a):
-    """Gauss-Newton Hessian (K, K) and gradient (K,) at ``u`` (the body of :meth:`SynergySolver._refine`);
-    ``a`` (K, 3 S'): scratch for the transposed weighted subspace Jacobian (rows contiguous for the products)."""
+def _normal_equations(u, th, e, v, p, t, abd_axis, abd_rows, flex_rows, h0, cross, hess, grad):
+    """Gauss-Newton Hessian (K, K) and gradient (K,) at ``u`` (the body of :meth:`SynergySolver._refine`).
+
+    The weighted subspace Jacobian of IMU segment ``s`` is ``w (a_s r_s^T + f_s q_s^T)`` (3, K): its abduction
+    axis ``a_s`` (fixed) times its abduction row ``r_s`` of ``dtheta/du``, plus its flexion axis ``f_s`` (turns
+    with the abduction) times its summed flexion rows ``q_s``. Both axes are unit vectors, so its part of
+    ``A^T A`` is ``w^2 (r r^T + q q^T) + w^2 (a.f) (r q^T + q r^T)``: the first term is the same for every
+    frame (``h0``, the prior's identity included) and the second a fixed matrix (``cross[s]``) times one
+    number per frame. A frame then costs S' multiples of a (K, K) matrix instead of the (K, 3 S') Jacobian and
+    its product (the same sums, regrouped: the numbers agree to rounding)."""
     base, twist, w, wl = p[6], p[7], p[12], p[13]
     abd_col = p[9]
     n_seg, k_dim = abd_rows.shape
+    hess[:, :] = h0
+    grad[:] = 0.0
+    w2 = w * w
     for s in range(n_seg):
         # Flexion axis B Rz(abd) X e_z (segment_axes).
         ca, sa = math.cos(th[abd_col[s]]), math.sin(th[abd_col[s]])
@@ -189,30 +241,45 @@ def _normal_equations(u, th, e, v, p, t, abd_axis, abd_rows, flex_rows, hess, gr
         xz0, xz1, xz2 = twist[s, 0, 2], twist[s, 1, 2], twist[s, 2, 2]
         r0 = ca * xz0 - sa * xz1
         r1 = sa * xz0 + ca * xz1
+        af = 0.0
+        ae = 0.0
+        fe = 0.0
         for i in range(3):
             fa = b[i, 0] * r0 + b[i, 1] * r1 + b[i, 2] * xz2
-            for k in range(k_dim):
-                a[k, 3 * s + i] = w * (abd_axis[s, i] * abd_rows[s, k] + fa * flex_rows[s, k])
-    n_r = 3 * n_seg
+            af += abd_axis[s, i] * fa
+            ae += abd_axis[s, i] * e[s, i]
+            fe += fa * e[s, i]
+        cs = cross[s]
+        for k in range(k_dim):
+            grad[k] += w2 * (abd_rows[s, k] * ae + flex_rows[s, k] * fe)
+            for m in range(k_dim):
+                hess[k, m] += af * cs[k, m]
     for k in range(k_dim):
-        for m in range(k, k_dim):
-            acc = 0.0
-            for r in range(n_r):
-                acc += a[k, r] * a[m, r]
-            hess[k, m] = acc
-            hess[m, k] = acc
-    for k in range(k_dim):
-        hess[k, k] += 1.0
-        acc = 0.0
-        for r in range(n_r):
-            acc += a[k, r] * (w * e[r // 3, r % 3])
-        grad[k] = acc - u[k]
+        grad[k] -= u[k]
     for j in range(v.shape[0]):
         if v[j] != 0.0:
             for k in range(k_dim):
                 grad[k] -= wl**2 * v[j] * t[j, k]
                 for m in range(k_dim):
                     hess[k, m] += wl**2 * t[j, k] * t[j, m]
+
+
+@njit(cache=True, nogil=True)
+def _hessian_parts(abd_axis, abd_rows, flex_rows, w):
+    """The frame-independent parts of :func:`_normal_equations`: ``h0`` (K, K) and ``cross`` (S', K, K)."""
+    n_seg, k_dim = abd_rows.shape
+    w2 = w * w
+    h0 = np.zeros((k_dim, k_dim))
+    cross = np.empty((n_seg, k_dim, k_dim))
+    for s in range(n_seg):
+        aa = abd_axis[s, 0] ** 2 + abd_axis[s, 1] ** 2 + abd_axis[s, 2] ** 2
+        for k in range(k_dim):
+            for m in range(k_dim):
+                h0[k, m] += w2 * (aa * abd_rows[s, k] * abd_rows[s, m] + flex_rows[s, k] * flex_rows[s, m])
+                cross[s, k, m] = w2 * (abd_rows[s, k] * flex_rows[s, m] + flex_rows[s, k] * abd_rows[s, m])
+    for k in range(k_dim):
+        h0[k, k] += 1.0
+    return h0, cross
 
 
 @njit(cache=True, nogil=True)
@@ -243,6 +310,7 @@ def refine_and_posterior(u0, meas, p, t, abd_axis, abd_rows, flex_rows, max_iter
     c_th = np.empty(n_j)
     c_e = np.empty((n_seg, 3))
     c_v = np.empty(n_j)
+    h0, cross = _hessian_parts(abd_axis, abd_rows, flex_rows, p[12])
     hess = np.empty((k_dim, k_dim))
     grad = np.empty(k_dim)
     hd = np.empty((k_dim, k_dim))
@@ -250,15 +318,23 @@ def refine_and_posterior(u0, meas, p, t, abd_axis, abd_rows, flex_rows, max_iter
     du = np.empty(k_dim)
     y = np.empty(k_dim)
     low = np.empty((k_dim, k_dim))
-    a = np.empty((k_dim, 3 * n_seg))
-    scratch = np.empty((5, 3, 3))
+    scratch = np.empty((3, 3, 3))
     u = np.empty(k_dim)
+    pip, dip, coupling = p[3], p[4], p[5]
+    is_dip = np.zeros(n_j, dtype=np.bool_)
+    is_dip[dip] = True
+    own = np.flatnonzero(~is_dip)
+    t_own = np.ascontiguousarray(t[own].T)  # (K, J): the right-hand sides of the posterior's solves
+    ys = np.empty((k_dim, own.shape[0]))
     for f in range(n):
         u[:] = u0[f]
-        cost = _cost(u, meas[f], p, th, e, v, scratch)
+        cost = _cost(u, meas, f, p, th, e, v, scratch)
         lam = 1e-3
+        stale = True  # hess and grad are not yet those of u
         for _ in range(max_iter):
-            _normal_equations(u, th, e, v, p, t, abd_axis, abd_rows, flex_rows, hess, grad, a)
+            if stale:  # after a rejected step u is unchanged, and so are they
+                _normal_equations(u, th, e, v, p, t, abd_axis, abd_rows, flex_rows, h0, cross, hess, grad)
+                stale = False
             hd[:, :] = hess
             for k in range(k_dim):
                 hd[k, k] = hess[k, k] + lam * hess[k, k]
@@ -267,7 +343,7 @@ def refine_and_posterior(u0, meas, p, t, abd_axis, abd_rows, flex_rows, max_iter
             _chol_solve(low, grad, y, du)
             for k in range(k_dim):
                 cand[k] = u[k] + du[k]
-            c_cost = _cost(cand, meas[f], p, c_th, c_e, c_v, scratch)
+            c_cost = _cost(cand, meas, f, p, c_th, c_e, c_v, scratch)
             moved = 0.0
             for j in range(n_j):
                 moved = max(moved, abs(c_th[j] - th[j]))
@@ -278,6 +354,7 @@ def refine_and_posterior(u0, meas, p, t, abd_axis, abd_rows, flex_rows, max_iter
                 v[:] = c_v
                 cost = c_cost
                 lam *= 0.3
+                stale = True
             else:
                 lam *= 10.0
             iters[f] += 1
@@ -285,14 +362,18 @@ def refine_and_posterior(u0, meas, p, t, abd_axis, abd_rows, flex_rows, max_iter
             if moved < tol or lam > 1e6:
                 break
         # Posterior at the solution: th, e, v and cost are those of u.
-        _normal_equations(u, th, e, v, p, t, abd_axis, abd_rows, flex_rows, hess, grad, a)
+        if stale:
+            _normal_equations(u, th, e, v, p, t, abd_axis, abd_rows, flex_rows, h0, cross, hess, grad)
         _cholesky(hess, low)
+        _forward_many(low, t_own, ys)  # L^-1 T^T for the joints with their own row of T
         for j in range(n_j):
-            _forward(low, t[j], y)  # column j of L^-1 T^T
-            acc = 0.0
-            for k in range(k_dim):
-                acc += y[k] * y[k]
-            var_out[f, j] = acc
+            var_out[f, j] = 0.0
+        for k in range(k_dim):
+            for c in range(own.shape[0]):
+                var_out[f, own[c]] += ys[k, c] * ys[k, c]
+        for i in range(pip.shape[0]):
+            # A DIP's row of T is the coupling times its PIP's: so is its column of L^-1 T^T.
+            var_out[f, dip[i]] = coupling * coupling * var_out[f, pip[i]]
         ld = 0.0
         for k in range(k_dim):
             ld += math.log(low[k, k])
