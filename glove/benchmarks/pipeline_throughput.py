@@ -7,55 +7,68 @@ the reference pose (whose one-time catch-up of held-back frames is reported apar
 measured twice, side by side: with the machine as it is, and with the other core deliberately busy (a
 spinning process the bench starts on another CPU than its own and stops afterwards), as when a live session
 shares a laptop with a video call.
+
+The live run comes first: it loads the compiled kernels (as a live session does before its first frame,
+``glove.solver.load_compiled_code``), so that the batch figure, the best of ``repeat`` runs, measures the
+reprocessing and not numba's cache. This module imports nothing of the project at its top: ``bench throughput
+--against REV`` runs it on an older checkout of the project (:mod:`glove.benchmarks.against`).
 """
 
 from __future__ import annotations
 
-import multiprocessing
 import os
+import subprocess
+import sys
 import time
 
 import numpy as np
 
 TARGET_REPROCESS_S = 10.0  # a 10-minute 100 Hz reduced-layout recording (issue 4)
 TARGET_LIVE_P99_MS = 2.0  # with the other core busy (issue 18)
+TARGET_BATCH_FRAMES_PER_S = 100_000.0  # both layouts, 1000x real time at 100 Hz (issue 18)
 
 
-def _spin(seconds: float, cpu: int | None) -> None:
-    """Keep one CPU busy for ``seconds`` (the deliberate load on the other core)."""
-    if cpu is not None and hasattr(os, "sched_setaffinity"):
-        os.sched_setaffinity(0, {cpu})
-    stop, x = time.monotonic() + seconds, 0
-    while time.monotonic() < stop:
-        x += 1
+_SPIN = """
+import os, sys, time
+seconds, cpu = float(sys.argv[1]), int(sys.argv[2])
+if cpu >= 0 and hasattr(os, "sched_setaffinity"):
+    os.sched_setaffinity(0, {cpu})
+stop, x = time.monotonic() + seconds, 0
+while time.monotonic() < stop:
+    x += 1
+"""
 
 
 class OtherCoreLoad:
-    """A spinning process on another CPU than this one, while the ``with`` block runs (at most ``limit_s``)."""
+    """A spinning process on another CPU than this one, while the ``with`` block runs (at most ``limit_s``).
+
+    A plain interpreter running a few lines (not ``multiprocessing``: the bench may run from a file executed
+    by path, whose functions a spawned child could not import)."""
 
     def __init__(self, limit_s: float = 600.0) -> None:
         self.limit_s = limit_s
         self.cpu: int | None = None
-        self._proc: multiprocessing.Process | None = None
+        self._proc: subprocess.Popen | None = None
+        self._affinity: set[int] | None = None
 
     def __enter__(self) -> "OtherCoreLoad":
         if hasattr(os, "sched_getaffinity"):
-            mine = sorted(os.sched_getaffinity(0))
+            self._affinity = set(os.sched_getaffinity(0))
+            mine = sorted(self._affinity)
             if len(mine) > 1:
                 # Measure on the first CPU, load the second: "the other core" is then literally the other one.
                 os.sched_setaffinity(0, {mine[0]})
                 self.cpu = mine[1]
-        self._proc = multiprocessing.get_context("spawn").Process(target=_spin, args=(self.limit_s, self.cpu),
-                                                                  daemon=True)
-        self._proc.start()
+        cpu = -1 if self.cpu is None else self.cpu
+        self._proc = subprocess.Popen([sys.executable, "-c", _SPIN, str(self.limit_s), str(cpu)])
         time.sleep(0.2)  # let it start spinning before the measurement does
         return self
 
     def __exit__(self, *exc) -> None:
         self._proc.terminate()
-        self._proc.join(5.0)
+        self._proc.wait(5.0)
         if self.cpu is not None:
-            os.sched_setaffinity(0, set(range(os.cpu_count() or 1)))
+            os.sched_setaffinity(0, self._affinity)
 
 
 def _live_latency(rec, hand, cal, n_live: int) -> tuple[list[float], float]:
@@ -92,8 +105,9 @@ def _session(layout: str, minutes: float, rate_hz: float):
     return rec, cal
 
 
-def measure_pipeline(minutes: float = 10.0, live_seconds: float = 30.0, rate_hz: float = 100.0) -> dict:
-    """Reprocessing time and live latency for both layouts (see the module docstring)."""
+def measure_pipeline(minutes: float = 10.0, live_seconds: float = 30.0, rate_hz: float = 100.0,
+                     repeat: int = 1) -> dict:
+    """Reprocessing time (best of ``repeat``) and live latency for both layouts (see the module docstring)."""
     from glove.hand_model.hand import hand_from_size
     from glove.pipeline import reconstruct
     from glove.solver import solver_for_layout
@@ -102,14 +116,16 @@ def measure_pipeline(minutes: float = 10.0, live_seconds: float = 30.0, rate_hz:
     out = {}
     for layout in ("reduced", "full"):
         rec, cal = _session(layout, minutes, rate_hz)
-        t0 = time.perf_counter()
-        res = reconstruct(rec, hand, cal, solver=solver_for_layout(hand, rec.glove.sensor_segments))
-        batch_s = time.perf_counter() - t0
-        assert res.angles_rad.shape[0] == rec.n_frames
         n_live = min(rec.n_frames, int(live_seconds * rate_hz))
         lat, catch_up = _live_latency(rec, hand, cal, n_live)
         with OtherCoreLoad() as load:
             lat_loaded, _ = _live_latency(rec, hand, cal, n_live)
+        batch_s = float("inf")
+        for _ in range(max(1, repeat)):
+            t0 = time.perf_counter()
+            res = reconstruct(rec, hand, cal, solver=solver_for_layout(hand, rec.glove.sensor_segments))
+            batch_s = min(batch_s, time.perf_counter() - t0)
+            assert res.angles_rad.shape[0] == rec.n_frames
         out[layout] = {
             "recording_s": rec.n_frames / rate_hz,
             "frames": rec.n_frames,
@@ -123,7 +139,8 @@ def measure_pipeline(minutes: float = 10.0, live_seconds: float = 30.0, rate_hz:
         }
     scale = (10.0 * 60.0 * rate_hz) / out["reduced"]["frames"]
     out["reduced_10_min_reprocess_s"] = out["reduced"]["batch_s"] * scale
-    out["targets"] = {"reduced_10_min_reprocess_s": TARGET_REPROCESS_S, "live_p99_ms": TARGET_LIVE_P99_MS}
+    out["targets"] = {"reduced_10_min_reprocess_s": TARGET_REPROCESS_S, "live_p99_ms": TARGET_LIVE_P99_MS,
+                      "batch_frames_per_s": TARGET_BATCH_FRAMES_PER_S}
     return out
 
 
@@ -133,7 +150,8 @@ def print_pipeline(result: dict) -> None:
         r = result[layout]
         lat, busy = r["live_latency_ms"], r["live_latency_other_core_busy_ms"]
         print(f"  {layout:<8} batch {r['recording_s']:.0f} s of recording in {r['batch_s']:.2f} s "
-              f"({r['batch_frames_per_s']:,.0f} frames/s); live {r['live_frames_per_s']:,.0f} frames/s, latency "
+              f"({r['batch_frames_per_s']:,.0f} frames/s, target {TARGET_BATCH_FRAMES_PER_S:,.0f}); "
+              f"live {r['live_frames_per_s']:,.0f} frames/s, latency "
               f"median {lat['median']:.2f} ms, p99 {lat['p99']:.2f} ms; with the other core busy median "
               f"{busy['median']:.2f} ms, p99 {busy['p99']:.2f} ms (target < {TARGET_LIVE_P99_MS:g} ms); "
               f"reference catch-up {r['reference_catch_up_ms']:.0f} ms once")

@@ -17,6 +17,7 @@ from __future__ import annotations
 import argparse
 import importlib.util
 import json
+import sys
 import time
 from typing import Callable
 
@@ -44,6 +45,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--pipeline-minutes", type=bounded_float(0.0, 30.0, low_open=True), default=10.0,
                         help="length of the session the whole pipeline reprocesses, min (default %(default)s)")
     parser.add_argument("--no-pipeline", action="store_true", help="measure the orientation filter only")
+    parser.add_argument("--against", metavar="REV", default=None,
+                        help="also measure git commit REV the same way (in a subprocess, from a checkout of its own) "
+                             "and print the figures side by side with their ratios, e.g. --against HEAD~3")
 
 
 def _per_frame(rec: SyntheticRecording, backend: str, latencies: list[float]) -> None:
@@ -161,9 +165,24 @@ def measure(n_sensors: int, rate_hz: float, seconds: float, repeat: int) -> dict
 
 def run(args: argparse.Namespace) -> int:
     """Run the benchmark and print its figures; 0 on success."""
-    result = measure(args.sensors, args.rate, args.seconds, args.repeat)
-    if not args.no_pipeline:
-        result["pipeline"] = measure_pipeline(args.pipeline_minutes, rate_hz=args.rate)
+    orientation = {"n_sensors": args.sensors, "rate_hz": args.rate, "seconds": args.seconds, "repeat": args.repeat}
+    pipeline = None if args.no_pipeline else {"minutes": args.pipeline_minutes, "rate_hz": args.rate,
+                                              "repeat": args.repeat}
+    before = None
+    if args.against:
+        from glove.benchmarks.against import AgainstError, measure_against, speedups
+
+        try:
+            before = measure_against(args.against, orientation, pipeline)
+        except AgainstError as exc:
+            print(f"glove-rehab bench throughput: {exc}", file=sys.stderr)
+            return 2
+    result = measure(**orientation)
+    if pipeline is not None:
+        result["pipeline"] = measure_pipeline(**pipeline)
+    if before is not None:
+        result["against"] = {"rev": before["rev"], "commit": before["commit"], "result": before,
+                             "ratios": speedups(result, before)}
     if args.json:
         print(json.dumps(result, indent=2))
         return 0
@@ -195,4 +214,8 @@ def run(args: argparse.Namespace) -> int:
         print("  numba is not installed: numpy backend only")
     if "pipeline" in result:
         print_pipeline(result["pipeline"])
+    if before is not None:
+        from glove.benchmarks.against import print_side_by_side
+
+        print_side_by_side(result, before)
     return 0

@@ -83,13 +83,52 @@ class Alignment:
 
     def segment_quats(self, sensor_wxyz: np.ndarray) -> np.ndarray:
         """Segment orientations (..., S, 4) earth <- segment from sensor orientations (..., S, 4)."""
-        return quat.multiply(sensor_wxyz, quat.conjugate(self.mounting_wxyz))
+        kernels = _kernels()
+        q = np.asarray(sensor_wxyz, dtype=float)
+        if kernels is not None and q.ndim == 3:
+            return kernels.segment_quats(np.ascontiguousarray(q), np.ascontiguousarray(self.mounting_wxyz))
+        return quat.multiply(q, quat.conjugate(self.mounting_wxyz))
 
     def relative_to_palm(self, sensor_wxyz: np.ndarray) -> np.ndarray:
         """Rotations (..., S, 3, 3) palm <- segment of each IMU's segment (the palm's own is the identity)."""
-        seg = self.segment_quats(sensor_wxyz)
-        palm = seg[..., self.sensor_segments.index("palm"), :]
-        return quat.to_matrix(quat.multiply(quat.conjugate(palm)[..., None, :], seg))
+        kernels = _kernels()
+        q = np.asarray(sensor_wxyz, dtype=float)
+        palm = self.sensor_segments.index("palm")
+        if kernels is not None and q.ndim == 3:
+            return kernels.relative_to_palm(np.ascontiguousarray(q), np.ascontiguousarray(self.mounting_wxyz), palm)
+        return relative_to_palm_numpy(self.mounting_wxyz, palm, q)
+
+
+def relative_to_palm_numpy(mounting_wxyz: np.ndarray, palm: int, sensor_wxyz: np.ndarray) -> np.ndarray:
+    """:meth:`Alignment.relative_to_palm` in numpy (the reference of the compiled one, and its fallback)."""
+    seg = quat.multiply(sensor_wxyz, quat.conjugate(mounting_wxyz))
+    return quat.to_matrix(quat.multiply(quat.conjugate(seg[..., palm, :])[..., None, :], seg))
+
+
+def _kernels():
+    """The compiled alignment (:mod:`glove.pipeline.kernels_numba`), or None without numba (the numpy path then
+    gives the same numbers)."""
+    global _KERNELS
+    if _KERNELS is False:
+        try:
+            from glove.pipeline import kernels_numba
+        except (ImportError, RuntimeError):  # no numba, or it cannot cache (e.g. a frozen app without sources)
+            kernels_numba = None
+        _KERNELS = kernels_numba
+    return _KERNELS
+
+
+_KERNELS = False  # not looked for yet
+
+
+def load_compiled_code() -> None:
+    """Load the compiled alignment from numba's cache now (a fraction of a second, once per process), not on the
+    first frame after the reference pose, when seconds of held-back frames wait behind it."""
+    kernels = _kernels()
+    if kernels is not None:
+        q = np.array([[[1.0, 0.0, 0.0, 0.0]]])
+        kernels.relative_to_palm(q, q[0], 0)
+        kernels.segment_quats(q, q[0])
 
 
 def mean_quaternion(q: np.ndarray) -> np.ndarray:

@@ -37,6 +37,7 @@ from glove.hardware.device import STATUS_MISSING, GloveInfo
 from glove.orientation import OrientationFilter, OrientationSettings, Status
 from glove.orientation.mag_screen import MagScreen, MagScreenSettings, consensus_dip
 from glove.pipeline.alignment import Alignment, mean_quaternion, reference_alignment, refine_palm_yaw
+from glove.pipeline.alignment import load_compiled_code as load_alignment_code
 from glove.pipeline.heading_anchor import (
     TwistRefiner,
     anchor_offsets,
@@ -44,7 +45,7 @@ from glove.pipeline.heading_anchor import (
     turn_about_vertical,
     with_twist,
 )
-from glove.pipeline.reference import ReferenceSettings, causal_still, find_reference
+from glove.pipeline.reference import ReferenceSettings, first_reference
 from glove.quaternion import to_matrix
 from glove.solver.heading_constraints import HeadingConstraints, HeadingConstraintSettings
 
@@ -194,6 +195,7 @@ class Pipeline:
         self.solver = solver
         self.use_mag = settings.use_magnetometer and calibration is not None
         self._filter = OrientationFilter(glove.n_imus, glove.rate_hz, settings.orientation)
+        load_alignment_code()  # before the first frame: loading it then would hold up the frames behind the reference
         self._held: list[tuple[np.ndarray, ...]] = []  # SI frames held back until the reference is found
         self._n_fed = 0
         self.alignment: Alignment | None = None
@@ -266,8 +268,7 @@ class Pipeline:
     def _try_reference(self, final: bool = False) -> PipelineOutput:
         gyr, acc, mag, ts = (np.concatenate(parts) for parts in zip(*self._held))
         rate = self.glove.rate_hz
-        still = causal_still(gyr, acc, rate, self.settings.reference)
-        window = find_reference(still, rate, self.settings.reference, final=final)
+        window = first_reference(gyr, acc, rate, self.settings.reference, final=final)
         if window is None:
             if gyr.shape[0] / rate > self.settings.reference.give_up_s:
                 raise PipelineError(

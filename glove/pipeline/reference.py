@@ -82,3 +82,25 @@ def find_reference(still: np.ndarray, rate_hz: float, settings: ReferenceSetting
                 return slice(max(0, start - lead), k)
             return None  # a still run in progress: wait for more frames
     return None
+
+
+def first_reference(gyr_rad_s: np.ndarray, acc_m_s2: np.ndarray, rate_hz: float, settings: ReferenceSettings,
+                    final: bool = False) -> slice | None:
+    """``find_reference(causal_still(gyr_rad_s, acc_m_s2, ...), ...)`` without the still test of every frame.
+
+    The reference pose comes in the first seconds; a batch reprocessing hands over the whole recording. Both
+    functions are causal (the still test of a frame reads its window only, and its rolling sums are running
+    sums, whose first values do not depend on what follows), so the test runs on a first stretch, then on one
+    twice as long ..., until a decision falls inside the stretch: the same window as on every frame.
+    """
+    n = gyr_rad_s.shape[0]
+    stretch = int(round(rate_hz * max(8.0, 2.0 * (settings.max_s + settings.window_s))))
+    while True:
+        m = min(n, stretch)
+        last = m == n
+        window = find_reference(causal_still(gyr_rad_s[:m], acc_m_s2[:m], rate_hz, settings), rate_hz, settings,
+                                final=final and last)
+        # A window is decided by frames before the stretch's end; None on a stretch that is not all: undecided.
+        if window is not None or last:
+            return window
+        stretch *= 2
