@@ -82,6 +82,8 @@ FIGURES = (
     ("orientation per-frame latency p99 (us)", ("per_frame_latency_us", "numba", "p99"), False),
     ("reduced batch (frames/s)", ("pipeline", "reduced", "batch_frames_per_s"), True),
     ("full batch (frames/s)", ("pipeline", "full", "batch_frames_per_s"), True),
+    ("reduced batch (frames per CPU-second)", ("pipeline", "reduced", "batch_frames_per_cpu_s"), True),
+    ("full batch (frames per CPU-second)", ("pipeline", "full", "batch_frames_per_cpu_s"), True),
     ("reduced live median (ms)", ("pipeline", "reduced", "live_latency_ms", "median"), False),
     ("reduced live p99 (ms)", ("pipeline", "reduced", "live_latency_ms", "p99"), False),
     ("reduced live median, other core busy (ms)", ("pipeline", "reduced", _BUSY, "median"), False),

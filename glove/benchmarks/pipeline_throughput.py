@@ -120,17 +120,21 @@ def measure_pipeline(minutes: float = 10.0, live_seconds: float = 30.0, rate_hz:
         lat, catch_up = _live_latency(rec, hand, cal, n_live)
         with OtherCoreLoad() as load:
             lat_loaded, _ = _live_latency(rec, hand, cal, n_live)
-        batch_s = float("inf")
+        batch_s = batch_cpu_s = float("inf")
         for _ in range(max(1, repeat)):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             res = reconstruct(rec, hand, cal, solver=solver_for_layout(hand, rec.glove.sensor_segments))
             batch_s = min(batch_s, time.perf_counter() - t0)
+            # CPU time as well: on a shared machine it leaves out the time others held the core.
+            batch_cpu_s = min(batch_cpu_s, time.process_time() - c0)
             assert res.angles_rad.shape[0] == rec.n_frames
         out[layout] = {
             "recording_s": rec.n_frames / rate_hz,
             "frames": rec.n_frames,
             "batch_s": batch_s,
             "batch_frames_per_s": rec.n_frames / batch_s,
+            "batch_cpu_s": batch_cpu_s,
+            "batch_frames_per_cpu_s": rec.n_frames / max(batch_cpu_s, 1e-9),
             "live_frames_per_s": 1.0 / float(np.mean(lat)),
             "live_latency_ms": _summary_ms(lat),
             "live_latency_other_core_busy_ms": _summary_ms(lat_loaded),
@@ -150,7 +154,8 @@ def print_pipeline(result: dict) -> None:
         r = result[layout]
         lat, busy = r["live_latency_ms"], r["live_latency_other_core_busy_ms"]
         print(f"  {layout:<8} batch {r['recording_s']:.0f} s of recording in {r['batch_s']:.2f} s "
-              f"({r['batch_frames_per_s']:,.0f} frames/s, target {TARGET_BATCH_FRAMES_PER_S:,.0f}); "
+              f"({r['batch_frames_per_s']:,.0f} frames/s, target {TARGET_BATCH_FRAMES_PER_S:,.0f}; "
+              f"{r['batch_frames_per_cpu_s']:,.0f} per CPU-second); "
               f"live {r['live_frames_per_s']:,.0f} frames/s, latency "
               f"median {lat['median']:.2f} ms, p99 {lat['p99']:.2f} ms; with the other core busy median "
               f"{busy['median']:.2f} ms, p99 {busy['p99']:.2f} ms (target < {TARGET_LIVE_P99_MS:g} ms); "
