@@ -422,8 +422,7 @@ class Pipeline:
         if not fingers:
             return np.zeros(rel.shape[0])
         # Rotation angle of palm <- segment beyond the finger's rest splay: trace formula, splay is tiny.
-        r = rel[:, fingers]
-        z = np.clip(r[..., 2, 2], -1.0, 1.0)  # cos of the tilt of the segment's normal from the palm's
+        z = np.clip(rel[:, fingers, 2, 2], -1.0, 1.0)  # cos of the tilt of the segment's normal from the palm's
         return np.sum(np.degrees(np.arccos(z)) > self.settings.refine_min_flexion_deg, axis=1)
 
 

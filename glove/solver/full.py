@@ -119,6 +119,14 @@ class FullLayoutSolver:
         self._measured_dips = tuple(f for f in FINGERS if f"{f}_distal" in self._col)
         self._first_cols = [self._col[g.segments[0]] for g in self._geometry.values()]
         self._nb_observe = _compiled_observation(list(self._geometry.values()))
+        # The IMU pairs around each joint flexion_between measures, in the order solve() visits them.
+        pairs = [(self._col[g.segments[k - 1]], self._col[g.segments[k]]) for g in self._geometry.values()
+                 for k in (1, 2) if g.segments[k] in self._col]
+        self._nb_between = None
+        if self._nb_observe is not None:
+            from glove.solver.full_numba import flexions_between
+
+            self._nb_between = (flexions_between, np.array(pairs, dtype=np.int64).reshape(-1, 2))
         self._nb_sd = self._compiled_sd()
         self._nb_sd_error = self.imu_error  # the error model self._nb_sd holds
 
@@ -131,6 +139,8 @@ class FullLayoutSolver:
         theta = np.zeros((r.shape[0], N_JOINTS))
         if self._nb_observe is not None:
             abd_all, flex_all = self._nb_observe[0](np.ascontiguousarray(r[:, self._first_cols]), *self._nb_observe[1:])
+            between = self._nb_between[0](np.ascontiguousarray(r), self._nb_between[1])
+        m = 0
         for i, g in enumerate(self._geometry.values()):
             if self._nb_observe is not None:
                 abd, flex = abd_all[:, i], flex_all[:, i]
@@ -140,7 +150,11 @@ class FullLayoutSolver:
             theta[:, g.flex[0]] = wrap_to_range(flex, lim[g.flex[0]])
             for k in (1, 2):
                 if g.segments[k] in self._col:
-                    rel = flexion_between(r[:, self._col[g.segments[k - 1]]], r[:, self._col[g.segments[k]]])
+                    if self._nb_observe is not None:
+                        rel = between[:, m]
+                    else:
+                        rel = flexion_between(r[:, self._col[g.segments[k - 1]]], r[:, self._col[g.segments[k]]])
+                    m += 1
                     theta[:, g.flex[k]] = wrap_to_range(rel, lim[g.flex[k]])
         unmeasured = [i for i, f in zip(_DIP, FINGERS) if f"{f}_distal" not in self._col]
         if unmeasured:

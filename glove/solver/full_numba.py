@@ -79,3 +79,21 @@ def full_layout_var(theta, base, twist, to_seg, abd_col, flex0_col, cls_first, v
             if j >= 0:
                 var[f, j] = dip_var_add[m, 2] + coupling**2 * var[f, int(dip_var_add[m, 1])]
     return var
+
+
+@njit(cache=True, nogil=True)
+def flexions_between(r, pairs):
+    """Flexion (N, M) rad of the joints between IMU pairs (M, 2) (proximal, distal) of palm <- segment rotations
+    ``r`` (N, S, 3, 3): :func:`glove.solver.geometry.flexion_between` of each pair, the four entries of
+    ``P^T D`` it reads written out (numpy's stacked 3x3 products cost more than the arithmetic)."""
+    n, m_pairs = r.shape[0], pairs.shape[0]
+    out = np.empty((n, m_pairs))
+    for f in range(n):
+        for m in range(m_pairs):
+            i, j = pairs[m, 0], pairs[m, 1]
+            r00 = r[f, i, 0, 0] * r[f, j, 0, 0] + r[f, i, 1, 0] * r[f, j, 1, 0] + r[f, i, 2, 0] * r[f, j, 2, 0]
+            r02 = r[f, i, 0, 0] * r[f, j, 0, 2] + r[f, i, 1, 0] * r[f, j, 1, 2] + r[f, i, 2, 0] * r[f, j, 2, 2]
+            r20 = r[f, i, 0, 2] * r[f, j, 0, 0] + r[f, i, 1, 2] * r[f, j, 1, 0] + r[f, i, 2, 2] * r[f, j, 2, 0]
+            r22 = r[f, i, 0, 2] * r[f, j, 0, 2] + r[f, i, 1, 2] * r[f, j, 1, 2] + r[f, i, 2, 2] * r[f, j, 2, 2]
+            out[f, m] = math.atan2(r02 - r20, r00 + r22)
+    return out
