@@ -29,6 +29,10 @@ def full_layout_var(theta, base, twist, to_seg, abd_col, flex0_col, cls_first, v
     var = np.zeros((n, theta.shape[1]))
     rz = np.empty((3, 3))
     m1 = np.empty((3, 3))
+    br = np.empty((3, 3))
+    rel = np.empty((3, 3))
+    fx = np.empty(3)
+    p = np.empty((2, 3))
     for f in range(n):
         for d in range(base.shape[0]):
             a_ang = theta[f, abd_col[d]]
@@ -47,18 +51,21 @@ def full_layout_var(theta, base, twist, to_seg, abd_col, flex0_col, cls_first, v
                 m1[i, 0] = x * cb + y * sb
                 m1[i, 1] = -x * sb + y * cb
                 m1[i, 2] = twist[d, i, 2]
-            br = rz @ m1
-            rel = br @ to_seg[d]
+            # rz @ m1 @ to_seg[d], written out: numba's @ on 3x3 matrices is a BLAS call and an allocation each.
+            for i in range(3):
+                for j in range(3):
+                    br[i, j] = rz[i, 0] * m1[0, j] + rz[i, 1] * m1[1, j] + rz[i, 2] * m1[2, j]
+            for i in range(3):
+                for j in range(3):
+                    rel[i, j] = br[i, 0] * to_seg[d, 0, j] + br[i, 1] * to_seg[d, 1, j] + br[i, 2] * to_seg[d, 2, j]
             # A = [abduction axis, flexion axis] (palm frame); pinv = (A^T A)^-1 A^T.
             ax0, ax1, ax2 = base[d, 0, 2], base[d, 1, 2], base[d, 2, 2]
-            fx = np.empty(3)
             for i in range(3):
                 fx[i] = rz[i, 0] * twist[d, 0, 2] + rz[i, 1] * twist[d, 1, 2] + rz[i, 2] * twist[d, 2, 2]
             g00 = ax0 * ax0 + ax1 * ax1 + ax2 * ax2
             g01 = ax0 * fx[0] + ax1 * fx[1] + ax2 * fx[2]
             g11 = fx[0] * fx[0] + fx[1] * fx[1] + fx[2] * fx[2]
             det = g00 * g11 - g01 * g01
-            p = np.empty((2, 3))
             for i in range(3):
                 ai = base[d, i, 2]
                 p[0, i] = (g11 * ai - g01 * fx[i]) / det
