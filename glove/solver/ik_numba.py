@@ -422,3 +422,43 @@ def abduction_and_raw_flexion(meas, base, twist, twist_sin, to_seg):
             abd[f, s] = a
             raw[f, s] = b
     return abd, raw
+
+
+@njit(cache=True, nogil=True)
+def observe_and_start(abd, raw, state, h_mean, mean, gain, free, mu, basis_pinv):
+    """Unwrapped flexion sums (N, S') and the closed-form start (N, K) of frames' abductions ``abd`` and raw
+    flexion sums ``raw`` (N, S') (:meth:`SynergySolver._observe` then :meth:`SynergySolver._closed_form`, one
+    frame at a time: a live frame pays one call instead of a dozen small numpy ones).
+
+    ``state`` (2, S'): the previous frame's raw sums and the whole turns added to them, updated in place.
+    ``h_mean`` (2 S',): the observation of the prior mean; ``mean`` (20,), ``gain`` (20, 2 S'): the linearised
+    MAP; ``free`` (F,), ``mu`` (F,), ``basis_pinv`` (K, F): back to whitened coordinates.
+    """
+    n, n_seg = raw.shape
+    k_dim = basis_pinv.shape[0]
+    flex = np.empty((n, n_seg))
+    u0 = np.empty((n, k_dim))
+    y = np.empty(2 * n_seg)
+    th = np.empty(mean.shape[0])
+    two_pi = 2.0 * math.pi
+    for f in range(n):
+        for s in range(n_seg):
+            # The turn nearest the previous frame (np.unwrap's rule): np.mod(d + pi, 2 pi) - pi - d.
+            d = raw[f, s] - state[0, s]
+            x = (d + math.pi) % two_pi  # Python's float modulo: numpy's mod (the sign of the divisor)
+            state[1, s] += x - math.pi - d
+            state[0, s] = raw[f, s]
+            flex[f, s] = raw[f, s] + state[1, s]
+            y[2 * s] = abd[f, s] - h_mean[2 * s]
+            y[2 * s + 1] = flex[f, s] - h_mean[2 * s + 1]
+        for j in range(th.shape[0]):
+            acc = 0.0
+            for r in range(y.shape[0]):
+                acc += gain[j, r] * y[r]
+            th[j] = mean[j] + acc
+        for k in range(k_dim):
+            acc = 0.0
+            for i in range(free.shape[0]):
+                acc += basis_pinv[k, i] * (th[free[i]] - mu[i])
+            u0[f, k] = acc
+    return u0, flex

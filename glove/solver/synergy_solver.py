@@ -480,17 +480,24 @@ class SynergySolver:
         )  # fmt: skip
         self._nb_observe = (self._nb_params[6], self._nb_params[7], np.array([g.twist_sin for g in segs]),
                             self._nb_params[8])
+        mean = np.ascontiguousarray(self.model.mean_rad)
+        self._nb_start = (np.ascontiguousarray(self._h @ mean), mean, np.ascontiguousarray(self._gain),
+                          self._nb_params[2], self._nb_params[1], np.ascontiguousarray(self._basis_pinv))
 
     def _solve_numba(self, meas: np.ndarray, want_sd: bool, abd_raw=None):
         """:meth:`_evidence` through the compiled LM and posterior (the same numbers to rounding)."""
-        from glove.solver.ik_numba import refine_and_posterior
+        from glove.solver.ik_numba import observe_and_start, refine_and_posterior
 
         n = meas.shape[0]
         if n == 0:
             self.last_iterations = np.zeros(0, dtype=int)
             return np.zeros((0, N_JOINTS)), np.zeros((0, N_JOINTS)) if want_sd else None, np.zeros(0)
-        abd, flex = self._observe(meas, abd_raw)
-        u0 = np.ascontiguousarray(self._closed_form(abd, flex))
+        abd, raw = self._abd_raw(meas) if abd_raw is None else abd_raw
+        if self._offset is None:
+            self._offset = 2.0 * np.pi * np.round((self._sum_mean - raw[0]) / (2.0 * np.pi))
+        state = np.stack([raw[0] if self._last_raw is None else self._last_raw, self._offset])
+        u0, _ = observe_and_start(np.ascontiguousarray(abd), np.ascontiguousarray(raw), state, *self._nb_start)
+        self._last_raw, self._offset = state[0], state[1]
         u, iters, th, var, logdet, cost = refine_and_posterior(
             u0, np.ascontiguousarray(meas), self._nb_params, self._nb_t, self._nb_abd_axis, self._nb_abd_rows,
             self._nb_flex_rows, self.max_iter, self.tol_rad,
