@@ -89,6 +89,9 @@ FIGURES = (
     ("reduced live median, other core busy (ms)", ("pipeline", "reduced", _BUSY, "median"), False),
     ("reduced live p99, other core busy (ms)", ("pipeline", "reduced", _BUSY, "p99"), False),
     ("full live p99, other core busy (ms)", ("pipeline", "full", _BUSY, "p99"), False),
+    ("reduced live CPU per frame, median (ms)", ("pipeline", "reduced", "live_cpu_ms", "median"), False),
+    ("reduced live CPU per frame, p99 (ms)", ("pipeline", "reduced", "live_cpu_ms", "p99"), False),
+    ("full live CPU per frame, median (ms)", ("pipeline", "full", "live_cpu_ms", "median"), False),
 )
 
 

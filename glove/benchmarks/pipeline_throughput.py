@@ -6,7 +6,8 @@ frame as the live worker does; the live latency is that of one ``Pipeline.feed``
 the reference pose (whose one-time catch-up of held-back frames is reported apart). The live latency is
 measured twice, side by side: with the machine as it is, and with the other core deliberately busy (a
 spinning process the bench starts on another CPU than its own and stops afterwards), as when a live session
-shares a laptop with a video call.
+shares a laptop with a video call. Beside each wall-clock latency, the CPU time of the same calls: on a
+shared machine a p99 far above the CPU's p99 is time the core was given to another process.
 
 The live run comes first: it loads the compiled kernels (as a live session does before its first frame,
 ``glove.solver.load_compiled_code``), so that the batch figure, the best of ``repeat`` runs, measures the
@@ -71,23 +72,26 @@ class OtherCoreLoad:
             os.sched_setaffinity(0, self._affinity)
 
 
-def _live_latency(rec, hand, cal, n_live: int) -> tuple[list[float], float]:
-    """Seconds of each one-frame ``Pipeline.feed`` after the reference, and the reference's catch-up."""
+def _live_latency(rec, hand, cal, n_live: int) -> tuple[list[float], float, list[float]]:
+    """Seconds of each one-frame ``Pipeline.feed`` after the reference, the reference's catch-up, and the CPU
+    seconds of each such call (this thread's: what the pipeline itself costs, without the time another process
+    held the core)."""
     from glove.pipeline import Pipeline
     from glove.solver import solver_for_layout
 
     p = Pipeline(rec.glove, hand, cal, solver=solver_for_layout(hand, rec.glove.sensor_segments))
-    lat, catch_up = [], 0.0
+    lat, cpu, catch_up = [], [], 0.0
     for k in range(n_live):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         emitted = p.feed(rec.raw_gyr[k : k + 1], rec.raw_acc[k : k + 1], rec.raw_mag[k : k + 1],
                          rec.imu_status[k : k + 1], rec.device_timestamp_us[k : k + 1])
-        dt = time.perf_counter() - t0
+        dt, dc = time.perf_counter() - t0, time.thread_time() - c0
         if emitted.frame_index.size > 1:
             catch_up = dt  # the frames held back during the reference pose, once
         elif emitted.frame_index.size == 1:
             lat.append(dt)
-    return lat, catch_up
+            cpu.append(dc)
+    return lat, catch_up, cpu
 
 
 def _summary_ms(lat: list[float]) -> dict:
@@ -117,9 +121,9 @@ def measure_pipeline(minutes: float = 10.0, live_seconds: float = 30.0, rate_hz:
     for layout in ("reduced", "full"):
         rec, cal = _session(layout, minutes, rate_hz)
         n_live = min(rec.n_frames, int(live_seconds * rate_hz))
-        lat, catch_up = _live_latency(rec, hand, cal, n_live)
+        lat, catch_up, cpu = _live_latency(rec, hand, cal, n_live)
         with OtherCoreLoad() as load:
-            lat_loaded, _ = _live_latency(rec, hand, cal, n_live)
+            lat_loaded, _, _ = _live_latency(rec, hand, cal, n_live)
         batch_s = batch_cpu_s = float("inf")
         for _ in range(max(1, repeat)):
             t0, c0 = time.perf_counter(), time.process_time()
@@ -138,6 +142,7 @@ def measure_pipeline(minutes: float = 10.0, live_seconds: float = 30.0, rate_hz:
             "live_frames_per_s": 1.0 / float(np.mean(lat)),
             "live_latency_ms": _summary_ms(lat),
             "live_latency_other_core_busy_ms": _summary_ms(lat_loaded),
+            "live_cpu_ms": _summary_ms(cpu),
             "load_cpu": load.cpu,
             "reference_catch_up_ms": catch_up * 1e3,
         }
@@ -159,6 +164,7 @@ def print_pipeline(result: dict) -> None:
               f"live {r['live_frames_per_s']:,.0f} frames/s, latency "
               f"median {lat['median']:.2f} ms, p99 {lat['p99']:.2f} ms; with the other core busy median "
               f"{busy['median']:.2f} ms, p99 {busy['p99']:.2f} ms (target < {TARGET_LIVE_P99_MS:g} ms); "
+              f"CPU per frame median {r['live_cpu_ms']['median']:.2f} ms, p99 {r['live_cpu_ms']['p99']:.2f} ms; "
               f"reference catch-up {r['reference_catch_up_ms']:.0f} ms once")
     print(f"  a 10-minute 100 Hz reduced-layout recording reprocesses in {result['reduced_10_min_reprocess_s']:.1f} s "
           f"(target < {TARGET_REPROCESS_S:g} s)")
