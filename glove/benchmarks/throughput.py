@@ -10,6 +10,10 @@ their ratios stay meaningful. The per-frame path also reports its latency (one `
 glove: median and 99th percentile), and the numba backend the cost of its first call in this process (loading
 the compiled loop from numba's cache, or compiling it when there is none). An IMU sample is one gyroscope +
 accelerometer + magnetometer triple.
+
+``--against REV`` measures git commit REV the same way (:mod:`glove.benchmarks.against`) and prints every
+figure beside this checkout's with the ratio: on a shared machine the ratios, and the batch figures per
+CPU-second, are what to compare.
 """
 
 from __future__ import annotations

@@ -14,8 +14,8 @@ except that the damped LM system and the log-determinant go through a Cholesky f
 part no frame changes plus one number per IMU segment times a fixed matrix (:func:`_normal_equations`), that
 the normal equations are not rebuilt after a rejected step (the point has not moved), and that a DIP's
 posterior variance is its PIP's times the coupling squared (its row of ``dtheta/du`` is the PIP's times the
-coupling). Issue 18 measured these at 1.5x on the reduced layout's frames (12 -> 8 us per frame and prior,
-``glove-rehab bench throughput``). The two agree to rounding (measured: 1e-13 rad in
+coupling). Issue 18 measured these at 1.5x on the kernel (12 -> 8 us of CPU per frame and prior, the frames of
+the simulated fist clenches of ``bench throughput``). The two agree to rounding (measured: 1e-13 rad in
 angles and SDs, 3e-11 in the negative log evidence, whose differences between components decide the choice);
 each frame is independent, so live (one frame) and batch give identical numbers. :func:`abduction_and_raw_flexion`
 compiles the observation (:func:`glove.solver.geometry.abduction_and_flexion`) for the same reason.
