@@ -21,7 +21,8 @@ Flexion sums can pass 180 deg (a ring finger's MCP + PIP), where an orientation 
 nearest the prior mean; :meth:`solve` and :meth:`step` share that state, so feeding frames one by one or in
 blocks gives the same numbers as one call (to rounding, 1e-12 rad; held by a test).
 
-Each frame's LM and posterior run compiled (:mod:`glove.solver.ik_numba`, frame by frame) for the default
+Each frame's unwrapping, closed-form start, LM and posterior run compiled (:mod:`glove.solver.ik_numba`, frame
+by frame) for the default
 DIP rule without warm start; the numpy code here, vectorised over frames, is the reference it is tested
 against (``backend='numpy'``) and runs the other options.
 """
