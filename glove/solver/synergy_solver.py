@@ -22,9 +22,8 @@ nearest the prior mean; :meth:`solve` and :meth:`step` share that state, so feed
 blocks gives the same numbers as one call (to rounding, 1e-12 rad; held by a test).
 
 Each frame's unwrapping, closed-form start, LM and posterior run compiled (:mod:`glove.solver.ik_numba`, frame
-by frame) for the default
-DIP rule without warm start; the numpy code here, vectorised over frames, is the reference it is tested
-against (``backend='numpy'``) and runs the other options.
+by frame) for the default DIP rule without warm start; the numpy code here, vectorised over frames, is the
+reference it is tested against (``backend='numpy'``) and runs the other options.
 """
 
 from __future__ import annotations
