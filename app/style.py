@@ -8,7 +8,7 @@ navigation button inverted (white on black) and bold, so that no state is told b
 
 from __future__ import annotations
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, Signal
 from PySide6.QtGui import QFont
 from PySide6.QtWidgets import QApplication
 
@@ -129,12 +129,32 @@ def stylesheet(text_scale: int = 100, high_contrast: bool = False) -> str:
     return sheet + (_HIGH_CONTRAST if high_contrast else "")
 
 
+class LookNotifier(QObject):
+    """``changed(text_scale, high_contrast)``: the look was applied again (the patient changed it). What the
+    style sheet does not reach, the plots and the 3D hand, follows it (:mod:`app.plot_look`)."""
+
+    changed = Signal(int, bool)
+
+
+_NOTIFIER: LookNotifier | None = None
+
+
+def look_notifier() -> LookNotifier:
+    """The one :class:`LookNotifier` of the process (made at the first call)."""
+    global _NOTIFIER
+    if _NOTIFIER is None:
+        _NOTIFIER = LookNotifier()
+    return _NOTIFIER
+
+
 def apply_style(app: QApplication, text_scale: int = 100, high_contrast: bool = False) -> None:
-    """Give the application the app's font size and style sheet (``text_scale`` percent, high contrast or not)."""
+    """Give the application the app's font size and style sheet (``text_scale`` percent, high contrast or not),
+    and tell the plots and the 3D hand (:func:`look_notifier`)."""
     font = QFont(app.font())
     font.setPointSize(int(round(BASE_PT * text_scale_percent(text_scale) / 100.0)))
     app.setFont(font)
     app.setStyleSheet(stylesheet(text_scale, high_contrast))
+    look_notifier().changed.emit(text_scale_percent(text_scale), bool(high_contrast))
 
 
 def apply_settings_style(app: QApplication, settings) -> None:

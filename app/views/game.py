@@ -29,7 +29,9 @@ from app.engine import EngineConfig, StatusSnapshot
 from app.engine.events import RecordingStopped, SessionEnded, SessionStarted
 from app.engine.game_task import GameTask
 from app.i18n import number
+from app.plot_look import PlotLook, style_plot, style_text
 from app.speech import speech_language
+from app.style import look_notifier
 from assessment.games import Difficulty, TargetJudged, judged_joints
 from assessment.games.notes import DEFAULT_TARGETS
 from assessment.protocols import CalibrationFailed, CalibrationRestarted, Cue, Paused
@@ -39,6 +41,7 @@ from glove.hand_model.joints import JOINT_INDEX
 SPOKEN_STEPS = ("go", "hold", "release")  # the cues a patient acts on; said aloud (app.speech)
 PAST_S = 4.0  # of the hand's closing shown behind the "now" line, s
 AHEAD_S = 8.0  # of the track shown ahead of it, s
+NOTE_PT = 14  # the texts on the track ("now", "✔ caught"), pt at 100 % text (app.plot_look)
 NOTE_HEIGHT_DEG = 18.0  # a note box from the closing it asks for upwards: room to close more
 JUDGED_COLS = [JOINT_INDEX[j] for j in judged_joints()]
 # A judged note: its mark, its word, and a colour as a third cue only (the words translated where shown).
@@ -160,29 +163,29 @@ class GameView(QWidget):
         self.summary_label.setVisible(False)
         # --- the track ---
         self.track = pg.PlotWidget()
-        self.track.setBackground("w")
+        self.look = PlotLook.from_settings(ctx.settings)  # the patient's text size and contrast (app.plot_look)
         self.track.setMouseEnabled(x=False, y=False)
         self.track.enableAutoRange(x=False, y=False)
         self.track.setYRange(-10, 100, padding=0)
         self.track.setLabel("left", self.tr("closing of your fingers"), units="°")
         self.track.setMinimumHeight(260)
         self.track.setLabel("bottom", self.tr("time"), units="s")
-        self.track.showGrid(y=True, alpha=0.2)
-        self.now_line = pg.InfiniteLine(angle=90, pen=pg.mkPen("#222222", width=3))
+        self.now_line = pg.InfiniteLine(angle=90)
         self.track.addItem(self.now_line)
-        self.now_text = pg.TextItem(self.tr("now"), color="#222222", anchor=(0.5, 0))
+        self.now_text = pg.TextItem(self.tr("now"), anchor=(0.5, 0))
         self.track.addItem(self.now_text)
-        self.required_line = pg.InfiniteLine(angle=0, pen=pg.mkPen("#1f5fbf", width=2))
+        self.required_line = pg.InfiniteLine(angle=0)
         self.track.addItem(self.required_line)
-        self.required_text = pg.TextItem(self.tr("close to here"), color="#1f5fbf", anchor=(1, 1))
+        self.required_text = pg.TextItem(self.tr("close to here"), anchor=(1, 1))
         self.track.addItem(self.required_text)
-        self.hand_curve = self.track.plot(pen=pg.mkPen("#1f5fbf", width=6))
+        self.hand_curve = self.track.plot()
         self.hand_curve.setClipToView(True)
-        self.hand_dot = self.track.plot(pen=None, symbol="o", symbolSize=34, symbolBrush="#1f5fbf",
-                                        symbolPen=pg.mkPen("#ffffff", width=3))
-        self.next_box = self.track.plot(pen=pg.mkPen("#1f5fbf", width=3))
-        self.next_text = pg.TextItem("♪ " + self.tr("next"), color="#1f5fbf", anchor=(0, 1))
+        self.hand_dot = self.track.plot(pen=None, symbol="o")
+        self.next_box = self.track.plot()
+        self.next_text = pg.TextItem("♪ " + self.tr("next"), anchor=(0, 1))
         self.track.addItem(self.next_text)
+        self._style_track()
+        look_notifier().changed.connect(self._look_changed)
 
         # The track the width of the page, under what just happened and the score; the summary under it.
         status = QHBoxLayout()
@@ -431,6 +434,30 @@ class GameView(QWidget):
 
     # --- the track -------------------------------------------------------------------------------------
 
+    def _style_track(self) -> None:
+        """The track in :attr:`look`: fonts, background, the lines', the hand's and the texts' pens and sizes
+        (a note's own look follows it in :meth:`_draw_note` and :meth:`_style_note`)."""
+        look = self.look
+        style_plot(self.track, look)
+        self.now_line.setPen(look.pen("#222222", 3))
+        # The required closing: dashed, so that it is not taken for the hand's own (solid) curve.
+        self.required_line.setPen(look.pen("#1f5fbf", 2, Qt.PenStyle.DashLine))
+        self.hand_curve.setPen(look.pen("#1f5fbf", 6))
+        self.hand_dot.setSymbolSize(look.symbol_size(34))
+        self.hand_dot.setSymbolBrush(look.colour("#1f5fbf"))
+        self.hand_dot.setSymbolPen(pg.mkPen("#ffffff", width=look.width(3)))
+        self.next_box.setPen(look.pen("#1f5fbf", 3))
+        for text, colour in ((self.now_text, "#222222"), (self.required_text, "#1f5fbf"), (self.next_text, "#1f5fbf")):
+            style_text(text, look, colour, NOTE_PT)
+        for n in getattr(self, "notes", []):
+            if n.box is not None:
+                n.label.setFont(look.font(NOTE_PT))
+                self._style_note(n)
+
+    def _look_changed(self, text_scale: int, high_contrast: bool) -> None:
+        self.look = PlotLook(text_scale, high_contrast)
+        self._style_track()
+
     def _note_xy(self, n: _Note) -> tuple[list[float], list[float]]:
         lo = float(np.degrees(self._task.difficulty.required_flexion_rad))
         hi = lo + NOTE_HEIGHT_DEG
@@ -438,9 +465,11 @@ class GameView(QWidget):
 
     def _draw_note(self, n: _Note) -> None:
         x, y = self._note_xy(n)
-        n.box = self.track.plot(x, y, pen=pg.mkPen("#1f5fbf", width=4), fillLevel=y[0],
-                                brush=pg.mkBrush(31, 95, 191, 60))
-        n.label = pg.TextItem("♪", color="#1f5fbf", anchor=(0.5, 1))
+        fill = pg.mkColor(self.look.colour("#1f5fbf"))
+        fill.setAlpha(60)
+        n.box = self.track.plot(x, y, pen=self.look.pen("#1f5fbf", 4), fillLevel=y[0], brush=pg.mkBrush(fill))
+        n.label = pg.TextItem("♪", anchor=(0.5, 1))
+        style_text(n.label, self.look, "#1f5fbf", NOTE_PT)
         n.label.setPos(0.5 * (n.cue_s + n.due_s), y[2])
         self.track.addItem(n.label)
 
@@ -448,10 +477,10 @@ class GameView(QWidget):
         mark, word, colour = GRADE_MARKS.get(n.grade, WAITING_MARK)
         # Caught notes are filled, missed ones only outlined: the shape and the word carry it, not the colour.
         filled = n.grade in ("hit", "late")
-        n.box.setPen(pg.mkPen(colour, width=4))
-        n.box.setBrush(pg.mkBrush(colour) if filled else None)
+        n.box.setPen(self.look.pen(colour, 4))
+        n.box.setBrush(pg.mkBrush(self.look.colour(colour)) if filled else None)
         n.label.setText(f"{mark} {self.tr(word)}" if word else mark)
-        n.label.setColor(colour)
+        n.label.setColor(self.look.colour(colour))
 
     def _remove(self, n: _Note) -> None:
         for item in (n.box, n.label):

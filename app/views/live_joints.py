@@ -45,6 +45,8 @@ from PySide6.QtWidgets import (
 from app import settings as keys
 from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
+from app.plot_look import PlotLook, style_plot, style_text
+from app.style import look_notifier
 from app.widgets.curve_labels import place_labels
 from glove.hand_model.joints import DIGIT_JOINTS, DIGITS, JOINT_INDEX, JOINT_NAMES
 from glove.solver.uncertainty import is_estimated
@@ -168,10 +170,9 @@ class LiveJointsView(QWidget):
         ctx.engine.stopped.connect(lambda _r: self._update_button())
         self.message = QLabel("")
         self.plot = pg.PlotWidget()
-        self.plot.setBackground("w")
+        self.look = PlotLook.from_settings(ctx.settings)  # the patient's text size and contrast (app.plot_look)
         self.plot.setLabel("left", self.tr("angle"), units="°")
         self.plot.setLabel("bottom", self.tr("time before now"), units="s")
-        self.plot.showGrid(x=True, y=True, alpha=0.2)
         # No clipping to the view: the data handed over are the window shown, and pyqtgraph's clipping
         # ignores the curves' shift (setPos), so it would cut what is shown.
         self.plot.setClipToView(False)
@@ -179,6 +180,8 @@ class LiveJointsView(QWidget):
         self.plot.addLegend(offset=(10, 5))
         # Redrawn from a picture unless an entry changes (the curves under it change on every frame).
         self.plot.getPlotItem().legend.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
+        style_plot(self.plot, self.look, grid=(True, True))
+        look_notifier().changed.connect(self._look_changed)
         self.plot.setMouseEnabled(x=False, y=True)
         self.plot.enableAutoRange(x=False, y=False)
         self._y_range: tuple[float, float] | None = None
@@ -201,6 +204,13 @@ class LiveJointsView(QWidget):
         self._last_written = -1
         self._fix_x()
         self._rebuild_curves()
+
+    def _look_changed(self, text_scale: int, high_contrast: bool) -> None:
+        """The patient changed the text size or the contrast: the plot and its curves drawn anew in it."""
+        self.look = PlotLook(text_scale, high_contrast)
+        style_plot(self.plot, self.look, grid=(True, True))
+        self._rebuild_curves()
+        self._reset_y()
 
     def _manual_y(self, *_args) -> None:
         self._auto_y = False
@@ -254,17 +264,19 @@ class LiveJointsView(QWidget):
         self.curves, self.labels, self.bands, self.estimated = {}, {}, {}, {}
         for k, name in enumerate(self.selected()):
             colour = COLOURS[k % len(COLOURS)]
-            band_colour = pg.mkColor(colour)
+            band_colour = pg.mkColor(self.look.colour(colour))
             band_colour.setAlpha(BAND_ALPHA)
             band = pg.PlotCurveItem(pen=pg.mkPen(None), brush=pg.mkBrush(band_colour), fillLevel="enclosed",
                                     antialias=False)
             band.setVisible(False)
             self.plot.addItem(band)
             self.bands[name] = band
-            curve = _Curve(pen=pg.mkPen(colour, width=1), name=joint_label(name), antialias=False)
+            # Solid pens in high contrast too (dashes cost the frame too much): the names tell them apart.
+            curve = _Curve(pen=self.look.series_pen(colour, k, styled=False), name=joint_label(name), antialias=False)
             self.plot.addItem(curve)
             self.curves[name] = curve
-            label = pg.TextItem(short_label(name), color=colour, anchor=(0, 0.5))
+            label = pg.TextItem(short_label(name), anchor=(0, 0.5))
+            style_text(label, self.look, colour)
             label.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)  # moved every frame, not re-made
             self.plot.addItem(label)
             self.labels[name] = label

@@ -45,6 +45,8 @@ from app.background import run_in_background
 from app.context import AppContext
 from app.engine import StatusSnapshot
 from app.i18n import current_language, number
+from app.plot_look import TICK_PT, PlotLook, style_plot
+from app.style import look_notifier
 from app.views.live_joints import digit_word, joint_label
 from app.views.session import closing_deg
 from app.widgets.adherence_table import AdherenceTable
@@ -73,6 +75,7 @@ SYMBOLS = ("o", "s", "t", "d", "+")
 STYLES = (Qt.PenStyle.SolidLine, Qt.PenStyle.DashLine, Qt.PenStyle.DotLine, Qt.PenStyle.DashDotLine,
           Qt.PenStyle.SolidLine)
 COLOURS = ("#1f5fbf", "#b00020", "#1b7f3b", "#a15c00", "#6a1b9a")
+NORM_COLOUR = "#1b7f3b"  # the norm lines and the cues' "go" lines (dashed, and named)
 # Headers over two lines where that keeps a column narrow; the last column takes what is left and wraps.
 SESSION_COLUMNS = (
     "#",
@@ -231,10 +234,10 @@ class ProgressView(QWidget):
         self.hand_label.setContentsMargins(4, 0, 0, 0)
         self.hand_label.setBuddy(self.hand_combo)
         # Sessions at their dates (UTC, as the table and the report give them).
+        self.look = PlotLook.from_settings(ctx.settings)  # the patient's text size and contrast (app.plot_look)
         self.trend_plot = pg.PlotWidget(axisItems={"bottom": pg.DateAxisItem(orientation="bottom", utcOffset=0)})
-        self.trend_plot.setBackground("w")
         self.trend_plot.setLabel("bottom", self.tr("session date"))
-        self.trend_plot.showGrid(y=True, alpha=0.2)
+        style_plot(self.trend_plot, self.look)
         # The legend under the plot, in words and symbols: inside, it hid the points of so small a plot.
         self.trend_legend = QLabel("")
         self.trend_legend.setWordWrap(True)
@@ -269,20 +272,20 @@ class ProgressView(QWidget):
         self.joints_table = self._detail_table(JOINT_COLUMNS, self.tr("active range per joint"), stretch=0)
         self.fingers_table = self._detail_table(FINGER_COLUMNS, self.tr("total active motion per finger"), stretch=4)
         self.curve_plot = pg.PlotWidget()
-        self.curve_plot.setBackground("w")
         self.curve_plot.setLabel("left", self.tr("flexion"), units="°")
         self.curve_plot.setLabel("bottom", self.tr("time"), units="s")
         self.curve_plot.addLegend(offset=(10, 5))
         self.curve_plot.setClipToView(True)
         self.curve_plot.setDownsampling(auto=True, mode="peak")
-        self.fingers_curve = self.curve_plot.plot(pen=pg.mkPen("#1f5fbf", width=2), name=self.tr("fingers (solid)"))
-        self.thumb_curve = self.curve_plot.plot(pen=pg.mkPen("#a15c00", width=2, style=Qt.PenStyle.DashLine),
-                                                name=self.tr("thumb (dashed)"))
-        self.cursor = pg.InfiniteLine(angle=90, pen=pg.mkPen("#444444", width=1))
+        self.fingers_curve = self.curve_plot.plot(name=self.tr("fingers (solid)"))
+        self.thumb_curve = self.curve_plot.plot(name=self.tr("thumb (dashed)"))
+        self.cursor = pg.InfiniteLine(angle=90)
         self.curve_plot.addItem(self.cursor)
         self._cue_lines: list = []
-        self.hand_view = Hand3DView(ctx.hand())
+        self._style_curve_plot()
+        self.hand_view = Hand3DView(ctx.hand(), high_contrast=self.look.high_contrast)
         ctx.patient_changed.connect(lambda *_: self.hand_view.set_hand(ctx.hand()))  # the patient's own size
+        look_notifier().changed.connect(self._look_changed)
         self.slider = QSlider(Qt.Orientation.Horizontal)
         self.slider.setAccessibleName(self.tr("replay position"))
         self.slider.valueChanged.connect(self._replay_at)
@@ -446,7 +449,24 @@ class ProgressView(QWidget):
         hand = self.hand_combo.currentData()
         return [r for r in self.rows if hand is None or r.hand == hand], hand
 
+    def _style_curve_plot(self) -> None:
+        """The recorded curves' plot in :attr:`look`: fonts, background, the two curves' and the cursor's pens."""
+        look = self.look
+        style_plot(self.curve_plot, look, grid=(False, False))
+        self.fingers_curve.setPen(look.pen("#1f5fbf", 2))
+        self.thumb_curve.setPen(look.pen("#a15c00", 2, Qt.PenStyle.DashLine))
+        self.cursor.setPen(look.pen("#444444", 1))
+
+    def _look_changed(self, text_scale: int, high_contrast: bool) -> None:
+        """The patient changed the text size or the contrast: both plots and the hand drawn anew in it."""
+        self.look = PlotLook(text_scale, high_contrast)
+        style_plot(self.trend_plot, self.look)
+        self._style_curve_plot()
+        self.hand_view.set_high_contrast(high_contrast)
+        self._plot_trend()
+
     def _plot_trend(self) -> None:
+        look = self.look
         self.trend_plot.clear()
         legend: list[str] = []
         key = str(self.trend_combo.currentData())
@@ -468,16 +488,16 @@ class ProgressView(QWidget):
             ok = np.isfinite(v)
             if not ok.any():
                 continue
-            colour = COLOURS[k % 5]
+            colour = look.colour(COLOURS[k % 5])
             est = estimated.get(label, np.zeros(len(x), bool))[ok]
             # Estimated points hollow (and the legend says so): never a measurement, not by colour alone.
             brushes = [pg.mkBrush("w") if e else pg.mkBrush(colour) for e in est]
             name = joint_label(label) if joint else digit_word(label)
             if est.any():
                 name += f" ({_tr(ESTIMATED_NOTE)})"
-            pen = pg.mkPen(colour, width=2, style=STYLES[k % 5])
-            self.trend_plot.plot(x[ok], v[ok], pen=pen, symbol=SYMBOLS[k % 5], symbolSize=10, symbolBrush=brushes,
-                                 symbolPen=pg.mkPen(colour, width=2), name=name)
+            pen = look.pen(colour, 2, STYLES[k % 5])
+            self.trend_plot.plot(x[ok], v[ok], pen=pen, symbol=SYMBOLS[k % 5], symbolSize=look.symbol_size(10),
+                                 symbolBrush=brushes, symbolPen=look.pen(colour, 2), name=name)
             shown = joint_label(label) if joint else digit_word(label)
             legend.append(f'<span style="color:{colour}">{SYMBOL_MARKS[SYMBOLS[k % 5]]}</span>&nbsp;{shown}')
             any_estimated = any_estimated or bool(est.any())
@@ -491,7 +511,7 @@ class ProgressView(QWidget):
             if ok.any():
                 bars = pg.ErrorBarItem(x=x[ok], y=v[ok], top=np.maximum(0.0, hi[ok] - v[ok]),
                                        bottom=np.maximum(0.0, v[ok] - lo[ok]), beam=0.0,
-                                       pen=pg.mkPen(COLOURS[0], width=1))
+                                       pen=look.pen(COLOURS[0], 1))
                 self.trend_plot.addItem(bars)
                 legend.append("│ " + self.tr("95 % interval"))
         jn = joint_norms().get(joint) if key == "arom" and joint is not None else None
@@ -500,18 +520,21 @@ class ProgressView(QWidget):
         jn = own[-1] if own else jn  # the patient's unaffected hand, where it was measured
         if jn is not None:
             arc = float(np.degrees(jn.arc_rad))
-            norm = pg.InfiniteLine(arc, angle=0, pen=pg.mkPen("#1b7f3b", width=1, style=Qt.PenStyle.DashLine),
+            norm = pg.InfiniteLine(arc, angle=0, pen=look.pen(NORM_COLOUR, 1, Qt.PenStyle.DashLine),
                                    label=self.tr("normal arc {deg}°").format(deg=number(arc, 0)),
-                                   labelOpts={"position": 0.1, "color": "#1b7f3b"})
+                                   labelOpts={"position": 0.1, "color": look.colour(NORM_COLOUR)})
+            norm.label.setFont(look.font(TICK_PT))
             self.trend_plot.addItem(norm)
-            legend.append('<span style="color:#1b7f3b">- -</span>&nbsp;'
+            legend.append(f'<span style="color:{look.colour(NORM_COLOUR)}">- -</span>&nbsp;'
                           + self.tr("normal arc {deg}°").format(deg=number(arc, 0)) + f" ({jn.source})")
             top = max(top, arc)
         elif key == "arom" and joint is not None:
             legend.append(self.tr("no published norm for this joint"))
         if key == "tam":
-            norm = pg.InfiniteLine(100.0, angle=0, pen=pg.mkPen("#1b7f3b", width=1, style=Qt.PenStyle.DashLine),
-                                   label=self.tr("norm"), labelOpts={"position": 0.06, "color": "#1b7f3b"})
+            norm = pg.InfiniteLine(100.0, angle=0, pen=look.pen(NORM_COLOUR, 1, Qt.PenStyle.DashLine),
+                                   label=self.tr("norm"),
+                                   labelOpts={"position": 0.06, "color": look.colour(NORM_COLOUR)})
+            norm.label.setFont(look.font(TICK_PT))
             self.trend_plot.addItem(norm)
             top = max(top, 100.0)
             measured = [r for r in rows if r.fingers]
@@ -622,8 +645,10 @@ class ProgressView(QWidget):
             self.thumb_curve.setData(d.t_s, thumb)
             for t, kind, payload in d.events:
                 if kind == "cue" and payload.get("step") == "go":
-                    line = pg.InfiniteLine(t, angle=90, pen=pg.mkPen("#1b7f3b", width=1, style=Qt.PenStyle.DashLine),
-                                           label="go", labelOpts={"position": 0.95, "color": "#1b7f3b"})
+                    line = pg.InfiniteLine(t, angle=90, pen=self.look.pen(NORM_COLOUR, 1, Qt.PenStyle.DashLine),
+                                           label="go", labelOpts={"position": 0.95,
+                                                                  "color": self.look.colour(NORM_COLOUR)})
+                    line.label.setFont(self.look.font(TICK_PT))
                     self.curve_plot.addItem(line)
                     self._cue_lines.append(line)
             self.slider.setRange(0, d.t_s.size - 1)

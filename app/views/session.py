@@ -33,7 +33,9 @@ from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
 from app.engine.events import RecordingStopped, RepetitionDone, SessionEnded, SessionStarted
 from app.engine.guided_task import GuidedSessionTask
+from app.plot_look import PlotLook, style_plot, style_text
 from app.speech import speech_language
+from app.style import look_notifier
 from app.views.cues import SOUNDED_STEPS, headline, summary_lines
 from app.widgets.curve_labels import place_labels
 from app.widgets.hand3d import Hand3DView
@@ -182,11 +184,11 @@ class SessionView(QWidget):
         cl.addStretch(1)
 
         # --- the hand and the curve ---
-        self.hand_view = Hand3DView(ctx.hand())
+        self.look = PlotLook.from_settings(ctx.settings)  # the patient's text size and contrast (app.plot_look)
+        self.hand_view = Hand3DView(ctx.hand(), high_contrast=self.look.high_contrast)
         ctx.patient_changed.connect(lambda *_: self.hand_view.set_hand(ctx.hand()))  # the patient's own size
         ctx.hand_changed.connect(lambda *_: self.hand_view.set_hand(ctx.hand()))  # and the hand measured today
         self.plot = pg.PlotWidget()
-        self.plot.setBackground("w")
         self.plot.setMinimumHeight(170)
         self.plot.setLabel("left", self.tr("bend"), units="°")
         self.plot.setLabel("bottom", self.tr("time"), units="s")
@@ -194,18 +196,18 @@ class SessionView(QWidget):
         self.plot.setYRange(-10, 100)
         self.plot.enableAutoRange(x=False, y=False)
         self.plot.addLegend(offset=(10, 5))
-        self.plot.showGrid(y=True, alpha=0.2)
         # Solid pens (a dashed pen costs the GUI thread far more per frame); the curves are told apart by
         # their names written at their newest points and by their thickness, not by colour alone.
-        self.fingers_curve = self.plot.plot(pen=pg.mkPen("#1f5fbf", width=4), name=self.tr("fingers (thick)"))
-        self.thumb_curve = self.plot.plot(pen=pg.mkPen("#a15c00", width=2), name=self.tr("thumb (thin)"))
+        self.fingers_curve = self.plot.plot(name=self.tr("fingers (thick)"))
+        self.thumb_curve = self.plot.plot(name=self.tr("thumb (thin)"))
         self.curve_labels = []
-        for c, text, colour in ((self.fingers_curve, self.tr("fingers"), "#1f5fbf"),
-                                   (self.thumb_curve, self.tr("thumb"), "#a15c00")):
+        for c, text in ((self.fingers_curve, self.tr("fingers")), (self.thumb_curve, self.tr("thumb"))):
             c.setClipToView(True)
-            label = pg.TextItem(text, color=colour, anchor=(1, 1))
+            label = pg.TextItem(text, anchor=(1, 1))
             self.plot.addItem(label)
             self.curve_labels.append(label)
+        self._style_plot(self.look)
+        look_notifier().changed.connect(self._look_changed)
         right = QVBoxLayout()
         right.addWidget(self.hand_view, 3)
         right.addWidget(self.plot, 1)
@@ -235,6 +237,19 @@ class SessionView(QWidget):
         ctx.engine.failed.connect(self._on_failed)
         ctx.patient_changed.connect(lambda *_: self._update_buttons())
         self._update_buttons()
+
+    def _style_plot(self, look: PlotLook) -> None:
+        """The curve's plot in ``look``: fonts, background, the two curves' pens and their names."""
+        self.look = look
+        style_plot(self.plot, look)
+        for curve, label, (colour, width) in zip((self.fingers_curve, self.thumb_curve), self.curve_labels,
+                                                 (("#1f5fbf", 4), ("#a15c00", 2))):
+            curve.setPen(look.pen(colour, width))
+            style_text(label, look, colour)
+
+    def _look_changed(self, text_scale: int, high_contrast: bool) -> None:
+        self._style_plot(PlotLook(text_scale, high_contrast))
+        self.hand_view.set_high_contrast(high_contrast)
 
     # --- control ---------------------------------------------------------------------------------------
 

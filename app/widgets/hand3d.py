@@ -23,6 +23,11 @@ live-joints plot a quarter of its frame rate. The window container keeps the res
 raster drawing. The mesh is one item, one draw call: a frame rewrites its vertex and normal arrays in place
 (a rigid transform per bone) and the GL buffers with them (same size, ``write``, never reallocated); faces
 and colours are uploaded once per hand.
+
+High contrast (``UI_HIGH_CONTRAST``, :meth:`Hand3DView.set_high_contrast`): a pale grey hand on white, shaded
+in three flat steps and outlined in black where its surface turns away from the viewer (the silhouette, and a
+finger folded over the palm), so that its shape does not depend on soft shades a patient with low vision may not
+see; the projected fallback draws black outlines round its bones and palm in the same way.
 """
 
 from __future__ import annotations
@@ -44,6 +49,10 @@ BONE_RGBA = (0.86, 0.62, 0.45, 1.0)  # skin, a shade darker than the palm so the
 PALM_RGBA = (0.96, 0.82, 0.68, 0.75)  # see-through enough that fingers folded under it (a fist) show
 JOINT_RGBA = (0.20, 0.25, 0.35, 1.0)
 BACKGROUND_RGB = (246, 246, 242)
+HC_BACKGROUND_RGB = (255, 255, 255)
+HC_BONE_RGBA = (0.78, 0.78, 0.78, 1.0)  # the high-contrast fallback: pale grey bones in black outlines
+HC_PALM_RGBA = (1.0, 1.0, 1.0, 0.6)
+HC_LINE_RGBA = (0.0, 0.0, 0.0, 1.0)
 
 # The camera: above the back of the hand and behind the wrist, a little to the thumb side, where the patient's
 # own eyes are: the fingers point away from the viewer, and a fist shows the knuckles and the folded fingers.
@@ -135,6 +144,7 @@ class _ProjectedHand(QWidget):
                  parent: QWidget | None = None):
         super().__init__(parent)
         self.lines: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+        self.high_contrast = False
         self.setMinimumSize(320, 260)
         self.centre, self.extent_mm = centre, extent_mm
         self._axes = view_axes(azimuth_deg=azimuth_deg)
@@ -149,7 +159,8 @@ class _ProjectedHand(QWidget):
     def paintEvent(self, _event) -> None:
         p = QPainter(self)
         p.setRenderHint(QPainter.RenderHint.Antialiasing)
-        p.fillRect(self.rect(), QColor(*BACKGROUND_RGB))
+        hc = self.high_contrast
+        p.fillRect(self.rect(), QColor(*(HC_BACKGROUND_RGB if hc else BACKGROUND_RGB)))
         if self.lines is not None:
             scale = min(self.width(), self.height()) / self.extent_mm
             cx, cy = self.width() / 2, self.height() / 2
@@ -159,15 +170,20 @@ class _ProjectedHand(QWidget):
                 return [QPointF(cx + scale * x, cy - scale * y) for x, y in q]
 
             bones, palm, joints = self.lines
-            p.setPen(QPen(QColor.fromRgbF(*JOINT_RGBA), 2))
-            p.setBrush(QColor.fromRgbF(*PALM_RGBA))
+            line_rgba = HC_LINE_RGBA if hc else JOINT_RGBA
+            p.setPen(QPen(QColor.fromRgbF(*line_rgba), 4 if hc else 2))
+            p.setBrush(QColor.fromRgbF(*(HC_PALM_RGBA if hc else PALM_RGBA)))
             p.drawPolygon(QPolygonF(project(palm)))
-            p.setPen(QPen(QColor.fromRgbF(*BONE_RGBA), 11 * scale, Qt.PenStyle.SolidLine, Qt.PenCapStyle.RoundCap))
             q = project(bones)
-            for a, b in zip(q[0::2], q[1::2]):
-                p.drawLine(a, b)
+            width = 11 * scale
+            # High contrast: each bone a black stroke with a pale one inside it, so that it is outlined in black.
+            strokes = ((HC_LINE_RGBA, width + 6), (HC_BONE_RGBA, width)) if hc else ((BONE_RGBA, width),)
+            for rgba, w in strokes:
+                p.setPen(QPen(QColor.fromRgbF(*rgba), w, Qt.PenStyle.SolidLine, Qt.PenCapStyle.RoundCap))
+                for a, b in zip(q[0::2], q[1::2]):
+                    p.drawLine(a, b)
             p.setPen(Qt.PenStyle.NoPen)
-            p.setBrush(QColor.fromRgbF(*JOINT_RGBA))
+            p.setBrush(QColor.fromRgbF(*line_rgba))
             for q in project(joints):
                 p.drawEllipse(q, 4, 4)
         p.end()
@@ -230,6 +246,26 @@ void main() {
     gl_FragColor = vec4(min(rgb, vec3(1.0)), v_color.a);
 }
 """
+# High contrast: three flat steps of light (no soft shade to tell apart) and black where the surface turns away
+# from the viewer: the outline of the hand and of every finger in front of another part of it.
+HC_OUTLINE = 0.30  # |view-space normal . towards viewer| below which a fragment is outline
+_HC_SKIN_FRAGMENT = """
+#ifdef GL_ES
+precision mediump float;
+#endif
+varying vec4 v_color;
+varying vec3 v_normal;
+void main() {
+    vec3 n = normalize(v_normal);
+    if (abs(n.z) < %(outline).2f) {
+        gl_FragColor = vec4(0.0, 0.0, 0.0, 1.0);
+        return;
+    }
+    float light = max(dot(n, normalize(vec3(0.0, 0.75, 0.66))), 0.0);
+    float step_ = light > 0.75 ? 1.15 : (light > 0.35 ? 1.0 : 0.72);
+    gl_FragColor = vec4(min(v_color.rgb * step_, vec3(1.0)), v_color.a);
+}
+""" % {"outline": HC_OUTLINE}
 
 
 def _skin_item_class():
@@ -241,11 +277,18 @@ def _skin_item_class():
 
     program = shaders.ShaderProgram("glove_rehab_skin", [
         shaders.VertexShader(_SKIN_VERTEX), shaders.FragmentShader(_SKIN_FRAGMENT)])
+    hc_program = shaders.ShaderProgram("glove_rehab_skin_hc", [
+        shaders.VertexShader(_SKIN_VERTEX), shaders.FragmentShader(_HC_SKIN_FRAGMENT)])
 
     class SkinItem(GLMeshItem):
-        def __init__(self, mesh: HandMesh):
+        def __init__(self, mesh: HandMesh, high_contrast: bool = False):
             super().__init__(smooth=True, computeNormals=False, shader=program, glOptions="opaque")
             self.set_mesh(mesh)
+            self.set_high_contrast(high_contrast)
+
+        def set_high_contrast(self, on: bool) -> None:
+            """The high-contrast shader (flat steps, black outline) or the soft one."""
+            self.setShader(hc_program if on else program)
 
         def set_mesh(self, mesh: HandMesh) -> None:
             """Draw ``mesh`` (another hand): every buffer uploaded again at the next paint."""
@@ -270,9 +313,10 @@ def _skin_item_class():
 class Hand3DView(QWidget):
     """A 3D view of the hand; :meth:`set_angles` redraws it (call it from the GUI's frame timer)."""
 
-    def __init__(self, hand: Hand | None = None, parent: QWidget | None = None):
+    def __init__(self, hand: Hand | None = None, parent: QWidget | None = None, high_contrast: bool = False):
         super().__init__(parent)
         self.hand = hand or default_hand()
+        self.high_contrast = bool(high_contrast)
         self.caption = QLabel("")
         self.caption.setWordWrap(True)
         layout = QVBoxLayout(self)
@@ -290,13 +334,15 @@ class Hand3DView(QWidget):
             fmt = QSurfaceFormat.defaultFormat()
             fmt.setDepthBufferSize(24)  # a window's default format has none: nearer bones must hide farther ones
             self.gl.setFormat(fmt)
-            self.gl.setBackgroundColor(BACKGROUND_RGB)
+            self.gl.setBackgroundColor(HC_BACKGROUND_RGB if self.high_contrast else BACKGROUND_RGB)
             self.gl.opts["fov"] = CAMERA_FOV_DEG
             self.view = QWidget.createWindowContainer(self.gl, self)
             _keep_until_destroyed(self.gl, self.view)
             self.view.setFocusPolicy(Qt.FocusPolicy.NoFocus)  # keyboard focus stays on the controls
-            self._skin = _skin_item_class()(HandMesh(self.hand))
+            self._skin = _skin_item_class()(HandMesh(self.hand, self.high_contrast), self.high_contrast)
             self.gl.addItem(self._skin)
+        if not self.uses_opengl:
+            self.view.high_contrast = self.high_contrast
         self.view.setMinimumSize(320, 260)
         layout.addWidget(self.view, 1)
         layout.addWidget(self.caption)
@@ -327,10 +373,30 @@ class Hand3DView(QWidget):
         """Draw ``hand`` from now on (a patient's own size and the side measured), the camera fitted to it."""
         self.hand = hand
         if self.uses_opengl:
-            self._skin.set_mesh(HandMesh(hand))
+            self._skin.set_mesh(HandMesh(hand, self.high_contrast))
         self._fit_camera()
         if self._last is not None:
             self.set_angles(self._last, force=True)
+
+    def set_high_contrast(self, on: bool) -> None:
+        """Draw the hand in the high-contrast look (``on``) or the normal one (:mod:`app.widgets.hand3d`)."""
+        on = bool(on)
+        if on == self.high_contrast:
+            return
+        self.high_contrast = on
+        if self.uses_opengl:
+            self.gl.setBackgroundColor(HC_BACKGROUND_RGB if on else BACKGROUND_RGB)
+            self._skin.set_high_contrast(on)
+            self._skin.set_mesh(HandMesh(self.hand, on))  # its colours: pale grey and white, or skin
+        else:
+            self.view.high_contrast = on
+        if self._last is not None:
+            self.set_angles(self._last, force=True)
+        self.view.update()
+
+    def background_rgb(self) -> tuple[int, int, int]:
+        """The background drawn behind the hand (0-255 each)."""
+        return HC_BACKGROUND_RGB if self.high_contrast else BACKGROUND_RGB
 
     def set_angles(self, angles_rad: np.ndarray, force: bool = False) -> None:
         """Draw posture ``angles_rad`` (20,) rad; skipped when it has not changed."""

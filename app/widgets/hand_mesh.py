@@ -31,6 +31,9 @@ FLATTEN = 0.86  # a finger's depth (dorsal-palmar) over its width
 
 SKIN_RGBA = (0.93, 0.74, 0.60, 1.0)
 NAIL_RGBA = (0.97, 0.86, 0.82, 1.0)
+# High contrast: a pale grey hand (outlined in black by its shader, app.widgets.hand3d) with white nails, on white.
+HC_SKIN_RGBA = (0.78, 0.78, 0.78, 1.0)
+HC_NAIL_RGBA = (1.0, 1.0, 1.0, 1.0)
 
 # Radii (fraction of the hand breadth) at the base and at the end of each bone, proximal to distal; the
 # thumb metacarpal is thick at its base, where it makes the ball of the thumb.
@@ -171,13 +174,14 @@ class HandMesh:
     faces : (F, 3) uint32
         Triangles; the palm's first, then the bones' in :data:`glove.joints.SEGMENT_NAMES` order.
     colors : (V, 4) float32
-        Skin, and a nail on the back of each fingertip.
+        Skin, and a nail on the back of each fingertip (pale grey and white when ``high_contrast``).
     vertices, normals : (V, 3) float32
         The posture last given to :meth:`pose`, mm in the palm frame of ``hand.side``; rewritten in place.
     """
 
-    def __init__(self, hand: Hand):
+    def __init__(self, hand: Hand, high_contrast: bool = False):
         self.hand = hand
+        skin_rgba, nail_rgba = (HC_SKIN_RGBA, HC_NAIL_RGBA) if high_contrast else (SKIN_RGBA, NAIL_RGBA)
         right = hand.with_side("right")
         self._right = right
         b = hand.hand_breadth_m * 1000.0
@@ -190,7 +194,7 @@ class HandMesh:
         self._palm_normals = vertex_normals(palm_v, palm_f)
         self._palm_normals[:PALM_OUTLINE] = [0.0, 0.0, 1.0]  # the rings that close the back and the palm: one point
         self._palm_normals[-PALM_OUTLINE:] = [0.0, 0.0, -1.0]
-        templates, normals, faces, colours, segments = [], [], [palm_f], [np.tile(SKIN_RGBA, (len(palm_v), 1))], []
+        templates, normals, faces, colours, segments = [], [], [palm_f], [np.tile(skin_rgba, (len(palm_v), 1))], []
         offset = len(palm_v)
         for k, digit in enumerate(DIGITS):
             segs = DIGIT_SEGMENTS[digit]
@@ -202,11 +206,11 @@ class HandMesh:
                 v, f = capsule(length, r0, r1, to_tip=i == len(segs) - 1)
                 n = vertex_normals(v, f)
                 n[-2:] = [[-1.0, 0.0, 0.0], [1.0, 0.0, 0.0]]  # the poles
-                c = np.tile(SKIN_RGBA, (len(v), 1))
+                c = np.tile(skin_rgba, (len(v), 1))
                 if i == len(segs) - 1:  # the nail: on the back of the bone's far half
                     dorsal = rot0[j].T @ np.array([0.0, 0.0, 1.0])  # the back of the hand, in the bone's frame
                     on_back = (v @ dorsal > 0.45 * r1) & (v[:, 0] > 0.45 * length)
-                    c[on_back] = NAIL_RGBA
+                    c[on_back] = nail_rgba
                 templates.append(v)
                 normals.append(n)
                 faces.append(f + offset)
