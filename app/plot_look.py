@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import pyqtgraph as pg
 from PySide6.QtCore import Qt
-from PySide6.QtGui import QColor, QFont, QPen
+from PySide6.QtGui import QColor, QFont, QFontMetrics, QPen
 
 from app.style import BASE_PT, text_scale_percent
 
@@ -114,21 +114,59 @@ class PlotLook:
         return size_px * self.scale * (1.3 if self.high_contrast else 1.0)
 
 
+def _label_style(look: PlotLook, size_pt: int) -> dict[str, str]:
+    return {"color": look.foreground, "font-size": f"{size_pt}pt",
+            "font-weight": "bold" if look.high_contrast else "normal"}
+
+
+def fit_axis_label(axis: pg.AxisItem, look: PlotLook) -> None:
+    """A vertical axis' name no longer than its axis: at the look's size (:data:`AXIS_LABEL_PT` scaled) where
+    it fits, else as large as fits, down to its size at 100 % text (a plot a few lines high at 200 % text cut
+    "bend (°)" to "bend (")."""
+    if axis.orientation not in ("left", "right") or not axis.label.isVisible():
+        return
+    room = axis.size().height()
+    size_pt = look.pt(AXIS_LABEL_PT)
+    while True:
+        style = _label_style(look, size_pt)
+        if style != axis.labelStyle:
+            axis.labelStyle = style
+            axis._updateLabel()  # noqa: SLF001 - pyqtgraph re-renders the label only through this
+        if room <= 0 or size_pt <= AXIS_LABEL_PT or axis.label.boundingRect().width() <= room:
+            return
+        size_pt -= 1
+
+
 def style_axes(plot_item: pg.PlotItem, look: PlotLook) -> None:
     """The axes of ``plot_item``: tick font, axis label font and colour, axis and text pens (the label's
-    text is kept: only its style changes)."""
+    text is kept: only its style changes); a vertical axis' name kept within its height as the plot is
+    resized (:func:`fit_axis_label`)."""
     tick_font = look.font(TICK_PT)
     for name in ("left", "bottom", "right", "top"):
         axis = plot_item.getAxis(name)
         axis.setPen(pg.mkPen(look.foreground, width=2 if look.high_contrast else 1))
         axis.setTextPen(look.foreground)
         axis.setTickFont(tick_font)
-        # Room for the larger tick values (pyqtgraph reserves it for its default font).
-        axis.setStyle(tickTextOffset=int(round(4 * look.scale)), tickLength=int(round(-5 * look.scale)))
-        axis.labelStyle = {"color": look.foreground, "font-size": f"{look.pt(AXIS_LABEL_PT)}pt",
-                           "font-weight": "bold" if look.high_contrast else "normal"}
+        # Room for the larger tick values from the start (pyqtgraph reserves it for its default font, and grows
+        # it only once it has drawn them: a first picture had the axis' name over its values).
+        metrics = QFontMetrics(tick_font)
+        axis.setStyle(tickTextOffset=int(round(4 * look.scale)), tickLength=int(round(-5 * look.scale)),
+                      tickTextHeight=metrics.height(), tickTextWidth=metrics.horizontalAdvance("-100"))
+        axis.labelStyle = _label_style(look, look.pt(AXIS_LABEL_PT))
         axis._updateLabel()  # noqa: SLF001 - pyqtgraph re-renders the label only through this
         axis.picture = None
+        fit_axis_label(axis, look)
+    viewbox = plot_item.getViewBox()
+    previous = getattr(plot_item, "_glove_rehab_fit", None)
+    if previous is not None:
+        viewbox.sigResized.disconnect(previous)
+
+    def refit(*_args) -> None:
+        for side in ("left", "right"):
+            fit_axis_label(plot_item.getAxis(side), look)
+
+    plot_item._glove_rehab_fit = refit  # the look's own refit; the next look replaces it
+    viewbox.sigResized.connect(refit)
 
 
 def style_legend(legend: pg.LegendItem | None, look: PlotLook) -> None:
@@ -137,6 +175,8 @@ def style_legend(legend: pg.LegendItem | None, look: PlotLook) -> None:
         return
     legend.setLabelTextSize(f"{look.pt(LEGEND_PT)}pt")
     legend.setLabelTextColor(look.foreground)
+    for _sample, label in legend.items:  # the entries already there: their text laid out again at that size
+        label.setText(label.text)
     legend.setBrush(pg.mkBrush(255, 255, 255, 255 if look.high_contrast else 220))
     legend.setPen(pg.mkPen(look.foreground, width=2) if look.high_contrast else pg.mkPen(None))
     legend.updateSize()

@@ -66,6 +66,15 @@ def closing_deg(angles_rad: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return a[:, FINGER_FLEX].mean(axis=1), a[:, THUMB_FLEX].mean(axis=1)
 
 
+LEGEND_HIDDEN_FROM = 1.5  # text scale from which the curve's legend is left out (app.plot_look)
+
+
+def plot_stretch(look: PlotLook) -> int:
+    """The curve's share of the column beside the hand's 3: 1 at 100 % text, up to 3 at 200 % (its larger
+    text, legend and names need the height; the hand fits a smaller view)."""
+    return int(round(1 + 2 * (look.scale - 1.0)))
+
+
 class _FittingLayout(QVBoxLayout):
     """The view's layout, which does not report its wrapped labels' height-for-width: the window's scroll area
     would otherwise size the view by their preferred heights (a few words a line) and scroll it at 200 % text.
@@ -210,7 +219,8 @@ class SessionView(QWidget):
         look_notifier().changed.connect(self._look_changed)
         right = QVBoxLayout()
         right.addWidget(self.hand_view, 3)
-        right.addWidget(self.plot, 1)
+        right.addWidget(self.plot, plot_stretch(self.look))
+        self._hand_column = right
 
         body = QHBoxLayout()
         # Half and half: the cue's words need the room at 200 % text more than the hand does.
@@ -242,6 +252,11 @@ class SessionView(QWidget):
         """The curve's plot in ``look``: fonts, background, the two curves' pens and their names."""
         self.look = look
         style_plot(self.plot, look)
+        # From 150 % text the legend would cover most of so small a plot: the names at the curves' ends (and
+        # their thickness) tell them apart without it.
+        self.plot.getPlotItem().legend.setVisible(look.scale < LEGEND_HIDDEN_FROM)
+        if hasattr(self, "_hand_column"):
+            self._hand_column.setStretchFactor(self.plot, plot_stretch(look))
         for curve, label, (colour, width) in zip((self.fingers_curve, self.thumb_curve), self.curve_labels,
                                                  (("#1f5fbf", 4), ("#a15c00", 2))):
             curve.setPen(look.pen(colour, width))

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from PySide6.QtCore import QCoreApplication, Qt, Signal
+from PySide6.QtCore import QCoreApplication, QSize, Qt, Signal
 from PySide6.QtWidgets import (
     QButtonGroup,
     QComboBox,
@@ -65,6 +65,30 @@ def parse_hand_length(text: str) -> float | None:
                 value=f"{value:g}", lo=f"{lo:.0f}", hi=f"{hi:.0f}")) from None
 
 
+class _FittingLayout(QVBoxLayout):
+    """The page's layout, which does not report its wrapped labels' height-for-width (as the exercise page's,
+    :mod:`app.views.session`): the window's scroll area would otherwise size the page by their preferred
+    heights and scroll it at 1280 x 800. Sized by its minimum it fits; each wrapped label still gets the lines
+    its text needs from the height there is."""
+
+    def hasHeightForWidth(self) -> bool:
+        return False
+
+
+class _TwoLineLabel(QLabel):
+    """A wrapped label at least two lines of its font high, whatever font the style sheet gives it later (the
+    patient's size): a grid does not ask a wrapped label for its height at the width it gives it. A minimum
+    height taken from the font at construction was the 13 pt font's, before the page's 18 pt."""
+
+    def minimumSizeHint(self) -> QSize:
+        hint = super().minimumSizeHint()
+        return QSize(hint.width(), max(hint.height(), 2 * self.fontMetrics().lineSpacing() + 4))
+
+    def sizeHint(self) -> QSize:
+        hint = super().sizeHint()
+        return QSize(hint.width(), max(hint.height(), self.minimumSizeHint().height()))
+
+
 class StartView(QWidget):
     """Patient and glove. Emits :attr:`go_session` when the user asks to start exercising."""
 
@@ -77,8 +101,6 @@ class StartView(QWidget):
         self.title = self.tr("Start")
         self.ctx = ctx
         self.setObjectName("patient")
-        heading = QLabel(self.tr("Welcome to Glove Rehab"))
-        heading.setObjectName("heading")
 
         # --- patient ---
         self.patients = QListWidget()
@@ -135,10 +157,8 @@ class StartView(QWidget):
         self.sim_layout.addItem(self.tr("12 sensors (full)"), "full")
         self.sim_layout.addItem(self.tr("6 sensors (reduced)"), "reduced")
         self.sim_layout.setAccessibleName(self.tr("simulated glove layout"))
-        self.detect_label = QLabel("")
+        self.detect_label = _TwoLineLabel("")
         self.detect_label.setWordWrap(True)
-        # Room for two lines: a grid does not ask a wrapped label for its height at the width it gives it.
-        self.detect_label.setMinimumHeight(2 * self.detect_label.fontMetrics().lineSpacing() + 4)
         gl.addWidget(self.kind_auto, 0, 0, 1, 3)
         gl.addWidget(self.kind_port, 1, 0)
         gl.addWidget(self.port_combo, 1, 1)
@@ -172,33 +192,41 @@ class StartView(QWidget):
         self.start_button.setObjectName("primary")
         self.start_button.clicked.connect(self.go_session)
         nav = QHBoxLayout()
-        nav.addStretch(1)
         nav.addWidget(self.calibrate_button)
         nav.addWidget(self.start_button)
 
-        # Today's plan is one band under the heading, the width of the page (a line per exercise); under it the
+        # Today's plan is one band at the top, the width of the page (a line per exercise); under it the
         # two columns: who, and which glove with the hand below it. At 1280 x 800 every line keeps its size.
         self.todays_plan = TodaysPlan(ctx)  # the home program: today's exercises, and its editor
         cols = QHBoxLayout()
         cols.addWidget(pbox, 2)
         right = QVBoxLayout()
+        right.setSpacing(2)
         right.addWidget(gbox, 1)
         right.addWidget(self.hand_choice)
         cols.addLayout(right, 3)
-        layout = QVBoxLayout(self)
-        layout.setContentsMargins(4, 4, 4, 4)  # the page's width is the window's: no margin to spare
-        top = QHBoxLayout()  # the heading, and beside it the weekly goal and streak
-        top.addWidget(heading)
-        self.weekly_goal = WeeklyGoal(ctx)
-        top.addWidget(self.weekly_goal, 1)
-        layout.addLayout(top)
+        layout = _FittingLayout(self)
+        layout.setContentsMargins(4, 2, 4, 2)  # the page's width is the window's: no margin to spare
+        layout.setSpacing(2)
         layout.addWidget(self.todays_plan)
         layout.addLayout(cols, 1)
         # The next steps stay in sight under the page (the main window puts this footer below the view's
-        # scroll area): a page taller than the window scrolls, its Start button does not.
+        # scroll area): a page taller than the window scrolls, its Start button does not. The weekly goal and
+        # streak stand beside them, always in view. At 1280 x 800 with a home program the page then fits without
+        # scrolling at 100 % text: the row of a heading ("Welcome to Glove Rehab", the nav names the page) and
+        # the goal beside it, the boxes' margins and the spacing between them made it scroll by about 80 px.
+        self.weekly_goal = WeeklyGoal(ctx)
+        self.weekly_goal.goal_label.setAlignment(Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignVCenter)
+        nav.insertWidget(0, self.weekly_goal, 1)
         self.footer = QWidget()
         self.footer.setObjectName("patient")  # the patient's large text, as on the page above it
         self.footer.setLayout(nav)
+        nav.setContentsMargins(4, 2, 4, 2)
+        # The boxes' own margins, thin: their titles and rows are tall already at the patient's size.
+        for box in (self.todays_plan, pbox, self.hand_choice):
+            m = box.layout().contentsMargins()
+            box.layout().setContentsMargins(m.left(), 1, m.right(), 2)
+        self.todays_plan.layout().setVerticalSpacing(2)
         layout.addWidget(self.footer)  # taken out by the main window (app.main_window.scrolling)
         self.setTabOrder(self.patients, self.new_name)
         self.setTabOrder(self.new_name, self.hand_length)
