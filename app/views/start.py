@@ -66,13 +66,21 @@ def parse_hand_length(text: str) -> float | None:
 
 
 class _FittingLayout(QVBoxLayout):
-    """The page's layout, which does not report its wrapped labels' height-for-width (as the exercise page's,
-    :mod:`app.views.session`): the window's scroll area would otherwise size the page by their preferred
-    heights and scroll it at 1280 x 800. Sized by its minimum it fits; each wrapped label still gets the lines
-    its text needs from the height there is."""
+    """The page's layout, whose height for a width is its *least* height for it: each wrapped label the lines
+    its text needs there, every other part its minimum height. The window's scroll area sizes the page by it;
+    the usual height for width (every part's preferred height: the patient list's ten rows) scrolled the page
+    at 1280 x 800."""
 
-    def hasHeightForWidth(self) -> bool:
-        return False
+    _inside = False  # Qt's least height for width asks for the height for width first: that one is Qt's own
+
+    def heightForWidth(self, width: int) -> int:
+        if self._inside:
+            return super().heightForWidth(width)
+        self._inside = True
+        try:
+            return super().minimumHeightForWidth(width)
+        finally:
+            self._inside = False
 
 
 class _TwoLineLabel(QLabel):

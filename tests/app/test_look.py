@@ -160,3 +160,134 @@ def test_the_window_at_qt_scale_2_on_a_large_screen():
            "no:cacheprovider", f"{__file__}::test_every_view_fits_at_qt_scale_2"]
     done = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
     assert done.returncode == 0 and "1 passed" in done.stdout, done.stdout[-4000:] + done.stderr[-2000:]
+
+
+# --- the plots and the 3D hand (app.plot_look) ---------------------------------------------------------------
+
+
+def test_the_plot_look_grows_with_the_text_and_is_black_on_white_in_high_contrast():
+    from PySide6.QtCore import Qt
+    from PySide6.QtGui import QColor
+
+    from app.plot_look import AXIS_LABEL_PT, HC_COLOURS, TICK_PT, PlotLook
+
+    normal, large = PlotLook(100, False), PlotLook(200, True)
+    assert normal.font(TICK_PT).pointSize() == TICK_PT and large.font(TICK_PT).pointSize() == 2 * TICK_PT
+    assert large.pt(AXIS_LABEL_PT) == 2 * AXIS_LABEL_PT and large.font(TICK_PT).bold()
+    assert PlotLook(250, False).scale == 2.0 and PlotLook(50, False).scale == 1.0  # kept inside 100-200 %
+    # Lines: twice as wide at 200 %, half as wide again in high contrast.
+    thin, thick = normal.pen("#1f5fbf", 2), large.pen("#1f5fbf", 2)
+    assert thin.widthF() == 2.0 and thick.widthF() == 6.0
+    assert PlotLook(200, False).pen("#1f5fbf", 2).widthF() == 4.0
+    # Colours: the app's blue as itself, and black in high contrast; every other colour a dark one, >= 9:1 on white.
+    assert thin.color() == QColor("#1f5fbf") and thick.color() == QColor("#000000")
+    assert large.background == "#ffffff" and large.foreground == "#000000" and normal.foreground != "#000000"
+
+    def contrast(colour: str) -> float:
+        def lum(c: QColor) -> float:
+            ch = [v / 255.0 for v in (c.red(), c.green(), c.blue())]
+            ch = [v / 12.92 if v <= 0.03928 else ((v + 0.055) / 1.055) ** 2.4 for v in ch]
+            return 0.2126 * ch[0] + 0.7152 * ch[1] + 0.0722 * ch[2]
+
+        return 1.05 / (lum(QColor(colour)) + 0.05)
+
+    for k, colour in enumerate(("#1f5fbf", "#b00020", "#1b7f3b", "#a15c00", "#6a1b9a", "#555555")):
+        hc = large.series_pen(colour, k).color().name()
+        assert hc in HC_COLOURS + ("#000000",) and contrast(hc) >= 9.0, (colour, hc)
+        assert normal.series_pen(colour, k).color().name() == colour
+    # Neighbouring curves differ in their line style in high contrast (solid where asked: the live view's).
+    styles = [large.series_pen("#1f5fbf", k).style() for k in range(4)]
+    assert len(set(styles)) == 4 and styles[0] == Qt.PenStyle.SolidLine
+    assert {normal.series_pen("#1f5fbf", k).style() for k in range(4)} == {Qt.PenStyle.SolidLine}
+    assert large.series_pen("#1f5fbf", 1, styled=False).style() == Qt.PenStyle.SolidLine
+    assert large.symbol_size(10) > 2 * normal.symbol_size(10) - 1e-9
+
+
+def _axis_pt(axis) -> int:
+    return int(re.match(r"(\d+)pt", axis.labelStyle["font-size"]).group(1))
+
+
+def test_the_views_plots_are_drawn_in_the_look_chosen_and_follow_a_change(make_window, qtbot, settings_path,
+                                                                         screenshot, restore_style):
+    """Built in high contrast at 150 %, every plot's ticks and axis names are 1.5 times their size, black on
+    white, its curves black or dark; the 3D hand is drawn on white. Changed in the settings (apply_style), they
+    follow at once. Screenshots of every view in high contrast at 150 % (hc150-*) to look at."""
+    from PySide6.QtGui import QColor
+
+    from app.plot_look import AXIS_LABEL_PT, HC_COLOURS, TICK_PT
+    from app.widgets.hand3d import HC_BACKGROUND_RGB
+
+    settings = keys.open_settings(settings_path)
+    keys.write(settings, keys.UI_HIGH_CONTRAST, 1)
+    keys.write(settings, keys.UI_TEXT_SCALE, 150)
+    settings.sync()
+    window = make_window(sim_speed="8")
+    plots = {"live": window.live_view.plot, "session": window.session_view.plot,
+             "trend": window.progress_view.trend_plot, "curve": window.progress_view.curve_plot,
+             "game": window.game_view.track}
+
+    def check(pt_tick: int, pt_label_max: int, hc: bool) -> None:
+        for name, plot in plots.items():
+            item = plot.getPlotItem()
+            assert plot.backgroundBrush().color() == QColor("#ffffff"), name
+            for side in ("left", "bottom"):
+                axis = item.getAxis(side)
+                assert axis.style["tickFont"].pointSize() == pt_tick, (name, side)
+                # A vertical axis' name may be smaller where the plot is too low for it, never below 100 %.
+                assert AXIS_LABEL_PT <= _axis_pt(axis) <= pt_label_max, (name, side, axis.labelStyle)
+                assert (axis.pen().color() == QColor("#000000")) == hc, (name, side)
+                assert (axis.labelStyle["color"] == "#000000") == hc
+        curves = [window.session_view.fingers_curve, window.session_view.thumb_curve, window.game_view.hand_curve,
+                  *window.live_view.curves.values()]
+        assert curves[-1] is not curves[2]  # the live view has curves of its own
+        for curve in curves:
+            colour = curve.opts["pen"].color().name()
+            assert (colour in HC_COLOURS) == hc, colour
+        for view in (window.session_view, window.progress_view):
+            assert view.hand_view.high_contrast == hc
+            assert (view.hand_view.background_rgb() == HC_BACKGROUND_RGB) == hc
+
+    check(round(1.5 * TICK_PT), round(1.5 * AXIS_LABEL_PT), True)
+    labels = window.session_view.curve_labels
+    assert labels[0].textItem.font().pointSize() == round(1.5 * 13) and labels[0].color == QColor("#000000")
+    assert not window.session_view.plot.getPlotItem().legend.isVisible()  # from 150 %: the names at the ends
+    problems = look_at_every_view(window, qtbot, screenshot, "hc150")
+    assert not any(problems.values()), problems
+    # The patient turns high contrast off and the text back to 100 %: the plots follow without a restart.
+    apply_style(QApplication.instance(), 100, False)
+    check(TICK_PT, AXIS_LABEL_PT, False)
+    assert window.session_view.plot.getPlotItem().legend.isVisible()
+    assert window.session_view.curve_labels[0].color == QColor("#1f5fbf")
+
+
+def test_the_start_page_fits_1280x800_with_a_home_program(make_window, qtbot, db_path, screenshot):
+    """At 100 % text, a patient with a two-exercise home program and a session today: the start page does not
+    scroll and nothing on it is cut off (the weekly goal beside the Start button); at 200 % it scrolls
+    (test_every_view_fits_at_200_percent_text_in_high_contrast)."""
+    from datetime import datetime, timezone
+
+    from assessment.programs import Exercise, Program, save_program
+    from assessment.programs.calendar import local_zone_name, today
+    from assessment.storage import Database
+    from tests.assessment.program_helpers import store_session
+
+    window = make_window()
+    assert (window.width(), window.height()) == (1280, 800)
+    pid = add_patient(window, qtbot, "Cy Example")
+    zone = local_zone_name()
+    with Database.open(db_path) as db:
+        save_program(db, pid, Program((Exercise("fist_clench", 5, 2), Exercise("index_point", 10, 1)),
+                                      sessions_per_day=2, days_per_week=5, start=today(zone)), zone_name=zone)
+        store_session(db, pid, "fist_clench", datetime.now(timezone.utc).isoformat(), moved=10)
+    window.ctx.data_changed.emit()
+    window.show_view(0)
+    view = window.start_view
+    qtbot.waitUntil(lambda: "Fist clench" in view.todays_plan.items.text()
+                    and "streak" in view.weekly_goal.goal_label.text(), timeout=5000)
+    qtbot.wait(50)
+    screenshot(window, "start-1280x800-home-program")
+    viewport = window.current_scroll_area().viewport()
+    assert view.height() <= viewport.height() and view.width() <= viewport.width(), (
+        f"the start page needs {view.width()}x{view.height()}, the window has {viewport.width()}x{viewport.height()}")
+    assert view.weekly_goal.isVisible() and view.start_button.isVisible()
+    assert not cut_off(window), cut_off(window)
