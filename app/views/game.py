@@ -182,8 +182,11 @@ class GameView(QWidget):
         self.hand_curve.setClipToView(True)
         self.hand_dot = self.track.plot(pen=None, symbol="o")
         self.next_box = self.track.plot()
-        self.next_text = pg.TextItem("♪ " + self.tr("next"), anchor=(0, 1))
+        self.next_text = pg.TextItem("", anchor=(0, 1))  # "♪ next" once a game has a next note
         self.track.addItem(self.next_text)
+        # Before a game the track as during one, "now" at 0 (its words were cut at the left edge of a 0-1 s axis).
+        self.track.setXRange(-PAST_S, AHEAD_S, padding=0)
+        self.now_text.setPos(0.0, 98.0)
         self._style_track()
         look_notifier().changed.connect(self._look_changed)
 
@@ -255,6 +258,8 @@ class GameView(QWidget):
     def _show_required(self, d: Difficulty) -> None:
         y = float(np.degrees(d.required_flexion_rad))
         self.required_line.setPos(y)
+        if not self.running:  # the track before a game: its name at the right end, as during one
+            self.required_text.setPos(AHEAD_S, y)
 
     def shown(self) -> None:
         self.setFocus()

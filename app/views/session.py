@@ -212,7 +212,7 @@ class SessionView(QWidget):
         self.curve_labels = []
         for c, text in ((self.fingers_curve, self.tr("fingers")), (self.thumb_curve, self.tr("thumb"))):
             c.setClipToView(True)
-            label = pg.TextItem(text, anchor=(1, 1))
+            label = pg.TextItem(text, anchor=(1, 1.2))  # clear above its curve, however thick the line
             self.plot.addItem(label)
             self.curve_labels.append(label)
         self._style_plot(self.look)

@@ -72,9 +72,7 @@ def test_a_short_game_plays_with_the_simulated_glove_and_is_stored_with_its_scor
     qtbot.waitUntil(lambda: progress.table.rowCount() == 1, timeout=5000)
     assert f"score {summary['game']['score']}" in progress.table.item(0, 2).text()
     window.show_view(0)
-    from app.widgets.weekly_goal import WeeklyGoal
-
-    (goal,) = window.start_view.findChildren(WeeklyGoal)
+    goal = window.start_view.weekly_goal  # beside the Start button, under the page (the main window's footer)
     qtbot.waitUntil(lambda: goal.goal_label.text().startswith("This week 1 of 5 days (✔"), timeout=5000)
     assert "streak 1 day, 0 weeks" in goal.goal_label.text()
     assert "Goal: 5 days a week (a default goal)." in goal.toolTip() and "1 day in a row" in goal.toolTip()
