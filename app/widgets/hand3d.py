@@ -262,10 +262,30 @@ void main() {
         return;
     }
     float light = max(dot(n, normalize(vec3(0.0, 0.75, 0.66))), 0.0);
-    float step_ = light > 0.75 ? 1.15 : (light > 0.35 ? 1.0 : 0.72);
+    float step_ = light > 0.75 ? 1.0 : (light > 0.35 ? 0.85 : 0.62);
     gl_FragColor = vec4(min(v_color.rgb * step_, vec3(1.0)), v_color.a);
 }
 """ % {"outline": HC_OUTLINE}
+# ... and round the whole hand and each finger a black line of its own: the skin's back faces, pushed out along
+# their normals by HULL_MM and drawn black (the "inverted hull"), show as a rim wherever the skin is in front of
+# something farther away (the background, the palm under a folded finger).
+HULL_MM = 1.8
+_HULL_VERTEX = """
+uniform mat4 u_mvp;
+attribute vec4 a_position;
+attribute vec3 a_normal;
+void main() {
+    gl_Position = u_mvp * vec4(a_position.xyz + %(hull).2f * a_normal, 1.0);
+}
+""" % {"hull": HULL_MM}
+_HULL_FRAGMENT = """
+#ifdef GL_ES
+precision mediump float;
+#endif
+void main() {
+    gl_FragColor = vec4(0.0, 0.0, 0.0, 1.0);
+}
+"""
 
 
 def _skin_item_class():
@@ -279,6 +299,11 @@ def _skin_item_class():
         shaders.VertexShader(_SKIN_VERTEX), shaders.FragmentShader(_SKIN_FRAGMENT)])
     hc_program = shaders.ShaderProgram("glove_rehab_skin_hc", [
         shaders.VertexShader(_SKIN_VERTEX), shaders.FragmentShader(_HC_SKIN_FRAGMENT)])
+    hull_program = shaders.ShaderProgram("glove_rehab_hull", [
+        shaders.VertexShader(_HULL_VERTEX), shaders.FragmentShader(_HULL_FRAGMENT)])
+    from OpenGL import GL
+
+    hull_options = {GL.GL_DEPTH_TEST: True, GL.GL_BLEND: False, GL.GL_CULL_FACE: True, "glCullFace": (GL.GL_FRONT,)}
 
     class SkinItem(GLMeshItem):
         def __init__(self, mesh: HandMesh, high_contrast: bool = False):
@@ -307,6 +332,22 @@ def _skin_item_class():
             dirty, self._dirty = self._dirty, DirtyFlag(0)
             return dirty
 
+    class HullItem(SkinItem):
+        """The black outline of a :class:`SkinItem`'s mesh (high contrast): its back faces, pushed out."""
+
+        def __init__(self, mesh: HandMesh):
+            GLMeshItem.__init__(self, smooth=True, computeNormals=False, shader=hull_program, glOptions=hull_options)
+            self.set_mesh(mesh)
+
+        def set_high_contrast(self, on: bool) -> None:
+            pass  # drawn in high contrast only (Hand3DView adds and removes it)
+
+        def posed(self) -> None:
+            """Its mesh (the skin's) was posed: positions and normals uploaded again."""
+            self._dirty |= DirtyFlag.POSITION | DirtyFlag.NORMAL
+            self.update()
+
+    SkinItem.Hull = HullItem
     return SkinItem
 
 
@@ -339,8 +380,12 @@ class Hand3DView(QWidget):
             self.view = QWidget.createWindowContainer(self.gl, self)
             _keep_until_destroyed(self.gl, self.view)
             self.view.setFocusPolicy(Qt.FocusPolicy.NoFocus)  # keyboard focus stays on the controls
-            self._skin = _skin_item_class()(HandMesh(self.hand, self.high_contrast), self.high_contrast)
+            skin_class = _skin_item_class()
+            self._skin = skin_class(HandMesh(self.hand, self.high_contrast), self.high_contrast)
+            self._hull = skin_class.Hull(self._skin.mesh)  # the black outline, in the view in high contrast only
             self.gl.addItem(self._skin)
+            if self.high_contrast:
+                self.gl.addItem(self._hull)
         if not self.uses_opengl:
             self.view.high_contrast = self.high_contrast
         self.view.setMinimumSize(320, 260)
@@ -374,6 +419,7 @@ class Hand3DView(QWidget):
         self.hand = hand
         if self.uses_opengl:
             self._skin.set_mesh(HandMesh(hand, self.high_contrast))
+            self._hull.set_mesh(self._skin.mesh)
         self._fit_camera()
         if self._last is not None:
             self.set_angles(self._last, force=True)
@@ -388,6 +434,11 @@ class Hand3DView(QWidget):
             self.gl.setBackgroundColor(HC_BACKGROUND_RGB if on else BACKGROUND_RGB)
             self._skin.set_high_contrast(on)
             self._skin.set_mesh(HandMesh(self.hand, on))  # its colours: pale grey and white, or skin
+            self._hull.set_mesh(self._skin.mesh)
+            if on:
+                self.gl.addItem(self._hull)
+            else:
+                self.gl.removeItem(self._hull)
         else:
             self.view.high_contrast = on
         if self._last is not None:
@@ -410,6 +461,8 @@ class Hand3DView(QWidget):
             self.view.set_lines(*hand_lines(self.hand, a))
             return
         self._skin.pose(a)
+        if self.high_contrast:
+            self._hull.posed()
 
     def grab_image(self):
         """What the view shows, as a QImage (the GL framebuffer where OpenGL draws it)."""

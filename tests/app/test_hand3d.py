@@ -126,3 +126,56 @@ def test_the_camera_is_fitted_to_the_hands_size():
     _, small = camera_for(hand_from_size(150.0))
     _, large = camera_for(hand_from_size(210.0))
     assert large / small == pytest.approx(210.0 / 150.0, rel=0.05)  # the camera is fitted to the hand's size
+
+
+def _hc_picture_checks(picture: np.ndarray, where: str) -> None:
+    """A high-contrast hand: a white background, a hand in greys (no skin colour), outlined in black."""
+    from app.widgets.hand3d import HC_BACKGROUND_RGB
+
+    corners = np.array([picture[0, 0], picture[0, -1], picture[-1, 0], picture[-1, -1]])
+    np.testing.assert_array_equal(corners, np.tile(HC_BACKGROUND_RGB, (4, 1)))
+    hand = np.any(np.abs(picture - np.array(HC_BACKGROUND_RGB)) > 12.0, axis=2)
+    assert 0.05 < hand.mean() < 0.7, f"{where}: the hand covers {hand.mean():.0%} of the view"
+    pixels = picture[hand]
+    assert np.abs(pixels[:, 0] - pixels[:, 2]).mean() < 6.0, f"{where}: not greys"  # no colour to tell it by
+    black = np.all(pixels < 60.0, axis=1).mean()
+    assert 0.03 < black < 0.5, f"{where}: {black:.1%} of the hand is its black outline"
+
+
+def test_the_high_contrast_hand_is_grey_on_white_outlined_in_black(qtbot, monkeypatch):
+    """In high contrast the GL hand (and the projected one without OpenGL) is drawn on white in greys with a
+    black outline, and back in skin colours on the normal background when it is turned off (looked at:
+    out/screenshots/hand3d-hc-*.png)."""
+    from app.widgets.hand3d import BACKGROUND_RGB, Hand3DView
+    from tests.app.conftest import SCREENSHOTS
+    from tests.app.test_hands import save_hand
+
+    view = Hand3DView(default_hand(side="right"), high_contrast=True)
+    qtbot.addWidget(view)
+    view.resize(420, 360)
+    view.show()
+    qtbot.waitExposed(view)
+    if view.uses_opengl:
+        for name, posture in (("open", np.zeros(20)), ("fist", fist())):
+            view.set_angles(posture, force=True)
+            save_hand(view, f"hand3d-hc-mesh-{name}", qtbot)
+            _hc_picture_checks(_hand_pixels(view.grab_image()), name)
+        view.set_high_contrast(False)
+        save_hand(view, "hand3d-hc-off", qtbot)
+        picture = _hand_pixels(view.grab_image())
+        np.testing.assert_array_equal(picture[0, 0], BACKGROUND_RGB)
+        hand = np.any(np.abs(picture - np.array(BACKGROUND_RGB)) > 12.0, axis=2)
+        assert picture[hand][:, 0].mean() > picture[hand][:, 2].mean() + 30.0  # skin again
+    # The projected fallback, where there is no OpenGL.
+    monkeypatch.setenv("GLOVE_REHAB_NO_GL", "1")
+    flat = Hand3DView(default_hand(side="left"), high_contrast=True)
+    qtbot.addWidget(flat)
+    flat.resize(420, 360)
+    flat.show()
+    qtbot.waitExposed(flat)
+    assert not flat.uses_opengl
+    flat.set_angles(fist(40.0), force=True)
+    image = flat.grab_image()
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    image.save(str(SCREENSHOTS / "hand3d-hc-projected.png"))
+    _hc_picture_checks(_hand_pixels(image), "projected")
