@@ -488,16 +488,17 @@ class ProgressView(QWidget):
             ok = np.isfinite(v)
             if not ok.any():
                 continue
-            colour = look.colour(COLOURS[k % 5])
+            raw = COLOURS[k % 5]
+            colour = look.colour(raw)  # its dark twin in high contrast (the pens take the normal one: look.pen)
             est = estimated.get(label, np.zeros(len(x), bool))[ok]
             # Estimated points hollow (and the legend says so): never a measurement, not by colour alone.
             brushes = [pg.mkBrush("w") if e else pg.mkBrush(colour) for e in est]
             name = joint_label(label) if joint else digit_word(label)
             if est.any():
                 name += f" ({_tr(ESTIMATED_NOTE)})"
-            pen = look.pen(colour, 2, STYLES[k % 5])
+            pen = look.pen(raw, 2, STYLES[k % 5])
             self.trend_plot.plot(x[ok], v[ok], pen=pen, symbol=SYMBOLS[k % 5], symbolSize=look.symbol_size(10),
-                                 symbolBrush=brushes, symbolPen=look.pen(colour, 2), name=name)
+                                 symbolBrush=brushes, symbolPen=look.pen(raw, 2), name=name)
             shown = joint_label(label) if joint else digit_word(label)
             legend.append(f'<span style="color:{colour}">{SYMBOL_MARKS[SYMBOLS[k % 5]]}</span>&nbsp;{shown}')
             any_estimated = any_estimated or bool(est.any())

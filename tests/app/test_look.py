@@ -291,3 +291,36 @@ def test_the_start_page_fits_1280x800_with_a_home_program(make_window, qtbot, db
         f"the start page needs {view.width()}x{view.height()}, the window has {viewport.width()}x{viewport.height()}")
     assert view.weekly_goal.isVisible() and view.start_button.isVisible()
     assert not cut_off(window), cut_off(window)
+
+
+def test_the_trend_in_high_contrast_tells_its_lines_apart_by_style_and_marker(make_window, qtbot, db_path,
+                                                                             settings_path, screenshot,
+                                                                             restore_style):
+    """Five fingers' active range over three sessions in high contrast: dark lines, each its own line style
+    and marker (and its name in the legend under the plot), never its colour alone (out/screenshots/hc100-*)."""
+    from app.plot_look import HC_COLOURS
+    from assessment.storage import Database
+    from tests.app.test_progress import N_SESSIONS, seed_sessions
+
+    seed_sessions(db_path)
+    with Database.open(db_path) as db, db.transaction() as c:  # a week apart: lines between the sessions
+        c.execute("UPDATE sessions SET started_utc = printf('2026-11-%02dT10:00:00+00:00', 7 * id)")
+    settings = keys.open_settings(settings_path)
+    keys.write(settings, keys.UI_HIGH_CONTRAST, 1)
+    settings.sync()
+    window = make_window()
+    qtbot.waitUntil(lambda: window.start_view.patients.count() == 1, timeout=5000)
+    window.start_view.patients.setCurrentRow(0)
+    window.show_view(4)
+    view = window.progress_view
+    qtbot.waitUntil(lambda: view.table.rowCount() == N_SESSIONS, timeout=5000)
+    view.trend_combo.setCurrentIndex(view.trend_combo.findData("arom"))
+    items = view.trend_plot.getPlotItem().listDataItems()
+    assert len(items) == 5
+    looks = {(item.opts["pen"].style(), item.opts["symbol"]) for item in items}
+    assert len(looks) == 5  # no two alike but for their colour
+    colours = [item.opts["pen"].color().name() for item in items]
+    assert set(colours) <= set(HC_COLOURS) and len(set(colours)) == 5  # dark, and each its own
+    assert all(item.opts["pen"].widthF() >= 3.0 for item in items)
+    assert all(word in view.trend_legend.text() for word in ("thumb", "index", "middle", "ring", "little"))
+    screenshot(view, "hc100-5-progress-trend")
