@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QColor, QFont, QFontMetrics, QPen
@@ -156,6 +157,11 @@ def style_axes(plot_item: pg.PlotItem, look: PlotLook) -> None:
         axis._updateLabel()  # noqa: SLF001 - pyqtgraph re-renders the label only through this
         axis.picture = None
         fit_axis_label(axis, look)
+        if axis.orientation in ("bottom", "top"):
+            # pyqtgraph counts 80 % of the name's height, enough at its own 9 pt; at 26 pt the name covered the
+            # values above it. The whole of it, with the values' height at this font.
+            label_h = axis.label.boundingRect().height() if axis.label.isVisible() else 0.0
+            axis.setHeight(int(np.ceil(metrics.height() + axis.style["tickTextOffset"][1] + label_h)))
     viewbox = plot_item.getViewBox()
     previous = getattr(plot_item, "_glove_rehab_fit", None)
     if previous is not None:

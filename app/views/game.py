@@ -172,7 +172,7 @@ class GameView(QWidget):
         self.track.setLabel("bottom", self.tr("time"), units="s")
         self.now_line = pg.InfiniteLine(angle=90)
         self.track.addItem(self.now_line)
-        self.now_text = pg.TextItem(self.tr("now"), anchor=(0.5, 0))
+        self.now_text = pg.TextItem(self.tr("now"), anchor=(-0.1, 0))  # beside the line, not across it
         self.track.addItem(self.now_text)
         self.required_line = pg.InfiniteLine(angle=0)
         self.track.addItem(self.required_line)

@@ -25,6 +25,7 @@ from app.background import run_in_background
 from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
 from app.i18n import number
+from app.style import look_notifier, text_scale_percent
 from app.widgets.hand_choice import HandChoice
 from app.widgets.link_badge import LinkBadge
 from app.widgets.todays_plan import TodaysPlan
@@ -95,6 +96,10 @@ class _TwoLineLabel(QLabel):
     def sizeHint(self) -> QSize:
         hint = super().sizeHint()
         return QSize(hint.width(), max(hint.height(), self.minimumSizeHint().height()))
+
+
+GOAL_PT = 16  # the weekly goal beside the Start button at 100 % text (app.widgets.weekly_goal's size)
+GOAL_ROW_FROM = 150  # text scale (%) from which the goal has a row of its own above the buttons
 
 
 class StartView(QWidget):
@@ -199,9 +204,7 @@ class StartView(QWidget):
         self.start_button = QPushButton(self.tr("Start exercising  ▶"))
         self.start_button.setObjectName("primary")
         self.start_button.clicked.connect(self.go_session)
-        nav = QHBoxLayout()
-        nav.addWidget(self.calibrate_button)
-        nav.addWidget(self.start_button)
+        nav = QGridLayout()
 
         # Today's plan is one band at the top, the width of the page (a line per exercise); under it the
         # two columns: who, and which glove with the hand below it. At 1280 x 800 every line keeps its size.
@@ -225,7 +228,9 @@ class StartView(QWidget):
         # the goal beside it, the boxes' margins and the spacing between them made it scroll by about 80 px.
         self.weekly_goal = WeeklyGoal(ctx)
         self.weekly_goal.goal_label.setAlignment(Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignVCenter)
-        nav.insertWidget(0, self.weekly_goal, 1)
+        self._footer_layout = nav
+        self._place_goal(text_scale_percent(keys.read(ctx.settings, keys.UI_TEXT_SCALE)))
+        look_notifier().changed.connect(self._look_changed)
         self.footer = QWidget()
         self.footer.setObjectName("patient")  # the patient's large text, as on the page above it
         self.footer.setLayout(nav)
@@ -362,6 +367,23 @@ class StartView(QWidget):
         if not gloves and self.ctx.source_kind != "port":
             self.kind_sim.setChecked(True)
         self._glove_choice_changed()
+
+    def _look_changed(self, text_scale: int, _high_contrast: bool) -> None:
+        self._place_goal(text_scale)
+
+    def _place_goal(self, text_scale: int) -> None:
+        """The weekly goal at the text size (``text_scale`` percent) beside the next steps, or from
+        :data:`GOAL_ROW_FROM` on a row of its own above them (beside them it was squeezed to a word a line)."""
+        nav = self._footer_layout
+        for w in (self.weekly_goal, self.calibrate_button, self.start_button):
+            nav.removeWidget(w)
+        label = self.weekly_goal.goal_label
+        label.setStyleSheet(f"font-size: {int(round(GOAL_PT * text_scale / 100.0))}pt;")
+        own_row = text_scale >= GOAL_ROW_FROM
+        nav.addWidget(self.weekly_goal, 0, 0, 1, 3 if own_row else 1)
+        nav.addWidget(self.calibrate_button, 1 if own_row else 0, 1)
+        nav.addWidget(self.start_button, 1 if own_row else 0, 2)
+        nav.setColumnStretch(0, 1)
 
     def _glove_choice_changed(self, *_args) -> None:
         if self.kind_port.isChecked() and self.port_combo.count():
