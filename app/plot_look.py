@@ -39,6 +39,11 @@ HC_COLOURS = tuple(dict.fromkeys(HC_TWINS.values()))
 # styles alone: their names stand at their ends).
 LINE_STYLES = (Qt.PenStyle.SolidLine, Qt.PenStyle.DashLine, Qt.PenStyle.DotLine, Qt.PenStyle.DashDotLine)
 HC_WIDTH_GAIN = 1.5  # high-contrast lines are half as thick again (and at least 2 px)
+# Live curves (redrawn every frame) grow at most to this factor of their 100 % width: Qt's raster engine draws
+# a 1 px line on a fast path and strokes any wider one, 2 curves of 1200 points costing ~1 ms at 1 px, ~20 ms
+# at 2-4 px and ~40 ms at 12 px (measured offscreen: QWidget.render of a PlotWidget). So the exercise's and the game's
+# thick-and-thin curves grow by half at most, keeping their 2:1, and the live view's 1 px curves stay 1 px.
+LIVE_WIDTH_MOST = 1.5
 HC_GRID_ALPHA = 0.45  # of the grid lines (0-1): seen on white, still behind the curves
 
 
@@ -89,22 +94,28 @@ class PlotLook:
             return colour
         return HC_TWINS.get(QColor(colour).name(), HC_FOREGROUND)
 
-    def width(self, width_px: float) -> float:
-        """A line ``width_px`` px wide at 100 % normal, at this text size (and thicker in high contrast), px."""
+    def width(self, width_px: float, most_px: float | None = None) -> float:
+        """A line ``width_px`` px wide at 100 % normal, at this text size (and thicker in high contrast), px, at
+        most ``most_px`` (a curve redrawn every frame: a wide line costs the frame in proportion, see
+        :data:`LIVE_WIDTH_MOST`)."""
         w = width_px * self.scale
-        return max(2.0, w * HC_WIDTH_GAIN) if self.high_contrast else w
+        w = max(2.0, w * HC_WIDTH_GAIN) if self.high_contrast else w
+        return w if most_px is None else min(w, max(most_px, width_px))
 
-    def pen(self, colour: str, width_px: float = 1.0, style: Qt.PenStyle = Qt.PenStyle.SolidLine) -> QPen:
-        """A pen: ``colour`` (see :meth:`colour`), ``width_px`` scaled (:meth:`width`), ``style``."""
-        return pg.mkPen(self.colour(colour), width=self.width(width_px), style=style)
+    def pen(self, colour: str, width_px: float = 1.0, style: Qt.PenStyle = Qt.PenStyle.SolidLine,
+            most_px: float | None = None) -> QPen:
+        """A pen: ``colour`` (see :meth:`colour`), ``width_px`` scaled (:meth:`width`, at most ``most_px``),
+        ``style``."""
+        return pg.mkPen(self.colour(colour), width=self.width(width_px, most_px), style=style)
 
-    def series_pen(self, colour: str, k: int, width_px: float = 1.0, styled: bool = True) -> QPen:
+    def series_pen(self, colour: str, k: int, width_px: float = 1.0, styled: bool = True,
+                   most_px: float | None = None) -> QPen:
         """The pen of the ``k``-th of several curves: in high contrast also the ``k``-th of :data:`LINE_STYLES`
         when ``styled`` (solid for the first), so that neighbours differ in more than colour. ``styled=False``
         keeps a solid pen where a dashed one costs too much to draw every frame (the names at the curves'
         ends tell them apart there)."""
         style = LINE_STYLES[k % len(LINE_STYLES)] if (styled and self.high_contrast) else Qt.PenStyle.SolidLine
-        return self.pen(colour, width_px, style)
+        return self.pen(colour, width_px, style, most_px)
 
     @property
     def grid_alpha(self) -> float:

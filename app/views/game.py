@@ -29,7 +29,7 @@ from app.engine import EngineConfig, StatusSnapshot
 from app.engine.events import RecordingStopped, SessionEnded, SessionStarted
 from app.engine.game_task import GameTask
 from app.i18n import number
-from app.plot_look import PlotLook, style_plot, style_text
+from app.plot_look import LIVE_WIDTH_MOST, PlotLook, style_plot, style_text
 from app.speech import speech_language
 from app.style import look_notifier
 from assessment.games import Difficulty, TargetJudged, judged_joints
@@ -447,7 +447,7 @@ class GameView(QWidget):
         self.now_line.setPen(look.pen("#222222", 3))
         # The required closing: dashed, so that it is not taken for the hand's own (solid) curve.
         self.required_line.setPen(look.pen("#1f5fbf", 2, Qt.PenStyle.DashLine))
-        self.hand_curve.setPen(look.pen("#1f5fbf", 6))
+        self.hand_curve.setPen(look.pen("#1f5fbf", 6, most_px=LIVE_WIDTH_MOST * 6))  # redrawn every frame
         self.hand_dot.setSymbolSize(look.symbol_size(34))
         self.hand_dot.setSymbolBrush(look.colour("#1f5fbf"))
         self.hand_dot.setSymbolPen(pg.mkPen("#ffffff", width=look.width(3)))

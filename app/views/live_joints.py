@@ -271,8 +271,11 @@ class LiveJointsView(QWidget):
             band.setVisible(False)
             self.plot.addItem(band)
             self.bands[name] = band
-            # Solid pens in high contrast too (dashes cost the frame too much): the names tell them apart.
-            curve = _Curve(pen=self.look.series_pen(colour, k, styled=False), name=joint_label(name), antialias=False)
+            # 1 px solid pens at every text size and in high contrast (dark colours there): a wider or dashed
+            # line costs twenty curves' frame tens of ms (app.plot_look.LIVE_WIDTH_MOST); the names at the
+            # curves' ends, bold and large, tell them apart.
+            curve = _Curve(pen=self.look.series_pen(colour, k, styled=False, most_px=1.0), name=joint_label(name),
+                           antialias=False)
             self.plot.addItem(curve)
             self.curves[name] = curve
             label = pg.TextItem(short_label(name), anchor=(0, 0.5))

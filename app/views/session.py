@@ -33,7 +33,7 @@ from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
 from app.engine.events import RecordingStopped, RepetitionDone, SessionEnded, SessionStarted
 from app.engine.guided_task import GuidedSessionTask
-from app.plot_look import PlotLook, style_plot, style_text
+from app.plot_look import LIVE_WIDTH_MOST, PlotLook, style_plot, style_text
 from app.speech import speech_language
 from app.style import look_notifier
 from app.views.cues import SOUNDED_STEPS, headline, summary_lines
@@ -259,7 +259,7 @@ class SessionView(QWidget):
             self._hand_column.setStretchFactor(self.plot, plot_stretch(look))
         for curve, label, (colour, width) in zip((self.fingers_curve, self.thumb_curve), self.curve_labels,
                                                  (("#1f5fbf", 4), ("#a15c00", 2))):
-            curve.setPen(look.pen(colour, width))
+            curve.setPen(look.pen(colour, width, most_px=LIVE_WIDTH_MOST * width))  # redrawn every frame
             style_text(label, look, colour)
 
     def _look_changed(self, text_scale: int, high_contrast: bool) -> None:

@@ -179,6 +179,8 @@ def test_the_plot_look_grows_with_the_text_and_is_black_on_white_in_high_contras
     thin, thick = normal.pen("#1f5fbf", 2), large.pen("#1f5fbf", 2)
     assert thin.widthF() == 2.0 and thick.widthF() == 6.0
     assert PlotLook(200, False).pen("#1f5fbf", 2).widthF() == 4.0
+    # A curve redrawn every frame grows at most to what it is given (a wide line costs the frame in proportion).
+    assert large.width(4, most_px=6) == 6.0 and normal.width(4, most_px=6) == 4.0 and large.width(1, most_px=1) == 1
     # Colours: the app's blue as itself, and black in high contrast; every other colour a dark one, >= 9:1 on white.
     assert thin.color() == QColor("#1f5fbf") and thick.color() == QColor("#000000")
     assert large.background == "#ffffff" and large.foreground == "#000000" and normal.foreground != "#000000"
@@ -211,7 +213,7 @@ def test_the_views_plots_are_drawn_in_the_look_chosen_and_follow_a_change(make_w
                                                                          screenshot, restore_style):
     """Built in high contrast at 150 %, every plot's ticks and axis names are 1.5 times their size, black on
     white, its curves black or dark; the 3D hand is drawn on white. Changed in the settings (apply_style), they
-    follow at once. Screenshots of every view in high contrast at 150 % (hc150-*) to look at."""
+    follow at once (out/screenshots/hc150-3-exercise.png)."""
     from PySide6.QtGui import QColor
 
     from app.plot_look import AXIS_LABEL_PT, HC_COLOURS, TICK_PT
@@ -251,8 +253,12 @@ def test_the_views_plots_are_drawn_in_the_look_chosen_and_follow_a_change(make_w
     labels = window.session_view.curve_labels
     assert labels[0].textItem.font().pointSize() == round(1.5 * 13) and labels[0].color == QColor("#000000")
     assert not window.session_view.plot.getPlotItem().legend.isVisible()  # from 150 %: the names at the ends
-    problems = look_at_every_view(window, qtbot, screenshot, "hc150")
-    assert not any(problems.values()), problems
+    screen = window.screen().availableGeometry()
+    window.resize(screen.width(), screen.height())  # as look_at_every_view: the patient's whole screen
+    window.show_view(2)
+    qtbot.wait(50)
+    screenshot(window, "hc150-3-exercise")  # every view at 200 %: test_every_view_fits_at_200_percent_text_...
+    assert not cut_off(window), cut_off(window)
     # The patient turns high contrast off and the text back to 100 %: the plots follow without a restart.
     apply_style(QApplication.instance(), 100, False)
     check(TICK_PT, AXIS_LABEL_PT, False)
