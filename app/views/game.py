@@ -176,7 +176,7 @@ class GameView(QWidget):
         self.track.addItem(self.now_text)
         self.required_line = pg.InfiniteLine(angle=0)
         self.track.addItem(self.required_line)
-        self.required_text = pg.TextItem(self.tr("close to here"), anchor=(1, 1))
+        self.required_text = pg.TextItem(self.tr("close to here"), anchor=(1, 1.15))  # clear above its line
         self.track.addItem(self.required_text)
         self.hand_curve = self.track.plot()
         self.hand_curve.setClipToView(True)
