@@ -250,6 +250,14 @@ def test_the_views_plots_are_drawn_in_the_look_chosen_and_follow_a_change(make_w
             assert (view.hand_view.background_rgb() == HC_BACKGROUND_RGB) == hc
 
     check(round(1.5 * TICK_PT), round(1.5 * AXIS_LABEL_PT), True)
+    start = window.start_view
+
+    def goal_row() -> tuple[int, int]:  # (row, column span) of the weekly goal under the start page
+        nav = start._footer_layout
+        row, _col, _rows, cols = nav.getItemPosition(nav.indexOf(start.weekly_goal))
+        return row, cols
+
+    assert goal_row() == (0, 3) and nav_row(start) == 1  # at 150 %: a row of its own above the next steps
     labels = window.session_view.curve_labels
     assert labels[0].textItem.font().pointSize() == round(1.5 * 13) and labels[0].color == QColor("#000000")
     assert not window.session_view.plot.getPlotItem().legend.isVisible()  # from 150 %: the names at the ends
@@ -264,6 +272,13 @@ def test_the_views_plots_are_drawn_in_the_look_chosen_and_follow_a_change(make_w
     check(TICK_PT, AXIS_LABEL_PT, False)
     assert window.session_view.plot.getPlotItem().legend.isVisible()
     assert window.session_view.curve_labels[0].color == QColor("#1f5fbf")
+    assert goal_row() == (0, 1) and nav_row(start) == 0  # beside the next steps again
+
+
+def nav_row(start) -> int:
+    """The row of the start page's Start button under the page."""
+    nav = start._footer_layout
+    return nav.getItemPosition(nav.indexOf(start.start_button))[0]
 
 
 def test_the_start_page_fits_1280x800_with_a_home_program(make_window, qtbot, db_path, screenshot):
