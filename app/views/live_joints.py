@@ -139,6 +139,7 @@ class LiveJointsView(QWidget):
         super().__init__(parent)
         self.title = self.tr("Live joints")
         self.ctx = ctx
+        self.look = PlotLook.from_settings(ctx.settings)  # the patient's text size and contrast (app.plot_look)
         self.joint_list = QListWidget()
         self.joint_list.setAccessibleName(self.tr("joints to plot"))
         chosen = set(keys.read(ctx.settings, keys.LIVE_JOINTS))
@@ -158,7 +159,7 @@ class LiveJointsView(QWidget):
                 item.setCheckState(Qt.CheckState.Checked if name in chosen else Qt.CheckState.Unchecked)
                 self.joint_list.addItem(item)
         self.joint_list.itemChanged.connect(self._joints_changed)
-        self.joint_list.setMaximumWidth(300)
+        self._size_joint_list()
         self.window_combo = QComboBox()
         for w in WINDOWS_S:
             self.window_combo.addItem(self.tr("last {seconds} s").format(seconds=f"{w:.0f}"), w)
@@ -169,8 +170,8 @@ class LiveJointsView(QWidget):
         ctx.engine.started.connect(self._update_button)
         ctx.engine.stopped.connect(lambda _r: self._update_button())
         self.message = QLabel("")
+        self.message.setWordWrap(True)  # on two lines rather than the page scrolling sideways at 200 % text
         self.plot = pg.PlotWidget()
-        self.look = PlotLook.from_settings(ctx.settings)  # the patient's text size and contrast (app.plot_look)
         self.plot.setLabel("left", self.tr("angle"), units="°")
         self.plot.setLabel("bottom", self.tr("time before now"), units="s")
         # No clipping to the view: the data handed over are the window shown, and pyqtgraph's clipping
@@ -208,9 +209,18 @@ class LiveJointsView(QWidget):
     def _look_changed(self, text_scale: int, high_contrast: bool) -> None:
         """The patient changed the text size or the contrast: the plot and its curves drawn anew in it."""
         self.look = PlotLook(text_scale, high_contrast)
+        self._size_joint_list()
         style_plot(self.plot, self.look, grid=(True, True))
         self._rebuild_curves()
         self._reset_y()
+
+    def _size_joint_list(self) -> None:
+        """The joint list as wide as its longest name at the window's text size (at 200 % it was squeezed to a
+        few letters a name), at most 300 px times the text scale."""
+        widest = self.joint_list.sizeHintForColumn(0) + 2 * self.joint_list.frameWidth()
+        scroll_bar = self.joint_list.verticalScrollBar().sizeHint().width()
+        self.joint_list.setMaximumWidth(int(300 * self.look.scale))
+        self.joint_list.setMinimumWidth(min(widest + scroll_bar + 8, int(300 * self.look.scale)))
 
     def _manual_y(self, *_args) -> None:
         self._auto_y = False
@@ -280,6 +290,7 @@ class LiveJointsView(QWidget):
             self.curves[name] = curve
             label = pg.TextItem(short_label(name), anchor=(0, 0.5))
             style_text(label, self.look, colour)
+            label.setVisible(False)  # until its curve has an end to stand at (place_labels)
             label.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)  # moved every frame, not re-made
             self.plot.addItem(label)
             self.labels[name] = label
