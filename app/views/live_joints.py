@@ -45,6 +45,8 @@ from PySide6.QtWidgets import (
 from app import settings as keys
 from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
+from app.plot_look import PlotLook, style_plot, style_text
+from app.style import look_notifier
 from app.widgets.curve_labels import place_labels
 from glove.hand_model.joints import DIGIT_JOINTS, DIGITS, JOINT_INDEX, JOINT_NAMES
 from glove.solver.uncertainty import is_estimated
@@ -137,6 +139,7 @@ class LiveJointsView(QWidget):
         super().__init__(parent)
         self.title = self.tr("Live joints")
         self.ctx = ctx
+        self.look = PlotLook.from_settings(ctx.settings)  # the patient's text size and contrast (app.plot_look)
         self.joint_list = QListWidget()
         self.joint_list.setAccessibleName(self.tr("joints to plot"))
         chosen = set(keys.read(ctx.settings, keys.LIVE_JOINTS))
@@ -156,7 +159,7 @@ class LiveJointsView(QWidget):
                 item.setCheckState(Qt.CheckState.Checked if name in chosen else Qt.CheckState.Unchecked)
                 self.joint_list.addItem(item)
         self.joint_list.itemChanged.connect(self._joints_changed)
-        self.joint_list.setMaximumWidth(300)
+        self._size_joint_list()
         self.window_combo = QComboBox()
         for w in WINDOWS_S:
             self.window_combo.addItem(self.tr("last {seconds} s").format(seconds=f"{w:.0f}"), w)
@@ -167,11 +170,10 @@ class LiveJointsView(QWidget):
         ctx.engine.started.connect(self._update_button)
         ctx.engine.stopped.connect(lambda _r: self._update_button())
         self.message = QLabel("")
+        self.message.setWordWrap(True)  # on two lines rather than the page scrolling sideways at 200 % text
         self.plot = pg.PlotWidget()
-        self.plot.setBackground("w")
         self.plot.setLabel("left", self.tr("angle"), units="°")
         self.plot.setLabel("bottom", self.tr("time before now"), units="s")
-        self.plot.showGrid(x=True, y=True, alpha=0.2)
         # No clipping to the view: the data handed over are the window shown, and pyqtgraph's clipping
         # ignores the curves' shift (setPos), so it would cut what is shown.
         self.plot.setClipToView(False)
@@ -179,6 +181,8 @@ class LiveJointsView(QWidget):
         self.plot.addLegend(offset=(10, 5))
         # Redrawn from a picture unless an entry changes (the curves under it change on every frame).
         self.plot.getPlotItem().legend.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
+        style_plot(self.plot, self.look, grid=(True, True))
+        look_notifier().changed.connect(self._look_changed)
         self.plot.setMouseEnabled(x=False, y=True)
         self.plot.enableAutoRange(x=False, y=False)
         self._y_range: tuple[float, float] | None = None
@@ -201,6 +205,22 @@ class LiveJointsView(QWidget):
         self._last_written = -1
         self._fix_x()
         self._rebuild_curves()
+
+    def _look_changed(self, text_scale: int, high_contrast: bool) -> None:
+        """The patient changed the text size or the contrast: the plot and its curves drawn anew in it."""
+        self.look = PlotLook(text_scale, high_contrast)
+        self._size_joint_list()
+        style_plot(self.plot, self.look, grid=(True, True))
+        self._rebuild_curves()
+        self._reset_y()
+
+    def _size_joint_list(self) -> None:
+        """The joint list as wide as its longest name at the window's text size (at 200 % it was squeezed to a
+        few letters a name), at most 300 px times the text scale."""
+        widest = self.joint_list.sizeHintForColumn(0) + 2 * self.joint_list.frameWidth()
+        scroll_bar = self.joint_list.verticalScrollBar().sizeHint().width()
+        self.joint_list.setMaximumWidth(int(300 * self.look.scale))
+        self.joint_list.setMinimumWidth(min(widest + scroll_bar + 8, int(300 * self.look.scale)))
 
     def _manual_y(self, *_args) -> None:
         self._auto_y = False
@@ -254,17 +274,23 @@ class LiveJointsView(QWidget):
         self.curves, self.labels, self.bands, self.estimated = {}, {}, {}, {}
         for k, name in enumerate(self.selected()):
             colour = COLOURS[k % len(COLOURS)]
-            band_colour = pg.mkColor(colour)
+            band_colour = pg.mkColor(self.look.colour(colour))
             band_colour.setAlpha(BAND_ALPHA)
             band = pg.PlotCurveItem(pen=pg.mkPen(None), brush=pg.mkBrush(band_colour), fillLevel="enclosed",
                                     antialias=False)
             band.setVisible(False)
             self.plot.addItem(band)
             self.bands[name] = band
-            curve = _Curve(pen=pg.mkPen(colour, width=1), name=joint_label(name), antialias=False)
+            # 1 px solid pens at every text size and in high contrast (dark colours there): a wider or dashed
+            # line costs twenty curves' frame tens of ms (app.plot_look.LIVE_WIDTH_MOST); the names at the
+            # curves' ends, bold and large, tell them apart.
+            curve = _Curve(pen=self.look.series_pen(colour, k, styled=False, most_px=1.0), name=joint_label(name),
+                           antialias=False)
             self.plot.addItem(curve)
             self.curves[name] = curve
-            label = pg.TextItem(short_label(name), color=colour, anchor=(0, 0.5))
+            label = pg.TextItem(short_label(name), anchor=(0, 0.5))
+            style_text(label, self.look, colour)
+            label.setVisible(False)  # until its curve has an end to stand at (place_labels)
             label.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)  # moved every frame, not re-made
             self.plot.addItem(label)
             self.labels[name] = label

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from PySide6.QtCore import QCoreApplication, Qt, Signal
+from PySide6.QtCore import QCoreApplication, QSize, Qt, Signal
 from PySide6.QtWidgets import (
     QButtonGroup,
     QComboBox,
@@ -26,6 +26,7 @@ from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
 from app.i18n import message as translated
 from app.i18n import number
+from app.style import look_notifier, text_scale_percent
 from app.widgets.hand_choice import HandChoice
 from app.widgets.link_badge import LinkBadge
 from app.widgets.todays_plan import TodaysPlan
@@ -66,6 +67,42 @@ def parse_hand_length(text: str) -> float | None:
                 value=f"{value:g}", lo=f"{lo:.0f}", hi=f"{hi:.0f}")) from None
 
 
+class _FittingLayout(QVBoxLayout):
+    """The page's layout, whose height for a width is its *least* height for it: each wrapped label the lines
+    its text needs there, every other part its minimum height. The window's scroll area sizes the page by it;
+    the usual height for width (every part's preferred height: the patient list's ten rows) scrolled the page
+    at 1280 x 800."""
+
+    _inside = False  # Qt's least height for width asks for the height for width first: that one is Qt's own
+
+    def heightForWidth(self, width: int) -> int:
+        if self._inside:
+            return super().heightForWidth(width)
+        self._inside = True
+        try:
+            return super().minimumHeightForWidth(width)
+        finally:
+            self._inside = False
+
+
+class _TwoLineLabel(QLabel):
+    """A wrapped label at least two lines of its font high, whatever font the style sheet gives it later (the
+    patient's size): a grid does not ask a wrapped label for its height at the width it gives it. A minimum
+    height taken from the font at construction was the 13 pt font's, before the page's 18 pt."""
+
+    def minimumSizeHint(self) -> QSize:
+        hint = super().minimumSizeHint()
+        return QSize(hint.width(), max(hint.height(), 2 * self.fontMetrics().lineSpacing() + 4))
+
+    def sizeHint(self) -> QSize:
+        hint = super().sizeHint()
+        return QSize(hint.width(), max(hint.height(), self.minimumSizeHint().height()))
+
+
+GOAL_PT = 16  # the weekly goal beside the Start button at 100 % text (app.widgets.weekly_goal's size)
+GOAL_ROW_FROM = 150  # text scale (%) from which the goal has a row of its own above the buttons
+
+
 class StartView(QWidget):
     """Patient and glove. Emits :attr:`go_session` when the user asks to start exercising."""
 
@@ -78,8 +115,6 @@ class StartView(QWidget):
         self.title = self.tr("Start")
         self.ctx = ctx
         self.setObjectName("patient")
-        heading = QLabel(self.tr("Welcome to Glove Rehab"))
-        heading.setObjectName("heading")
 
         # --- patient ---
         self.patients = QListWidget()
@@ -136,10 +171,8 @@ class StartView(QWidget):
         self.sim_layout.addItem(self.tr("12 sensors (full)"), "full")
         self.sim_layout.addItem(self.tr("6 sensors (reduced)"), "reduced")
         self.sim_layout.setAccessibleName(self.tr("simulated glove layout"))
-        self.detect_label = QLabel("")
+        self.detect_label = _TwoLineLabel("")
         self.detect_label.setWordWrap(True)
-        # Room for two lines: a grid does not ask a wrapped label for its height at the width it gives it.
-        self.detect_label.setMinimumHeight(2 * self.detect_label.fontMetrics().lineSpacing() + 4)
         gl.addWidget(self.kind_auto, 0, 0, 1, 3)
         gl.addWidget(self.kind_port, 1, 0)
         gl.addWidget(self.port_combo, 1, 1)
@@ -172,34 +205,42 @@ class StartView(QWidget):
         self.start_button = QPushButton(self.tr("Start exercising  ▶"))
         self.start_button.setObjectName("primary")
         self.start_button.clicked.connect(self.go_session)
-        nav = QHBoxLayout()
-        nav.addStretch(1)
-        nav.addWidget(self.calibrate_button)
-        nav.addWidget(self.start_button)
+        nav = QGridLayout()
 
-        # Today's plan is one band under the heading, the width of the page (a line per exercise); under it the
+        # Today's plan is one band at the top, the width of the page (a line per exercise); under it the
         # two columns: who, and which glove with the hand below it. At 1280 x 800 every line keeps its size.
         self.todays_plan = TodaysPlan(ctx)  # the home program: today's exercises, and its editor
         cols = QHBoxLayout()
         cols.addWidget(pbox, 2)
         right = QVBoxLayout()
+        right.setSpacing(2)
         right.addWidget(gbox, 1)
         right.addWidget(self.hand_choice)
         cols.addLayout(right, 3)
-        layout = QVBoxLayout(self)
-        layout.setContentsMargins(4, 4, 4, 4)  # the page's width is the window's: no margin to spare
-        top = QHBoxLayout()  # the heading, and beside it the weekly goal and streak
-        top.addWidget(heading)
-        self.weekly_goal = WeeklyGoal(ctx)
-        top.addWidget(self.weekly_goal, 1)
-        layout.addLayout(top)
+        layout = _FittingLayout(self)
+        layout.setContentsMargins(4, 2, 4, 2)  # the page's width is the window's: no margin to spare
+        layout.setSpacing(2)
         layout.addWidget(self.todays_plan)
         layout.addLayout(cols, 1)
         # The next steps stay in sight under the page (the main window puts this footer below the view's
-        # scroll area): a page taller than the window scrolls, its Start button does not.
+        # scroll area): a page taller than the window scrolls, its Start button does not. The weekly goal and
+        # streak stand beside them, always in view. At 1280 x 800 with a home program the page then fits without
+        # scrolling at 100 % text: the row of a heading ("Welcome to Glove Rehab", the nav names the page) and
+        # the goal beside it, the boxes' margins and the spacing between them made it scroll by about 80 px.
+        self.weekly_goal = WeeklyGoal(ctx)
+        self.weekly_goal.goal_label.setAlignment(Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignVCenter)
+        self._footer_layout = nav
+        self._place_goal(text_scale_percent(keys.read(ctx.settings, keys.UI_TEXT_SCALE)))
+        look_notifier().changed.connect(self._look_changed)
         self.footer = QWidget()
         self.footer.setObjectName("patient")  # the patient's large text, as on the page above it
         self.footer.setLayout(nav)
+        nav.setContentsMargins(4, 2, 4, 2)
+        # The boxes' own margins, thin: their titles and rows are tall already at the patient's size.
+        for box in (self.todays_plan, pbox, self.hand_choice):
+            m = box.layout().contentsMargins()
+            box.layout().setContentsMargins(m.left(), 1, m.right(), 2)
+        self.todays_plan.layout().setVerticalSpacing(2)
         layout.addWidget(self.footer)  # taken out by the main window (app.main_window.scrolling)
         self.setTabOrder(self.patients, self.new_name)
         self.setTabOrder(self.new_name, self.hand_length)
@@ -327,6 +368,23 @@ class StartView(QWidget):
         if not gloves and self.ctx.source_kind != "port":
             self.kind_sim.setChecked(True)
         self._glove_choice_changed()
+
+    def _look_changed(self, text_scale: int, _high_contrast: bool) -> None:
+        self._place_goal(text_scale)
+
+    def _place_goal(self, text_scale: int) -> None:
+        """The weekly goal at the text size (``text_scale`` percent) beside the next steps, or from
+        :data:`GOAL_ROW_FROM` on a row of its own above them (beside them it was squeezed to a word a line)."""
+        nav = self._footer_layout
+        for w in (self.weekly_goal, self.calibrate_button, self.start_button):
+            nav.removeWidget(w)
+        label = self.weekly_goal.goal_label
+        label.setStyleSheet(f"font-size: {int(round(GOAL_PT * text_scale / 100.0))}pt;")
+        own_row = text_scale >= GOAL_ROW_FROM
+        nav.addWidget(self.weekly_goal, 0, 0, 1, 3 if own_row else 1)
+        nav.addWidget(self.calibrate_button, 1 if own_row else 0, 1)
+        nav.addWidget(self.start_button, 1 if own_row else 0, 2)
+        nav.setColumnStretch(0, 1)
 
     def _glove_choice_changed(self, *_args) -> None:
         if self.kind_port.isChecked() and self.port_combo.count():
