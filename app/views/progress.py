@@ -529,7 +529,8 @@ class ProgressView(QWidget):
             norm.label.setFont(look.font(TICK_PT))
             self.trend_plot.addItem(norm)
             legend.append(f'<span style="color:{look.colour(NORM_COLOUR)}">- -</span>&nbsp;'
-                          + self.tr("normal arc {deg}°").format(deg=number(arc, 0)) + f" ({describe_norm_source(jn.source)})")
+                          + self.tr("normal arc {deg}°").format(deg=number(arc, 0))
+                          + f" ({describe_norm_source(jn.source)})")
             top = max(top, arc)
         elif key == "arom" and joint is not None:
             legend.append(self.tr("no published norm for this joint"))
