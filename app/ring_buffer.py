@@ -4,6 +4,11 @@ The worker thread appends chunks as the pipeline finishes them; the GUI copies t
 own timer. Neither waits on the other for longer than a copy: one lock guards the arrays, and readers get
 copies, never views into memory the writer is about to overwrite.
 
+A reader may ask for the rows up to a time (:meth:`RingBuffer.rows_until`, then ``end=`` of
+:meth:`RingBuffer.latest`): the window's display clock (:mod:`app.engine.display_clock`) paces the samples
+out at the wall clock's rate while the writer delivers them a chunk at a time. Reading never changes what
+is held.
+
 Each row may carry its standard deviations beside its values (joint angles and ``angles_sd_rad``), written
 and read under the same lock, so a reader never pairs one chunk's values with another chunk's SDs; a row
 written without them reads back NaN ("not known").
@@ -11,6 +16,7 @@ written without them reads back NaN ("not known").
 
 from __future__ import annotations
 
+import bisect
 import threading
 
 import numpy as np
@@ -74,23 +80,37 @@ class RingBuffer:
                 self._sd[:rest] = d[first:]
             self._written += skipped + t.size
 
-    def latest(self, n: int | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """Copies of the last ``n`` rows (all held when None), oldest first: ``(t (m,), values (m, width))``."""
+    def rows_until(self, t_s: float) -> int:
+        """The count of rows ever written up to the newest one at or before time ``t_s`` (s): the ``end`` to
+        pass to :meth:`latest` for the rows a display clock has reached. Rows are in time order."""
         with self._lock:
             held = min(self._written, self.capacity)
-            m = held if n is None else max(0, min(int(n), held))
-            end = self._written % self.capacity
-            idx = (np.arange(end - m, end)) % self.capacity
-            return self._t[idx].copy(), self._v[idx].copy()
+            first = self._written - held
+            # Rows already overwritten count as before ``t_s``; among the held ones, a bisection on time.
+            k = bisect.bisect_right(range(held), float(t_s), key=lambda i: self._t[(first + i) % self.capacity])
+            return first + k
 
-    def latest_with_sd(self, n: int | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _index(self, n: int | None, end: int | None) -> np.ndarray:
+        """Buffer indices of the ``n`` rows (all held when None) before row ``end`` (the newest when None),
+        oldest first; under the lock."""
+        end = self._written if end is None else max(self._written - self.capacity, min(int(end), self._written))
+        held = end - max(0, self._written - self.capacity)
+        m = held if n is None else max(0, min(int(n), held))
+        return np.arange(end - m, end) % self.capacity
+
+    def latest(self, n: int | None = None, end: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Copies of the last ``n`` rows (all held when None) before row ``end`` (a count of rows ever written,
+        :meth:`rows_until`; the newest when None), oldest first: ``(t (m,), values (m, width))``."""
+        with self._lock:
+            idx = self._index(n, end)
+            return self._t[idx], self._v[idx]  # fancy indexing copies
+
+    def latest_with_sd(self, n: int | None = None, end: int | None = None
+                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """As :meth:`latest`, with the rows' SDs: ``(t (m,), values (m, width), sd (m, width))``."""
         with self._lock:
-            held = min(self._written, self.capacity)
-            m = held if n is None else max(0, min(int(n), held))
-            end = self._written % self.capacity
-            idx = (np.arange(end - m, end)) % self.capacity
-            return self._t[idx].copy(), self._v[idx].copy(), self._sd[idx].copy()
+            idx = self._index(n, end)
+            return self._t[idx], self._v[idx], self._sd[idx]
 
     def last(self) -> tuple[float, np.ndarray] | None:
         """The newest row, or None when empty."""

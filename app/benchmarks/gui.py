@@ -78,7 +78,7 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
     if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
         os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
     from PySide6.QtCore import QCoreApplication, QElapsedTimer, QEvent, QEventLoop, QObject, QTimer
-    from PySide6.QtWidgets import QApplication
+    from PySide6.QtWidgets import QApplication, QWidget
 
     from app.context import AppContext
     from app.gui import prepare_qt
@@ -111,7 +111,7 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
         window.show()
         ctx.set_patient(pid, PATIENT if sessions else "Benchmark")
         results["frame_timer_hz"] = 1000.0 / max(1, window.timer.interval())
-        frames = {"n": 0, "painted": 0}
+        frames = {"n": 0, "painted": 0, "hand": 0}
         original = window.refresh
 
         def counted_refresh():
@@ -121,14 +121,31 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
         window.timer.timeout.disconnect()
         window.timer.timeout.connect(counted_refresh)
 
+        paint_clock = QElapsedTimer()
+        paint_clock.start()
+        passes = {"window": -1, "hand": -1}
+
         class RepaintCounter(QObject):
-            def eventFilter(self, _obj, event):
+            """Counts the pictures that reached the screen: the update requests of the window and of its
+            native children (the 3D hand's GL container makes its neighbours native windows, which get
+            their own), those of one pass of the event loop (the same millisecond) counted once; the 3D
+            hand's own GL window apart."""
+
+            def eventFilter(self, obj, event):
                 if event.type() == QEvent.Type.UpdateRequest:
-                    frames["painted"] += 1
+                    now = paint_clock.elapsed()
+                    if isinstance(obj, QWidget) and obj.window() is window:
+                        if now != passes["window"]:
+                            frames["painted"] += 1
+                        passes["window"] = now
+                    elif type(obj).__name__ == "HandGLWindow":
+                        if now != passes["hand"]:
+                            frames["hand"] += 1
+                        passes["hand"] = now
                 return False
 
         counter = RepaintCounter()
-        window.installEventFilter(counter)  # a top-level widget gets the update requests of its repaints
+        app.installEventFilter(counter)
 
         def wait_for_angles(loop: QEventLoop) -> None:
             # The reference pose takes its seconds before joint angles flow.
@@ -156,7 +173,7 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
             probe_timer = QTimer()
             probe_timer.setInterval(PROBE_MS)
             probe_timer.timeout.connect(probe)
-            frames["n"], frames["painted"] = 0, 0
+            frames["n"], frames["painted"], frames["hand"] = 0, 0, 0
             written0 = ctx.engine.angles.written
             t0, cpu0 = time.monotonic(), time.thread_time()
             probe_timer.start()
@@ -168,6 +185,7 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
             results["views"][name] = {
                 "frame_cost_ms": cost[0], "frame_cost_p95_ms": cost[1],
                 "fps": frames["n"] / elapsed, "repaints_per_s": frames["painted"] / elapsed,
+                "hand_repaints_per_s": frames["hand"] / elapsed,
                 "worst_stall_ms": max(0.0, worst["gap_ms"]),
                 "stall_p99_ms": max(0.0, float(statistics.quantiles(gaps, n=100)[98])) if len(gaps) > 1 else 0.0,
                 "gui_cpu_percent": 100.0 * cpu / elapsed,
@@ -193,6 +211,7 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
         run_view("guided_session", session)
         results["hand3d_frame_ms"] = hand_frame_ms(window.session_view.hand_view)
         results["view_switch"] = measure_view_switches(app, window)
+        app.removeEventFilter(counter)
         window.close()
         # Gone before its context and database folder are (and before a caller's QApplication is).
         window.deleteLater()
@@ -212,18 +231,26 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
 
 
 def frame_cost_ms(window, frames: int = FRAME_COST_FRAMES) -> tuple[float, float]:
-    """(median, 95th percentile) GUI-thread CPU ms of one full redraw of the window's view and the repaint
-    it causes (the events it posted processed), the frame timer held meanwhile."""
+    """(median, 95th percentile) GUI-thread CPU ms of one frame of the window's view that shows new samples
+    and the repaint it causes (the events it posted processed), the frame timer held meanwhile.
+
+    A tree whose engine paces the display (``Engine.shown_rows``) is measured on its real frames: a frame's
+    time apart (not measured), each frame draws the samples the display clock reached. An older tree
+    redrew the whole window from the ring buffer on every frame with a new sample, so it is made to do so
+    each time (its ``_last_written`` forgotten)."""
     import numpy as np
     from PySide6.QtWidgets import QApplication
 
     app = QApplication.instance()
     view = window.current_view()
+    paced = hasattr(window.ctx.engine, "shown_rows")
     window.timer.stop()
     costs = []
     try:
         for _ in range(frames):
-            if hasattr(view, "_last_written"):
+            if paced:
+                time.sleep(1.0 / TARGET_FPS)  # a frame's worth of samples comes due
+            elif hasattr(view, "_last_written"):
                 view._last_written = -1  # redraw from the ring buffer even when no sample came since the last frame
             c0 = time.thread_time()
             window.refresh()
@@ -313,6 +340,8 @@ def measure_against(rev: str, seconds: float, layout: str, gather_ms: float | No
 
 def _row(name: str, x: dict) -> str:
     repaints = f" ({x['repaints_per_s']:4.1f} repaints/s)" if "repaints_per_s" in x else ""
+    if x.get("hand_repaints_per_s"):
+        repaints += f" (3D hand {x['hand_repaints_per_s']:4.1f}/s)"
     p99 = f" (p99 {x['stall_p99_ms']:4.1f})" if "stall_p99_ms" in x else ""
     return (f"  {name:<16} {x['fps']:5.1f} frames/s{repaints}   worst stall {x['worst_stall_ms']:5.1f} ms{p99}   "
             f"GUI thread {x['gui_cpu_percent']:5.1f} % of a core   {x['samples_per_s']:5.1f} joint samples/s   "

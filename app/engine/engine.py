@@ -11,6 +11,7 @@ from dataclasses import replace
 
 from PySide6.QtCore import QObject, QThread, Signal
 
+from app.engine.display_clock import DisplayClock
 from app.engine.status import EngineStatus
 from app.engine.tasks import EngineTask
 from app.engine.worker import EngineConfig, EngineWorker
@@ -32,7 +33,11 @@ class Engine(QObject):
 
     def __init__(self, parent: QObject | None = None, rate_hz: float = 100.0):
         super().__init__(parent)
+        self.rate_hz = float(rate_hz)
         self.angles = RingBuffer(int(ANGLE_HISTORY_S * rate_hz), 20)
+        # The sample time the window draws up to, paced at the wall clock's rate (one chunk behind the newest
+        # sample), so that the window has a new picture on every frame whatever the chunk (display only).
+        self.display = DisplayClock()
         self.status = EngineStatus()
         self._thread: QThread | None = None
         self._worker: EngineWorker | None = None
@@ -57,6 +62,8 @@ class Engine(QObject):
         self.task = task or EngineTask()
         if self.gather_s is not None:
             config = replace(config, gather_s=self.gather_s)
+        # A chunk and one sample behind: the next chunk is due before the clock reaches this one's end.
+        self.display.reset(lag_s=config.gather_s + 1.0 / self.rate_hz)
         thread = QThread()
         thread.setObjectName(f"engine-{self.task.name}")
         worker = EngineWorker(config, self.task, self.angles, self.status)
@@ -74,6 +81,14 @@ class Engine(QObject):
         self._thread, self._worker = thread, worker
         thread.start()
         self.started.emit()
+
+    def shown_rows(self) -> int:
+        """The count of rows of :attr:`angles` the window draws on this frame (``end`` of
+        :meth:`RingBuffer.latest`): those the display clock has reached while streaming, all once stopped.
+        Call it once per frame; it never changes what the buffer holds."""
+        last = self.angles.last()
+        t = self.display.at(None if last is None else last[0], streaming=self.running)
+        return 0 if t is None else self.angles.rows_until(t)
 
     def _on_worker_finished(self, thread: QThread, reason: str) -> None:
         if thread is self._thread:

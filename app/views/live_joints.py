@@ -1,27 +1,30 @@
 """Live joints: any of the 20 joints over a scrolling window, in degrees, from the ring buffer.
 
-Drawing is bounded whatever the stream: the timer copies only the window shown (so nothing is left to clip
-to the view), the curves are thinned to one lowest and one highest sample per pixel column
-(:func:`peak_decimate`, all joints in one numpy pass, the extremes of a fast movement kept), and nothing is
-drawn when no new sample came. Each curve is a bare ``PlotCurveItem`` (a ``PlotDataItem``'s own downsampling
-and bookkeeping cost more than its drawing, twenty times a frame), and the scene keeps no spatial index
-(every curve's bounds change on every frame, so an index is rebuilt, never used). With 20 curves pyqtgraph's
-own auto-range (the bounds of every curve, every frame) cost more than the drawing, so the vertical range is
-set here from the samples already in hand, in steps of 10 degrees so that it does not twitch; the finite
-check is skipped when the window holds no missing sample.
+Drawing is bounded whatever the stream. The timer draws the samples the engine's display clock has reached
+(:meth:`app.engine.engine.Engine.shown_rows`: one or two new ones a frame at 100 Hz, paced at the wall
+clock's rate, while the engine delivers them 40 ms at a time), so the picture moves on every frame. The
+curves and their bands are not redrawn in full each frame: they live in one picture of the plot's own pixels
+that scrolls (:class:`app.widgets.scrolling_traces.ScrollingTraces`): each frame shifts it by the pixels
+the newest sample moved and draws only the new segments; the whole window is drawn again (thinned to a
+lowest and a highest sample per pixel column, :func:`peak_decimate`) only when the picture's geometry
+changes (size, ranges, joints, a band shown). The curve and band items hold the pens, the brushes and the
+legend's entries and stay empty. The scene keeps no spatial index (the picture and the labels move every
+frame, so an index is rebuilt, never used). The vertical range is set here from the samples already in
+hand (pyqtgraph's auto-range would bound every curve every frame), in steps of 10 degrees so that it does
+not twitch (each step redraws the picture).
 
-The time axis stands still: it reads seconds before now (0 at the right, the newest sample), and each curve
-and band is drawn shifted by the newest sample's time (``setPos``) while its data keep their own times.
-A scrolling axis re-made its ticks, its grid and their texts on every frame, a third of the frame's cost
+The time axis stands still: it reads seconds before now (0 at the right, the newest sample shown). A
+scrolling axis re-made its ticks, its grid and their texts on every frame, a third of the frame's cost
 under software rendering; the legend is drawn from a cached picture for the same reason. The names at the
 curves' ends are spread apart vertically where they would overlap (:mod:`app.widgets.curve_labels`).
 
 Every joint angle comes with its standard deviation (``angles_sd_rad``, carried by the ring buffer). A joint
 whose SD over the window shown (its median) exceeds :data:`glove.solver.uncertainty.ESTIMATED_SD_RAD` is an
 estimate, not a measurement: its curve is drawn inside a band of +/- 1 SD and its name, at the curve's end
-and in the legend, says "estimated" (never the colour alone). The band is one filled polygon per joint,
-thinned to at most :data:`BAND_POINTS` points a side (an SD changes slowly; the curve itself keeps every
-sample), so that estimated joints cost the frame little more than measured ones.
+and in the legend, says "estimated" (never the colour alone).
+
+What is drawn is read from the ring buffer's copies: the display's pacing and thinning never change what
+is recorded or stored.
 """
 
 from __future__ import annotations
@@ -46,6 +49,7 @@ from app import settings as keys
 from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
 from app.widgets.curve_labels import place_labels
+from app.widgets.scrolling_traces import ScrollingTraces, peak_decimate
 from glove.hand_model.joints import DIGIT_JOINTS, DIGITS, JOINT_INDEX, JOINT_NAMES
 from glove.solver.uncertainty import is_estimated
 
@@ -55,7 +59,6 @@ WINDOWS_S = (5.0, 10.0, 30.0, 60.0)
 # the GUI thread hundreds of milliseconds a frame.
 COLOURS = ("#1f5fbf", "#b00020", "#1b7f3b", "#a15c00", "#6a1b9a", "#00838f", "#37474f", "#ad1457")
 STYLES = (Qt.PenStyle.SolidLine, Qt.PenStyle.DashLine, Qt.PenStyle.DotLine, Qt.PenStyle.DashDotLine)
-BAND_POINTS = 150  # most points per side of an SD band (one per 67 ms of a 10 s window)
 BAND_ALPHA = 50  # of 255: the curves stay readable through the bands
 ESTIMATED = QT_TRANSLATE_NOOP("joints", "estimated")
 # The digits' names, marked for translation (context "joints"); the joints' abbreviations (MCP, PIP, DIP, CMC,
@@ -91,24 +94,6 @@ def short_label(name: str) -> str:
     """``index_mcp_flex`` -> ``index MCP``; ``index_mcp_abd`` -> ``index MCP abd``."""
     parts = name.split("_")
     return f"{digit_word(parts[0])} {parts[1].upper()}" + (" abd" if parts[-1] == "abd" else "")
-
-
-def peak_decimate(t: np.ndarray, values: np.ndarray, max_points: int) -> tuple[np.ndarray, np.ndarray]:
-    """At most about ``max_points`` samples of curves ``values`` (k, n) over times ``t`` (n,): where there
-    are more, each run of ``ds`` samples gives its lowest and its highest value (at the run's first and last
-    time), so that a curve drawn from them covers the same vertical extent per pixel column; the samples
-    after the last whole run are kept as they are. Returns ``(t (m,), values (k, m))``."""
-    n = t.size
-    if n <= max_points or max_points < 4:
-        return t, values
-    ds = -(-n // (max_points // 2))  # ceil
-    m = n // ds
-    whole = values[:, : m * ds].reshape(values.shape[0], m, ds)
-    pairs = np.empty((values.shape[0], m, 2))
-    pairs[:, :, 0] = whole.min(axis=2)
-    pairs[:, :, 1] = whole.max(axis=2)
-    runs = t[: m * ds].reshape(m, ds)[:, [0, -1]]
-    return np.r_[runs.ravel(), t[m * ds:]], np.hstack([pairs.reshape(values.shape[0], 2 * m), values[:, m * ds:]])
 
 
 class _Curve(pg.PlotCurveItem):
@@ -187,6 +172,11 @@ class LiveJointsView(QWidget):
         self.plot.getViewBox().sigRangeChangedManually.connect(self._manual_y)
         self.window_combo.currentIndexChanged.connect(self._reset_y)
         self.curves: dict[str, _Curve] = {}
+        # What is drawn: every curve and band in one picture that scrolls (the curve and band items above
+        # hold the pens, brushes and legend entries, and stay empty).
+        self.traces = ScrollingTraces()
+        self.plot.addItem(self.traces, ignoreBounds=True)
+        self._geometry: tuple | None = None
         top = QHBoxLayout()
         top.addWidget(self.connect_button)
         top.addWidget(QLabel(self.tr("Show:")))
@@ -307,57 +297,36 @@ class LiveJointsView(QWidget):
         else:
             self.message.setText("")
         buf = self.ctx.engine.angles
-        if buf.written == self._last_written:
+        vb = self.plot.getPlotItem().getViewBox()
+        end = self.ctx.engine.shown_rows()  # the samples the display clock has reached (display only)
+        geometry = (vb.width(), vb.height(), tuple(vb.viewRange()[1]))
+        if end == self._last_written and geometry == self._geometry:
             return
-        self._last_written = buf.written
+        new_rows = end - self._last_written if 0 <= self._last_written <= end else end
+        self._last_written = end
         window = float(self.window_combo.currentData())
-        t, a, sd = buf.latest_with_sd(int(window * 100) + 1)
-        if t.size == 0:
-            for curve in (*self.curves.values(), *self.bands.values()):
-                curve.setData([], [])
-            return
-        if not self.curves:
+        t, a, sd = buf.latest_with_sd(int(window * 100) + 1, end=end)
+        if t.size == 0 or not self.curves:
+            self._geometry = None
+            self.traces.show(t[:0], np.zeros((0, 0)), [], None, [], [], window, (0.0, 1.0), (0.0, 1.0), (0, 0), 0)
             return
         columns = [JOINT_INDEX[name] for name in self.curves]
-        # One contiguous (k, n) block: each curve gets a contiguous row, as pyqtgraph's fast path wants.
-        deg = np.ascontiguousarray(np.degrees(a[:, columns]).T)
-        finite = bool(np.isfinite(deg).all())
+        deg = np.degrees(a[:, columns]).T  # (k, n)
         sd_deg = np.degrees(sd[:, columns]).T
         # A joint is estimated when its typical SD over the window exceeds the threshold (or is unknown).
         typical = np.median(sd[:, columns], axis=0)  # NaN when any SD is unknown: estimated
-        step = max(1, -(-t.size // BAND_POINTS))  # ceil: at most BAND_POINTS (+ the newest) a side
-        now = float(t[-1])
-        ends = []
-        t_drawn, deg_drawn = peak_decimate(t, deg, 2 * max(1, int(self.plot.getPlotItem().getViewBox().width())))
-        with np.errstate(invalid="ignore"):  # an all-NaN joint: no extent, nothing drawn
-            lows, highs = np.nanmin(deg, axis=1), np.nanmax(deg, axis=1)
-        for row, drawn, s_row, est, low, high, (name, curve) in zip(deg, deg_drawn, sd_deg, is_estimated(typical),
-                                                                   lows, highs, self.curves.items()):
-            curve.set_extent(float(t[0]), float(t[-1]), float(low), float(high))
-            curve.setData(t_drawn, drawn, skipFiniteCheck=finite)
-            curve.setPos(-now, 0.0)  # drawn against the still axis: seconds before now
-            ends.append(float(row[-1]))
+        for name, est in zip(self.curves, is_estimated(typical)):
             self._mark_estimated(name, bool(est))
-            if est:
-                self._draw_band(name, t, row, s_row, step)
-                self.bands[name].setPos(-now, 0.0)
-        bands = [deg] + [np.stack([row - s_row, row + s_row]) for row, s_row, (name, _c) in
-                         zip(deg, sd_deg, self.curves.items()) if self.estimated[name]]
+        banded = [self.estimated[name] for name in self.curves]
+        bands = [deg] + [np.stack([row - s_row, row + s_row]) for row, s_row, on in zip(deg, sd_deg, banded) if on]
         self._fit_y(np.vstack(bands) if len(bands) > 1 else deg)  # a band in view too
         self._fix_x()  # a name may have grown ("estimated") or the plot changed size
-        place_labels(self.plot.getPlotItem().getViewBox(), list(self.labels.values()), 0.0, ends)
-
-    def _draw_band(self, name: str, t: np.ndarray, deg: np.ndarray, sd_deg: np.ndarray, step: int) -> None:
-        """The +/- 1 SD band of one joint as one closed polygon, thinned to every ``step``-th sample (the last
-        sample always in)."""
-        idx = np.r_[np.arange(0, t.size - 1, step), t.size - 1]
-        ok = np.isfinite(deg[idx]) & np.isfinite(sd_deg[idx])
-        idx = idx[ok]
-        if idx.size < 2:
-            self.bands[name].setData([], [])
-            return
-        x, y, s = t[idx], deg[idx], sd_deg[idx]
-        self.bands[name].setData(np.r_[x, x[::-1]], np.r_[y + s, (y - s)[::-1]])
+        x_range, y_range = vb.viewRange()
+        self._geometry = (vb.width(), vb.height(), tuple(y_range))
+        self.traces.show(t, deg, [c.opts["pen"] for c in self.curves.values()], sd_deg,
+                         [b.opts["brush"] for b in self.bands.values()], banded, window, tuple(x_range),
+                         tuple(y_range), (vb.width(), vb.height()), new_rows)
+        place_labels(vb, list(self.labels.values()), 0.0, [float(row[-1]) for row in deg])
 
 
-__all__ = ["LiveJointsView", "JOINT_NAMES", "joint_label"]
+__all__ = ["LiveJointsView", "JOINT_NAMES", "joint_label", "peak_decimate"]

@@ -189,8 +189,10 @@ class SessionView(QWidget):
         self.plot.setBackground("w")
         self.plot.setMinimumHeight(170)
         self.plot.setLabel("left", self.tr("bend"), units="°")
-        self.plot.setLabel("bottom", self.tr("time"), units="s")
+        # A still axis, seconds before now: a scrolling one re-made its ticks and their texts on every frame.
+        self.plot.setLabel("bottom", self.tr("time before now"), units="s")
         self.plot.setMouseEnabled(x=False, y=False)
+        self.plot.setXRange(-CURVE_WINDOW_S, 0.0, padding=0)
         self.plot.setYRange(-10, 100)
         self.plot.enableAutoRange(x=False, y=False)
         self.plot.addLegend(offset=(10, 5))
@@ -534,20 +536,21 @@ class SessionView(QWidget):
             self.hand_view.set_caption(self.tr("Keep the hand flat and still: finding the reference pose…"))
         else:
             self.hand_view.set_caption("")
-        if buf.written == self._last_written:
+        end = self.ctx.engine.shown_rows()  # the samples the display clock has reached (display only)
+        if end == self._last_written:
             return
-        self._last_written = buf.written
-        t, a = buf.latest(int(CURVE_WINDOW_S * 100))
+        self._last_written = end
+        t, a = buf.latest(int(CURVE_WINDOW_S * 100), end=end)
         if t.size == 0:
             return
         self.hand_view.set_angles(a[-1])
         fingers, thumb = closing_deg(a)
         finite = bool(np.isfinite(fingers).all() and np.isfinite(thumb).all())
+        before_now = t - t[-1]
         for curve, y in ((self.fingers_curve, fingers), (self.thumb_curve, thumb)):
-            curve.setData(t, y, skipFiniteCheck=finite)
-        self.plot.setXRange(max(0.0, t[-1] - CURVE_WINDOW_S), max(CURVE_WINDOW_S, t[-1]), padding=0)
+            curve.setData(before_now, y, skipFiniteCheck=finite)
         # The two names at the curves' ends, apart where the curves end close together.
-        place_labels(self.plot.getPlotItem().getViewBox(), self.curve_labels, float(t[-1]), [fingers[-1], thumb[-1]])
+        place_labels(self.plot.getPlotItem().getViewBox(), self.curve_labels, 0.0, [fingers[-1], thumb[-1]])
         if self.cue is not None and self.running and not self.paused:
             left = float(self.cue.until_s) - float(t[-1])
             self.countdown_label.setText(f"{int(np.ceil(left))}" if left > 0 else "")

@@ -55,7 +55,7 @@ def test_the_session_views_curve_names_do_not_overlap_when_the_curves_end_togeth
     vb = view.plot.getPlotItem().getViewBox()
     per_px = vb.viewPixelSize()[1]
     for label, end in zip(labels, (41.0, 40.0)):
-        assert label.pos().x() == t[-1]
+        assert label.pos().x() == 0.0  # the still axis: seconds before the newest sample
         assert abs(label.pos().y() - end) < label.boundingRect().height() * per_px
 
 

@@ -1,4 +1,5 @@
-"""Live joints: a joint the glove only estimates is drawn in its +/- 1 SD band and named "estimated"."""
+"""Live joints: a joint the glove only estimates is drawn in its +/- 1 SD band and named "estimated"; the
+scrolling picture draws the newest sample and what was measured, and drawing never changes the ring buffer."""
 
 from __future__ import annotations
 
@@ -6,11 +7,17 @@ import numpy as np
 import pytest
 from PySide6.QtCore import Qt
 
-from app.views.live_joints import BAND_POINTS
 from glove.hand_model.joints import JOINT_INDEX
 from glove.solver.uncertainty import ESTIMATED_SD_RAD
 
 JOINTS = ("index_pip_flex", "index_dip_flex")
+
+
+def drawn(view, name: str, t_s: float, angles_rad) -> bool:
+    """The curve of joint ``name`` passes within a pixel of its sample (``t_s``, ``angles_rad`` (20,))."""
+    colour = view.curves[name].opts["pen"].color().rgb() & 0xFFFFFF
+    near = view.traces.colours_at(t_s, float(np.degrees(angles_rad[JOINT_INDEX[name]])), 1)
+    return colour in {c & 0xFFFFFF for c in near if c >> 24 == 0xFF}
 
 
 def choose(view, names) -> None:
@@ -31,8 +38,7 @@ def test_estimated_joints_get_a_band_and_say_so(make_window, qtbot, screenshot):
     view._toggle()
     buf = window.ctx.engine.angles
     qtbot.waitUntil(lambda: buf.written > 400, timeout=20000)
-    qtbot.waitUntil(lambda: view.curves["index_dip_flex"].xData is not None
-                    and len(view.curves["index_dip_flex"].xData) > 200, timeout=5000)
+    qtbot.waitUntil(lambda: view._last_written > 200, timeout=5000)
     pip, dip = JOINTS
     _, _, sd = buf.latest_with_sd()
     # The pipeline's own SDs: the PIP measured, the DIP an estimate.
@@ -43,17 +49,55 @@ def test_estimated_joints_get_a_band_and_say_so(make_window, qtbot, screenshot):
     assert "estimated" in legend.getLabel(view.curves[dip]).text
     assert "estimated" not in legend.getLabel(view.curves[pip]).text
     assert view.bands[dip].isVisible() and not view.bands[pip].isVisible()
-    # The band is the curve +/- 1 SD (thinned): its upper edge above the curve by the SD, in degrees.
+    # Stopped: the newest sample is drawn, on the curve's own pixel, inside the DIP's band (the band's
+    # colour blended under it a little above the curve by its SD).
     window.ctx.engine.stop()
     qtbot.waitUntil(lambda: not window.ctx.engine.running, timeout=10000)
     view.refresh(window.ctx.engine.status.snapshot())
-    t, a, sd = buf.latest_with_sd(int(float(view.window_combo.currentData()) * 100) + 1)
-    bx, by = view.bands[dip].getData()
-    n = bx.size // 2
-    up = np.interp(bx[:n], t, np.degrees(a[:, JOINT_INDEX[dip]] + sd[:, JOINT_INDEX[dip]]))
-    np.testing.assert_allclose(by[:n], up, atol=1e-6)
-    assert n <= BAND_POINTS + 1
+    assert view._last_written == buf.written
+    t, a, sd = buf.latest_with_sd(1)
+    for name in JOINTS:
+        assert drawn(view, name, t[-1], a[-1]), name
+    above = np.degrees(a[-1, JOINT_INDEX[dip]] + 0.5 * sd[-1, JOINT_INDEX[dip]])
+    band = view.traces.colours_at(t[-1] - 0.05, above, 0)
+    assert len(band) == 1 and 0 < band.pop() >> 24 < 255  # translucent: the band's fill
     screenshot(window, "4-live-joints-estimated")
+
+
+def test_the_scrolling_picture_draws_every_newest_sample_and_leaves_the_ring_buffer_alone(make_window, qtbot):
+    """Without a stream: samples written a frame's worth at a time, each frame draws the newest sample where it
+    belongs (incrementally, not the whole window again), and the buffer's rows stay as written."""
+    window = make_window()
+    window.timer.stop()
+    window.show_view(3)
+    view = window.live_view
+    choose(view, JOINTS)
+    buf = window.ctx.engine.angles
+    rng = np.random.default_rng(3)
+    written = []
+
+    def write(n: int) -> None:
+        t0 = len(written) * 0.01
+        t = t0 + np.arange(n) * 0.01
+        base = np.where(np.arange(20) % 2 == 0, 20.0, 70.0)  # the two joints' curves apart (none drawn over the other)
+        a = np.radians(base + np.cumsum(rng.normal(0, 0.5, (n, 20)), axis=0) + 5 * np.sin(t)[:, None])
+        buf.extend(t, a, np.full_like(a, 0.01))
+        written.extend(zip(t, a))
+
+    write(800)
+    view.refresh(window.ctx.engine.status.snapshot())
+    full = view.traces.full_redraws
+    for k in range(40):
+        write(1 + k % 2)
+        view.refresh(window.ctx.engine.status.snapshot())
+        assert view._last_written == buf.written  # the engine stopped: the newest sample shown
+        t, a = buf.latest(1)
+        for name in JOINTS:
+            assert drawn(view, name, t[-1], a[-1]), (k, name)
+    assert view.traces.full_redraws - full <= 2  # a frame draws its new segments (the range may step once)
+    t, a = buf.latest()
+    np.testing.assert_array_equal(t, [w[0] for w in written][-t.size:])
+    np.testing.assert_array_equal(a, np.array([w[1] for w in written])[-t.size:])
 
 
 def test_peak_decimation_keeps_every_extreme_and_bounds_the_points():

@@ -188,7 +188,7 @@ def test_live_joints_plot_the_chosen_joints_in_degrees(make_window, qtbot, scree
     assert view.selected()  # the default choice
     view._toggle()
     qtbot.waitUntil(lambda: window.ctx.engine.angles.written > 600, timeout=20000)
-    qtbot.waitUntil(lambda: all(c.xData is not None and len(c.xData) > 100 for c in view.curves.values()), timeout=5000)
+    qtbot.waitUntil(lambda: view._last_written > 100 and view.traces.full_redraws > 0, timeout=5000)
     screenshot(window, "4-live-joints")
     assert view.plot.getPlotItem().getAxis("left").labelUnits == "°"
 
