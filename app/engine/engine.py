@@ -7,6 +7,7 @@ GUI. The worker's signals are forwarded unchanged, so views connect once to the 
 
 from __future__ import annotations
 
+import sys
 from dataclasses import replace
 
 from PySide6.QtCore import QObject, QThread, Signal
@@ -18,6 +19,12 @@ from app.engine.worker import EngineConfig, EngineWorker
 from app.ring_buffer import RingBuffer
 
 ANGLE_HISTORY_S = 60.0
+# The interpreter's switch interval while a stream runs. The worker's pipeline holds the interpreter between
+# its numpy calls; when the GUI thread's frame timer fires it waits until the worker lets go, at the latest
+# after one switch interval (Python's default: 5 ms), and again at each hand-over within its frame. A frame
+# of 4-6 ms then took 10-20 ms of wall time on a busy machine. At 1 ms the GUI waits at most 1 ms a time;
+# the worker, which has 40 ms per chunk, barely notices (bench gui, docs/gui-performance.md).
+STREAM_SWITCH_INTERVAL_S = 0.001
 
 
 class Engine(QObject):
@@ -41,6 +48,7 @@ class Engine(QObject):
         self.status = EngineStatus()
         self._thread: QThread | None = None
         self._worker: EngineWorker | None = None
+        self._switch_interval_s: float | None = None  # the interpreter's own, while a stream runs
         self._reason = ""
         self.task: EngineTask | None = None
         # Seconds of frames gathered per chunk for every stream started from now on (None: each config's
@@ -64,6 +72,9 @@ class Engine(QObject):
             config = replace(config, gather_s=self.gather_s)
         # A chunk and one sample behind: the next chunk is due before the clock reaches this one's end.
         self.display.reset(lag_s=config.gather_s + 1.0 / self.rate_hz)
+        if self._switch_interval_s is None:
+            self._switch_interval_s = sys.getswitchinterval()
+            sys.setswitchinterval(min(self._switch_interval_s, STREAM_SWITCH_INTERVAL_S))
         thread = QThread()
         thread.setObjectName(f"engine-{self.task.name}")
         worker = EngineWorker(config, self.task, self.angles, self.status)
@@ -105,6 +116,9 @@ class Engine(QObject):
             # ``finished`` is emitted from the thread just before it ends: let it end before letting it go.
             thread.wait()
         self._thread = self._worker = None
+        if self._switch_interval_s is not None:
+            sys.setswitchinterval(self._switch_interval_s)
+            self._switch_interval_s = None
         if worker is not None:
             worker.deleteLater()
         if thread is not None:

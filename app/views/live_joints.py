@@ -61,6 +61,10 @@ COLOURS = ("#1f5fbf", "#b00020", "#1b7f3b", "#a15c00", "#6a1b9a", "#00838f", "#3
 STYLES = (Qt.PenStyle.SolidLine, Qt.PenStyle.DashLine, Qt.PenStyle.DotLine, Qt.PenStyle.DashDotLine)
 BAND_ALPHA = 50  # of 255: the curves stay readable through the bands
 ESTIMATED = QT_TRANSLATE_NOOP("joints", "estimated")
+# How often (s of stream time) the window's statistics are worked out again: which joints are estimated (a
+# median SD over the window) and the vertical range. Sixty times a second they cost more than the drawing
+# and change a few times a minute; a sample beyond the range is clipped for at most this long.
+STATS_EVERY_S = 0.1
 # The digits' names, marked for translation (context "joints"); the joints' abbreviations (MCP, PIP, DIP, CMC,
 # IP) are the clinical ones in every language.
 DIGIT_WORDS = {"thumb": QT_TRANSLATE_NOOP("joints", "thumb"), "index": QT_TRANSLATE_NOOP("joints", "index"),
@@ -259,7 +263,13 @@ class LiveJointsView(QWidget):
             self.plot.addItem(label)
             self.labels[name] = label
             self.estimated[name] = False
-        self._last_written = -1
+        # The legend's entries are painted from pictures too: the scrolling curves under them repaint their
+        # region on every frame, and drawing twenty names' text each time cost more than the curves.
+        legend = self.plot.getPlotItem().legend
+        for sample, entry in (legend.items if legend is not None else ()):
+            sample.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
+            entry.item.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
+        self._last_written, self._label_px, self._stats_t = -1, None, -np.inf
 
     def _mark_estimated(self, name: str, estimated: bool) -> None:
         """Name a joint "estimated" (end label, legend) and show its band, or name it plainly."""
@@ -313,20 +323,39 @@ class LiveJointsView(QWidget):
         columns = [JOINT_INDEX[name] for name in self.curves]
         deg = np.degrees(a[:, columns]).T  # (k, n)
         sd_deg = np.degrees(sd[:, columns]).T
+        if (new_rows >= t.size or geometry != self._geometry or not t[-1] - self._stats_t < STATS_EVERY_S
+                or t[-1] < self._stats_t):
+            self._window_stats(deg, sd_deg, sd[:, columns])
+            self._stats_t = float(t[-1])
+        banded = [self.estimated[name] for name in self.curves]
+        x_range, y_range = vb.viewRange()
+        self._geometry = (vb.width(), vb.height(), tuple(y_range))
+        self.traces.show(t, deg, [c.opts["pen"] for c in self.curves.values()], sd_deg,
+                         [b.opts["brush"] for b in self.bands.values()], banded, window, tuple(x_range),
+                         tuple(y_range), (vb.width(), vb.height()), new_rows, self.plot.backgroundBrush().color())
+        self._place_labels(vb, [float(row[-1]) for row in deg])
+
+    def _window_stats(self, deg: np.ndarray, sd_deg: np.ndarray, sd_rad: np.ndarray) -> None:
+        """Which joints are estimates, and the ranges, from the window's samples ``deg`` (k, n) and their SDs
+        ``sd_deg`` (k, n) degrees, ``sd_rad`` (n, k) radians."""
         # A joint is estimated when its typical SD over the window exceeds the threshold (or is unknown).
-        typical = np.median(sd[:, columns], axis=0)  # NaN when any SD is unknown: estimated
+        typical = np.median(sd_rad, axis=0)  # NaN when any SD is unknown: estimated
         for name, est in zip(self.curves, is_estimated(typical)):
             self._mark_estimated(name, bool(est))
         banded = [self.estimated[name] for name in self.curves]
         bands = [deg] + [np.stack([row - s_row, row + s_row]) for row, s_row, on in zip(deg, sd_deg, banded) if on]
         self._fit_y(np.vstack(bands) if len(bands) > 1 else deg)  # a band in view too
         self._fix_x()  # a name may have grown ("estimated") or the plot changed size
-        x_range, y_range = vb.viewRange()
-        self._geometry = (vb.width(), vb.height(), tuple(y_range))
-        self.traces.show(t, deg, [c.opts["pen"] for c in self.curves.values()], sd_deg,
-                         [b.opts["brush"] for b in self.bands.values()], banded, window, tuple(x_range),
-                         tuple(y_range), (vb.width(), vb.height()), new_rows)
-        place_labels(vb, list(self.labels.values()), 0.0, [float(row[-1]) for row in deg])
+
+    def _place_labels(self, vb, ends: list[float]) -> None:
+        """The names at the curves' ends, moved when an end moved by a pixel or more (each move of twenty
+        labels re-lays them in the scene, a frame's worth of work for a change nobody sees)."""
+        px = np.round(np.asarray(ends) / (vb.viewPixelSize()[1] or 1.0))
+        if self._label_px is not None and self._label_px.shape == px.shape and np.array_equal(
+                np.nan_to_num(px, nan=-1e9), np.nan_to_num(self._label_px, nan=-1e9)):
+            return
+        self._label_px = px
+        place_labels(vb, list(self.labels.values()), 0.0, ends)
 
 
 __all__ = ["LiveJointsView", "JOINT_NAMES", "joint_label", "peak_decimate"]

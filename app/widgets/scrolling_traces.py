@@ -21,7 +21,7 @@ import math
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QPointF, QRectF, Qt
-from PySide6.QtGui import QImage, QPainter, QPolygonF
+from PySide6.QtGui import QColor, QImage, QPainter, QPolygonF
 
 
 def peak_decimate(t: np.ndarray, values: np.ndarray, max_points: int) -> tuple[np.ndarray, np.ndarray]:
@@ -68,6 +68,7 @@ class ScrollingTraces(pg.GraphicsObject):
         self._rect = QRectF()
         self._pps = self._ppu = 1.0  # pixels per second, per unit of y
         self._y1 = 0.0
+        self._fill = np.uint32(0)
         self.full_redraws = 0  # how often the whole window was drawn (tests, benchmarks)
 
     # --- geometry ------------------------------------------------------------------------------------
@@ -86,13 +87,15 @@ class ScrollingTraces(pg.GraphicsObject):
 
     def show(self, t: np.ndarray, values: np.ndarray, pens: list, half: np.ndarray | None, brushes: list,
              banded: list[bool], window_s: float, x_range: tuple[float, float], y_range: tuple[float, float],
-             size_px: tuple[float, float], new_rows: int) -> bool:
+             size_px: tuple[float, float], new_rows: int, background: QColor | None = None) -> bool:
         """Draw the window's samples: times ``t`` (n,) s, ``values`` (k, n), bands of half-width ``half`` (k, n)
         (None: no band) where ``banded``; the view's ranges and its size in pixels; ``new_rows`` the samples
-        at the end of ``t`` not given before (all when the stream restarted). True when the whole window was
-        drawn again."""
+        at the end of ``t`` not given before (all when the stream restarted); ``background`` the plot's
+        colour when it is opaque (the picture is then copied onto the view, not blended: cheaper; None:
+        transparent). True when the whole window was drawn again."""
         w_px, h_px = size_px
-        key = (window_s, x_range, y_range, int(w_px), int(h_px), tuple(banded),
+        bg = QColor(Qt.GlobalColor.transparent) if background is None or background.alpha() < 255 else background
+        key = (window_s, x_range, y_range, int(w_px), int(h_px), tuple(banded), bg.rgba(),
                tuple((p.color().rgba(), p.widthF()) for p in pens), tuple(b.color().rgba() for b in brushes))
         if t.size == 0 or w_px < 2 or h_px < 2:
             self._key, self._last_y = None, None
@@ -103,7 +106,7 @@ class ScrollingTraces(pg.GraphicsObject):
         full = (key != self._key or self._last_y is None or self._last_y.size != values.shape[0]
                 or new_rows >= t.size or float(t[-1 - new_rows]) != self._last_t)
         if full:
-            self._redraw(key, t, values, pens, half, brushes, banded, window_s, x_range, y_range, size_px)
+            self._redraw(key, t, values, pens, half, brushes, banded, window_s, x_range, y_range, size_px, bg)
         elif new_rows > 0:
             self._extend(t, values, pens, half, brushes, banded, window_s, new_rows)
         # Drawn against the still axis: the image's column 0 at its time before the newest sample.
@@ -113,16 +116,18 @@ class ScrollingTraces(pg.GraphicsObject):
         self.update()
         return full
 
-    def _redraw(self, key, t, values, pens, half, brushes, banded, window_s, x_range, y_range, size_px) -> None:
+    def _redraw(self, key, t, values, pens, half, brushes, banded, window_s, x_range, y_range, size_px, bg) -> None:
         w_px, h_px = size_px
         self._key = key
         self._pps = w_px / (x_range[1] - x_range[0])
         self._ppu = h_px / (y_range[1] - y_range[0])
         self._y1 = y_range[1]
         width, height = int(math.ceil(window_s * self._pps)) + 2, int(math.ceil(h_px))
-        if self._image.width() != width or self._image.height() != height:
-            self._image = QImage(width, height, QImage.Format.Format_ARGB32_Premultiplied)
-        self._image.fill(Qt.GlobalColor.transparent)
+        fmt = QImage.Format.Format_RGB32 if bg.alpha() == 255 else QImage.Format.Format_ARGB32_Premultiplied
+        if self._image.width() != width or self._image.height() != height or self._image.format() != fmt:
+            self._image = QImage(width, height, fmt)
+        self._image.fill(bg)
+        self._fill = np.uint32(self._image.pixel(0, 0))  # the background as the image stores it
         self._left_col = int(math.floor(self._columns(float(t[-1]) - window_s)))
         # Thinned to a lowest and a highest sample per pixel column (a 60 s window holds 6,000 samples); the
         # bands drawn from every sample (they are drawn again this rarely).
@@ -138,7 +143,7 @@ class ScrollingTraces(pg.GraphicsObject):
                 self._image.height(), self._image.bytesPerLine() // 4)
             s = min(shift, width)
             pixels[:, : width - s] = pixels[:, s:width]  # numpy copies an overlapping move correctly
-            pixels[:, width - s : width] = 0  # transparent
+            pixels[:, width - s : width] = self._fill
             self._left_col = left
         k0 = t.size - new_rows - 1  # the previous newest sample: the new segments start there
         self._paint_segments(t[k0:], values[:, k0:], pens, None if half is None else half[:, k0:], brushes, banded)

@@ -59,8 +59,13 @@ def test_estimated_joints_get_a_band_and_say_so(make_window, qtbot, screenshot):
     for name in JOINTS:
         assert drawn(view, name, t[-1], a[-1]), name
     above = np.degrees(a[-1, JOINT_INDEX[dip]] + 0.5 * sd[-1, JOINT_INDEX[dip]])
-    band = view.traces.colours_at(t[-1] - 0.05, above, 0)
-    assert len(band) == 1 and 0 < band.pop() >> 24 < 255  # translucent: the band's fill
+    (band,) = view.traces.colours_at(t[-1] - 0.05, above, 0)
+    ends = np.degrees(a[-1, [JOINT_INDEX[n] for n in JOINTS]])
+    free = max((view._y_range[0] + 1.0, view._y_range[1] - 1.0), key=lambda y: np.abs(ends - y).min())
+    (plain,) = view.traces.colours_at(t[-1] - 0.05, free, 0)
+    assert plain == view.plot.backgroundBrush().color().rgba()  # far from both curves: the plot's background
+    assert band != plain and band & 0xFFFFFF not in {view.curves[n].opts["pen"].color().rgb() & 0xFFFFFF
+                                                    for n in JOINTS}  # the band's translucent fill
     screenshot(window, "4-live-joints-estimated")
 
 
