@@ -7,14 +7,17 @@ plotted and a guided session (protocol runner, recorder writing SQLite, 3D hand,
 GUI thread:
 
 - frame rate: the window's frame-timer redraws per second, and the window's repaints per second (Qt's
-  update requests delivered to it: what reached the screen, the timer's redraws coalesced);
+  update requests delivered to it and to its native children, one per pass of the event loop: what
+  reached the screen, the timer's redraws coalesced), and the 3D hand's own GL window's beside them;
 - stall: a 5 ms probe timer's longest gap beyond its interval, i.e. the longest time the GUI thread could
   not react to input, and its 99th percentile (on a machine whose cores are shared, the worst gap is as
   often the operating system's scheduling as the program's);
 - CPU: the GUI thread's own CPU time (``time.thread_time`` on it) over the wall time, in % of one core;
-- cost of a frame: the GUI thread's CPU time for one redraw of the view from the ring buffer and the
-  repaint it causes (median and 95th percentile of 60, the view made to redraw in full each
-  time); the figure that a loaded machine does not inflate, unlike the rates above. At 60 frames/s a
+- cost of a frame: the GUI thread's CPU time for one frame of the view that shows new samples and the
+  repaint it causes (median and 95th percentile of 60; a tree whose display is paced is measured on its
+  real frames, a frame's time apart; an older tree, which redrew the whole window for every new sample,
+  made to redraw in full each time); the figure that a loaded machine inflates least, unlike the rates
+  above. At 60 frames/s a
   frame may cost 1000 / 60 * 25 % = 4.2 ms for the GUI thread to stay under a quarter of a core (the 3D
   hand's own OpenGL window is drawn apart and is not in this figure);
 - the 3D hand: wall time of posing it and drawing it once (``set_angles`` on a changing posture, then its

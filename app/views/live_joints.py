@@ -65,6 +65,7 @@ ESTIMATED = QT_TRANSLATE_NOOP("joints", "estimated")
 # median SD over the window) and the vertical range. Sixty times a second they cost more than the drawing
 # and change a few times a minute; a sample beyond the range is clipped for at most this long.
 STATS_EVERY_S = 0.1
+LABELS_EVERY_S = 0.05  # the names at the curves' ends follow them 20 times a second (see _place_labels)
 # The digits' names, marked for translation (context "joints"); the joints' abbreviations (MCP, PIP, DIP, CMC,
 # IP) are the clinical ones in every language.
 DIGIT_WORDS = {"thumb": QT_TRANSLATE_NOOP("joints", "thumb"), "index": QT_TRANSLATE_NOOP("joints", "index"),
@@ -269,7 +270,7 @@ class LiveJointsView(QWidget):
         for sample, entry in (legend.items if legend is not None else ()):
             sample.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
             entry.item.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
-        self._last_written, self._label_px, self._stats_t = -1, None, -np.inf
+        self._last_written, self._label_px, self._label_t, self._stats_t = -1, None, -np.inf, -np.inf
 
     def _mark_estimated(self, name: str, estimated: bool) -> None:
         """Name a joint "estimated" (end label, legend) and show its band, or name it plainly."""
@@ -333,7 +334,8 @@ class LiveJointsView(QWidget):
         self.traces.show(t, deg, [c.opts["pen"] for c in self.curves.values()], sd_deg,
                          [b.opts["brush"] for b in self.bands.values()], banded, window, tuple(x_range),
                          tuple(y_range), (vb.width(), vb.height()), new_rows, self.plot.backgroundBrush().color())
-        self._place_labels(vb, [float(row[-1]) for row in deg])
+        # Once stopped, at the newest sample at once.
+        self._place_labels(vb, float(t[-1]) if self.ctx.engine.running else np.inf, [float(row[-1]) for row in deg])
 
     def _window_stats(self, deg: np.ndarray, sd_deg: np.ndarray, sd_rad: np.ndarray) -> None:
         """Which joints are estimates, and the ranges, from the window's samples ``deg`` (k, n) and their SDs
@@ -347,14 +349,17 @@ class LiveJointsView(QWidget):
         self._fit_y(np.vstack(bands) if len(bands) > 1 else deg)  # a band in view too
         self._fix_x()  # a name may have grown ("estimated") or the plot changed size
 
-    def _place_labels(self, vb, ends: list[float]) -> None:
-        """The names at the curves' ends, moved when an end moved by a pixel or more (each move of twenty
-        labels re-lays them in the scene, a frame's worth of work for a change nobody sees)."""
+    def _place_labels(self, vb, t_s: float, ends: list[float]) -> None:
+        """The names at the curves' ends (newest sample at stream time ``t_s``), moved at most every
+        :data:`LABELS_EVERY_S` and only when an end moved by a pixel or more: moving twenty labels costs the
+        scene more than drawing the curves (2-3 ms a frame), and a name a frame or two behind its curve's
+        end is not seen."""
         px = np.round(np.asarray(ends) / (vb.viewPixelSize()[1] or 1.0))
-        if self._label_px is not None and self._label_px.shape == px.shape and np.array_equal(
-                np.nan_to_num(px, nan=-1e9), np.nan_to_num(self._label_px, nan=-1e9)):
+        if self._label_px is not None and self._label_px.shape == px.shape and (
+                0.0 <= t_s - self._label_t < LABELS_EVERY_S
+                or np.array_equal(np.nan_to_num(px, nan=-1e9), np.nan_to_num(self._label_px, nan=-1e9))):
             return
-        self._label_px = px
+        self._label_px, self._label_t = px, t_s
         place_labels(vb, list(self.labels.values()), 0.0, ends)
 
 

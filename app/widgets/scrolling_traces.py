@@ -66,6 +66,7 @@ class ScrollingTraces(pg.GraphicsObject):
         self._last_t = math.nan  # the newest sample drawn (s, stream time)
         self._last_y: np.ndarray | None = None  # its values (k,)
         self._rect = QRectF()
+        self._x0 = 0.0  # where the image's column 0 is drawn (s before the newest sample)
         self._pps = self._ppu = 1.0  # pixels per second, per unit of y
         self._y1 = 0.0
         self._fill = np.uint32(0)
@@ -109,10 +110,15 @@ class ScrollingTraces(pg.GraphicsObject):
             self._redraw(key, t, values, pens, half, brushes, banded, window_s, x_range, y_range, size_px, bg)
         elif new_rows > 0:
             self._extend(t, values, pens, half, brushes, banded, window_s, new_rows)
-        # Drawn against the still axis: the image's column 0 at its time before the newest sample.
-        self.prepareGeometryChange()
-        x0 = self._left_col / self._pps - float(t[-1])
-        self._rect = QRectF(x0, y_range[0], self._image.width() / self._pps, y_range[1] - y_range[0])
+        # Drawn against the still axis: the image's column 0 at its time before the newest sample, which
+        # moves by less than a pixel within the bounds given at the redraw (so the scene is not told of new
+        # bounds on every frame, only asked to repaint them).
+        self._x0 = self._left_col / self._pps - float(t[-1])
+        if full:
+            self.prepareGeometryChange()
+            pad = 2.0 / self._pps
+            self._rect = QRectF(-window_s - pad, y_range[0], self._image.width() / self._pps + pad,
+                                y_range[1] - y_range[0])
         self.update()
         return full
 
@@ -181,7 +187,7 @@ class ScrollingTraces(pg.GraphicsObject):
         if self._image.isNull():
             return
         # 1:1 onto the view's pixels: the image's top left mapped to the device, then drawn unscaled.
-        corner = p.transform().map(QPointF(self._rect.left(), self._y1))
+        corner = p.transform().map(QPointF(self._x0, self._y1))
         p.save()
         p.resetTransform()
         p.drawImage(QPointF(round(corner.x()), round(corner.y())), self._image)
