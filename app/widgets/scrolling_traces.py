@@ -4,8 +4,10 @@ The live joints view redrew twenty curves of a thousand points each, and their S
 under software rendering that was most of an 8-12 ms frame, twice the 4.2 ms a 60 Hz, 25 % budget allows.
 But from one frame to the next only one or two samples are new at 100 Hz. :class:`ScrollingTraces` keeps the
 curves in an image of the plot's own pixels: each frame it shifts the image left by the whole pixels the
-newest sample's time moved (a copy in place, never a new image) and draws only the segments from the
-previous newest sample to the new ones. The whole window is drawn again (from the samples given) only when
+newest sample's time moved and draws only the segments from the previous newest sample to the new ones.
+The image is a ring of pixel columns (the column a time falls in is its column modulo the width), so a
+shift moves no pixel: it clears the columns that fall out of the window, which become the ones coming in,
+and the image is painted in its two parts. The whole window is drawn again (from the samples given) only when
 the picture's geometry changes: the view's size or ranges, the curves chosen, their pens, a band shown or
 hidden, or a gap in the samples (a new stream).
 
@@ -62,14 +64,15 @@ class ScrollingTraces(pg.GraphicsObject):
         self.setFlag(self.GraphicsItemFlag.ItemUsesExtendedStyleOption)
         self._image = QImage()
         self._key: tuple | None = None  # the geometry the image was drawn for
-        self._left_col = 0  # the stream-time column (time * px/s) of the image's column 0
+        self._left_col = 0  # the stream-time column (time * px/s) at the window's left edge
+        self._base = 0  # the stream-time column of the image's column 0 (0 <= left - base < width)
         self._last_t = math.nan  # the newest sample drawn (s, stream time)
         self._last_y: np.ndarray | None = None  # its values (k,)
         self._rect = QRectF()
         self._x0 = 0.0  # where the image's column 0 is drawn (s before the newest sample)
         self._pps = self._ppu = 1.0  # pixels per second, per unit of y
         self._y1 = 0.0
-        self._fill = np.uint32(0)
+        self._background = QColor(Qt.GlobalColor.transparent)
         self.full_redraws = 0  # how often the whole window was drawn (tests, benchmarks)
 
     # --- geometry ------------------------------------------------------------------------------------
@@ -81,8 +84,9 @@ class ScrollingTraces(pg.GraphicsObject):
         return t * self._pps
 
     def _xy(self, t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Image pixel coordinates of samples at stream times ``t`` with values ``y``."""
-        return t * self._pps - self._left_col, (self._y1 - y) * self._ppu
+        """Image pixel coordinates of samples at stream times ``t`` with values ``y``; x from 0 to twice the
+        width (the ring's column is x modulo the width)."""
+        return t * self._pps - self._base, (self._y1 - y) * self._ppu
 
     # --- drawing -------------------------------------------------------------------------------------
 
@@ -133,8 +137,8 @@ class ScrollingTraces(pg.GraphicsObject):
         if self._image.width() != width or self._image.height() != height or self._image.format() != fmt:
             self._image = QImage(width, height, fmt)
         self._image.fill(bg)
-        self._fill = np.uint32(self._image.pixel(0, 0))  # the background as the image stores it
-        self._left_col = int(math.floor(self._columns(float(t[-1]) - window_s)))
+        self._background = bg
+        self._left_col = self._base = int(math.floor(self._columns(float(t[-1]) - window_s)))
         # Thinned to a lowest and a highest sample per pixel column (a 60 s window holds 6,000 samples); the
         # bands drawn from every sample (they are drawn again this rarely).
         self._paint_segments(t, values, pens, half, brushes, banded, max_points=2 * width)
@@ -142,42 +146,54 @@ class ScrollingTraces(pg.GraphicsObject):
 
     def _extend(self, t, values, pens, half, brushes, banded, window_s, new_rows) -> None:
         left = int(math.floor(self._columns(float(t[-1]) - window_s)))
-        shift = left - self._left_col
+        width = self._image.width()
+        shift = min(left - self._left_col, width)
         if shift > 0:
-            width = self._image.width()
-            pixels = np.frombuffer(self._image.bits(), dtype=np.uint32).reshape(
-                self._image.height(), self._image.bytesPerLine() // 4)
-            s = min(shift, width)
-            pixels[:, : width - s] = pixels[:, s:width]  # numpy copies an overlapping move correctly
-            pixels[:, width - s : width] = self._fill
+            # The columns leaving the window on the left are those entering it on the right: cleared.
+            p = QPainter(self._image)
+            p.setCompositionMode(QPainter.CompositionMode.CompositionMode_Source)
+            start = (self._left_col - self._base) % width
+            for a, b in ((start, min(start + shift, width)), (0, max(0, start + shift - width))):
+                if b > a:
+                    p.fillRect(a, 0, b - a, self._image.height(), self._background)
+            p.end()
             self._left_col = left
+            if self._left_col - self._base >= width:
+                self._base += width * ((self._left_col - self._base) // width)
         k0 = t.size - new_rows - 1  # the previous newest sample: the new segments start there
         self._paint_segments(t[k0:], values[:, k0:], pens, None if half is None else half[:, k0:], brushes, banded)
 
     def _paint_segments(self, t, values, pens, half, brushes, banded, max_points: int = 0) -> None:
         """Bands, then curves, through samples ``t`` (m,) / ``values`` (k, m) (the curves thinned to about
-        ``max_points`` when that is positive); NaN samples break a curve."""
+        ``max_points`` when that is positive); NaN samples break a curve. Segments past the ring's end are
+        drawn again one width to the left (the ring's start)."""
+        width = self._image.width()
+        x = t * self._pps - self._base
+        shifts = [s for s, needed in ((0.0, x.min() < width), (-float(width), x.max() >= width)) if needed]
+        tc, curves = peak_decimate(t, values, max_points) if max_points else (t, values)
+        xc = x if tc is t else tc * self._pps - self._base
+        ys = (self._y1 - curves) * self._ppu  # (k, m): every curve in one pass
         p = QPainter(self._image)
         try:
             p.setRenderHint(QPainter.RenderHint.Antialiasing, False)
-            p.setPen(Qt.PenStyle.NoPen)
-            if half is not None:
-                for row, hrow, brush, on in zip(values, half, brushes, banded):
-                    if on:
-                        ok = np.isfinite(row) & np.isfinite(hrow)
-                        for a, b in _runs(ok):
-                            x, up = self._xy(t[a:b], row[a:b] + hrow[a:b])
-                            _, low = self._xy(t[a:b], row[a:b] - hrow[a:b])
-                            p.setBrush(brush)
-                            p.drawPolygon(_polygon(np.r_[x, x[::-1]], np.r_[up, low[::-1]]))
-            p.setBrush(Qt.BrushStyle.NoBrush)
-            tc, curves = peak_decimate(t, values, max_points) if max_points else (t, values)
-            for row, pen in zip(curves, pens):
-                p.setPen(pen)
-                ok = np.isfinite(row)
-                for a, b in _runs(ok):
-                    x, y = self._xy(tc[a:b], row[a:b])
-                    p.drawPolyline(_polygon(x, y))
+            for dx in shifts:
+                p.resetTransform()
+                p.translate(dx, 0.0)
+                p.setPen(Qt.PenStyle.NoPen)
+                if half is not None:
+                    for row, hrow, brush, on in zip(values, half, brushes, banded):
+                        if on:
+                            ok = np.isfinite(row) & np.isfinite(hrow)
+                            for a, b in _runs(ok):
+                                up = (self._y1 - row[a:b] - hrow[a:b]) * self._ppu
+                                low = (self._y1 - row[a:b] + hrow[a:b]) * self._ppu
+                                p.setBrush(brush)
+                                p.drawPolygon(_polygon(np.r_[x[a:b], x[a:b][::-1]], np.r_[up, low[::-1]]))
+                p.setBrush(Qt.BrushStyle.NoBrush)
+                for y, pen in zip(ys, pens):
+                    p.setPen(pen)
+                    for a, b in _runs(np.isfinite(y)):
+                        p.drawPolyline(_polygon(xc[a:b], y[a:b]))
         finally:
             p.end()
         self._last_t = float(t[-1])
@@ -186,11 +202,17 @@ class ScrollingTraces(pg.GraphicsObject):
     def paint(self, p: QPainter, _opt, _widget) -> None:
         if self._image.isNull():
             return
-        # 1:1 onto the view's pixels: the image's top left mapped to the device, then drawn unscaled.
+        # 1:1 onto the view's pixels: the window's left edge mapped to the device, then the ring drawn
+        # unscaled in its two parts, from the window's left edge to the image's end, then from its start.
         corner = p.transform().map(QPointF(self._x0, self._y1))
+        x, y = round(corner.x()), round(corner.y())
+        width, height = self._image.width(), self._image.height()
+        start = (self._left_col - self._base) % width
         p.save()
         p.resetTransform()
-        p.drawImage(QPointF(round(corner.x()), round(corner.y())), self._image)
+        p.drawImage(QRectF(x, y, width - start, height), self._image, QRectF(start, 0, width - start, height))
+        if start:
+            p.drawImage(QRectF(x + width - start, y, start, height), self._image, QRectF(0, 0, start, height))
         p.restore()
 
     def colours_at(self, t_s: float, y: float, radius_px: int = 1) -> set[int]:
@@ -199,10 +221,13 @@ class ScrollingTraces(pg.GraphicsObject):
         x, yy = self._xy(np.array([t_s]), np.array([y]))
         i0, j0 = int(math.floor(x[0])), int(math.floor(yy[0]))  # pixel (i, j) covers [i, i + 1) x [j, j + 1)
         out = set()
+        if self._image.isNull():
+            return out
+        width = self._image.width()
         for i in range(i0 - radius_px, i0 + radius_px + 1):
             for j in range(j0 - radius_px, j0 + radius_px + 1):
-                if not self._image.isNull() and 0 <= i < self._image.width() and 0 <= j < self._image.height():
-                    out.add(self._image.pixel(i, j))
+                if 0 <= i - (self._left_col - self._base) < width and 0 <= j < self._image.height():
+                    out.add(self._image.pixel(i % width, j))
         return out
 
 

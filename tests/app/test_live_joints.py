@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QPointF, Qt
 
 from glove.hand_model.joints import JOINT_INDEX
 from glove.solver.uncertainty import ESTIMATED_SD_RAD
@@ -100,6 +100,31 @@ def test_the_scrolling_picture_draws_every_newest_sample_and_leaves_the_ring_buf
         for name in JOINTS:
             assert drawn(view, name, t[-1], a[-1]), (k, name)
     assert view.traces.full_redraws - full <= 2  # a frame draws its new segments (the range may step once)
+    # Fifteen seconds more, a quarter of a second a frame: the picture's ring of columns goes round more
+    # than once (more than the 10 s window), and every newest sample is still drawn where it belongs.
+    bases = set()
+    for k in range(60):
+        write(25)
+        view.refresh(window.ctx.engine.status.snapshot())
+        bases.add(view.traces._base)
+        t, a = buf.latest(1)
+        for name in JOINTS:
+            assert drawn(view, name, t[-1], a[-1]), (k, name)
+    assert len(bases) > 1
+    # What reaches the screen: the ring painted in its two parts, the newest samples at their places on the
+    # still axis, and samples every half second of most of the window before them.
+    shot = view.plot.grab().toImage()
+    vb = view.plot.getPlotItem().getViewBox()
+    t_all, a_all = buf.latest()
+    assert view.traces._left_col != view.traces._base  # the window's left edge is not the image's: two parts
+    for back_s in np.arange(0.1, 7.0, 0.5):  # (at 0 s the name at the end begins; the legend is at 8-10 s)
+        i = t_all.size - 1 - int(round(back_s * 100))
+        for name in JOINTS:
+            where = vb.mapViewToDevice(QPointF(-back_s, float(np.degrees(a_all[i, JOINT_INDEX[name]]))))
+            colour = view.curves[name].opts["pen"].color().rgb() & 0xFFFFFF
+            near = {shot.pixel(int(where.x()) + dx, int(where.y()) + dy) & 0xFFFFFF
+                    for dx in range(-2, 3) for dy in range(-2, 3)}
+            assert colour in near, (back_s, name)
     t, a = buf.latest()
     np.testing.assert_array_equal(t, [w[0] for w in written][-t.size:])
     np.testing.assert_array_equal(a, np.array([w[1] for w in written])[-t.size:])
