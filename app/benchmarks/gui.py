@@ -12,7 +12,9 @@ GUI thread:
 - stall: a 5 ms probe timer's longest gap beyond its interval, i.e. the longest time the GUI thread could
   not react to input, and its 99th percentile (on a machine whose cores are shared, the worst gap is as
   often the operating system's scheduling as the program's);
-- CPU: the GUI thread's own CPU time (``time.thread_time`` on it) over the wall time, in % of one core;
+- CPU: the GUI thread's own CPU time (``time.thread_time`` on it) over the wall time, in % of one core, and
+  the whole program's (``time.process_time``: the engine's worker, and Mesa's threads that rasterise the 3D
+  hand under software OpenGL, which the GUI thread waits for but does not count);
 - cost of a frame: the GUI thread's CPU time for one frame of the view that shows new samples and the
   repaint it causes (median and 95th percentile of 60; a tree whose display is paced is measured on its
   real frames, a frame's time apart; an older tree, which redrew the whole window for every new sample,
@@ -178,12 +180,12 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
             probe_timer.timeout.connect(probe)
             frames["n"], frames["painted"], frames["hand"] = 0, 0, 0
             written0 = ctx.engine.angles.written
-            t0, cpu0 = time.monotonic(), time.thread_time()
+            t0, cpu0, proc0 = time.monotonic(), time.thread_time(), time.process_time()
             probe_timer.start()
             QTimer.singleShot(int(seconds * 1000), loop.quit)
             loop.exec()
             probe_timer.stop()
-            elapsed, cpu = time.monotonic() - t0, time.thread_time() - cpu0
+            elapsed, cpu, proc = time.monotonic() - t0, time.thread_time() - cpu0, time.process_time() - proc0
             cost = frame_cost_ms(window)
             results["views"][name] = {
                 "frame_cost_ms": cost[0], "frame_cost_p95_ms": cost[1],
@@ -192,6 +194,7 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
                 "worst_stall_ms": max(0.0, worst["gap_ms"]),
                 "stall_p99_ms": max(0.0, float(statistics.quantiles(gaps, n=100)[98])) if len(gaps) > 1 else 0.0,
                 "gui_cpu_percent": 100.0 * cpu / elapsed,
+                "process_cpu_percent": 100.0 * proc / elapsed,
                 "samples_per_s": (ctx.engine.angles.written - written0) / elapsed,
                 "dropped_frames": ctx.engine.status.snapshot().dropped,
             }
@@ -347,7 +350,9 @@ def _row(name: str, x: dict) -> str:
         repaints += f" (3D hand {x['hand_repaints_per_s']:4.1f}/s)"
     p99 = f" (p99 {x['stall_p99_ms']:4.1f})" if "stall_p99_ms" in x else ""
     return (f"  {name:<16} {x['fps']:5.1f} frames/s{repaints}   worst stall {x['worst_stall_ms']:5.1f} ms{p99}   "
-            f"GUI thread {x['gui_cpu_percent']:5.1f} % of a core   {x['samples_per_s']:5.1f} joint samples/s   "
+            f"GUI thread {x['gui_cpu_percent']:5.1f} % of a core"
+            + (f" (whole program {x['process_cpu_percent']:5.1f} %)" if "process_cpu_percent" in x else "")
+            + f"   {x['samples_per_s']:5.1f} joint samples/s   "
             f"dropped {x['dropped_frames']}"
             + (f"\n  {'':<16} a frame costs the GUI thread {x['frame_cost_ms']:5.2f} ms "
                f"(95th percentile {x['frame_cost_p95_ms']:5.2f} ms)" if "frame_cost_ms" in x else ""))

@@ -54,6 +54,11 @@ from assessment.session.sides import WrongGlove, session_side
 from glove.hand_model.joints import FINGERS, JOINT_INDEX, THUMB_JOINTS
 
 CURVE_WINDOW_S = 12.0
+# The 3D hand is posed on every HAND_EVERY-th frame that shows new samples (31 a second at the 62.5 Hz timer),
+# the curves on every one. Under software OpenGL (llvmpipe on Xvfb, as bench gui measures) one picture of the
+# hand costs 6-8 ms of rasterising in Mesa's threads and blocks the GUI thread 15-25 ms for the picture to
+# reach the X server, whatever the pose (docs/gui-performance.md); sixty a second took most of a core.
+HAND_EVERY = 2
 FINGER_FLEX = [JOINT_INDEX[f"{f}_{j}_flex"] for f in FINGERS for j in ("mcp", "pip", "dip")]
 THUMB_FLEX = [JOINT_INDEX[j] for j in THUMB_JOINTS if j.endswith("_flex")]
 
@@ -230,6 +235,7 @@ class SessionView(QWidget):
         self._ours = False  # the engine is running our session
         self._task: GuidedSessionTask | None = None
         self._last_written = -1
+        self._frames_shown = 0
         self.paused = False
         self._paused_for_question = False  # paused by the stop question, not by the patient
         ctx.engine.task_event.connect(self._on_event)
@@ -543,7 +549,9 @@ class SessionView(QWidget):
         t, a = buf.latest(int(CURVE_WINDOW_S * 100), end=end)
         if t.size == 0:
             return
-        self.hand_view.set_angles(a[-1])
+        self._frames_shown += 1
+        if self._frames_shown % HAND_EVERY == 0 or not self.ctx.engine.running:  # stopped: the newest pose
+            self.hand_view.set_angles(a[-1])
         fingers, thumb = closing_deg(a)
         finite = bool(np.isfinite(fingers).all() and np.isfinite(thumb).all())
         before_now = t - t[-1]
