@@ -22,6 +22,9 @@ GUI thread:
   above. At 60 frames/s a
   frame may cost 1000 / 60 * 25 % = 4.2 ms for the GUI thread to stay under a quarter of a core (the 3D
   hand's own OpenGL window is drawn apart and is not in this figure);
+- cost of a frame without a stream: the same, on made-up samples written into the ring buffer before each
+  frame, no engine running (:func:`synthetic_frame_cost_ms`): the same input for every tree and no other
+  thread of the program at work, so the steadiest figure on a shared machine;
 - the 3D hand: wall time of posing it and drawing it once (``set_angles`` on a changing posture, then its
   OpenGL framebuffer rendered and read back), median of 60, in the guided session's view;
 - view switch: with the session still streaming, the window switches between every ordered pair of its
@@ -59,6 +62,7 @@ TARGET_CPU_PERCENT = 25.0
 TARGET_SWITCH_MS = 50.0
 TARGET_FRAME_MS = 1000.0 / TARGET_FPS * TARGET_CPU_PERCENT / 100.0
 FRAME_COST_FRAMES = 60
+SYNTHETIC_FRAMES = 120
 PROBE_MS = 5
 SETTLE_MS = 150  # between two measured switches: the previous view's deferred work done
 _TIMEOUT_S = 900.0
@@ -128,29 +132,33 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
 
         paint_clock = QElapsedTimer()
         paint_clock.start()
-        passes = {"window": -1, "hand": -1}
+        passes = {"window": -1}
 
         class RepaintCounter(QObject):
             """Counts the pictures that reached the screen: the update requests of the window and of its
             native children (the 3D hand's GL container makes its neighbours native windows, which get
-            their own), those of one pass of the event loop (the same millisecond) counted once; the 3D
-            hand's own GL window apart."""
+            their own), those of one pass of the event loop (the same millisecond) counted once."""
 
             def eventFilter(self, obj, event):
-                if event.type() == QEvent.Type.UpdateRequest:
+                if event.type() == QEvent.Type.UpdateRequest and isinstance(obj, QWidget) and obj.window() is window:
                     now = paint_clock.elapsed()
-                    if isinstance(obj, QWidget) and obj.window() is window:
-                        if now != passes["window"]:
-                            frames["painted"] += 1
-                        passes["window"] = now
-                    elif type(obj).__name__ == "HandGLWindow":
-                        if now != passes["hand"]:
-                            frames["hand"] += 1
-                        passes["hand"] = now
+                    if now != passes["window"]:
+                        frames["painted"] += 1
+                    passes["window"] = now
                 return False
 
         counter = RepaintCounter()
         app.installEventFilter(counter)
+        # The 3D hand's own GL window: the pictures it renders (its update requests and swaps are more).
+        gl = getattr(window.session_view.hand_view, "gl", None)
+        if gl is not None:
+            real_paint = type(gl).paintGL
+
+            def counted_paint(self, *args, **kwargs):
+                frames["hand"] += 1
+                return real_paint(self, *args, **kwargs)
+
+            type(gl).paintGL = counted_paint  # the class is the one window's own (hand3d._gl_window_class)
 
         def wait_for_angles(loop: QEventLoop) -> None:
             # The reference pose takes its seconds before joint angles flow.
@@ -199,13 +207,21 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
                 "dropped_frames": ctx.engine.status.snapshot().dropped,
             }
 
-        def live():
+        def all_joints():
             for i in range(window.live_view.joint_list.count()):
                 item = window.live_view.joint_list.item(i)
                 if item.data(256):
                     item.setCheckState(item.checkState().Checked)
             window.show_view(3)
+
+        def live():
+            all_joints()
             window.live_view._toggle()
+
+        all_joints()
+        results["synthetic_frame_ms"] = {"live_joints_20": synthetic_frame_cost_ms(window)}
+        window.show_view(2)
+        results["synthetic_frame_ms"]["guided_session"] = synthetic_frame_cost_ms(window)
 
         def session():
             ctx.engine.stop()
@@ -264,6 +280,48 @@ def frame_cost_ms(window, frames: int = FRAME_COST_FRAMES) -> tuple[float, float
             app.processEvents()
             costs.append(1000.0 * (time.thread_time() - c0))
     finally:
+        window.timer.start()
+    return float(np.median(costs)), float(np.percentile(costs, 95))
+
+
+def synthetic_frame_cost_ms(window, frames: int = SYNTHETIC_FRAMES) -> tuple[float, float]:
+    """(median, 95th percentile) GUI-thread CPU ms of a frame of the window's view, and of the repaint it
+    causes, with no stream: the ring buffer filled with a minute of made-up joint angles (every joint moving,
+    five of them with an SD that makes them estimates), then one or two samples written before each frame
+    (100 Hz at 60 frames/s). The same input for every tree and no other thread at work: the steadiest figure
+    of this benchmark on a shared machine. No stream runs, so a paced tree draws everything on every frame
+    (the names at the curves' ends and the 3D hand too)."""
+    import numpy as np
+    from PySide6.QtWidgets import QApplication
+
+    app = QApplication.instance()
+    buf = window.ctx.engine.angles
+    written = {"n": 0}
+
+    def write(n: int) -> None:
+        t = (written["n"] + np.arange(n)) * 0.01
+        a = np.radians(30.0 + 30.0 * np.sin(t[:, None] * (1.0 + np.arange(20)) / 5.0))
+        sd = np.full_like(a, 0.01)
+        sd[:, 3::4] = 0.3
+        buf.extend(t, a, sd)
+        written["n"] += n
+
+    window.timer.stop()
+    costs = []
+    try:
+        for _ in range(5):
+            app.processEvents()
+        write(6000)
+        for k in range(30 + frames):
+            write(1 if k % 3 else 2)
+            c0 = time.thread_time()
+            window.refresh()
+            app.processEvents()
+            app.processEvents()
+            if k >= 30:
+                costs.append(1000.0 * (time.thread_time() - c0))
+    finally:
+        buf.clear()
         window.timer.start()
     return float(np.median(costs)), float(np.percentile(costs, 95))
 
@@ -363,6 +421,9 @@ def _print_one(r: dict, label: str) -> None:
     print(f"{label}: frame timer {r.get('frame_timer_hz', 0):.0f} Hz{gather}")
     for name, x in r["views"].items():
         print(_row(name, x))
+    for name, (median, p95) in r.get("synthetic_frame_ms", {}).items():
+        print(f"  {name:<16} a frame without a stream (the same made-up samples for every tree) costs the GUI "
+              f"thread {median:5.2f} ms (95th percentile {p95:5.2f} ms)")
     if r.get("hand3d_frame_ms") is not None:
         print(f"  3D hand          posed and drawn in {r['hand3d_frame_ms']:5.2f} ms (median)")
     s = r["view_switch"]
@@ -393,6 +454,10 @@ def run(args: argparse.Namespace) -> int:
               f"{old['gui_cpu_percent_max'] / max(r['gui_cpu_percent_max'], 0.1):.2f}x, worst view switch "
               f"{old['view_switch']['worst_ms'] / max(r['view_switch']['worst_ms'], 0.1):.2f}x, frame cost "
               f"{old['frame_cost_ms_max'] / max(r['frame_cost_ms_max'], 0.01):.2f}x")
+        if "synthetic_frame_ms" in old and "synthetic_frame_ms" in r:
+            print("ratio of the frame without a stream (at {} / now): {}".format(args.against, ", ".join(
+                f"{name} {old['synthetic_frame_ms'][name][0] / max(r['synthetic_frame_ms'][name][0], 0.01):.2f}x"
+                for name in r["synthetic_frame_ms"])))
     print(f"targets: >= {TARGET_FPS:.0f} frames/s, no stall > {TARGET_STALL_MS:.0f} ms, GUI thread <= "
           f"{TARGET_CPU_PERCENT:.0f} % of a core (a frame <= {TARGET_FRAME_MS:.1f} ms), view switch <= "
           f"{TARGET_SWITCH_MS:.0f} ms: "
