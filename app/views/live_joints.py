@@ -102,20 +102,11 @@ def short_label(name: str) -> str:
 
 
 class _Curve(pg.PlotCurveItem):
-    """A joint's curve whose bounding rectangle the view gives (every curve's extent from one numpy pass
-    over the window) instead of pyqtgraph working it out from the data, with pixel padding, several times
-    a frame per curve (a fifth of the live view's frame)."""
-
-    _extent = QRectF()
-
-    def set_extent(self, x0: float, x1: float, y0: float, y1: float) -> None:
-        """The data's extent (data units), before :meth:`setData`."""
-        self.prepareGeometryChange()  # the old extent repainted too
-        pad_x, pad_y = 0.01 * (x1 - x0) + 1e-6, 0.02 * (y1 - y0) + 0.5  # the pen's width, in data units
-        self._extent = QRectF(x0 - pad_x, y0 - pad_y, x1 - x0 + 2 * pad_x, y1 - y0 + 2 * pad_y)
+    """A joint's curve as the legend and the scrolling picture see it: its pen, its name, no data (the
+    picture draws the samples), so no bounds for the scene to work out."""
 
     def boundingRect(self) -> QRectF:
-        return self._extent
+        return QRectF()
 
 
 class LiveJointsView(QWidget):
