@@ -195,7 +195,8 @@ class SessionView(QWidget):
         self.plot.setMinimumHeight(170)
         self.plot.setLabel("left", self.tr("bend"), units="°")
         # A still axis, seconds before now: a scrolling one re-made its ticks and their texts on every frame.
-        self.plot.setLabel("bottom", self.tr("time before now"), units="s")
+        # (The live joints view's words, in their context: already translated.)
+        self.plot.setLabel("bottom", QCoreApplication.translate("LiveJointsView", "time before now"), units="s")
         self.plot.setMouseEnabled(x=False, y=False)
         self.plot.setXRange(-CURVE_WINDOW_S, 0.0, padding=0)
         self.plot.setYRange(-10, 100)
