@@ -7,16 +7,24 @@ plotted and a guided session (protocol runner, recorder writing SQLite, 3D hand,
 GUI thread:
 
 - frame rate: the window's frame-timer redraws per second, and the window's repaints per second (Qt's
-  update requests delivered to it: what reached the screen, the timer's redraws coalesced);
+  update requests delivered to it and to its native children, one per pass of the event loop: what
+  reached the screen, the timer's redraws coalesced), and the 3D hand's own GL window's beside them;
 - stall: a 5 ms probe timer's longest gap beyond its interval, i.e. the longest time the GUI thread could
   not react to input, and its 99th percentile (on a machine whose cores are shared, the worst gap is as
   often the operating system's scheduling as the program's);
-- CPU: the GUI thread's own CPU time (``time.thread_time`` on it) over the wall time, in % of one core;
-- cost of a frame: the GUI thread's CPU time for one redraw of the view from the ring buffer and the
-  repaint it causes (median and 95th percentile of 60, the view made to redraw in full each
-  time); the figure that a loaded machine does not inflate, unlike the rates above. At 60 frames/s a
+- CPU: the GUI thread's own CPU time (``time.thread_time`` on it) over the wall time, in % of one core, and
+  the whole program's (``time.process_time``: the engine's worker, and Mesa's threads that rasterise the 3D
+  hand under software OpenGL, which the GUI thread waits for but does not count);
+- cost of a frame: the GUI thread's CPU time for one frame of the view that shows new samples and the
+  repaint it causes (median and 95th percentile of 60; a tree whose display is paced is measured on its
+  real frames, a frame's time apart; an older tree, which redrew the whole window for every new sample,
+  made to redraw in full each time); the figure that a loaded machine inflates least, unlike the rates
+  above. At 60 frames/s a
   frame may cost 1000 / 60 * 25 % = 4.2 ms for the GUI thread to stay under a quarter of a core (the 3D
   hand's own OpenGL window is drawn apart and is not in this figure);
+- cost of a frame without a stream: the same, on made-up samples written into the ring buffer before each
+  frame, no engine running (:func:`synthetic_frame_cost_ms`): the same input for every tree and no other
+  thread of the program at work, so the steadiest figure on a shared machine;
 - the 3D hand: wall time of posing it and drawing it once (``set_angles`` on a changing posture, then its
   OpenGL framebuffer rendered and read back), median of 60, in the guided session's view;
 - view switch: with the session still streaming, the window switches between every ordered pair of its
@@ -54,6 +62,7 @@ TARGET_CPU_PERCENT = 25.0
 TARGET_SWITCH_MS = 50.0
 TARGET_FRAME_MS = 1000.0 / TARGET_FPS * TARGET_CPU_PERCENT / 100.0
 FRAME_COST_FRAMES = 60
+SYNTHETIC_FRAMES = 120
 PROBE_MS = 5
 SETTLE_MS = 150  # between two measured switches: the previous view's deferred work done
 _TIMEOUT_S = 900.0
@@ -78,7 +87,7 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
     if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
         os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
     from PySide6.QtCore import QCoreApplication, QElapsedTimer, QEvent, QEventLoop, QObject, QTimer
-    from PySide6.QtWidgets import QApplication
+    from PySide6.QtWidgets import QApplication, QWidget
 
     from app.context import AppContext
     from app.gui import prepare_qt
@@ -111,7 +120,7 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
         window.show()
         ctx.set_patient(pid, PATIENT if sessions else "Benchmark")
         results["frame_timer_hz"] = 1000.0 / max(1, window.timer.interval())
-        frames = {"n": 0, "painted": 0}
+        frames = {"n": 0, "painted": 0, "hand": 0}
         original = window.refresh
 
         def counted_refresh():
@@ -121,14 +130,35 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
         window.timer.timeout.disconnect()
         window.timer.timeout.connect(counted_refresh)
 
+        paint_clock = QElapsedTimer()
+        paint_clock.start()
+        passes = {"window": -1}
+
         class RepaintCounter(QObject):
-            def eventFilter(self, _obj, event):
-                if event.type() == QEvent.Type.UpdateRequest:
-                    frames["painted"] += 1
+            """Counts the pictures that reached the screen: the update requests of the window and of its
+            native children (the 3D hand's GL container makes its neighbours native windows, which get
+            their own), those of one pass of the event loop (the same millisecond) counted once."""
+
+            def eventFilter(self, obj, event):
+                if event.type() == QEvent.Type.UpdateRequest and isinstance(obj, QWidget) and obj.window() is window:
+                    now = paint_clock.elapsed()
+                    if now != passes["window"]:
+                        frames["painted"] += 1
+                    passes["window"] = now
                 return False
 
         counter = RepaintCounter()
-        window.installEventFilter(counter)  # a top-level widget gets the update requests of its repaints
+        app.installEventFilter(counter)
+        # The 3D hand's own GL window: the pictures it renders (its update requests and swaps are more).
+        gl = getattr(window.session_view.hand_view, "gl", None)
+        if gl is not None:
+            real_paint = type(gl).paintGL
+
+            def counted_paint(self, *args, **kwargs):
+                frames["hand"] += 1
+                return real_paint(self, *args, **kwargs)
+
+            type(gl).paintGL = counted_paint  # the class is the one window's own (hand3d._gl_window_class)
 
         def wait_for_angles(loop: QEventLoop) -> None:
             # The reference pose takes its seconds before joint angles flow.
@@ -156,32 +186,42 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
             probe_timer = QTimer()
             probe_timer.setInterval(PROBE_MS)
             probe_timer.timeout.connect(probe)
-            frames["n"], frames["painted"] = 0, 0
+            frames["n"], frames["painted"], frames["hand"] = 0, 0, 0
             written0 = ctx.engine.angles.written
-            t0, cpu0 = time.monotonic(), time.thread_time()
+            t0, cpu0, proc0 = time.monotonic(), time.thread_time(), time.process_time()
             probe_timer.start()
             QTimer.singleShot(int(seconds * 1000), loop.quit)
             loop.exec()
             probe_timer.stop()
-            elapsed, cpu = time.monotonic() - t0, time.thread_time() - cpu0
+            elapsed, cpu, proc = time.monotonic() - t0, time.thread_time() - cpu0, time.process_time() - proc0
             cost = frame_cost_ms(window)
             results["views"][name] = {
                 "frame_cost_ms": cost[0], "frame_cost_p95_ms": cost[1],
                 "fps": frames["n"] / elapsed, "repaints_per_s": frames["painted"] / elapsed,
+                "hand_repaints_per_s": frames["hand"] / elapsed,
                 "worst_stall_ms": max(0.0, worst["gap_ms"]),
                 "stall_p99_ms": max(0.0, float(statistics.quantiles(gaps, n=100)[98])) if len(gaps) > 1 else 0.0,
                 "gui_cpu_percent": 100.0 * cpu / elapsed,
+                "process_cpu_percent": 100.0 * proc / elapsed,
                 "samples_per_s": (ctx.engine.angles.written - written0) / elapsed,
                 "dropped_frames": ctx.engine.status.snapshot().dropped,
             }
 
-        def live():
+        def all_joints():
             for i in range(window.live_view.joint_list.count()):
                 item = window.live_view.joint_list.item(i)
                 if item.data(256):
                     item.setCheckState(item.checkState().Checked)
             window.show_view(3)
+
+        def live():
+            all_joints()
             window.live_view._toggle()
+
+        all_joints()
+        results["synthetic_frame_ms"] = {"live_joints_20": synthetic_frame_cost_ms(window)}
+        window.show_view(2)
+        results["synthetic_frame_ms"]["guided_session"] = synthetic_frame_cost_ms(window)
 
         def session():
             ctx.engine.stop()
@@ -193,6 +233,7 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
         run_view("guided_session", session)
         results["hand3d_frame_ms"] = hand_frame_ms(window.session_view.hand_view)
         results["view_switch"] = measure_view_switches(app, window)
+        app.removeEventFilter(counter)
         window.close()
         # Gone before its context and database folder are (and before a caller's QApplication is).
         window.deleteLater()
@@ -212,18 +253,26 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
 
 
 def frame_cost_ms(window, frames: int = FRAME_COST_FRAMES) -> tuple[float, float]:
-    """(median, 95th percentile) GUI-thread CPU ms of one full redraw of the window's view and the repaint
-    it causes (the events it posted processed), the frame timer held meanwhile."""
+    """(median, 95th percentile) GUI-thread CPU ms of one frame of the window's view that shows new samples
+    and the repaint it causes (the events it posted processed), the frame timer held meanwhile.
+
+    A tree whose engine paces the display (``Engine.shown_rows``) is measured on its real frames: a frame's
+    time apart (not measured), each frame draws the samples the display clock reached. An older tree
+    redrew the whole window from the ring buffer on every frame with a new sample, so it is made to do so
+    each time (its ``_last_written`` forgotten)."""
     import numpy as np
     from PySide6.QtWidgets import QApplication
 
     app = QApplication.instance()
     view = window.current_view()
+    paced = hasattr(window.ctx.engine, "shown_rows")
     window.timer.stop()
     costs = []
     try:
         for _ in range(frames):
-            if hasattr(view, "_last_written"):
+            if paced:
+                time.sleep(1.0 / TARGET_FPS)  # a frame's worth of samples comes due
+            elif hasattr(view, "_last_written"):
                 view._last_written = -1  # redraw from the ring buffer even when no sample came since the last frame
             c0 = time.thread_time()
             window.refresh()
@@ -231,6 +280,48 @@ def frame_cost_ms(window, frames: int = FRAME_COST_FRAMES) -> tuple[float, float
             app.processEvents()
             costs.append(1000.0 * (time.thread_time() - c0))
     finally:
+        window.timer.start()
+    return float(np.median(costs)), float(np.percentile(costs, 95))
+
+
+def synthetic_frame_cost_ms(window, frames: int = SYNTHETIC_FRAMES) -> tuple[float, float]:
+    """(median, 95th percentile) GUI-thread CPU ms of a frame of the window's view, and of the repaint it
+    causes, with no stream: the ring buffer filled with a minute of made-up joint angles (every joint moving,
+    five of them with an SD that makes them estimates), then one or two samples written before each frame
+    (100 Hz at 60 frames/s). The same input for every tree and no other thread at work: the steadiest figure
+    of this benchmark on a shared machine. No stream runs, so a paced tree draws everything on every frame
+    (the names at the curves' ends and the 3D hand too)."""
+    import numpy as np
+    from PySide6.QtWidgets import QApplication
+
+    app = QApplication.instance()
+    buf = window.ctx.engine.angles
+    written = {"n": 0}
+
+    def write(n: int) -> None:
+        t = (written["n"] + np.arange(n)) * 0.01
+        a = np.radians(30.0 + 30.0 * np.sin(t[:, None] * (1.0 + np.arange(20)) / 5.0))
+        sd = np.full_like(a, 0.01)
+        sd[:, 3::4] = 0.3
+        buf.extend(t, a, sd)
+        written["n"] += n
+
+    window.timer.stop()
+    costs = []
+    try:
+        for _ in range(5):
+            app.processEvents()
+        write(6000)
+        for k in range(30 + frames):
+            write(1 if k % 3 else 2)
+            c0 = time.thread_time()
+            window.refresh()
+            app.processEvents()
+            app.processEvents()
+            if k >= 30:
+                costs.append(1000.0 * (time.thread_time() - c0))
+    finally:
+        buf.clear()
         window.timer.start()
     return float(np.median(costs)), float(np.percentile(costs, 95))
 
@@ -313,9 +404,13 @@ def measure_against(rev: str, seconds: float, layout: str, gather_ms: float | No
 
 def _row(name: str, x: dict) -> str:
     repaints = f" ({x['repaints_per_s']:4.1f} repaints/s)" if "repaints_per_s" in x else ""
+    if x.get("hand_repaints_per_s"):
+        repaints += f" (3D hand {x['hand_repaints_per_s']:4.1f}/s)"
     p99 = f" (p99 {x['stall_p99_ms']:4.1f})" if "stall_p99_ms" in x else ""
     return (f"  {name:<16} {x['fps']:5.1f} frames/s{repaints}   worst stall {x['worst_stall_ms']:5.1f} ms{p99}   "
-            f"GUI thread {x['gui_cpu_percent']:5.1f} % of a core   {x['samples_per_s']:5.1f} joint samples/s   "
+            f"GUI thread {x['gui_cpu_percent']:5.1f} % of a core"
+            + (f" (whole program {x['process_cpu_percent']:5.1f} %)" if "process_cpu_percent" in x else "")
+            + f"   {x['samples_per_s']:5.1f} joint samples/s   "
             f"dropped {x['dropped_frames']}"
             + (f"\n  {'':<16} a frame costs the GUI thread {x['frame_cost_ms']:5.2f} ms "
                f"(95th percentile {x['frame_cost_p95_ms']:5.2f} ms)" if "frame_cost_ms" in x else ""))
@@ -326,6 +421,9 @@ def _print_one(r: dict, label: str) -> None:
     print(f"{label}: frame timer {r.get('frame_timer_hz', 0):.0f} Hz{gather}")
     for name, x in r["views"].items():
         print(_row(name, x))
+    for name, (median, p95) in r.get("synthetic_frame_ms", {}).items():
+        print(f"  {name:<16} a frame without a stream (the same made-up samples for every tree) costs the GUI "
+              f"thread {median:5.2f} ms (95th percentile {p95:5.2f} ms)")
     if r.get("hand3d_frame_ms") is not None:
         print(f"  3D hand          posed and drawn in {r['hand3d_frame_ms']:5.2f} ms (median)")
     s = r["view_switch"]
@@ -356,6 +454,10 @@ def run(args: argparse.Namespace) -> int:
               f"{old['gui_cpu_percent_max'] / max(r['gui_cpu_percent_max'], 0.1):.2f}x, worst view switch "
               f"{old['view_switch']['worst_ms'] / max(r['view_switch']['worst_ms'], 0.1):.2f}x, frame cost "
               f"{old['frame_cost_ms_max'] / max(r['frame_cost_ms_max'], 0.01):.2f}x")
+        if "synthetic_frame_ms" in old and "synthetic_frame_ms" in r:
+            print("ratio of the frame without a stream (at {} / now): {}".format(args.against, ", ".join(
+                f"{name} {old['synthetic_frame_ms'][name][0] / max(r['synthetic_frame_ms'][name][0], 0.01):.2f}x"
+                for name in r["synthetic_frame_ms"])))
     print(f"targets: >= {TARGET_FPS:.0f} frames/s, no stall > {TARGET_STALL_MS:.0f} ms, GUI thread <= "
           f"{TARGET_CPU_PERCENT:.0f} % of a core (a frame <= {TARGET_FRAME_MS:.1f} ms), view switch <= "
           f"{TARGET_SWITCH_MS:.0f} ms: "

@@ -57,6 +57,11 @@ from assessment.session.sides import WrongGlove, session_side
 from glove.hand_model.joints import FINGERS, JOINT_INDEX, THUMB_JOINTS
 
 CURVE_WINDOW_S = 12.0
+# The 3D hand is posed on every HAND_EVERY-th frame that shows new samples (31 a second at the 62.5 Hz timer),
+# the curves on every one. Under software OpenGL (llvmpipe on Xvfb, as bench gui measures) one picture of the
+# hand costs 6-8 ms of rasterising in Mesa's threads and blocks the GUI thread 15-25 ms for the picture to
+# reach the X server, whatever the pose (docs/gui-performance.md); sixty a second took most of a core.
+HAND_EVERY = 2
 FINGER_FLEX = [JOINT_INDEX[f"{f}_{j}_flex"] for f in FINGERS for j in ("mcp", "pip", "dip")]
 THUMB_FLEX = [JOINT_INDEX[j] for j in THUMB_JOINTS if j.endswith("_flex")]
 
@@ -201,8 +206,11 @@ class SessionView(QWidget):
         self.plot = pg.PlotWidget()
         self.plot.setMinimumHeight(170)
         self.plot.setLabel("left", self.tr("bend"), units="°")
-        self.plot.setLabel("bottom", self.tr("time"), units="s")
+        # A still axis, seconds before now: a scrolling one re-made its ticks and their texts on every frame.
+        # (The live joints view's words, in their context: already translated.)
+        self.plot.setLabel("bottom", QCoreApplication.translate("LiveJointsView", "time before now"), units="s")
         self.plot.setMouseEnabled(x=False, y=False)
+        self.plot.setXRange(-CURVE_WINDOW_S, 0.0, padding=0)
         self.plot.setYRange(-10, 100)
         self.plot.enableAutoRange(x=False, y=False)
         self.plot.addLegend(offset=(10, 5))
@@ -241,6 +249,7 @@ class SessionView(QWidget):
         self._ours = False  # the engine is running our session
         self._task: GuidedSessionTask | None = None
         self._last_written = -1
+        self._frames_shown = 0
         self.paused = False
         self._paused_for_question = False  # paused by the stop question, not by the patient
         ctx.engine.task_event.connect(self._on_event)
@@ -559,20 +568,23 @@ class SessionView(QWidget):
             self.hand_view.set_caption(self.tr("Keep the hand flat and still: finding the reference pose…"))
         else:
             self.hand_view.set_caption("")
-        if buf.written == self._last_written:
+        end = self.ctx.engine.shown_rows()  # the samples the display clock has reached (display only)
+        if end == self._last_written:
             return
-        self._last_written = buf.written
-        t, a = buf.latest(int(CURVE_WINDOW_S * 100))
+        self._last_written = end
+        t, a = buf.latest(int(CURVE_WINDOW_S * 100), end=end)
         if t.size == 0:
             return
-        self.hand_view.set_angles(a[-1])
+        self._frames_shown += 1
+        if self._frames_shown % HAND_EVERY == 0 or not self.ctx.engine.running:  # stopped: the newest pose
+            self.hand_view.set_angles(a[-1])
         fingers, thumb = closing_deg(a)
         finite = bool(np.isfinite(fingers).all() and np.isfinite(thumb).all())
+        before_now = t - t[-1]
         for curve, y in ((self.fingers_curve, fingers), (self.thumb_curve, thumb)):
-            curve.setData(t, y, skipFiniteCheck=finite)
-        self.plot.setXRange(max(0.0, t[-1] - CURVE_WINDOW_S), max(CURVE_WINDOW_S, t[-1]), padding=0)
+            curve.setData(before_now, y, skipFiniteCheck=finite)
         # The two names at the curves' ends, apart where the curves end close together.
-        place_labels(self.plot.getPlotItem().getViewBox(), self.curve_labels, float(t[-1]), [fingers[-1], thumb[-1]])
+        place_labels(self.plot.getPlotItem().getViewBox(), self.curve_labels, 0.0, [fingers[-1], thumb[-1]])
         if self.cue is not None and self.running and not self.paused:
             left = float(self.cue.until_s) - float(t[-1])
             self.countdown_label.setText(f"{int(np.ceil(left))}" if left > 0 else "")
