@@ -200,7 +200,9 @@ def measure(seconds: float = 10.0, layout: str = "full", gather_ms: float | None
                 "fps": frames["n"] / elapsed, "repaints_per_s": frames["painted"] / elapsed,
                 "hand_repaints_per_s": frames["hand"] / elapsed,
                 "worst_stall_ms": max(0.0, worst["gap_ms"]),
-                "stall_p99_ms": max(0.0, float(statistics.quantiles(gaps, n=100)[98])) if len(gaps) > 1 else 0.0,
+                # inclusive: with few gaps the exclusive default can extrapolate above the worst one
+                "stall_p99_ms": (max(0.0, float(statistics.quantiles(gaps, n=100, method="inclusive")[98]))
+                                 if len(gaps) > 1 else 0.0),
                 "gui_cpu_percent": 100.0 * cpu / elapsed,
                 "process_cpu_percent": 100.0 * proc / elapsed,
                 "samples_per_s": (ctx.engine.angles.written - written0) / elapsed,
