@@ -25,6 +25,9 @@ class StatusSnapshot:
     aligned : the reference pose was found and the sensors aligned.
     has_angles : the pipeline computes joint angles (a joint solver is installed).
     progress : task-specific figures (calibration step progress, repetition count ...).
+    orientation_status : (S,) uint16 :class:`glove.orientation.Status` bits of each IMU in the newest frame the
+        pipeline finished (which heading source each used, ``glove.pipeline.heading_status``), or None.
+    sensor_segments : the segment of each IMU (wire order), once the glove has said hello.
     """
 
     link: str = "closed"
@@ -36,6 +39,8 @@ class StatusSnapshot:
     aligned: bool = False
     has_angles: bool = False
     progress: dict = field(default_factory=dict)
+    orientation_status: object = None
+    sensor_segments: tuple[str, ...] = ()
 
 
 class EngineStatus:

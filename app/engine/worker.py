@@ -102,7 +102,8 @@ class EngineWorker(QObject):
             hand = self.config.hand or default_hand()
             solver = make_solver(glove, hand) if self.config.use_solver else None
             pipeline = Pipeline(glove, hand, self.task.calibration_for(glove), solver=solver)
-            self.status.update(has_angles=solver is not None, aligned=False)
+            self.status.update(has_angles=solver is not None, aligned=False, orientation_status=None,
+                               sensor_segments=tuple(glove.sensor_segments))
             self._emit(self.task.begin(glove, pipeline, self.status))
             reason = self._loop(source, pipeline)
         except (SourceError, PipelineError, ValueError, OSError) as exc:
@@ -157,6 +158,8 @@ class EngineWorker(QObject):
                 # The SDs travel with the angles (one write, one lock): the live view draws bands from them.
                 self.angles.extend((out.device_timestamp_us - t0_us) * 1e-6, out.angles_rad, out.angles_sd_rad)
             n_frames += chunk.n
+            if out.frame_index.size:  # the newest frame's heading sources, for the live view's status line
+                self.status.update(orientation_status=out.orientation_status[-1].copy())
             self.status.update(stream_t_s=(int(chunk.device_timestamp_us[-1]) - t0_us) * 1e-6)
             self._counters(source, n_frames)
             self._emit(self.task.frames(chunk, out, t0_us))

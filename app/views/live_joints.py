@@ -46,6 +46,7 @@ from app import settings as keys
 from app.context import AppContext
 from app.engine import EngineConfig, StatusSnapshot
 from app.widgets.curve_labels import place_labels
+from app.widgets.heading_status import HeadingStatusLabel
 from glove.hand_model.joints import DIGIT_JOINTS, DIGITS, JOINT_INDEX, JOINT_NAMES
 from glove.solver.uncertainty import is_estimated
 
@@ -195,6 +196,8 @@ class LiveJointsView(QWidget):
         right = QVBoxLayout()
         right.addLayout(top)
         right.addWidget(self.plot, 1)
+        self.heading_status = HeadingStatusLabel()  # where the headings come from (app.widgets.heading_status)
+        right.addWidget(self.heading_status)
         layout = QHBoxLayout(self)
         layout.addWidget(self.joint_list)
         layout.addLayout(right, 1)
@@ -306,6 +309,7 @@ class LiveJointsView(QWidget):
             self.message.setText(self.tr("Connect the glove to see its joints."))
         else:
             self.message.setText("")
+        self.heading_status.set_status(snap.orientation_status, snap.sensor_segments)
         buf = self.ctx.engine.angles
         if buf.written == self._last_written:
             return

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from glove import quaternion as quat
 from glove.orientation import frames as frames_mod
 from glove.orientation.euler_ekf import EulerEkf
 from glove.orientation.initial import from_acc_mag
@@ -138,6 +139,14 @@ class OrientationFilter:
     def gyr_bias_rad_s(self) -> np.ndarray:
         """(S, 3) current gyroscope bias estimates, rad/s (zeros for the paper's model, which has none)."""
         return self._core.bias_rad_s.copy()
+
+    def turn_sensors(self, turns_wxyz: np.ndarray) -> None:
+        """Turn every started sensor's state by ``turns_wxyz`` (S, 4), ``q <- q turn`` (sensor frame): an input's
+        correction changed (``glove.calibration.self_acc``), and the state moves where the new one puts gravity
+        rather than swinging there over seconds. The filter's earth-frame memory stays as it is."""
+        turned = quat.multiply(self._core.q, np.asarray(turns_wxyz, dtype=float))
+        turned /= np.linalg.norm(turned, axis=-1, keepdims=True)
+        self._core.q = np.where(self._initialised[:, None], turned, self._core.q)
 
     @property
     def status(self) -> np.ndarray:

@@ -51,6 +51,9 @@ class Status(enum.IntFlag):
     #: Set by the pipeline: this IMU's heading relative to its parent segment is corrected by a joint's
     #: kinematic constraint (``glove.solver.heading_constraints``).
     HEADING_CONSTRAINED = 1 << 13
+    #: Set by the pipeline: this IMU runs without an accelerometer calibration on the offset and scales the session
+    #: itself has shown (``glove.calibration.self_acc``).
+    ACC_SELF_CALIBRATED = 1 << 14
 
 
 @dataclass

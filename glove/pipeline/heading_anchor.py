@@ -75,8 +75,14 @@ def mounting_twists(mean_wxyz: np.ndarray, sensor_segments, hand: Hand, eps_rad:
     return _twists(mean, _rest_quats(segs, hand), psi, eps)
 
 
+#: When at least this fraction of a glove's IMUs have no trusted field at the reference pose (disturbed there, or
+#: a heading the joints do not allow), the others' fields are not trusted either: :func:`implausible_headings`.
+#: Chosen on CyberGlove subjects s1-s3 (``docs/simulator-disturbance.md``): 0.25-0.5 gave the same figures.
+MAJORITY_FRACTION = 0.5
+
+
 def implausible_headings(mean_wxyz: np.ndarray, sensor_segments, hand: Hand, anchored: np.ndarray,
-                         limit_rad: float) -> np.ndarray:
+                         limit_rad: float, majority: float = MAJORITY_FRACTION) -> np.ndarray:
     """(S,) bool: the IMUs not ``anchored`` whose heading at the reference pose disagrees with the hand model.
 
     At the reference pose the joints hold every segment at a known heading relative to the palm, so the
@@ -86,6 +92,11 @@ def implausible_headings(mean_wxyz: np.ndarray, sensor_segments, hand: Hand, anc
     palm) is a field the screen did not see bent (its norm and dip happen to
     match): such an IMU is to take its heading from the model too. Thumb IMUs count only against the palm (their
     rest pose is tilted, where a heading error is not a pure twist).
+
+    When ``anchored`` and these make up at least ``majority`` of the IMUs, every IMU is returned with them: a
+    hand lying on a steel table sits in a field bent by different amounts a few centimetres apart, and an IMU
+    whose bent heading happens to pass both tests (by less than ``limit_rad``) then set a heading the others,
+    on the model, do not share (a ring MCP abduction off by 14 deg). 1 or more: no such rule.
     """
     segs = tuple(sensor_segments)
     anchored = np.asarray(anchored, dtype=bool)
@@ -100,6 +111,8 @@ def implausible_headings(mean_wxyz: np.ndarray, sensor_segments, hand: Hand, anc
     centre = float(np.median(tw[fingers])) if len(fingers) >= 3 or (anchored[p] and fingers) else 0.0
     out = np.zeros(len(segs), dtype=bool)
     out[free] = np.abs(_wrap(tw[free] - centre)) > limit_rad
+    if np.mean(anchored | out) >= majority:
+        out[free] = True
     return out
 
 

@@ -25,12 +25,14 @@ reference pose come out together when it ends.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from glove import quaternion as quat
 from glove.calibration import GloveCalibration
+from glove.calibration.self_acc import AccSelfCalibration, SelfAccSettings
 from glove.hand_model.hand import Hand
 from glove.hand_model.handedness import mirror_quaternions, wrong_glove_message
 from glove.hardware.device import STATUS_MISSING, GloveInfo
@@ -80,6 +82,9 @@ class PipelineSettings:
     model_heading_limit_deg : with the screen on, an IMU it passed whose heading at the reference pose implies a
         mounting twist further than this from the others' (``heading_anchor.implausible_headings``) takes its
         heading from the model too; 0: no such check.
+    acc_self_calibration : without a calibration, estimate each accelerometer's offset and scales from the
+        session's quiet stretches (:mod:`glove.calibration.self_acc`), refitted at fixed stream positions once
+        the reference pose is found, the mountings turned to match; None: raw accelerometers.
     """
 
     orientation: OrientationSettings = field(default_factory=OrientationSettings)
@@ -94,6 +99,7 @@ class PipelineSettings:
     model_twist_stages: int = 5
     model_twist_min_flexion_deg: float = 15.0
     model_heading_limit_deg: float = 10.0
+    acc_self_calibration: SelfAccSettings | None = field(default_factory=SelfAccSettings)
 
 
 @dataclass(frozen=True)
@@ -219,6 +225,11 @@ class Pipeline:
         self.model_heading = np.zeros(glove.n_imus, dtype=bool)
         #: (S,) rad, the turn about the vertical given to each IMU's (canonical) orientation for that.
         self.heading_offsets_rad = np.zeros(glove.n_imus)
+        #: The in-session accelerometer fit of a glove without a calibration (None with one, or when off).
+        self.acc_self = None
+        if calibration is None and settings.acc_self_calibration is not None:
+            self.acc_self = AccSelfCalibration(glove.n_imus, glove.rate_hz, settings.acc_self_calibration)
+        self._acc_ref = None  # (S, 3) raw mean acceleration over the aligned part of the reference pose
 
     # -- stage 1 -------------------------------------------------------------------------------------------
     def _to_si(self, raw_gyr, raw_acc, raw_mag, imu_status):
@@ -233,8 +244,41 @@ class Pipeline:
     # -- the public stream interface -----------------------------------------------------------------------
     def feed(self, raw_gyr, raw_acc, raw_mag, imu_status, device_timestamp_us) -> PipelineOutput:
         """Process the next frames (n, S, 3) counts, (n, S) status, (n,) device time; return what is finished."""
+        if self.acc_self is None:
+            return self._feed(raw_gyr, raw_acc, raw_mag, imu_status, device_timestamp_us)
+        # The self-estimated accelerometer corrections change only at multiples of update_frames of the stream:
+        # the chunk is cut there, so any chunking gives the same frames the same corrections.
+        step = self.acc_self.update_frames
+        ts = np.asarray(device_timestamp_us).reshape(-1)
+        cuts = [0] + [c - self._n_fed for c in range((self._n_fed // step + 1) * step, self._n_fed + ts.size, step)]
+        parts = []
+        for a, b in zip(cuts, cuts[1:] + [ts.size]):
+            parts.append(self._feed(raw_gyr[a:b], raw_acc[a:b], raw_mag[a:b], imu_status[a:b], ts[a:b]))
+            if self._n_fed % step == 0 and self.alignment is not None:
+                self._update_acc_self()
+        return parts[0] if len(parts) == 1 else PipelineOutput.concatenate(parts)
+
+    def _update_acc_self(self) -> None:
+        """Refit the accelerometers from the session so far and correct the samples from the next frame on. The
+        filter's states are turned to where the new correction puts gravity (else their tilt would swing for
+        seconds), and each mounting by the change at the reference pose, so that the reference pose still
+        gives the model's joint angles."""
+        est = self.acc_self
+        old = est.offset_m_s2.copy(), est.matrix.copy()
+        est.update()
+        # A state q becomes q C (C: AccSelfCalibration.change_turns); the mounting segment <- sensor, M C.
+        at_ref = est.change_turns(est.correct(self._acc_ref, *old), *old)
+        mounting = quat.positive_w(quat.multiply(self.alignment.mounting_wxyz, self._canonical(at_ref)))
+        self.alignment = dataclasses.replace(self.alignment, mounting_wxyz=mounting)
+        up = quat.rotate_inverse(self._filter.quaternion, np.array([0.0, 0.0, 1.0]))
+        self._filter.turn_sensors(est.change_turns(up, *old))
+
+    def _feed(self, raw_gyr, raw_acc, raw_mag, imu_status, device_timestamp_us) -> PipelineOutput:
         ts = np.asarray(device_timestamp_us, dtype=np.int64).reshape(-1)
         gyr, acc, mag = self._to_si(raw_gyr, raw_acc, raw_mag, imu_status)
+        if self.acc_self is not None:
+            self.acc_self.feed(acc, gyr)
+            acc = self.acc_self.apply(acc)  # the estimate of the frames before these (see feed)
         first = self._n_fed
         self._n_fed += ts.size
         if self.alignment is None:
@@ -314,6 +358,8 @@ class Pipeline:
                                             self.settings.model_twist_min_flexion_deg, self.settings.model_twist_frames,
                                             self.settings.model_twist_stages)
         self.alignment = reference_alignment(canonical, self.glove.sensor_segments, self._model_hand, align, rate)
+        if self.acc_self is not None:
+            self._acc_ref = np.nanmean(acc[align], axis=0)
         return self._finish(q, status, ts, 0)
 
     def _canonical(self, q: np.ndarray) -> np.ndarray:
@@ -342,6 +388,8 @@ class Pipeline:
                 status[disturbed & valid] |= np.uint16(Status.MAG_DISTURBED)
         status = status | (self.model_heading * np.uint16(Status.HEADING_FROM_MODEL)).astype(np.uint16)
         status |= (self._constrained * np.uint16(Status.HEADING_CONSTRAINED)).astype(np.uint16)
+        if self.acc_self is not None:
+            status |= (self.acc_self.active * np.uint16(Status.ACC_SELF_CALIBRATED)).astype(np.uint16)
         return result.quaternion, status
 
     def _track(self, gyr, acc, mag, ts, first) -> PipelineOutput:

@@ -1,0 +1,206 @@
+"""Accelerometer offsets (and scales) of a glove without a calibration, estimated during the session itself.
+
+A still accelerometer reads gravity, so after the right correction its quiet samples have norm g whatever
+their orientation: ``|matrix @ (a - offset)| = g`` (the model of :mod:`glove.calibration.accelerometer`). A
+session shows each IMU at several orientations (a finger's IMU turns as it flexes), and the quiet stretches of
+those orientations fix the offset along the directions they span. The fit is MAP with the datasheet's
+tolerances as the prior, so a direction the session has not shown (the axis a finger flexes about, along
+which gravity never points) stays at the nominal 0 instead of fitting noise.
+
+Streaming: samples are averaged in blocks of ``block_s`` (stream frames ``[k L, (k + 1) L)``); a block counts
+when its samples scatter little and the IMU turned slowly (linear acceleration and sway then add little to its
+norm). :meth:`AccSelfCalibration.update` refits from all the blocks completed so far; the pipeline calls it at
+fixed stream positions, so a session fed frame by frame and the same session fed at once get the same
+estimates at the same frames (the estimate applied to a frame only uses frames before it).
+
+An IMU's estimate is used only once its quiet directions span :attr:`SelfAccSettings.min_angle_deg`: gravity
+seen from a single orientation fixes only the offset along it, which a scale error of the same axis mimics.
+
+The norm cannot see the offset along an axis gravity never points along (a finger's flexion axis, which stays
+about horizontal as it flexes); that offset is left at 0. It tilts the axis the filter believes the finger
+turns about, and so bends its abduction. Fixing it from the hand model (the flexion axes are horizontal at the
+reference pose, the axis taken as the normal of the plane of the quiet directions) was tried and made the
+figures worse: an error of d in that axis moves the offset by g sin d, and the plane's normal is off by 0.5-4
+deg (abduction, the palm's own roll).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from glove import quaternion as quat
+from glove.calibration.accelerometer import GRAVITY_M_S2
+
+
+@dataclass(frozen=True)
+class SelfAccSettings:
+    """Choices of the in-session accelerometer fit (chosen on CyberGlove subjects s1-s3: see
+    ``docs/simulator-disturbance.md``).
+
+    Attributes
+    ----------
+    block_s : length of one averaged block, s.
+    update_s : the estimate is refitted every this many seconds of the stream, s.
+    max_block_sd_m_s2 : rms scatter of a block's samples about their mean above which it is not quiet, m/s^2.
+    max_rate_rad_s : mean angular rate of a block above which it is not quiet, rad/s (well above the
+        uncalibrated gyroscope bias, up to 0.09 rad/s).
+    norm_sd_m_s2 : error of one quiet block's norm (noise, linear acceleration of a moving hand), m/s^2.
+    prior_offset_sd_m_s2 : prior SD of each offset, m/s^2 (MPU9250 zero-g tolerance +-60/60/80 mg).
+    prior_scale_sd : prior SD of each axis' scale error (sensitivity tolerance +-3 %); 0: offsets only.
+    min_angle_deg : an IMU's estimate is used once two of its quiet blocks differ in direction by this much, deg.
+    """
+
+    block_s: float = 0.1
+    update_s: float = 1.0
+    max_block_sd_m_s2: float = 0.3
+    max_rate_rad_s: float = 1.0
+    norm_sd_m_s2: float = 0.1
+    prior_offset_sd_m_s2: float = 0.4
+    prior_scale_sd: float = 0.03
+    min_angle_deg: float = 10.0
+
+
+class AccSelfCalibration:
+    """Running MAP fit of each of S accelerometers' offset (and per-axis scale) from a session's quiet blocks.
+
+    Parameters
+    ----------
+    n_imus : S.
+    rate_hz : the stream's sample rate, Hz.
+    settings : the fit's choices.
+    gravity_m_s2 : local gravity, m/s^2.
+    """
+
+    def __init__(self, n_imus: int, rate_hz: float, settings: SelfAccSettings = SelfAccSettings(),
+                 gravity_m_s2: float = GRAVITY_M_S2) -> None:
+        self.settings = settings
+        self.gravity = float(gravity_m_s2)
+        self.n_imus = int(n_imus)
+        self.block_frames = max(1, int(round(settings.block_s * rate_hz)))
+        self.update_frames = max(self.block_frames, int(round(settings.update_s * rate_hz)))
+        self._sum = np.zeros((n_imus, 3))
+        self._sq = np.zeros(n_imus)
+        self._rate = np.zeros(n_imus)
+        self._count = np.zeros(n_imus, dtype=np.int64)
+        self._in_block = 0  # frames of the block in progress
+        self._means: list[np.ndarray] = []  # (S, 3) mean of every completed block
+        self._quiet: list[np.ndarray] = []  # (S,) bool, which IMUs were quiet in it
+        #: (S, 3) offsets and (S, 3, 3) matrices now in use: ``corrected = matrix @ (raw - offset)``.
+        self.offset_m_s2 = np.zeros((n_imus, 3))
+        self.matrix = np.broadcast_to(np.eye(3), (n_imus, 3, 3)).copy()
+        #: (S,) bool, the IMU's estimate is in use (its quiet blocks span ``min_angle_deg``).
+        self.active = np.zeros(n_imus, dtype=bool)
+
+    # -- data ---------------------------------------------------------------------------------------------
+    def feed(self, acc_m_s2: np.ndarray, gyr_rad_s: np.ndarray) -> None:
+        """Add the next frames: raw accelerometer (n, S, 3) m/s^2 and gyroscope (n, S, 3) rad/s (NaN = missing)."""
+        acc = np.asarray(acc_m_s2, dtype=float)
+        rate = np.linalg.norm(np.asarray(gyr_rad_s, dtype=float), axis=-1)
+        start = 0
+        n = acc.shape[0]
+        while start < n:
+            take = min(self.block_frames - self._in_block, n - start)
+            a, w = acc[start : start + take], rate[start : start + take]
+            ok = np.all(np.isfinite(a), axis=-1) & np.isfinite(w)
+            a0, w0 = np.where(ok[..., None], a, 0.0), np.where(ok, w, 0.0)
+            self._sum += a0.sum(axis=0)
+            self._sq += np.sum(a0 * a0, axis=(0, 2))
+            self._rate += w0.sum(axis=0)
+            self._count += ok.sum(axis=0)
+            self._in_block += take
+            start += take
+            if self._in_block == self.block_frames:
+                self._close_block()
+
+    def _close_block(self) -> None:
+        full = self._count == self.block_frames  # a block with a missing sample is not used
+        c = np.maximum(self._count, 1)
+        mean = self._sum / c[:, None]
+        sd = np.sqrt(np.maximum(self._sq / c - np.sum(mean * mean, axis=1), 0.0))
+        quiet = full & (sd <= self.settings.max_block_sd_m_s2) & (self._rate / c <= self.settings.max_rate_rad_s)
+        self._means.append(mean.copy())
+        self._quiet.append(quiet)
+        self._sum[:] = 0.0
+        self._sq[:] = 0.0
+        self._rate[:] = 0.0
+        self._count[:] = 0
+        self._in_block = 0
+
+    def n_blocks(self) -> np.ndarray:
+        """(S,) quiet blocks collected so far."""
+        return np.sum(self._quiet, axis=0) if self._quiet else np.zeros(self.n_imus, dtype=np.int64)
+
+    # -- fit ----------------------------------------------------------------------------------------------
+    def update(self) -> None:
+        """Refit every IMU from its quiet blocks so far; IMUs whose blocks do not yet span ``min_angle_deg``
+        keep the nominal correction (none)."""
+        if not self._means:
+            return
+        means, quiet = np.array(self._means), np.array(self._quiet)
+        for s in range(self.n_imus):
+            m = means[quiet[:, s], s]
+            if len(m) < 2 or angular_span_deg(m) < self.settings.min_angle_deg:
+                continue
+            self.offset_m_s2[s], self.matrix[s] = fit_offset_scale(m, self.gravity, self.settings)
+            self.active[s] = True
+
+    def change_turns(self, up: np.ndarray, old_offset_m_s2: np.ndarray, old_matrix: np.ndarray) -> np.ndarray:
+        """(..., S, 4) sensor-frame turns ``C`` from the correction ``old`` to the one now in use: for gravity
+        directions ``up`` (..., S, 3) under the old correction, ``C`` takes the new correction's direction of the
+        same raw reading onto ``up``; a filter state ``q`` then becomes ``q C`` (it sees gravity where the new
+        correction puts it). The identity where ``up`` is not finite (an IMU not started)."""
+        u = np.asarray(up, dtype=float)
+        u = self.gravity * u / np.linalg.norm(u, axis=-1, keepdims=True)
+        raw = np.einsum("sij,...sj->...si", np.linalg.inv(old_matrix), u) + old_offset_m_s2
+        turn = quat.from_two_vectors(self.correct(raw), u)
+        return np.where(np.all(np.isfinite(turn), axis=-1, keepdims=True), turn, quat.IDENTITY)
+
+    def apply(self, acc_m_s2: np.ndarray) -> np.ndarray:
+        """Raw accelerometer samples (n, S, 3) corrected with the estimates now in use."""
+        return np.einsum("sij,nsj->nsi", self.matrix, np.asarray(acc_m_s2, dtype=float) - self.offset_m_s2)
+
+    def correct(self, acc_m_s2: np.ndarray, offset_m_s2: np.ndarray | None = None,
+                matrix: np.ndarray | None = None) -> np.ndarray:
+        """Samples (..., S, 3) corrected with the given estimates (default: those now in use)."""
+        off = self.offset_m_s2 if offset_m_s2 is None else offset_m_s2
+        mat = self.matrix if matrix is None else matrix
+        return np.einsum("sij,...sj->...si", mat, np.asarray(acc_m_s2, dtype=float) - off)
+
+
+def angular_span_deg(vectors: np.ndarray) -> float:
+    """The largest angle (deg) between any two of the directions (N, 3), from the two extremes of the
+    direction farthest from their mean (exact for directions on one arc, a lower bound otherwise)."""
+    u = vectors / np.linalg.norm(vectors, axis=1, keepdims=True)
+    far = u[np.argmin(u @ u.mean(axis=0))]
+    return float(np.degrees(np.arccos(np.clip(np.min(u @ far), -1.0, 1.0))))
+
+
+def fit_offset_scale(means: np.ndarray, gravity_m_s2: float, settings: SelfAccSettings,
+                     iterations: int = 10) -> tuple[np.ndarray, np.ndarray]:
+    """MAP offset (3,) and diagonal matrix (3, 3) such that ``|matrix @ (m - offset)| = g`` for quiet block
+    means ``means`` (N, 3) m/s^2, the datasheet's tolerances as the prior (Gauss-Newton from the nominal)."""
+    use_scale = settings.prior_scale_sd > 0
+    n_par = 6 if use_scale else 3
+    prior = np.concatenate((np.full(3, settings.prior_offset_sd_m_s2), np.full(3, settings.prior_scale_sd)))[:n_par]
+    p = np.zeros(n_par)
+    w = 1.0 / settings.norm_sd_m_s2
+    for _ in range(iterations):
+        b, k = p[:3], (1.0 + p[3:]) if use_scale else np.ones(3)
+        d = means - b
+        v = d * k  # corrected samples
+        norm = np.linalg.norm(v, axis=1)
+        u = v / norm[:, None]
+        # d|v|/db = -u * k; d|v|/dk_i = u_i * d_i
+        j_data = -u * k
+        if use_scale:
+            j_data = np.hstack((j_data, u * d))
+        jac = np.vstack((j_data * w, np.diag(1.0 / prior)))
+        res = np.concatenate(((norm - gravity_m_s2) * w, p / prior))
+        step = np.linalg.lstsq(jac, -res, rcond=None)[0]
+        p = p + step
+        if np.max(np.abs(step)) < 1e-9:
+            break
+    matrix = np.diag(1.0 + p[3:]) if use_scale else np.eye(3)
+    return p[:3].copy(), matrix
