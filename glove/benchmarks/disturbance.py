@@ -9,7 +9,8 @@ condition with the same seeds, so that a condition's difference from the clean r
 - ``laptop 20 cm``, ``magnet 3 cm``, ``watch``: the other sources of :mod:`glove.simulator.field_sources`;
 - ``steel table``: the hand over a steel table top (mirror images and a patchy remanence);
 - ``uncalibrated``: no calibration at all (raw sensors: the magnetometers are then not used; the headings at the
-  reference pose come from the hand model, :mod:`glove.pipeline.heading_anchor`).
+  reference pose come from the hand model, :mod:`glove.pipeline.heading_anchor`; the accelerometers' offsets and
+  scales come from the session itself, :mod:`glove.calibration.self_acc`, unless ``--acc-self off``).
 
 The pipeline screens every magnetometer sample against the calibrated field (:mod:`glove.orientation.mag_screen`):
 IMUs disturbed at the reference pose take their heading from the hand model and run on the gyroscope, the
@@ -75,6 +76,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--mag-screen", choices=("off", "on"), default="on",
                    help="on (default): screen the magnetometers against the calibrated field and take the headings "
                         "of IMUs without a trusted field from the hand model; off: neither (the pipeline before)")
+    p.add_argument("--acc-self", choices=("off", "on"), default="on",
+                   help="on (default): an uncalibrated glove estimates its accelerometers from the session; off: raw")
     p.add_argument("--subjects", default=None,
                    help="comma-separated CyberGlove subjects (default: those the synergy model holds out)")
     p.add_argument("--conditions", default=None, help="comma-separated conditions (default: all)")
@@ -87,10 +90,11 @@ def _rmse_deg(sq: np.ndarray, n: int) -> np.ndarray:
 
 def measure(folder: Path, repetitions: int, layouts: tuple[str, ...], constraints=None,
             subjects: list[str] | None = None, conditions: tuple[str, ...] | None = None,
-            mag_screen: bool = True) -> dict:
+            mag_screen: bool = True, acc_self: bool = True) -> dict:
     """The figures of ``bench disturbance``; ``constraints`` a
     :class:`~glove.solver.heading_constraints.HeadingConstraintSettings` or None (off); ``mag_screen`` False
-    runs without the magnetometer screen and the model headings."""
+    runs without the magnetometer screen and the model headings; ``acc_self`` False runs an uncalibrated glove on
+    its raw accelerometers."""
     from glove.benchmarks.reconstruction import _calibrate, _trials
     from glove.datasets.cyberglove import read_repetitions
     from glove.hand_model.hand import hand_from_size
@@ -108,13 +112,15 @@ def measure(folder: Path, repetitions: int, layouts: tuple[str, ...], constraint
     settings = PipelineSettings(heading_constraints=constraints)
     if not mag_screen:
         settings = dataclasses.replace(settings, mag_screen=None, model_headings=False)
+    if not acc_self:
+        settings = dataclasses.replace(settings, acc_self_calibration=None)
     files = _trials(folder, subjects)
     if not files:
         raise ValueError(f"no reach_grasp trials of subjects {subjects} in {folder}")
     jobs = [(f, r) for f in files for r in range(len(read_repetitions(f)))][:repetitions]
     out: dict = {"subjects": subjects, "repetitions": len(jobs), "layouts": {},
                  "constraints": None if constraints is None else vars(constraints),
-                 "mag_screen": bool(mag_screen)}
+                 "mag_screen": bool(mag_screen), "acc_self": bool(acc_self)}
     for layout in layouts:
         cals = {g: _calibrate(layout, g) for g in range(2)}
         res = {}
@@ -134,7 +140,8 @@ def measure(folder: Path, repetitions: int, layouts: tuple[str, ...], constraint
                 sq += np.sum(d * d, axis=0)
                 n += d.shape[0]
             e = _rmse_deg(sq, n)[_MEASURED]
-            res[name] = {"median_deg": round(float(np.median(e)), 2), "worst_deg": round(float(e.max()), 2),
+            res[name] = {"median_deg": round(float(np.median(e)), 2), "mean_deg": round(float(e.mean()), 2),
+                         "worst_deg": round(float(e.max()), 2),
                          "worst_joint": JOINT_NAMES[_MEASURED[int(np.argmax(e))]],
                          "per_joint_deg": e.round(2).tolist()}
         clean = np.asarray(res["clean"]["per_joint_deg"])
@@ -171,7 +178,8 @@ def run(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     try:
         screen = args.mag_screen == "on"
-        res = measure(Path(args.motion_data), args.repetitions, layouts, constraints, subjects, conditions, screen)
+        res = measure(Path(args.motion_data), args.repetitions, layouts, constraints, subjects, conditions, screen,
+                      args.acc_self == "on")
     except ValueError as exc:
         print(f"bench disturbance: {exc}")
         return 2
@@ -185,12 +193,14 @@ def run(args: argparse.Namespace) -> int:
     print("  heading constraints: " + ("off" if c is None else
           f"{'hinges and 2-DoF joints' if c['two_dof'] else 'hinges'}, window {c['window_s']:g} s, "
           f"prior {c['prior_weight']:g}"))
-    print(f"  magnetometer screen: {'on' if res['mag_screen'] else 'off'}")
+    print(f"  magnetometer screen: {'on' if res['mag_screen'] else 'off'}; uncalibrated accelerometers: "
+          f"{'estimated from the session' if res['acc_self'] else 'raw'}")
     for layout, conditions in res["layouts"].items():
         print(f"  {layout} layout:")
         for name, r in conditions.items():
-            line = (f"    {name:<22} median {r['median_deg']:5.1f}, worst {r['worst_deg']:5.1f} ({r['worst_joint']}); "
-                    f"worst change from clean {r['worst_joint_worse_than_clean_deg']:+5.1f} ({r['joint_most_worse']})")
+            line = (f"    {name:<22} median {r['median_deg']:5.2f}, mean {r['mean_deg']:5.2f}, "
+                    f"worst {r['worst_deg']:5.2f} ({r['worst_joint']}); "
+                    f"worst change from clean {r['worst_joint_worse_than_clean_deg']:+5.2f} ({r['joint_most_worse']})")
             t = r.get("target")
             if t:
                 what = "worse than clean" if t["kind"] == "worse" else "worst joint"

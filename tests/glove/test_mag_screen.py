@@ -111,6 +111,33 @@ def test_model_headings_undo_heading_errors_at_the_reference_pose():
     assert abs(eps[segs.index("palm")] + err[segs.index("palm")]) < np.radians(0.1)
 
 
+def test_implausible_headings_and_the_majority_rule():
+    from glove.pipeline.heading_anchor import MAJORITY_FRACTION, implausible_headings
+
+    hand = hand_from_size(180.0)
+    segs = layout_segments("full")
+    rest = forward(hand, np.zeros(N_JOINTS)).segment_rotation[0]
+    true = quat.from_matrix(rest[[SEGMENT_INDEX[s] for s in segs]])  # the reference pose, mountings = I
+    bent = np.zeros(len(segs))
+    ring = segs.index("ring_proximal")
+    bent[ring] = np.radians(7.0)  # a field bent by less than the limit: passes the twist test
+    measured = turn_about_vertical(true, bent)
+    limit = np.radians(10.0)
+    anchored = np.zeros(len(segs), dtype=bool)
+    anchored[[segs.index(s) for s in ("index_proximal", "index_middle", "middle_proximal")]] = True
+    assert not implausible_headings(measured, segs, hand, anchored, limit).any()
+    bent[ring] = np.radians(15.0)
+    odd = implausible_headings(turn_about_vertical(true, bent), segs, hand, anchored, limit)
+    assert np.flatnonzero(odd).tolist() == [ring]
+    # Half the glove without a trusted field (a hand on a steel table): the 7 deg IMU is not trusted either.
+    bent[ring] = np.radians(7.0)
+    anchored[:] = False
+    anchored[: int(np.ceil(MAJORITY_FRACTION * len(segs)))] = True
+    odd = implausible_headings(measured, segs, hand, anchored, limit)
+    np.testing.assert_array_equal(odd, ~anchored)
+    assert not implausible_headings(measured, segs, hand, anchored, limit, majority=1.01).any()
+
+
 @pytest.fixture(scope="module")
 def phone_session():
     cal = calibrate_session(run_scenario(Scenario(motion="calibration", layout="full", seed=4))).calibration
