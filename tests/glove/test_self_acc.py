@@ -123,3 +123,19 @@ def test_self_estimated_offsets_improve_the_joint_angles_live_as_batch():
     np.testing.assert_allclose(live.angles_rad, batch.angles_rad, atol=1e-9)
     np.testing.assert_array_equal(live.orientation_status, batch.orientation_status)
     assert np.any(batch.orientation_status & np.uint16(Status.ACC_SELF_CALIBRATED))
+
+
+def test_a_left_glove_estimates_the_mirror_image_offsets():
+    # A left glove of a glove seed is the mirror image of its right glove (ImuErrors.mirrored): the same quiet
+    # blocks mirrored, the offsets F b, the same joint angles.
+    outs = {}
+    for side in ("right", "left"):
+        rec = run_scenario(Scenario(motion="fist_clench", layout="full", reps=2, seed=7, hand=side))
+        hand = hand_from_size(180.0, side=side)
+        p = Pipeline(rec.glove, hand, None, solver=FullLayoutSolver(hand.with_side("right"), rec.glove.sensor_segments))
+        out = p.feed(rec.raw_gyr, rec.raw_acc, rec.raw_mag, rec.imu_status, rec.device_timestamp_us)
+        outs[side] = out.angles_rad, p.acc_self.offset_m_s2, p.acc_self.active
+    (a_r, b_r, on_r), (a_l, b_l, on_l) = outs["right"], outs["left"]
+    assert on_r.sum() >= 8 and np.array_equal(on_r, on_l)
+    np.testing.assert_allclose(b_l, b_r * [1.0, -1.0, 1.0], atol=1e-6)
+    np.testing.assert_allclose(a_l, a_r, atol=np.radians(0.05))
