@@ -17,11 +17,14 @@ An IMU's estimate is used only once its quiet directions span :attr:`SelfAccSett
 seen from a single orientation fixes only the offset along it, which a scale error of the same axis mimics.
 
 The norm cannot see the offset along an axis gravity never points along (a finger's flexion axis, which stays
-about horizontal as it flexes); that offset is left at 0. It tilts the axis the filter believes the finger
-turns about, and so bends its abduction. Fixing it from the hand model (the flexion axes are horizontal at the
-reference pose, the axis taken as the normal of the plane of the quiet directions) was tried and made the
-figures worse: an error of d in that axis moves the offset by g sin d, and the plane's normal is off by 0.5-4
-deg (abduction, the palm's own roll).
+about horizontal as it flexes). That offset tilts the axis the filter believes the finger turns about, by
+``e = offset / g`` about the segment's x, and so bends its abduction; the joints show it. A finger segment's
+flexion axis ``f`` stays normal to the palm's abduction axis (the 2-DoF MCP, Laidig et al. 2019; the PIP's axis
+is the proximal phalanx's), so ``(R f)_z = 0`` for its rotation ``R`` relative to the palm. Turned about the
+segment's z by a mounting twist ``phi`` and tilted by ``e``, a flexion ``theta`` gives instead ``phi sin(theta) +
+e (1 - cos(theta))`` (to first order): the pipeline feeds these residuals (:meth:`AccSelfCalibration.
+feed_joint_residuals`), and at each refit ``axis_gain`` of the least-squares ``e`` is added to the offset along
+the axis (:meth:`add_axis_offset`), a feedback that converges over a few refits.
 """
 
 from __future__ import annotations
@@ -50,6 +53,9 @@ class SelfAccSettings:
     prior_offset_sd_m_s2 : prior SD of each offset, m/s^2 (MPU9250 zero-g tolerance +-60/60/80 mg).
     prior_scale_sd : prior SD of each axis' scale error (sensitivity tolerance +-3 %); 0: offsets only.
     min_angle_deg : an IMU's estimate is used once two of its quiet blocks differ in direction by this much, deg.
+    axis_gain : the fraction of the flexion-axis offset the joints show (:meth:`AccSelfCalibration.take_axis_tilts`)
+        added at each refit; 0: none (the norm's estimate only).
+    axis_ridge : the ridge of that least-squares fit (frames weigh ``sin^2`` of their flexion each).
     """
 
     block_s: float = 0.1
@@ -60,6 +66,8 @@ class SelfAccSettings:
     prior_offset_sd_m_s2: float = 0.4
     prior_scale_sd: float = 0.03
     min_angle_deg: float = 10.0
+    axis_gain: float = 0.75
+    axis_ridge: float = 1.0
 
 
 class AccSelfCalibration:
@@ -92,6 +100,30 @@ class AccSelfCalibration:
         self.matrix = np.broadcast_to(np.eye(3), (n_imus, 3, 3)).copy()
         #: (S,) bool, the IMU's estimate is in use (its quiet blocks span ``min_angle_deg``).
         self.active = np.zeros(n_imus, dtype=bool)
+        #: (S, 3) offsets along the flexion axes, from the joints (:meth:`add_axis_offset`), on top of the fit.
+        self.axis_offset_m_s2 = np.zeros((n_imus, 3))
+        self._axis_sums = np.zeros((n_imus, 2, 3))  # least-squares sums [A^T A | A^T r] of the MCP constraint
+
+    def feed_joint_residuals(self, residual: np.ndarray, sin_flex: np.ndarray, one_minus_cos: np.ndarray) -> None:
+        """Frames (n, S) of the 2-DoF MCP constraint's residual ``(R f)_z`` of each finger IMU's segment relative to
+        the palm, with its flexion's ``sin`` and ``1 - cos`` (NaN: not used): a mounting twist shows as ``phi sin``,
+        a tilt ``e`` about the segment's x (an offset ``g e`` along the flexion axis) as ``e (1 - cos)``."""
+        ok = np.isfinite(residual) & np.isfinite(sin_flex) & np.isfinite(one_minus_cos)
+        a = np.stack([np.where(ok, sin_flex, 0.0), np.where(ok, one_minus_cos, 0.0)], axis=-1)  # (n, S, 2)
+        r = np.where(ok, residual, 0.0)
+        self._axis_sums[:, :, :2] += np.einsum("nsi,nsj->sij", a, a)
+        self._axis_sums[:, :, 2] += np.einsum("nsi,ns->si", a, r)
+
+    def take_axis_tilts(self) -> np.ndarray:
+        """(S,) the tilt ``e`` (rad) of the joint residuals fed since the last call (0 without any), and start over."""
+        m = self._axis_sums[:, :, :2] + self.settings.axis_ridge * np.eye(2)
+        e = np.linalg.solve(m, self._axis_sums[:, :, 2:])[:, 1, 0]
+        self._axis_sums[:] = 0.0
+        return e
+
+    def add_axis_offset(self, offset_m_s2: np.ndarray) -> None:
+        """Add (S, 3) offsets (along the flexion axes) to those in use from the next :meth:`update` on."""
+        self.axis_offset_m_s2 += offset_m_s2
 
     # -- data ---------------------------------------------------------------------------------------------
     def feed(self, acc_m_s2: np.ndarray, gyr_rad_s: np.ndarray) -> None:
@@ -144,6 +176,7 @@ class AccSelfCalibration:
             if len(m) < 2 or angular_span_deg(m) < self.settings.min_angle_deg:
                 continue
             self.offset_m_s2[s], self.matrix[s] = fit_offset_scale(m, self.gravity, self.settings)
+            self.offset_m_s2[s] += self.axis_offset_m_s2[s]
             self.active[s] = True
 
     def change_turns(self, up: np.ndarray, old_offset_m_s2: np.ndarray, old_matrix: np.ndarray) -> np.ndarray:

@@ -230,6 +230,8 @@ class Pipeline:
         if calibration is None and settings.acc_self_calibration is not None:
             self.acc_self = AccSelfCalibration(glove.n_imus, glove.rate_hz, settings.acc_self_calibration)
         self._acc_ref = None  # (S, 3) raw mean acceleration over the aligned part of the reference pose
+        self._finger_imus = np.array([s.split("_", 1)[0] in ("index", "middle", "ring", "little")
+                                      for s in glove.sensor_segments])
 
     # -- stage 1 -------------------------------------------------------------------------------------------
     def _to_si(self, raw_gyr, raw_acc, raw_mag, imu_status):
@@ -265,6 +267,12 @@ class Pipeline:
         gives the model's joint angles."""
         est = self.acc_self
         old = est.offset_m_s2.copy(), est.matrix.copy()
+        if est.settings.axis_gain > 0:
+            # The offsets along the flexion axes, from the MCP constraint since the last refit (AccSelfCalibration.
+            # feed_joint_residuals): the axis is the segment's y in the sensor frame, mirrored back for a left hand.
+            axis = quat.rotate_inverse(self.alignment.mounting_wxyz, np.array([0.0, 1.0, 0.0]))
+            add = est.settings.axis_gain * est.gravity * est.take_axis_tilts()[:, None] * axis
+            est.add_axis_offset(add * [1.0, -1.0, 1.0] if self._mirror else add)
         est.update()
         # A state q becomes q C (C: AccSelfCalibration.change_turns); the mounting segment <- sensor, M C.
         at_ref = est.change_turns(est.correct(self._acc_ref, *old), *old)
@@ -438,6 +446,11 @@ class Pipeline:
                 self.heading_offsets_rad[i] += phi
                 q[k + 1 :, i] = turn_about_vertical(q[k + 1 :, i : i + 1], np.array([phi]))[:, 0]
                 rel[k + 1 :, i] = self.alignment.relative_to_palm(q[k + 1 :])[:, i]
+        if self.acc_self is not None and self.acc_self.settings.axis_gain > 0:
+            # What the finger segments' flexion axes say of their IMUs' tilt, once the palm's yaw is known.
+            use = refined[:, None] & self._finger_imus[None, :]
+            self.acc_self.feed_joint_residuals(np.where(use, rel[..., 2, 1], np.nan), -rel[..., 2, 0],
+                                               1.0 - rel[..., 2, 2])
         if self._constraints is not None:
             rel = self._constraints.correct(to_matrix(palm_q), rel)
         angles = sd = None

@@ -96,10 +96,16 @@ def test_offsets_of_an_uncalibrated_glove_against_the_simulator():
     assert est.active[fingers].all()  # a fist shows every finger IMU through 90 deg and more
     true = np.array([e.acc_bias_m_s2 for e in imu_errors_of(rec)])
     # Along the directions gravity took (the sensor's x-z plane of a finger segment), the offsets come back;
-    # measured: the error's rms over those finger IMUs 0.11 m/s^2 against 0.40 uncorrected.
+    # measured: the error's rms over those finger IMUs 0.12 m/s^2 against 0.40 uncorrected.
     err = np.sqrt(np.mean((est.offset_m_s2[fingers][:, [0, 2]] - true[fingers][:, [0, 2]]) ** 2))
     raw = np.sqrt(np.mean(true[fingers][:, [0, 2]] ** 2))
     assert err < 0.5 * raw, (err, raw)
+    # Along the flexion axis (the segment's y), which the norm cannot see, the joints' feedback brings the offsets
+    # back to within 0.18 m/s^2 rms (0.37 uncorrected; measured).
+    axis = np.array([quat.rotate_inverse(e.mounting_quat_wxyz, np.array([0.0, 1.0, 0.0])) for e in imu_errors_of(rec)])
+    along_true = np.sum(true * axis, axis=1)[fingers]
+    along_est = np.sum(est.offset_m_s2 * axis, axis=1)[fingers]
+    assert np.sqrt(np.mean((along_est - along_true) ** 2)) < 0.7 * np.sqrt(np.mean(along_true**2))
     # The status says which IMUs run on self-estimated accelerometers, from the first refit on.
     flag = (out.orientation_status & np.uint16(Status.ACC_SELF_CALIBRATED)) != 0
     assert not flag[: p.reference_window.stop].any() and flag[-1, fingers].all()
@@ -115,7 +121,7 @@ def test_self_estimated_offsets_improve_the_joint_angles_live_as_batch():
         return np.degrees(np.sqrt(np.mean((out.angles_rad[scored] - rec.truth.angles_rad[scored]) ** 2, axis=0)))
 
     with_est, without = rmse(PipelineSettings()), rmse(PipelineSettings(acc_self_calibration=None))
-    # Measured: mean joint RMSE 2.01 deg against 2.58 (worst 4.2 against 5.7).
+    # Measured: mean joint RMSE 1.88 deg against 2.58 (worst 4.1 against 5.7).
     assert with_est.mean() < 0.85 * without.mean(), (with_est.mean(), without.mean())
 
     segs = rec.glove.sensor_segments
