@@ -88,10 +88,7 @@ class AccSelfCalibration:
         self.n_imus = int(n_imus)
         self.block_frames = max(1, int(round(settings.block_s * rate_hz)))
         self.update_frames = max(self.block_frames, int(round(settings.update_s * rate_hz)))
-        self._sum = np.zeros((n_imus, 3))
-        self._sq = np.zeros(n_imus)
-        self._rate = np.zeros(n_imus)
-        self._count = np.zeros(n_imus, dtype=np.int64)
+        self._block: list[tuple[np.ndarray, np.ndarray]] = []  # the samples of the block in progress
         self._in_block = 0  # frames of the block in progress
         self._means: list[np.ndarray] = []  # (S, 3) mean of every completed block
         self._quiet: list[np.ndarray] = []  # (S,) bool, which IMUs were quiet in it
@@ -102,24 +99,26 @@ class AccSelfCalibration:
         self.active = np.zeros(n_imus, dtype=bool)
         #: (S, 3) offsets along the flexion axes, from the joints (:meth:`add_axis_offset`), on top of the fit.
         self.axis_offset_m_s2 = np.zeros((n_imus, 3))
-        self._axis_sums = np.zeros((n_imus, 2, 3))  # least-squares sums [A^T A | A^T r] of the MCP constraint
+        self._residuals: list[tuple[np.ndarray, ...]] = []  # the MCP constraint's frames since the last refit
 
     def feed_joint_residuals(self, residual: np.ndarray, sin_flex: np.ndarray, one_minus_cos: np.ndarray) -> None:
         """Frames (n, S) of the 2-DoF MCP constraint's residual ``(R f)_z`` of each finger IMU's segment relative to
         the palm, with its flexion's ``sin`` and ``1 - cos`` (NaN: not used): a mounting twist shows as ``phi sin``,
         a tilt ``e`` about the segment's x (an offset ``g e`` along the flexion axis) as ``e (1 - cos)``."""
-        ok = np.isfinite(residual) & np.isfinite(sin_flex) & np.isfinite(one_minus_cos)
-        a = np.stack([np.where(ok, sin_flex, 0.0), np.where(ok, one_minus_cos, 0.0)], axis=-1)  # (n, S, 2)
-        r = np.where(ok, residual, 0.0)
-        self._axis_sums[:, :, :2] += np.einsum("nsi,nsj->sij", a, a)
-        self._axis_sums[:, :, 2] += np.einsum("nsi,ns->si", a, r)
+        # Kept, not summed: summed at the refit over all its frames at once, they give the same sums to the last
+        # bit however the frames arrived (a rounding difference could tip a later decision, a twist's grid step).
+        self._residuals.append(tuple(np.array(x, dtype=float) for x in (residual, sin_flex, one_minus_cos)))
 
     def take_axis_tilts(self) -> np.ndarray:
         """(S,) the tilt ``e`` (rad) of the joint residuals fed since the last call (0 without any), and start over."""
-        m = self._axis_sums[:, :, :2] + self.settings.axis_ridge * np.eye(2)
-        e = np.linalg.solve(m, self._axis_sums[:, :, 2:])[:, 1, 0]
-        self._axis_sums[:] = 0.0
-        return e
+        if not self._residuals:
+            return np.zeros(self.n_imus)
+        residual, sin_flex, one_minus_cos = (np.concatenate(x) for x in zip(*self._residuals))
+        self._residuals = []
+        ok = np.isfinite(residual) & np.isfinite(sin_flex) & np.isfinite(one_minus_cos)
+        a = np.stack([np.where(ok, sin_flex, 0.0), np.where(ok, one_minus_cos, 0.0)], axis=-1)  # (n, S, 2)
+        m = np.einsum("nsi,nsj->sij", a, a) + self.settings.axis_ridge * np.eye(2)
+        return np.linalg.solve(m, np.einsum("nsi,ns->si", a, np.where(ok, residual, 0.0))[..., None])[:, 1, 0]
 
     def add_axis_offset(self, offset_m_s2: np.ndarray) -> None:
         """Add (S, 3) offsets (along the flexion axes) to those in use from the next :meth:`update` on."""
@@ -134,31 +133,26 @@ class AccSelfCalibration:
         n = acc.shape[0]
         while start < n:
             take = min(self.block_frames - self._in_block, n - start)
-            a, w = acc[start : start + take], rate[start : start + take]
-            ok = np.all(np.isfinite(a), axis=-1) & np.isfinite(w)
-            a0, w0 = np.where(ok[..., None], a, 0.0), np.where(ok, w, 0.0)
-            self._sum += a0.sum(axis=0)
-            self._sq += np.sum(a0 * a0, axis=(0, 2))
-            self._rate += w0.sum(axis=0)
-            self._count += ok.sum(axis=0)
+            self._block.append((acc[start : start + take], rate[start : start + take]))
             self._in_block += take
             start += take
             if self._in_block == self.block_frames:
                 self._close_block()
 
     def _close_block(self) -> None:
-        full = self._count == self.block_frames  # a block with a missing sample is not used
-        c = np.maximum(self._count, 1)
-        mean = self._sum / c[:, None]
-        sd = np.sqrt(np.maximum(self._sq / c - np.sum(mean * mean, axis=1), 0.0))
-        quiet = full & (sd <= self.settings.max_block_sd_m_s2) & (self._rate / c <= self.settings.max_rate_rad_s)
-        self._means.append(mean.copy())
+        # One block's samples summed at once, however they arrived: the same means to the last bit.
+        a = np.concatenate([b[0] for b in self._block])
+        w = np.concatenate([b[1] for b in self._block])
+        self._block, self._in_block = [], 0
+        ok = np.all(np.isfinite(a), axis=-1) & np.isfinite(w)
+        full = ok.all(axis=0)  # a block with a missing sample is not used
+        a0 = np.where(ok[..., None], a, 0.0)
+        mean = a0.mean(axis=0)
+        sd = np.sqrt(np.mean(np.sum((a0 - mean) ** 2, axis=-1), axis=0))
+        rate = np.where(ok, w, 0.0).mean(axis=0)
+        quiet = full & (sd <= self.settings.max_block_sd_m_s2) & (rate <= self.settings.max_rate_rad_s)
+        self._means.append(mean)
         self._quiet.append(quiet)
-        self._sum[:] = 0.0
-        self._sq[:] = 0.0
-        self._rate[:] = 0.0
-        self._count[:] = 0
-        self._in_block = 0
 
     def n_blocks(self) -> np.ndarray:
         """(S,) quiet blocks collected so far."""

@@ -252,11 +252,15 @@ class TwistRefiner:
                 if self._stage[i] == len(self.checkpoints):
                     del self._frames[i]
                     break
-                # Frames after k are seen with the new twist applied (the caller turns them from k + 1 on).
-                rest = idx[start:]
-                if rest.size:
+                # Frames after k are seen with the new twist applied (the caller turns them from k + 1 on), and
+                # counted as the next block will count them, turned: else the frames counted would depend on
+                # where the blocks happen to end.
+                after = np.arange(k + 1, r.shape[0])
+                if after.size:
                     r = r.copy()
-                    r[rest] = _retwist(r[rest], up_palm[rest], delta)
+                    r[after] = _retwist(r[after], up_palm[after], delta)
+                    cos_turn[after] = (np.einsum("ij,nij->n", self._rest[i], r[after]) - 1.0) / 2.0
+                    idx = np.concatenate((idx[:start], after[(cos_turn[after] < self.min_cos) & active[after]]))
         return out
 
     def _solve(self, i: int) -> float | None:
