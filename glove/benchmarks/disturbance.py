@@ -20,7 +20,8 @@ Each IMU sees the field at its own position (``docs/simulator-disturbance.md``),
 not just the heading. Printed per layout and condition: the median and the worst joint's RMSE over the joints
 with ground truth (the data's DIPs are the CyberGlove software's function of PIP) and the worst joint's
 change from clean, against the targets of issue 16: the full layout at most 1 deg worse with a phone at 10 cm
-or a steel table, at most 3 deg at its worst joint uncalibrated; the reduced layout at most 2 deg worse.
+or a steel table, at most 3 deg at its worst joint uncalibrated; the reduced layout at most 2 deg worse (with the
+phone, the table, and uncalibrated).
 
 ``--constraints hinge`` (or ``all``, with the 2-DoF joints too) runs the pipeline with the kinematic heading
 constraints of :mod:`glove.solver.heading_constraints` (``--constraint-window-s``, ``--constraint-prior``);
@@ -57,6 +58,7 @@ TARGETS: dict[tuple[str, str], tuple[str, float]] = {
     ("phone 10 cm", "full"): ("worse", 1.0), ("steel table", "full"): ("worse", 1.0),
     ("uncalibrated", "full"): ("worst", 3.0),
     ("phone 10 cm", "reduced"): ("worse", 2.0), ("steel table", "reduced"): ("worse", 2.0),
+    ("uncalibrated", "reduced"): ("worse", 2.0),
 }
 _DIP = [j for j, n in enumerate(JOINT_NAMES) if n.endswith("_dip_flex")]
 _MEASURED = [j for j in range(len(JOINT_NAMES)) if j not in _DIP]
