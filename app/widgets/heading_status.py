@@ -68,11 +68,9 @@ class HeadingStatusLabel(QLabel):
         return self.tr("✓ Headings from the magnetometers.")
 
     def _details(self, sources: np.ndarray) -> str:
-        names = {MAGNETOMETER: self.tr("from the magnetometers"), CONSTRAINT: self.tr("from the joints' constraints"),
-                 GYRO: self.tr("from the hand model and the gyroscopes")}
-        lines = []
-        for code, words in names.items():
-            joints = [JOINT_NAMES[j] for j in np.flatnonzero(sources == code)]
-            if joints:
-                lines.append(self.tr("{count} joints {source}").format(count=len(joints), source=words))
-        return "\n".join(lines)
+        # One whole sentence per source (a translation may need another word order than "N joints from X").
+        lines = {MAGNETOMETER: self.tr("Joints with headings from the magnetometers: {count}"),
+                 CONSTRAINT: self.tr("Joints with headings from the joints' constraints: {count}"),
+                 GYRO: self.tr("Joints with headings from the hand model and the gyroscopes: {count}")}
+        counts = {code: int(np.sum(sources[: len(JOINT_NAMES)] == code)) for code in lines}
+        return "\n".join(lines[code].format(count=n) for code, n in counts.items() if n)

@@ -37,7 +37,7 @@ def test_a_disturbed_field_says_so_in_words_and_a_symbol(qtbot, runs):
     label.set_status(status["magnet"][rows[-1]], segs)
     assert not label.isHidden()
     assert label.text().startswith("⚠ Magnetic field disturbed: finger headings from the hand model")
-    assert "from the hand model and the gyroscopes" in label.toolTip()
+    assert "Joints with headings from the hand model and the gyroscopes: " in label.toolTip()
 
 
 def test_a_clean_frame_and_an_uncalibrated_glove(qtbot, runs):
@@ -48,7 +48,7 @@ def test_a_clean_frame_and_an_uncalibrated_glove(qtbot, runs):
     assert not np.any(clean & np.uint16(Status.MAG_DISTURBED | Status.HEADING_FROM_MODEL))
     label.set_status(clean, segs)
     assert label.text() == "✓ Headings from the magnetometers."
-    assert label.toolTip() == "20 joints from the magnetometers"
+    assert label.toolTip() == "Joints with headings from the magnetometers: 20"
     raw = status["uncalibrated"][-1]
     assert np.all(raw & np.uint16(Status.HEADING_FROM_MODEL))
     assert np.any(raw & np.uint16(Status.ACC_SELF_CALIBRATED))  # the fingers moved enough by the end
