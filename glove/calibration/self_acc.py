@@ -1,4 +1,4 @@
-"""Accelerometer offsets (and scales) of a glove without a calibration, estimated during the session itself.
+"""Accelerometer offsets and scales of a glove without a calibration, estimated during the session itself.
 
 A still accelerometer reads gravity, so after the right correction its quiet samples have norm g whatever
 their orientation: ``|matrix @ (a - offset)| = g`` (the model of :mod:`glove.calibration.accelerometer`). A
@@ -53,6 +53,9 @@ class SelfAccSettings:
     prior_offset_sd_m_s2 : prior SD of each offset, m/s^2 (MPU9250 zero-g tolerance +-60/60/80 mg).
     prior_scale_sd : prior SD of each axis' scale error (sensitivity tolerance +-3 %); 0: offsets only.
     min_angle_deg : an IMU's estimate is used once two of its quiet blocks differ in direction by this much, deg.
+    prior_cross_sd : prior SD of each symmetric cross-axis term (cross-axis sensitivity +-2 %); 0 (default): none.
+        1 % scored 1.52 against 1.54 deg on s1-s3, within the noise, and leaves the offsets of one finger's planar
+        sweep far less determined (``test_directions_in_one_plane_give_the_offset_in_that_plane_only`` fails).
     axis_gain : the fraction of the flexion-axis offset the joints show (:meth:`AccSelfCalibration.take_axis_tilts`)
         added at each refit; 0: none (the norm's estimate only).
     axis_ridge : the ridge of that least-squares fit (frames weigh ``sin^2`` of their flexion each).
@@ -66,6 +69,7 @@ class SelfAccSettings:
     prior_offset_sd_m_s2: float = 0.4
     prior_scale_sd: float = 0.03
     min_angle_deg: float = 10.0
+    prior_cross_sd: float = 0.0
     axis_gain: float = 0.75
     axis_ridge: float = 1.0
 
@@ -206,28 +210,40 @@ def angular_span_deg(vectors: np.ndarray) -> float:
 
 def fit_offset_scale(means: np.ndarray, gravity_m_s2: float, settings: SelfAccSettings,
                      iterations: int = 10) -> tuple[np.ndarray, np.ndarray]:
-    """MAP offset (3,) and diagonal matrix (3, 3) such that ``|matrix @ (m - offset)| = g`` for quiet block
-    means ``means`` (N, 3) m/s^2, the datasheet's tolerances as the prior (Gauss-Newton from the nominal)."""
-    use_scale = settings.prior_scale_sd > 0
-    n_par = 6 if use_scale else 3
-    prior = np.concatenate((np.full(3, settings.prior_offset_sd_m_s2), np.full(3, settings.prior_scale_sd)))[:n_par]
-    p = np.zeros(n_par)
+    """MAP offset (3,) and symmetric matrix (3, 3) such that ``|matrix @ (m - offset)| = g`` for quiet block
+    means ``means`` (N, 3) m/s^2, the datasheet's tolerances as the prior (Gauss-Newton from the nominal): per-axis
+    scales (``prior_scale_sd``) and, with ``prior_cross_sd``, the symmetric cross-axis terms."""
+    n_scale = 3 if settings.prior_scale_sd > 0 else 0
+    n_cross = 3 if settings.prior_cross_sd > 0 and n_scale else 0
+    prior = np.concatenate((np.full(3, settings.prior_offset_sd_m_s2), np.full(n_scale, settings.prior_scale_sd),
+                            np.full(n_cross, settings.prior_cross_sd)))
+    pairs = ((0, 1), (0, 2), (1, 2))
+    p = np.zeros(prior.size)
     w = 1.0 / settings.norm_sd_m_s2
+
+    def matrix_of(p: np.ndarray) -> np.ndarray:
+        mat = np.eye(3)
+        if n_scale:
+            mat[np.diag_indices(3)] += p[3:6]
+        for k, (i, j) in enumerate(pairs[:n_cross]):
+            mat[i, j] = mat[j, i] = p[6 + k]
+        return mat
+
     for _ in range(iterations):
-        b, k = p[:3], (1.0 + p[3:]) if use_scale else np.ones(3)
-        d = means - b
-        v = d * k  # corrected samples
+        mat = matrix_of(p)
+        d = means - p[:3]
+        v = d @ mat.T  # corrected samples
         norm = np.linalg.norm(v, axis=1)
         u = v / norm[:, None]
-        # d|v|/db = -u * k; d|v|/dk_i = u_i * d_i
-        j_data = -u * k
-        if use_scale:
-            j_data = np.hstack((j_data, u * d))
-        jac = np.vstack((j_data * w, np.diag(1.0 / prior)))
+        cols = [-u @ mat]  # d|v|/d offset
+        if n_scale:
+            cols.append(u * d)  # d|v|/d scale_i = u_i d_i
+        if n_cross:
+            cols.append(np.stack([u[:, i] * d[:, j] + u[:, j] * d[:, i] for i, j in pairs], axis=1))
+        jac = np.vstack((np.hstack(cols) * w, np.diag(1.0 / prior)))
         res = np.concatenate(((norm - gravity_m_s2) * w, p / prior))
         step = np.linalg.lstsq(jac, -res, rcond=None)[0]
         p = p + step
         if np.max(np.abs(step)) < 1e-9:
             break
-    matrix = np.diag(1.0 + p[3:]) if use_scale else np.eye(3)
-    return p[:3].copy(), matrix
+    return p[:3].copy(), matrix_of(p)
