@@ -53,6 +53,8 @@ class SelfAccSettings:
     prior_offset_sd_m_s2 : prior SD of each offset, m/s^2 (MPU9250 zero-g tolerance +-60/60/80 mg).
     prior_scale_sd : prior SD of each axis' scale error (sensitivity tolerance +-3 %); 0: offsets only.
     min_angle_deg : an IMU's estimate is used once two of its quiet blocks differ in direction by this much, deg.
+    history_s : the fit uses the blocks of the last this many seconds (a long session's refits stay as cheap as
+        a ten-minute one's, and an offset that drifts with temperature is followed), s.
     prior_cross_sd : prior SD of each symmetric cross-axis term (cross-axis sensitivity +-2 %); 0 (default): none.
         1 % scored 1.52 against 1.54 deg on s1-s3, within the noise, and leaves the offsets of one finger's planar
         sweep far less determined (``test_directions_in_one_plane_give_the_offset_in_that_plane_only`` fails).
@@ -69,6 +71,7 @@ class SelfAccSettings:
     prior_offset_sd_m_s2: float = 0.4
     prior_scale_sd: float = 0.03
     min_angle_deg: float = 10.0
+    history_s: float = 600.0
     prior_cross_sd: float = 0.0
     axis_gain: float = 0.75
     axis_ridge: float = 1.0
@@ -92,6 +95,7 @@ class AccSelfCalibration:
         self.n_imus = int(n_imus)
         self.block_frames = max(1, int(round(settings.block_s * rate_hz)))
         self.update_frames = max(self.block_frames, int(round(settings.update_s * rate_hz)))
+        self.max_blocks = max(2, int(round(settings.history_s * rate_hz / self.block_frames)))
         self._block: list[tuple[np.ndarray, np.ndarray]] = []  # the samples of the block in progress
         self._in_block = 0  # frames of the block in progress
         self._means: list[np.ndarray] = []  # (S, 3) mean of every completed block
@@ -157,6 +161,8 @@ class AccSelfCalibration:
         quiet = full & (sd <= self.settings.max_block_sd_m_s2) & (rate <= self.settings.max_rate_rad_s)
         self._means.append(mean)
         self._quiet.append(quiet)
+        if len(self._means) > self.max_blocks:
+            del self._means[0], self._quiet[0]
 
     def n_blocks(self) -> np.ndarray:
         """(S,) quiet blocks collected so far."""
@@ -172,7 +178,7 @@ class AccSelfCalibration:
         for s in range(self.n_imus):
             m = means[quiet[:, s], s]
             if len(m) < 2 or angular_span_deg(m) < self.settings.min_angle_deg:
-                continue
+                continue  # not yet (or not in the history kept): the estimate in use stays
             self.offset_m_s2[s], self.matrix[s] = fit_offset_scale(m, self.gravity, self.settings)
             self.offset_m_s2[s] += self.axis_offset_m_s2[s]
             self.active[s] = True
