@@ -51,6 +51,7 @@ from app.engine import EngineConfig, StatusSnapshot
 from app.plot_look import PlotLook, style_plot, style_text
 from app.style import look_notifier
 from app.widgets.curve_labels import place_labels
+from app.widgets.heading_status import HeadingStatusLabel
 from app.widgets.scrolling_traces import ScrollingTraces, peak_decimate
 from glove.hand_model.joints import DIGIT_JOINTS, DIGITS, JOINT_INDEX, JOINT_NAMES
 from glove.solver.uncertainty import is_estimated
@@ -185,6 +186,8 @@ class LiveJointsView(QWidget):
         right = QVBoxLayout()
         right.addLayout(top)
         right.addWidget(self.plot, 1)
+        self.heading_status = HeadingStatusLabel()  # where the headings come from (app.widgets.heading_status)
+        right.addWidget(self.heading_status)
         layout = QHBoxLayout(self)
         layout.addWidget(self.joint_list)
         layout.addLayout(right, 1)
@@ -324,6 +327,7 @@ class LiveJointsView(QWidget):
             self.message.setText(self.tr("Connect the glove to see its joints."))
         else:
             self.message.setText("")
+        self.heading_status.set_status(snap.orientation_status, snap.sensor_segments)
         buf = self.ctx.engine.angles
         vb = self.plot.getPlotItem().getViewBox()
         end = self.ctx.engine.shown_rows()  # the samples the display clock has reached (display only)
