@@ -709,6 +709,45 @@ last 4 weeks</source>
     </message>
 </context>
 <context>
+    <name>HeadingStatusLabel</name>
+    <message>
+        <source>heading sources</source>
+        <translation>Quellen der Ausrichtung</translation>
+    </message>
+    <message>
+        <source>ⓘ Not calibrated: the accelerometers are corrected from this session&apos;s own data.</source>
+        <translation>ⓘ Nicht kalibriert: Die Beschleunigungssensoren werden aus den Daten dieser Übung korrigiert.</translation>
+    </message>
+    <message>
+        <source>⚠ Magnetic field disturbed: finger headings from the hand model and the gyroscopes.</source>
+        <translation>⚠ Magnetfeld gestört: Die Richtung der Finger kommt aus dem Handmodell und den Drehratensensoren.</translation>
+    </message>
+    <message>
+        <source>ⓘ Headings from the hand model and the gyroscopes (they drift slowly); a calibration adds the magnetometers.</source>
+        <translation>ⓘ Richtung aus dem Handmodell und den Drehratensensoren (sie weicht langsam ab); eine Kalibrierung nimmt die Magnetsensoren dazu.</translation>
+    </message>
+    <message>
+        <source>✓ Headings from the magnetometers and the joints&apos; constraints.</source>
+        <translation>✓ Richtung aus den Magnetsensoren und den Grenzen der Gelenke.</translation>
+    </message>
+    <message>
+        <source>✓ Headings from the magnetometers.</source>
+        <translation>✓ Richtung aus den Magnetsensoren.</translation>
+    </message>
+    <message>
+        <source>Joints with headings from the magnetometers: {count}</source>
+        <translation>Gelenke mit Richtung aus den Magnetsensoren: {count}</translation>
+    </message>
+    <message>
+        <source>Joints with headings from the joints&apos; constraints: {count}</source>
+        <translation>Gelenke mit Richtung aus den Grenzen der Gelenke: {count}</translation>
+    </message>
+    <message>
+        <source>Joints with headings from the hand model and the gyroscopes: {count}</source>
+        <translation>Gelenke mit Richtung aus dem Handmodell und den Drehratensensoren: {count}</translation>
+    </message>
+</context>
+<context>
     <name>LanguageChoice</name>
     <message>
         <source>language of the window</source>
@@ -1956,10 +1995,6 @@ Beugegelenke, °</translation>
         <translation>Beugung</translation>
     </message>
     <message>
-        <source>time</source>
-        <translation>Zeit</translation>
-    </message>
-    <message>
         <source>fingers (thick)</source>
         <translation>Finger (dick)</translation>
     </message>
@@ -2101,10 +2136,6 @@ Beugegelenke, °</translation>
     <message>
         <source>Start</source>
         <translation>Start</translation>
-    </message>
-    <message>
-        <source>Welcome to Glove Rehab</source>
-        <translation>Willkommen bei Glove Rehab</translation>
     </message>
     <message>
         <source>patients</source>
@@ -2793,7 +2824,7 @@ Beugegelenke, °</translation>
     </message>
     <message>
         <source>no reference pose in the first {seconds} s: start with the hand flat on the table and still for at least a second</source>
-        <extracomment>(S,) bool, the IMUs whose heading came from the hand model at the reference pose (set with it). (S,) rad, the turn about the vertical given to each IMU&apos;s (canonical) orientation for that.</extracomment>
+        <extracomment>(S,) bool, the IMUs whose heading came from the hand model at the reference pose (set with it). (S,) rad, the turn about the vertical given to each IMU&apos;s (canonical) orientation for that. The in-session accelerometer fit of a glove without a calibration (None with one, or when off).</extracomment>
         <translation>keine Ausgangshaltung in den ersten {seconds} s: legen Sie die Hand zu Beginn flach auf den Tisch und halten Sie sie mindestens eine Sekunde ruhig</translation>
     </message>
     <message>

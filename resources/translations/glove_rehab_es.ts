@@ -709,6 +709,45 @@ last 4 weeks</source>
     </message>
 </context>
 <context>
+    <name>HeadingStatusLabel</name>
+    <message>
+        <source>heading sources</source>
+        <translation>origen de la orientación</translation>
+    </message>
+    <message>
+        <source>ⓘ Not calibrated: the accelerometers are corrected from this session&apos;s own data.</source>
+        <translation>ⓘ Sin calibrar: los acelerómetros se corrigen con los datos de esta sesión.</translation>
+    </message>
+    <message>
+        <source>⚠ Magnetic field disturbed: finger headings from the hand model and the gyroscopes.</source>
+        <translation>⚠ Campo magnético alterado: la orientación de los dedos viene del modelo de la mano y de los giroscopios.</translation>
+    </message>
+    <message>
+        <source>ⓘ Headings from the hand model and the gyroscopes (they drift slowly); a calibration adds the magnetometers.</source>
+        <translation>ⓘ Orientación del modelo de la mano y de los giroscopios (se desvía despacio); una calibración añade los magnetómetros.</translation>
+    </message>
+    <message>
+        <source>✓ Headings from the magnetometers and the joints&apos; constraints.</source>
+        <translation>✓ Orientación de los magnetómetros y de los límites de las articulaciones.</translation>
+    </message>
+    <message>
+        <source>✓ Headings from the magnetometers.</source>
+        <translation>✓ Orientación de los magnetómetros.</translation>
+    </message>
+    <message>
+        <source>Joints with headings from the magnetometers: {count}</source>
+        <translation>Articulaciones con orientación de los magnetómetros: {count}</translation>
+    </message>
+    <message>
+        <source>Joints with headings from the joints&apos; constraints: {count}</source>
+        <translation>Articulaciones con orientación de los límites de las articulaciones: {count}</translation>
+    </message>
+    <message>
+        <source>Joints with headings from the hand model and the gyroscopes: {count}</source>
+        <translation>Articulaciones con orientación del modelo de la mano y de los giroscopios: {count}</translation>
+    </message>
+</context>
+<context>
     <name>LanguageChoice</name>
     <message>
         <source>language of the window</source>
@@ -1956,10 +1995,6 @@ articulaciones de flexión, °</translation>
         <translation>flexión</translation>
     </message>
     <message>
-        <source>time</source>
-        <translation>tiempo</translation>
-    </message>
-    <message>
         <source>fingers (thick)</source>
         <translation>dedos (gruesa)</translation>
     </message>
@@ -2101,10 +2136,6 @@ articulaciones de flexión, °</translation>
     <message>
         <source>Start</source>
         <translation>Inicio</translation>
-    </message>
-    <message>
-        <source>Welcome to Glove Rehab</source>
-        <translation>Bienvenido a Glove Rehab</translation>
     </message>
     <message>
         <source>patients</source>
@@ -2793,7 +2824,7 @@ articulaciones de flexión, °</translation>
     </message>
     <message>
         <source>no reference pose in the first {seconds} s: start with the hand flat on the table and still for at least a second</source>
-        <extracomment>(S,) bool, the IMUs whose heading came from the hand model at the reference pose (set with it). (S,) rad, the turn about the vertical given to each IMU&apos;s (canonical) orientation for that.</extracomment>
+        <extracomment>(S,) bool, the IMUs whose heading came from the hand model at the reference pose (set with it). (S,) rad, the turn about the vertical given to each IMU&apos;s (canonical) orientation for that. The in-session accelerometer fit of a glove without a calibration (None with one, or when off).</extracomment>
         <translation>no hubo postura de referencia en los primeros {seconds} s: empiece con la mano plana sobre la mesa y quieta al menos un segundo</translation>
     </message>
     <message>
