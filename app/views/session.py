@@ -222,6 +222,7 @@ class SessionView(QWidget):
         for c, text in ((self.fingers_curve, self.tr("fingers")), (self.thumb_curve, self.tr("thumb"))):
             c.setClipToView(True)
             label = pg.TextItem(text, anchor=(1, 1.2))  # clear above its curve, however thick the line
+            label.setVisible(False)  # shown once its curve has an end to sit at: both at 0 they would overlap
             self.plot.addItem(label)
             self.curve_labels.append(label)
         self._style_plot(self.look)
@@ -308,6 +309,8 @@ class SessionView(QWidget):
         self.summary, self.cue, self.session_id = None, None, None
         self.reps_done, self.reps_total = 0, task.protocol.reps
         self.summary_label.setVisible(False)
+        self.countdown_label.setVisible(True)
+        self.instruction_label.setVisible(True)
         self.shape_label.setText("◌")
         self.cue_label.setText(self.tr("Connecting to the glove…"))
         # Which hand, in words: the glove must be on it (a glove for the other hand is refused).
@@ -553,6 +556,10 @@ class SessionView(QWidget):
         complete = summary.get("complete")
         self._show_cue("✔" if complete else "■", self.tr("Finished") if complete else self.tr("Stopped"), "")
         self.countdown_label.setText("")
+        # The summary's lines take the room of the countdown and of an empty instruction (at 1280 x 800 it
+        # needs all of it); both come back when the next session starts.
+        self.countdown_label.setVisible(False)
+        self.instruction_label.setVisible(bool(self.instruction_label.text()))
         self.summary_label.setText("<br>".join(f"• {line}" for line in summary_lines(summary)))
         self.summary_label.setVisible(True)
         self.session_finished.emit(summary)
@@ -585,6 +592,8 @@ class SessionView(QWidget):
             curve.setData(before_now, y, skipFiniteCheck=finite)
         # The two names at the curves' ends, apart where the curves end close together.
         place_labels(self.plot.getPlotItem().getViewBox(), self.curve_labels, 0.0, [fingers[-1], thumb[-1]])
+        for label in self.curve_labels:
+            label.setVisible(True)
         if self.cue is not None and self.running and not self.paused:
             left = float(self.cue.until_s) - float(t[-1])
             self.countdown_label.setText(f"{int(np.ceil(left))}" if left > 0 else "")

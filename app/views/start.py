@@ -182,7 +182,7 @@ class StartView(QWidget):
         gl.addWidget(self.detect_label, 4, 0, 1, 3)
         self.connect_button = QPushButton(self.tr("&Connect the glove"))
         self.connect_button.clicked.connect(self.toggle_connection)
-        self.badge = LinkBadge()
+        self.badge = LinkBadge(named=False)  # in the glove's box, beside its Connect button
         self.glove_label = QLabel("")
         self.glove_label.setWordWrap(True)
         self.glove_label.setVisible(False)  # its row takes no height until there is something to say

@@ -10,10 +10,16 @@ from app.style import MARKS
 
 
 class LinkBadge(QWidget):
-    """``● Connected · 0 frames lost``; :meth:`show_status` updates it from the engine's snapshot."""
+    """``● Glove: Connected · 0 frames lost``; :meth:`show_status` updates it from the engine's snapshot.
 
-    def __init__(self, parent: QWidget | None = None):
+    ``named``: the state says it is the glove's ("Glove: Not connected"); without, only the state ("Not
+    connected"), for a badge beside the Connect button in the glove's own box, where the longer German words
+    would not fit on the line.
+    """
+
+    def __init__(self, parent: QWidget | None = None, named: bool = True):
         super().__init__(parent)
+        self._named = named
         self.state_label = QLabel()
         self.state_label.setAccessibleName(self.tr("glove link state"))
         self.counters_label = QLabel()
@@ -31,8 +37,8 @@ class LinkBadge(QWidget):
         self._shown = key
         shape, word, colour = MARKS.get(snap.link, ("?", snap.link, "#555555"))
         word = QCoreApplication.translate("marks", word)
-        self.state_label.setText(f"<span style='color:{colour}; font-weight:bold'>{shape} "
-                                 + self.tr("Glove: {state}").format(state=word) + "</span>")
+        words = self.tr("Glove: {state}").format(state=word) if self._named else word
+        self.state_label.setText(f"<span style='color:{colour}; font-weight:bold'>{shape} {words}</span>")
         self.state_label.setMinimumWidth(self.state_label.sizeHint().width())  # never cut by the status bar
         if snap.link == "closed" and snap.frames == 0:
             self.counters_label.setText("")

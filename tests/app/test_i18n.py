@@ -240,8 +240,13 @@ def _cut_off(window) -> list[str]:
             text = w.text().replace("&&", "\0").replace("&", "").replace("\0", "&")
             if not w.isVisible() or not text or "\n" in text:
                 continue
-            if isinstance(w, QLabel) and (w.wordWrap() or w.textFormat() == Qt.TextFormat.RichText
-                                          or "<" in text):
+            if isinstance(w, QLabel) and w.wordWrap():
+                if w.heightForWidth(w.width()) > w.height() + 2:  # its lines need more height than it has
+                    cut.append(f"QLabel {text!r}: needs {w.heightForWidth(w.width())} px high, has {w.height()}")
+                continue
+            if isinstance(w, QLabel) and (w.textFormat() == Qt.TextFormat.RichText or "<" in text):
+                if w.sizeHint().width() > w.width() + 2:  # the words as laid out: wider than the label
+                    cut.append(f"QLabel {text!r}: needs {w.sizeHint().width()} px, has {w.width()}")
                 continue
             # The room for the text: a check or radio button's indicator and a push button's frame taken off.
             frame = 24 if isinstance(w, (QRadioButton, QCheckBox)) else 4 if isinstance(w, QAbstractButton) else 0
