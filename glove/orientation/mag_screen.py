@@ -20,6 +20,10 @@ the earth's field where the glove was calibrated), which no later source can fak
 
 A sensor failing any test is flagged for at least ``hold_s`` after the last failure. Everything is causal with
 its state carried between blocks, so a stream fed frame by frame is flagged exactly as the whole recording.
+
+The per-frame loop runs compiled (:mod:`glove.orientation.mag_screen_numba`) where numba is available: on the live
+path, a few frames at a time, the numpy code below costs its ~30 calls per block whatever the block's size. The
+numpy code stays the reference (and the fallback without numba); both give the same flags and features to rounding.
 """
 
 from __future__ import annotations
@@ -29,6 +33,21 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.signal import lfilter
+
+_KERNEL = False  # the compiled screen: not looked for yet
+
+
+def _kernel():
+    """:mod:`glove.orientation.mag_screen_numba`, loaded from numba's cache on first use, or None without numba."""
+    global _KERNEL
+    if _KERNEL is False:
+        try:
+            from glove.orientation import mag_screen_numba
+            mag_screen_numba.load_compiled_code()  # now, not on a live session's first block
+        except (ImportError, RuntimeError):  # no numba, or it cannot cache (e.g. a frozen app without sources)
+            mag_screen_numba = None
+        _KERNEL = mag_screen_numba
+    return _KERNEL
 
 
 @dataclass(frozen=True)
@@ -117,6 +136,9 @@ class MagScreen:
     rate_hz : frame rate, Hz.
     settings : tolerances.
     residual_uT : (S,) each calibration's residual, uT (None: 0, the fractional tolerance alone).
+    compiled : run the compiled loop (:mod:`glove.orientation.mag_screen_numba`); None: where numba is
+        available; False: the numpy reference. The constructor loads the compiled code, so a stream's first
+        block does not wait for it.
 
     Attributes
     ----------
@@ -125,7 +147,7 @@ class MagScreen:
     """
 
     def __init__(self, field_uT: np.ndarray, rate_hz: float, settings: MagScreenSettings = MagScreenSettings(),
-                 residual_uT: np.ndarray | None = None):
+                 residual_uT: np.ndarray | None = None, compiled: bool | None = None):
         self.field_uT = np.asarray(field_uT, dtype=float).reshape(-1)
         self.calibrated = np.isfinite(self.field_uT) & (self.field_uT > 0)
         self.n_sensors = self.field_uT.size
@@ -148,34 +170,72 @@ class MagScreen:
         self._since_bad = np.full(self.n_sensors, never, dtype=np.int64)  # frames since the last failure
         self._since_dip_bad = np.full(self.n_sensors, never, dtype=np.int64)
         self.reference_dip_rad = math.nan
+        kernel = _kernel() if compiled is not False else None
+        if compiled and kernel is None:
+            raise RuntimeError("MagScreen(compiled=True) needs numba")
+        self._k = kernel
+        if kernel is not None:
+            self._params = np.zeros(kernel.N_PARAMS)
+            self._params[[kernel.P_DT, kernel.P_RATE_LAM, kernel.P_ACC_LAM, kernel.P_GRAVITY, kernel.P_STILL_ACC,
+                          kernel.P_STILL_GYR, kernel.P_RATE_MAX, kernel.P_DIP_TOL, kernel.P_HOLD,
+                          kernel.P_DIP_HOLD]] = (
+                self.dt_s, -self._rate_a[1], -self._acc_a[1], settings.gravity_m_s2, settings.still_acc_m_s2,
+                settings.still_gyr_rad_s, settings.rate_uT_s, settings.dip_tolerance_rad, self.hold_frames,
+                self.dip_hold_frames)
+            self._state = (np.zeros(self.n_sensors), np.full(self.n_sensors, np.nan), np.zeros((self.n_sensors, 3)),
+                           np.zeros(1, dtype=bool), self._since_bad, self._since_dip_bad)
+
+    @property
+    def compiled(self) -> bool:
+        """Whether the compiled loop runs (else the numpy reference)."""
+        return self._k is not None
+
+    def _run(self, gyr, acc, mag, feat: FieldFeatures | None, do_classify: bool):
+        """One call of the compiled loop: the features of the frames (when ``feat`` is None) and/or their flags."""
+        k = self._k
+        self._params[k.P_DIP_REF] = self.reference_dip_rad
+        if feat is None:
+            gyr, acc, mag = (np.ascontiguousarray(x, dtype=float) for x in (gyr, acc, mag))
+            shape = mag.shape[:2]
+            feat = FieldFeatures(np.empty(shape, dtype=bool), np.empty(shape), np.empty(shape), np.empty(shape))
+            do_features = True
+        else:
+            gyr = acc = mag = np.empty((0, self.n_sensors, 3))
+            do_features = False
+        flags = np.empty(feat.ok.shape, dtype=bool)
+        k.screen_frames(gyr, acc, mag, self.field_uT, self.calibrated, self.norm_band, self._params, *self._state,
+                        feat.ok, feat.norm_dev, feat.dip_rad, feat.rate_uT_s, flags, do_features, do_classify)
+        return feat, flags
 
     def features(self, gyr_rad_s: np.ndarray, acc_m_s2: np.ndarray, mag_uT: np.ndarray) -> FieldFeatures:
         """The tests' inputs for N frames (N, S, 3) (rad/s, m/s^2, uT); advances the rate filter's state."""
+        if self._k is not None:
+            return self._run(gyr_rad_s, acc_m_s2, mag_uT, None, False)[0]
         mag = np.asarray(mag_uT, dtype=float)
         norm = np.linalg.norm(mag, axis=-1)
         ok = np.isfinite(norm) & (norm > 0)
         f = np.where(self.calibrated, self.field_uT, 1.0)
         norm_dev = np.where(ok, norm / f - 1.0, 0.0)
-        # Rate of change of the norm: a missing sample counts as no change (it carries the last good norm on).
+        # Rate of change of the norm: a missing sample counts as no change, and so does the step after it.
         filled = np.where(ok, norm, np.nan)
         prev = np.vstack((self._last_norm[None], filled[:-1]))
         step = np.abs(filled - prev) / self.dt_s
         step = np.where(np.isfinite(step), step, 0.0)
-        rate, self._rate_zi = lfilter(self._rate_b, self._rate_a, step, axis=0, zi=self._rate_zi)
+        rate = step  # (0, S) in an empty block: lfilter of no samples returns garbage as its final state
         if filled.shape[0]:
-            # The last good norm of each sensor, for the first difference of the next block.
-            seen = np.where(ok, np.arange(ok.shape[0])[:, None], -1).max(axis=0)
-            cols = np.arange(self.n_sensors)
-            self._last_norm = np.where(seen >= 0, filled[np.maximum(seen, 0), cols], self._last_norm)
+            rate, self._rate_zi = lfilter(self._rate_b, self._rate_a, step, axis=0, zi=self._rate_zi)
+            # The block's last norm (NaN if missing) for the first difference of the next block, as in one block.
+            self._last_norm = filled[-1].copy()
         s = self.settings
         acc = np.asarray(acc_m_s2, dtype=float)
         # Running mean of the accelerometer (a missing sample holds it), started at the first sample.
         held = np.where(np.isfinite(acc), acc, np.nan)
-        if self._acc_zi is None:
-            first = held[:1] if held.shape[0] else np.zeros((1, self.n_sensors, 3))
-            self._acc_zi = (1.0 - self._acc_b[0]) * np.nan_to_num(first, nan=0.0)
-        mean, self._acc_zi = lfilter(self._acc_b, self._acc_a, np.nan_to_num(held, nan=0.0), axis=0,
-                                     zi=self._acc_zi)
+        mean = held  # (0, S, 3) in an empty block, which does not start the mean either
+        if held.shape[0]:
+            if self._acc_zi is None:
+                self._acc_zi = (1.0 - self._acc_b[0]) * np.nan_to_num(held[:1], nan=0.0)
+            mean, self._acc_zi = lfilter(self._acc_b, self._acc_a, np.nan_to_num(held, nan=0.0), axis=0,
+                                         zi=self._acc_zi)
         with np.errstate(invalid="ignore"):
             quiet = ((np.abs(np.linalg.norm(acc, axis=-1) - s.gravity_m_s2) < s.still_acc_m_s2)
                      & (np.linalg.norm(acc - mean, axis=-1) < s.still_acc_m_s2)
@@ -189,6 +249,8 @@ class MagScreen:
 
     def classify(self, feat: FieldFeatures) -> np.ndarray:
         """(N, S) bool, the sensor's field is disturbed in that frame; advances the hold state."""
+        if self._k is not None:
+            return self._run(None, None, None, feat, True)[1]
         s = self.settings
         bad = feat.ok & ((np.abs(feat.norm_dev) > self.norm_band) | (feat.rate_uT_s > s.rate_uT_s))
         bad |= ~self.calibrated[None]
@@ -202,6 +264,8 @@ class MagScreen:
 
     def block(self, gyr_rad_s: np.ndarray, acc_m_s2: np.ndarray, mag_uT: np.ndarray) -> np.ndarray:
         """:meth:`features` then :meth:`classify` of N frames: (N, S) bool disturbed."""
+        if self._k is not None:  # one compiled pass over the frames
+            return self._run(gyr_rad_s, acc_m_s2, mag_uT, None, True)[1]
         return self.classify(self.features(gyr_rad_s, acc_m_s2, mag_uT))
 
 
