@@ -9,6 +9,9 @@ their samples and the residual the RMS of the norm about it (one figure for ever
 glove is used for all its sessions); the dip is each trial's median over its first ``--reference-s`` seconds
 (the trials start at rest). The screen's settings are :class:`MagScreenSettings`' defaults, chosen on
 simulated sessions, not on these trials.
+
+``--timeit`` instead times :meth:`MagScreen.block` per call and per frame, compiled and numpy, on blocks of 1, 4
+and 4000 frames of 6 and 12 IMUs (the live path's few frames, and a recording).
 """
 
 from __future__ import annotations
@@ -26,6 +29,38 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--reference-s", type=bounded_float(1.0, 60.0), default=5.0,
                    help="seconds at the start giving the reference norm and dip (default 5)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--timeit", action="store_true",
+                   help="time MagScreen.block (compiled and numpy) on blocks of 1, 4 and 4000 frames instead")
+
+
+def time_blocks(sizes=(1, 4, 4000), sensors=(6, 12), seconds: float = 0.3) -> list[dict]:
+    """Microseconds per :meth:`MagScreen.block` call and per frame, compiled and numpy, the best of 5 timings of
+    about ``seconds`` each, on a still sensor in a uniform field with noise (the cost does not depend on the data)."""
+    import timeit
+
+    from glove.orientation.mag_screen import MagScreen, MagScreenSettings, consensus_dip
+
+    rng = np.random.default_rng(0)
+    rows = []
+    for n_sensors in sensors:
+        for n in sizes:
+            shape = (n, n_sensors, 3)
+            gyr = 0.01 * rng.standard_normal(shape)
+            acc = np.array([0.0, 0.0, 9.81]) + 0.05 * rng.standard_normal(shape)
+            mag = np.array([20.0, 0.0, -40.0]) + 0.5 * rng.standard_normal(shape)
+            row = {"imus": n_sensors, "frames": n}
+            for compiled in (False, True):
+                screen = MagScreen(np.full(n_sensors, 44.7), 100.0, MagScreenSettings(), compiled=compiled)
+                screen.set_reference_dip(consensus_dip(screen.features(gyr, acc, mag), slice(0, n), 0.04))
+                timer = timeit.Timer(lambda screen=screen, g=gyr, a=acc, m=mag: screen.block(g, a, m))
+                number, _ = timer.autorange()
+                number = max(1, int(number * seconds / 0.2))
+                per_call = min(timer.repeat(5, number)) / number
+                key = "compiled" if compiled else "numpy"
+                row[key + "_us_call"] = 1e6 * per_call
+                row[key + "_us_frame"] = 1e6 * per_call / n
+            rows.append(row)
+    return rows
 
 
 def measure(folder, reference_s: float = 5.0) -> dict:
@@ -54,6 +89,17 @@ def measure(folder, reference_s: float = 5.0) -> dict:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.timeit:
+        rows = time_blocks()
+        if args.json:
+            print(json.dumps(rows))
+            return 0
+        print("MagScreen.block, us per call (per frame): numpy -> compiled")
+        for r in rows:
+            print(f"  {r['imus']:2d} IMUs, {r['frames']:4d} frames: {r['numpy_us_call']:9.1f} "
+                  f"({r['numpy_us_frame']:7.2f}) -> {r['compiled_us_call']:8.1f} ({r['compiled_us_frame']:6.2f}), "
+                  f"{r['numpy_us_call'] / r['compiled_us_call']:.0f}x")
+        return 0
     res = measure(args.broad, args.reference_s)
     if not res["trials"]:
         print(f"bench magscreen: no BROAD trials in {args.broad}")
