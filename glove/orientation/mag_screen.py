@@ -199,7 +199,10 @@ class MagScreen:
             shape = mag.shape[:2]
             feat = FieldFeatures(np.empty(shape, dtype=bool), np.empty(shape), np.empty(shape), np.empty(shape))
             do_features = True
-        else:
+        else:  # the tests of given features (any layout and dtype: a FieldFeatures may be built by hand)
+            feat = FieldFeatures(np.ascontiguousarray(feat.ok, dtype=bool),
+                                 *(np.ascontiguousarray(x, dtype=float) for x in (feat.norm_dev, feat.dip_rad,
+                                                                                  feat.rate_uT_s)))
             gyr = acc = mag = np.empty((0, self.n_sensors, 3))
             do_features = False
         flags = np.empty(feat.ok.shape, dtype=bool)
@@ -228,7 +231,8 @@ class MagScreen:
             self._last_norm = filled[-1].copy()
         s = self.settings
         acc = np.asarray(acc_m_s2, dtype=float)
-        # Running mean of the accelerometer (a missing sample holds it), started at the first sample.
+        # Running mean of the accelerometer, started at the first sample (a missing sample enters it as 0, which
+        # keeps the dip test off for a few still_tau_s after a gap: cautious, if not by design).
         held = np.where(np.isfinite(acc), acc, np.nan)
         mean = held  # (0, S, 3) in an empty block, which does not start the mean either
         if held.shape[0]:

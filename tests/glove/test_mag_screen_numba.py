@@ -130,3 +130,16 @@ def test_an_empty_first_block_changes_nothing(disturbed_session):
         s = MagScreen(fields, rate, ALL_TESTS, compiled=compiled)
         assert s.block(gyr[:0], acc[:0], mag[:0]).shape == (0, fields.size)
         np.testing.assert_array_equal(s.block(gyr, acc, mag), whole)
+
+
+def test_classify_takes_features_of_any_layout(disturbed_session):
+    fields, rate, gyr, acc, mag = disturbed_session
+    feat = MagScreen(fields, rate, ALL_TESTS, compiled=False).features(gyr, acc, mag)
+    fortran = FieldFeatures(*(np.asfortranarray(getattr(feat, n)) for n in ("ok", "norm_dev", "dip_rad", "rate_uT_s")))
+    flags = []
+    for compiled, f in ((False, feat), (True, fortran)):
+        s = MagScreen(fields, rate, ALL_TESTS, compiled=compiled)
+        s.set_reference_dip(0.9)
+        flags.append(s.classify(f))
+    np.testing.assert_array_equal(flags[0], flags[1])
+    assert 0.0 < flags[0].mean() < 1.0
