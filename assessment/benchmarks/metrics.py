@@ -38,21 +38,32 @@ def _task(gesture: str, refine: bool = True):
     return RepetitionTask(gesture, ff, target_posture_rad(gesture)[indices(ff)], *still, onset=onset)
 
 
-def slow_small_onsets(seeds=range(10, 20), refine: bool = True) -> np.ndarray:
-    """Onset errors (s) of 20° over 2 s on every finger flexion joint, 0.5° of white noise, 100 Hz."""
-    from assessment.metrics import analyse_repetition
+SLOW_CUE_S, SLOW_ONSET_S = 1.0, 1.7  # the slow, small movement's cue and true onset, s
+
+
+def slow_small_repetition(seed: int, noise_deg: float) -> tuple[np.ndarray, np.ndarray]:
+    """One slow, small closing (typical after a stroke): 20° over 2 s (minimum jerk) from 10° on every finger
+    flexion joint, starting at :data:`SLOW_ONSET_S` after a cue at :data:`SLOW_CUE_S`, with ``noise_deg`` of
+    white noise, 100 Hz. Returns time (n,) s and angles (n, 20) rad."""
     from glove.hand_model.joints import indices
     from glove.motion import min_jerk
 
+    rng = np.random.default_rng(seed)
+    t = np.arange(SLOW_CUE_S - 0.5, SLOW_ONSET_S + 5.0, 1.0 / RATE_HZ)
+    a = np.zeros((t.size, 20))
+    a[:, indices(_finger_flex())] = 10 * DEG + 20 * DEG * min_jerk((t - SLOW_ONSET_S) / 2.0)[:, None]
+    a += rng.normal(0.0, noise_deg * DEG, a.shape)
+    return t, a
+
+
+def slow_small_onsets(seeds=range(10, 20), refine: bool = True) -> np.ndarray:
+    """Onset errors (s) of :func:`slow_small_repetition` at 0.5° of noise, one per seed."""
+    from assessment.metrics import analyse_repetition
+
     out = []
     for seed in seeds:
-        rng = np.random.default_rng(seed)
-        onset, cue = 1.7, 1.0
-        t = np.arange(cue - 0.5, onset + 5.0, 1.0 / RATE_HZ)
-        a = np.zeros((t.size, 20))
-        a[:, indices(_finger_flex())] = 10 * DEG + 20 * DEG * min_jerk((t - onset) / 2.0)[:, None]
-        a += rng.normal(0.0, 0.5 * DEG, a.shape)
-        out.append(analyse_repetition(t, a, cue, _task("fist_clench", refine)).onset_s - onset)
+        t, a = slow_small_repetition(seed, 0.5)
+        out.append(analyse_repetition(t, a, SLOW_CUE_S, _task("fist_clench", refine)).onset_s - SLOW_ONSET_S)
     return np.array(out)
 
 

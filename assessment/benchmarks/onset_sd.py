@@ -65,10 +65,9 @@ def cases(seeds, error_rad: float | None = None, impairments=IMPAIRMENTS, noises
     repetition of the module's cases over ``seeds``; impairment :data:`SLOW` for the slow, small movement.
     ``error_rad``: the method's shape error (rad; None: the shipped one, 0: the noise alone); the other
     arguments narrow the cases."""
-    from assessment.benchmarks.metrics import DEG, RATE_HZ, _finger_flex
+    from assessment.benchmarks.metrics import DEG, SLOW_CUE_S, SLOW_ONSET_S, slow_small_repetition
     from assessment.metrics import analyse_repetition
-    from glove.hand_model.joints import indices
-    from glove.motion import MotionSpec, min_jerk, scripted_motion
+    from glove.motion import MotionSpec, scripted_motion
 
     rows = []
     for imp in impairments:
@@ -89,15 +88,10 @@ def cases(seeds, error_rad: float | None = None, impairments=IMPAIRMENTS, noises
     task = _task("fist_clench", error_rad)
     for noise in slow_noises_deg:
         for seed in seeds:
-            rng = np.random.default_rng(seed)
-            onset, cue = 1.7, 1.0
-            t = np.arange(cue - 0.5, onset + 5.0, 1.0 / RATE_HZ)
-            a = np.zeros((t.size, 20))
-            a[:, indices(_finger_flex())] = 10 * DEG + 20 * DEG * min_jerk((t - onset) / 2.0)[:, None]
-            a += rng.normal(0.0, noise * DEG, a.shape)
-            r = analyse_repetition(t, a, cue, task, 0, sd_rad=np.full(a.shape, noise * DEG))
+            t, a = slow_small_repetition(seed, noise)
+            r = analyse_repetition(t, a, SLOW_CUE_S, task, 0, sd_rad=np.full(a.shape, noise * DEG))
             if r.detected:
-                rows.append((SLOW, noise, r.onset_s - onset, r.reaction_time_sd_s))
+                rows.append((SLOW, noise, r.onset_s - SLOW_ONSET_S, r.reaction_time_sd_s))
     return np.array(rows, dtype=float).reshape(-1, 4)
 
 
